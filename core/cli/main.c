@@ -1,0 +1,222 @@
+/* main.c — the `lamsa` command line (docs/cli.md). */
+#define _DEFAULT_SOURCE
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "diag.h"
+#include "host/registry.h"
+#include "model/model.h"
+#include "output/output.h"
+#include "solver/simulate.h"
+#include "system/system.h"
+
+enum { EXIT_RESULT = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2 };
+
+static const char usage[] =
+    "usage: lamsa run MODEL.yaml [options]   simulate a model (LaMSA and direct actuation)\n"
+    "       lamsa list [--plugin-path DIRS]   list the available components\n"
+    "       lamsa --help | --version\n"
+    "\n"
+    "options of run:\n"
+    "  --json                 print one JSON object with both systems' statuses and metrics\n"
+    "  -o, --output DIR       write timeseries-lamsa.csv, timeseries-direct.csv, metrics.json\n"
+    "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), e.g. --set latch.mu=0.1\n"
+    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
+    "                         (then $LAMSA_PLUGIN_PATH, then the built-in directory)\n"
+    "\n"
+    "exit status: 0 a result (any physical status), 2 bad input, 1 internal error\n";
+
+typedef struct cli {
+    const char *command, *model_path, *plugin_path, *output_dir;
+    int json;
+    const char **sets;
+    size_t nsets;
+} cli;
+
+static void print_diag(const lsa_diag *d)
+{
+    for (size_t i = 0; i < d->count; i++) fprintf(stderr, "lamsa: %s\n", d->messages[i]);
+}
+
+static int parse_args(int argc, char **argv, cli *c)
+{
+    static const struct option options[] = {
+        {"help", no_argument, 0, 'h'},       {"version", no_argument, 0, 'V'},
+        {"json", no_argument, 0, 'j'},       {"output", required_argument, 0, 'o'},
+        {"set", required_argument, 0, 's'},  {"plugin-path", required_argument, 0, 'p'},
+        {0, 0, 0, 0}};
+    c->sets = calloc((size_t)argc, sizeof *c->sets);
+    if (!c->sets) return EXIT_INTERNAL;
+    for (int opt; (opt = getopt_long(argc, argv, "ho:", options, NULL)) != -1;) {
+        switch (opt) {
+        case 'h': fputs(usage, stdout); exit(EXIT_RESULT);
+        case 'V': printf("lamsa %s (plugin ABI %u.%u)\n", LAMSA_VERSION, LAMSA_ABI_MAJOR,
+                         LAMSA_ABI_MINOR); exit(EXIT_RESULT);
+        case 'j': c->json = 1; break;
+        case 'o': c->output_dir = optarg; break;
+        case 's': c->sets[c->nsets++] = optarg; break;
+        case 'p': c->plugin_path = optarg; break;
+        default: fputs(usage, stderr); return EXIT_BAD_INPUT;
+        }
+    }
+    if (optind < argc) c->command = argv[optind++];
+    if (optind < argc) c->model_path = argv[optind++];
+    if (!c->command) {
+        fputs(usage, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (optind < argc) {
+        fprintf(stderr, "lamsa: unexpected argument '%s'\n", argv[optind]);
+        return EXIT_BAD_INPUT;
+    }
+    return -1;
+}
+
+static lsa_registry *open_registry(const cli *c, lsa_diag *d)
+{
+    const char *dirs[3];
+    size_t n = lsa_plugin_search_path(c->plugin_path, dirs);
+    return lsa_registry_open(dirs, n, d);
+}
+
+static int list_components(const cli *c)
+{
+    lsa_diag d;
+    lsa_diag_init(&d);
+    lsa_registry *reg = open_registry(c, &d);
+    print_diag(&d);
+    static const char *const kinds[] = {"?", "motor", "spring", "latch", "load"};
+    for (size_t i = 0; reg && i < lsa_registry_count(reg); i++) {
+        const char *path;
+        const lamsa_component *cp = lsa_registry_at(reg, i, &path);
+        printf("%-28s %-7s %-8s %s\n", cp->name, kinds[cp->kind <= 4 ? cp->kind : 0],
+               cp->version, cp->summary);
+    }
+    int rc = reg && d.errors == 0 ? EXIT_RESULT : EXIT_BAD_INPUT;
+    lsa_registry_close(reg);
+    lsa_diag_free(&d);
+    return rc;
+}
+
+/* ---- run ---- */
+
+typedef struct run_outputs {
+    lsa_csv lamsa_csv, direct_csv;
+    lsa_series lamsa_series, direct_series;
+    int open;
+} run_outputs;
+
+static int open_outputs(const char *dir, run_outputs *o)
+{
+    memset(o, 0, sizeof *o);
+    if (!dir) return 0;
+    struct stat st;
+    if (stat(dir, &st) != 0 && mkdir(dir, 0777) != 0) {
+        fprintf(stderr, "lamsa: cannot create output directory '%s'\n", dir);
+        return -1;
+    }
+    if (lsa_csv_open(&o->lamsa_csv, dir, "timeseries-lamsa.csv") != 0 ||
+        lsa_csv_open(&o->direct_csv, dir, "timeseries-direct.csv") != 0) {
+        fprintf(stderr, "lamsa: cannot write in output directory '%s'\n", dir);
+        lsa_csv_abort(&o->lamsa_csv);
+        lsa_csv_abort(&o->direct_csv);
+        return -1;
+    }
+    o->open = 1;
+    return 0;
+}
+
+static void close_outputs(run_outputs *o, int ok, const char *dir, const char *model,
+                          const lsa_result *lamsa, const lsa_result *direct, int *rc)
+{
+    if (!o->open) return;
+    char *json = NULL;
+    size_t len = 0;
+    FILE *mem = ok ? open_memstream(&json, &len) : NULL;
+    if (mem) {
+        lsa_write_json(mem, model, lamsa, direct);
+        fclose(mem);
+    }
+    if (!ok || !json || lsa_csv_commit(&o->lamsa_csv) != 0 ||
+        lsa_csv_commit(&o->direct_csv) != 0 ||
+        lsa_write_file_atomic(dir, "metrics.json", json, len) != 0) {
+        lsa_csv_abort(&o->lamsa_csv);
+        lsa_csv_abort(&o->direct_csv);
+        if (ok) {
+            fprintf(stderr, "lamsa: writing the output files in '%s' failed\n", dir);
+            *rc = EXIT_INTERNAL;
+        }
+    }
+    free(json);
+}
+
+static int simulate_both(const lsa_model *model, lsa_diag *d, run_outputs *out,
+                         lsa_result *lamsa, lsa_result *direct)
+{
+    lsa_system sys;
+    if (lsa_system_create(&sys, model, d) != 0) return EXIT_BAD_INPUT;
+    lsa_workspace *w = lsa_workspace_new();
+    int rc = EXIT_INTERNAL;
+    if (w) {
+        out->lamsa_series = (lsa_series){model->solver.samples, lsa_csv_row, &out->lamsa_csv};
+        out->direct_series = (lsa_series){model->solver.samples, lsa_csv_row, &out->direct_csv};
+        int a = lsa_simulate_lamsa(&sys, &model->solver, w, lamsa,
+                                   out->open ? &out->lamsa_series : NULL);
+        int b = lsa_simulate_direct(&sys, &model->solver, w, direct,
+                                    out->open ? &out->direct_series : NULL);
+        rc = a == 0 && b == 0 ? EXIT_RESULT : (d->errors ? EXIT_BAD_INPUT : EXIT_INTERNAL);
+    }
+    lsa_workspace_free(w);
+    lsa_system_destroy(&sys);
+    return rc;
+}
+
+static int run_model(const cli *c)
+{
+    if (!c->model_path) {
+        fputs("lamsa: run needs a model file\n", stderr);
+        return EXIT_BAD_INPUT;
+    }
+    lsa_diag d;
+    lsa_diag_init(&d);
+    lsa_registry *reg = open_registry(c, &d);
+    lsa_model model;
+    int rc = EXIT_BAD_INPUT;
+    lsa_result lamsa = {0}, direct = {0};
+    run_outputs out = {0};
+    if (reg && lsa_model_load(c->model_path, reg, c->sets, c->nsets, &model, &d) == 0) {
+        if (open_outputs(c->output_dir, &out) == 0)
+            rc = simulate_both(&model, &d, &out, &lamsa, &direct);
+        else
+            rc = EXIT_INTERNAL;
+        close_outputs(&out, rc == EXIT_RESULT, c->output_dir, model.name, &lamsa, &direct, &rc);
+        if (rc == EXIT_RESULT) {
+            if (c->json) lsa_write_json(stdout, model.name, &lamsa, &direct);
+            else lsa_write_table(stdout, model.name, &lamsa, &direct);
+        }
+        lsa_model_free(&model);
+    }
+    print_diag(&d);
+    lsa_diag_free(&d);
+    lsa_registry_close(reg);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    cli c = {0};
+    int rc = parse_args(argc, argv, &c);
+    if (rc < 0) {
+        if (strcmp(c.command, "run") == 0) rc = run_model(&c);
+        else if (strcmp(c.command, "list") == 0) rc = list_components(&c);
+        else {
+            fprintf(stderr, "lamsa: unknown command '%s' (try 'lamsa --help')\n", c.command);
+            rc = EXIT_BAD_INPUT;
+        }
+    }
+    free(c.sets);
+    return rc;
+}

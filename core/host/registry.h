@@ -1,0 +1,64 @@
+/* registry.h — plugin discovery and loading (the host side of the ABI).
+ *
+ * Searches directories in order (--plugin-path, then LAMSA_PLUGIN_PATH,
+ * then the built-in plugin directory), dlopens every "*.so" with
+ * RTLD_NOW | RTLD_LOCAL, validates each descriptor, and indexes the
+ * components by name.  A broken plugin is reported (naming its file and the
+ * problem) and skipped; two components with one name are an error naming
+ * both files. */
+#ifndef LSA_REGISTRY_H
+#define LSA_REGISTRY_H
+
+#include <stddef.h>
+
+#include "diag.h"
+#include "lamsa/plugin.h"
+
+typedef struct lsa_registry lsa_registry;
+
+/* Loads every plugin found in `dirs` (each may itself be a ':'-separated
+ * list; NULL entries are skipped).  Never returns NULL except on memory
+ * exhaustion; problems go to `diag` as errors. */
+lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs,
+                                lsa_diag *diag);
+void lsa_registry_close(lsa_registry *r);
+
+/* An empty registry, and adding the components of an entry function
+ * linked into the program (benchmarks, embedding); `label` stands for the
+ * file name in messages.  Returns 0 if at least one component was added. */
+lsa_registry *lsa_registry_new(void);
+int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry,
+                     const char *label, lsa_diag *diag);
+
+/* The search path of spec'd precedence: `cli_path` (--plugin-path, may be
+ * NULL), then $LAMSA_PLUGIN_PATH, then the built-in directory (the build
+ * tree's plugins/ when this program runs from the build tree, else the
+ * installed <libdir>/lamsa-1).  Fills dirs[0..2]; returns the count. */
+size_t lsa_plugin_search_path(const char *cli_path, const char *dirs[3]);
+
+/* Component by name, or NULL.  *path (if non-NULL) receives its file. */
+const lamsa_component *lsa_registry_find(const lsa_registry *r,
+                                         const char *name, const char **path);
+
+size_t lsa_registry_count(const lsa_registry *r);
+const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i,
+                                       const char **path);
+
+/* Does component c fit a model role?  (kind, and motor role bits.) */
+typedef enum lsa_role {
+    LSA_ROLE_LOADING_MOTOR = 0,
+    LSA_ROLE_UNLATCHING_MOTOR,
+    LSA_ROLE_SPRING,
+    LSA_ROLE_LATCH,
+    LSA_ROLE_LOAD,
+    LSA_ROLE_COUNT
+} lsa_role;
+
+/* Parameter i of c, honouring the descriptor's param_size stride (a
+ * plugin built against another minor may have a different lamsa_param). */
+const lamsa_param *lsa_param_at(const lamsa_component *c, uint32_t i);
+
+const char *lsa_role_name(lsa_role role); /* "loading_motor", ... */
+int lsa_role_accepts(lsa_role role, const lamsa_component *c);
+
+#endif

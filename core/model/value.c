@@ -1,0 +1,217 @@
+/* value.c — one parameter value: parse and check; see value.h. */
+#include "value.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "number.h"
+
+#define MUST_BE_FINITE " (this parameter must be finite)"
+
+void lsa_text_expected(lsa_text *t, lsa_param_rule rule)
+{
+    const lamsa_param *p = rule.param;
+    if (p->flags & LAMSA_PARAM_BOOLEAN)
+        lsa_text_addf(t, "true or false (or 1 or 0)");
+    else if (rule.integer)
+        lsa_text_addf(t, "an integer");
+    else if (p->unit && p->unit[0])
+        lsa_text_addf(t, "a number in SI units (%s)", p->unit);
+    else
+        lsa_text_addf(t, "a number (dimensionless)");
+}
+
+static void add_unit(lsa_text *t, const lamsa_param *p)
+{
+    if (p->unit && p->unit[0])
+        lsa_text_addf(t, " %s", p->unit);
+}
+
+void lsa_text_range(lsa_text *t, const lamsa_param *p)
+{
+    int has_min = p->min > -INFINITY, has_max = p->max < INFINITY;
+    int min_open = (p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) != 0;
+    int max_open = (p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) != 0;
+    if (has_min && has_max)
+        lsa_text_addf(t, "in %c%.15g, %.15g%c", min_open ? '(' : '[', p->min, p->max,
+                      max_open ? ')' : ']');
+    else if (has_min)
+        lsa_text_addf(t, "%s %.15g", min_open ? ">" : ">=", p->min);
+    else if (has_max)
+        lsa_text_addf(t, "%s %.15g", max_open ? "<" : "<=", p->max);
+    else
+        return;
+    add_unit(t, p);
+}
+
+/* "<param> in <where>: " */
+static void begin(lsa_text *t, const char *where, lsa_param_rule rule)
+{
+    lsa_text_init(t);
+    lsa_text_addf(t, "%s in %s: ", rule.param->name, where);
+}
+
+static void add_expected_got(lsa_text *t, lsa_param_rule rule)
+{
+    lsa_text_addf(t, "expected ");
+    lsa_text_expected(t, rule);
+    lsa_text_addf(t, ", got ");
+}
+
+static void add_text(lsa_text *t, const char *s)
+{
+    lsa_text_quote(t, s, strlen(s));
+}
+
+/* A hint for a few common mistakes in a number's spelling. */
+static void add_spelling_hint(lsa_text *t, const char *s, lsa_param_rule rule)
+{
+    size_t prefix = lsa_number_prefix(s);
+    if (lsa_equal_nocase(s, "inf") || lsa_equal_nocase(s, "+inf")
+        || lsa_equal_nocase(s, "infinity"))
+        lsa_text_addf(t, " (YAML spells infinity .inf)");
+    else if (lsa_equal_nocase(s, "nan"))
+        lsa_text_addf(t, " (and NaN is never allowed)");
+    else if (prefix > 0 && (s[prefix] == ' ' || s[prefix] == '\t')
+             && rule.param->unit && rule.param->unit[0])
+        lsa_text_addf(t, " (write %.*s: the unit is implied)", (int)prefix, s);
+}
+
+static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t,
+                  double *out)
+{
+    lsa_diag_error(diag, src->pos, "%s", lsa_text_str(t));
+    *out = NAN;
+    return -1;
+}
+
+static int wrong_type(lsa_diag *diag, const lsa_value_src *src,
+                      const char *where, lsa_param_rule rule, double *out)
+{
+    lsa_text t;
+    begin(&t, where, rule);
+    add_expected_got(&t, rule);
+    if (!src->text) {
+        lsa_text_addf(&t, "%s", src->kind);
+    } else if (src->quoted) {
+        lsa_text_addf(&t, "the string ");
+        add_text(&t, src->text);
+        lsa_text_addf(&t, " (numbers and booleans are written unquoted)");
+    } else {
+        double ignored;
+        lsa_scalar_kind kind = lsa_scalar_classify(src->text, &ignored);
+        if (kind == LSA_SCALAR_NULL) {
+            lsa_text_addf(&t, "no value");
+        } else {
+            add_text(&t, src->text);
+            add_spelling_hint(&t, src->text, rule);
+        }
+    }
+    return report(diag, src, &t, out);
+}
+
+/* A value of a special spelling that is never or not here allowed. */
+static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
+                       const char *where, lsa_param_rule rule,
+                       const char *why, double *out)
+{
+    lsa_text t;
+    begin(&t, where, rule);
+    lsa_text_addf(&t, "%s is not allowed%s; expected ", src->text, why);
+    lsa_text_expected(&t, rule);
+    return report(diag, src, &t, out);
+}
+
+static int below_min(const lamsa_param *p, double v)
+{
+    return (p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min)
+                                                 : !(v >= p->min);
+}
+
+static int above_max(const lamsa_param *p, double v)
+{
+    return (p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max)
+                                                 : !(v <= p->max);
+}
+
+static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
+                        const char *where, lsa_param_rule rule, double *out)
+{
+    lsa_text t;
+    begin(&t, where, rule);
+    lsa_text_addf(&t, "%s is out of range; expected a value ", src->text);
+    lsa_text_range(&t, rule.param);
+    return report(diag, src, &t, out);
+}
+
+static int not_integer(lsa_diag *diag, const lsa_value_src *src,
+                       const char *where, lsa_param_rule rule, double *out)
+{
+    lsa_text t;
+    begin(&t, where, rule);
+    add_expected_got(&t, rule);
+    add_text(&t, src->text);
+    return report(diag, src, &t, out);
+}
+
+/* A finite number, or +inf where allowed. */
+static int check_number(lsa_diag *diag, const lsa_value_src *src,
+                        const char *where, lsa_param_rule rule, double v,
+                        double *out)
+{
+    const lamsa_param *p = rule.param;
+    if (isinf(v) && (p->flags & LAMSA_PARAM_INF_OK)) {
+        *out = v;
+        return 0;
+    }
+    if (below_min(p, v) || above_max(p, v))
+        return out_of_range(diag, src, where, rule, out);
+    if (rule.integer && floor(v) != v)
+        return not_integer(diag, src, where, rule, out);
+    *out = v;
+    return 0;
+}
+
+static int read_boolean(lsa_diag *diag, const lsa_value_src *src,
+                        const char *where, lsa_param_rule rule,
+                        lsa_scalar_kind kind, double v, double *out)
+{
+    int ok = kind == LSA_SCALAR_TRUE || kind == LSA_SCALAR_FALSE
+             || (kind == LSA_SCALAR_NUMBER && (v == 0.0 || v == 1.0));
+    if (!ok)
+        return wrong_type(diag, src, where, rule, out);
+    *out = v;
+    return 0;
+}
+
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                   lsa_param_rule rule, double *out)
+{
+    if (!src->text || src->quoted)
+        return wrong_type(diag, src, where, rule, out);
+    double v;
+    lsa_scalar_kind kind = lsa_scalar_classify(src->text, &v);
+    if (rule.param->flags & LAMSA_PARAM_BOOLEAN)
+        return read_boolean(diag, src, where, rule, kind, v, out);
+    switch (kind) {
+    case LSA_SCALAR_NUMBER:
+        return check_number(diag, src, where, rule, v, out);
+    case LSA_SCALAR_INF:
+        if (!(rule.param->flags & LAMSA_PARAM_INF_OK))
+            return not_allowed(diag, src, where, rule, MUST_BE_FINITE, out);
+        return check_number(diag, src, where, rule, v, out);
+    case LSA_SCALAR_NEG_INF:
+        return not_allowed(diag, src, where, rule,
+                           (rule.param->flags & LAMSA_PARAM_INF_OK)
+                               ? " (only +.inf is)"
+                               : MUST_BE_FINITE,
+                           out);
+    case LSA_SCALAR_NAN:
+        return not_allowed(diag, src, where, rule, "", out);
+    case LSA_SCALAR_OVERFLOW:
+        return not_allowed(diag, src, where, rule,
+                           " (beyond the range of a double)", out);
+    default:
+        return wrong_type(diag, src, where, rule, out);
+    }
+}

@@ -1,0 +1,40 @@
+/* value.h — reading one parameter value and checking it against the
+ * parameter's table entry (type, NaN/∞, [min, max], integer).
+ *
+ * Shared by model-file sections and --set, so both give the same
+ * messages: "<param> in <where>: expected ..., got ...". */
+#ifndef LSA_MODEL_VALUE_H
+#define LSA_MODEL_VALUE_H
+
+#include "diag.h"
+#include "lamsa/plugin.h"
+#include "text.h"
+
+/* Where a value comes from: a YAML node, or the text of a --set. */
+typedef struct lsa_value_src {
+    lsa_pos pos;
+    const char *text; /* the scalar's text; NULL for a sequence / mapping */
+    const char *kind; /* "a mapping", ... (used when text is NULL)         */
+    int quoted;       /* a quoted or block scalar: a string, not a number */
+} lsa_value_src;
+
+/* A parameter as the loader checks it: a plugin's table entry, or a solver
+ * setting (which may have to be an integer). */
+typedef struct lsa_param_rule {
+    const lamsa_param *param;
+    int integer;
+} lsa_param_rule;
+
+/* Reads src as a value of `rule`.  Returns 0 with *out set, or -1 after
+ * reporting why to `diag` at src->pos (*out is then NaN). */
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                   lsa_param_rule rule, double *out);
+
+/* "a number in SI units (N)", "true or false", "an integer", ... */
+void lsa_text_expected(lsa_text *t, lsa_param_rule rule);
+
+/* The allowed range, e.g. "> 0 N", "in (0, 1)", ">= 2"; nothing if the
+ * parameter is unbounded. */
+void lsa_text_range(lsa_text *t, const lamsa_param *p);
+
+#endif

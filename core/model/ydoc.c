@@ -1,0 +1,237 @@
+/* ydoc.c — libyaml document wrapper; see ydoc.h. */
+#include "ydoc.h"
+
+#include <string.h>
+
+#include "number.h"
+#include "text.h"
+
+/* libyaml marks are 0-based. */
+static lsa_pos mark_pos(const char *file, yaml_mark_t mark)
+{
+    return (lsa_pos){file, (int)mark.line + 1, (int)mark.column + 1};
+}
+
+/* Reader errors carry a byte offset instead of a mark. */
+static lsa_pos offset_pos(const char *file, const char *text, size_t len,
+                          size_t offset)
+{
+    lsa_pos pos = {file, 1, 1};
+    for (size_t i = 0; i < offset && i < len; i++) {
+        if (text[i] == '\n') {
+            pos.line++;
+            pos.column = 1;
+        } else if (((unsigned char)text[i] & 0xC0u) != 0x80u) {
+            pos.column++;
+        }
+    }
+    return pos;
+}
+
+static void report_reader_error(const yaml_parser_t *p, const char *file,
+                                const char *text, size_t len, lsa_diag *diag)
+{
+    lsa_pos pos = offset_pos(file, text, len, p->problem_offset);
+    if (p->problem_value >= 0)
+        lsa_diag_error(diag, pos,
+                       "invalid YAML: %s (byte 0x%02x); expected UTF-8 text",
+                       p->problem, (unsigned)p->problem_value);
+    else
+        lsa_diag_error(diag, pos, "invalid YAML: %s; expected UTF-8 text",
+                       p->problem);
+}
+
+static void report_syntax_error(const yaml_parser_t *p, const char *file,
+                                const char *text, size_t len, lsa_diag *diag)
+{
+    if (p->error == YAML_MEMORY_ERROR) {
+        lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");
+        return;
+    }
+    if (p->error == YAML_READER_ERROR) {
+        report_reader_error(p, file, text, len, diag);
+        return;
+    }
+    lsa_text t;
+    lsa_text_init(&t);
+    lsa_text_addf(&t, "invalid YAML: %s", p->problem ? p->problem : "error");
+    if (p->context)
+        lsa_text_addf(&t, " (%s at line %d, column %d)", p->context,
+                      (int)p->context_mark.line + 1,
+                      (int)p->context_mark.column + 1);
+    lsa_diag_error(diag, mark_pos(file, p->problem_mark), "%s",
+                   lsa_text_str(&t));
+}
+
+/* A second document in the stream is an error (at its start). */
+static int check_single_document(yaml_parser_t *parser, const char *file,
+                                 const char *text, size_t len, lsa_diag *diag)
+{
+    yaml_document_t next;
+    if (!yaml_parser_load(parser, &next)) {
+        report_syntax_error(parser, file, text, len, diag);
+        return -1;
+    }
+    yaml_node_t *root = yaml_document_get_root_node(&next);
+    int status = 0;
+    if (root) {
+        lsa_diag_error(diag, mark_pos(file, next.start_mark),
+                       "a second YAML document; expected one model per file");
+        status = -1;
+    }
+    yaml_document_delete(&next);
+    return status;
+}
+
+int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
+                   lsa_diag *diag)
+{
+    memset(y, 0, sizeof *y);
+    y->file = file;
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser)) {
+        lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");
+        return -1;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    int status = -1;
+    if (!yaml_parser_load(&parser, &y->doc)) {
+        report_syntax_error(&parser, file, text, len, diag);
+    } else {
+        y->loaded = 1;
+        status = lsa_ydoc_root(y)
+                     ? check_single_document(&parser, file, text, len, diag)
+                     : 0;
+    }
+    yaml_parser_delete(&parser);
+    if (status != 0)
+        lsa_ydoc_free(y);
+    return status;
+}
+
+void lsa_ydoc_free(lsa_ydoc *y)
+{
+    if (y->loaded)
+        yaml_document_delete(&y->doc);
+    y->loaded = 0;
+}
+
+yaml_node_t *lsa_ydoc_root(lsa_ydoc *y)
+{
+    return y->loaded ? yaml_document_get_root_node(&y->doc) : NULL;
+}
+
+lsa_pos lsa_ydoc_pos(const lsa_ydoc *y, const yaml_node_t *node)
+{
+    return mark_pos(y->file, node->start_mark);
+}
+
+const char *lsa_ydoc_kind(const yaml_node_t *node)
+{
+    switch (node->type) {
+    case YAML_MAPPING_NODE:
+        return "a mapping";
+    case YAML_SEQUENCE_NODE:
+        return "a sequence";
+    case YAML_SCALAR_NODE:
+        return "a scalar";
+    default:
+        return "nothing";
+    }
+}
+
+const char *lsa_ydoc_text(const yaml_node_t *node)
+{
+    if (node->type != YAML_SCALAR_NODE)
+        return NULL;
+    return (const char *)node->data.scalar.value;
+}
+
+int lsa_ydoc_quoted(const yaml_node_t *node)
+{
+    return node->type == YAML_SCALAR_NODE
+           && node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+}
+
+lsa_value_src lsa_ydoc_value(const lsa_ydoc *y, const yaml_node_t *node)
+{
+    return (lsa_value_src){lsa_ydoc_pos(y, node), lsa_ydoc_text(node),
+                           lsa_ydoc_kind(node), lsa_ydoc_quoted(node)};
+}
+
+int lsa_ydoc_is_null(const yaml_node_t *node)
+{
+    double ignored;
+    return node->type == YAML_SCALAR_NODE && !lsa_ydoc_quoted(node)
+           && lsa_scalar_classify(lsa_ydoc_text(node), &ignored)
+                  == LSA_SCALAR_NULL;
+}
+
+/* The first earlier pair of `mapping` whose key is the scalar `name`. */
+static yaml_node_t *earlier_key(lsa_ydoc *y, yaml_node_t *mapping,
+                                yaml_node_pair_t *before, const char *name)
+{
+    for (yaml_node_pair_t *p = mapping->data.mapping.pairs.start; p < before;
+         p++) {
+        yaml_node_t *key = yaml_document_get_node(&y->doc, p->key);
+        const char *text = key ? lsa_ydoc_text(key) : NULL;
+        if (text && strcmp(text, name) == 0)
+            return key;
+    }
+    return NULL;
+}
+
+static void report_duplicate(lsa_ydoc *y, yaml_node_t *key, yaml_node_t *first,
+                             const char *where, lsa_diag *diag)
+{
+    lsa_text t;
+    lsa_text_init(&t);
+    lsa_text_addf(&t, "duplicate key ");
+    lsa_text_quote(&t, lsa_ydoc_text(key), key->data.scalar.length);
+    lsa_text_addf(&t, " in %s; first given at line %d, column %d", where,
+                  (int)first->start_mark.line + 1,
+                  (int)first->start_mark.column + 1);
+    lsa_diag_error(diag, lsa_ydoc_pos(y, key), "%s", lsa_text_str(&t));
+}
+
+void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where,
+                        lsa_diag *diag, lsa_ydoc_pair_fn fn, void *context)
+{
+    yaml_node_pair_t *end = mapping->data.mapping.pairs.top;
+    for (yaml_node_pair_t *p = mapping->data.mapping.pairs.start; p < end;
+         p++) {
+        yaml_node_t *key = yaml_document_get_node(&y->doc, p->key);
+        yaml_node_t *value = yaml_document_get_node(&y->doc, p->value);
+        if (!key || !value)
+            continue;
+        const char *name = lsa_ydoc_text(key);
+        if (!name) {
+            lsa_diag_error(diag, lsa_ydoc_pos(y, key),
+                           "expected a key name in %s, got %s", where,
+                           lsa_ydoc_kind(key));
+            continue;
+        }
+        yaml_node_t *first = earlier_key(y, mapping, p, name);
+        if (first)
+            report_duplicate(y, key, first, where, diag);
+        else
+            fn(context, name, key, value);
+    }
+}
+
+yaml_node_t *lsa_ydoc_lookup(lsa_ydoc *y, yaml_node_t *mapping,
+                             const char *name, yaml_node_t **key_node)
+{
+    yaml_node_pair_t *end = mapping->data.mapping.pairs.top;
+    for (yaml_node_pair_t *p = mapping->data.mapping.pairs.start; p < end;
+         p++) {
+        yaml_node_t *key = yaml_document_get_node(&y->doc, p->key);
+        const char *text = key ? lsa_ydoc_text(key) : NULL;
+        if (text && strcmp(text, name) == 0) {
+            if (key_node)
+                *key_node = key;
+            return yaml_document_get_node(&y->doc, p->value);
+        }
+    }
+    return NULL;
+}

@@ -1,0 +1,51 @@
+/* json.c — the JSON result object of `lamsa run --json` (issue 2, item 7). */
+#include <math.h>
+
+#include "output/output.h"
+
+void lsa_json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+        else if (c == '\n') fputs("\\n", f);
+        else if (c == '\t') fputs("\\t", f);
+        else if (c < 0x20) fprintf(f, "\\u%04x", c);
+        else fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+/* {"status": S, "metrics": {...}[, "message": M]} — only metrics that
+ * exist for the status, and only finite numbers (JSON has no NaN/∞). */
+static void write_system(FILE *f, const lsa_result *r)
+{
+    fputs("{\"status\": ", f);
+    lsa_json_string(f, lsa_status_name(r->status));
+    fputs(", \"metrics\": {", f);
+    const char *sep = "";
+    for (int m = 0; m < LSA_METRIC_COUNT; m++) {
+        if (!lsa_result_has(r, (lsa_metric)m) || !isfinite(r->value[m])) continue;
+        fprintf(f, "%s\"%s\": %.17g", sep, lsa_metric_table[m].name, r->value[m]);
+        sep = ", ";
+    }
+    fputc('}', f);
+    if (r->status != LAMSA_STATUS_OK) {
+        fputs(", \"message\": ", f);
+        lsa_json_string(f, r->reason);
+    }
+    fputc('}', f);
+}
+
+void lsa_write_json(FILE *f, const char *model, const lsa_result *lamsa,
+                    const lsa_result *direct)
+{
+    fputs("{\"model\": ", f);
+    lsa_json_string(f, model);
+    fputs(", \"lamsa\": ", f);
+    write_system(f, lamsa);
+    fputs(", \"direct\": ", f);
+    write_system(f, direct);
+    fputs("}\n", f);
+}

@@ -1,0 +1,36 @@
+/* output.h — writing results: the readable table, JSON, and time-series
+ * CSV files (spec §7; docs/cli.md). */
+#ifndef LSA_OUTPUT_H
+#define LSA_OUTPUT_H
+
+#include <stdio.h>
+
+#include "solver/simulate.h"
+
+/* A JSON string literal of s. */
+void lsa_json_string(FILE *f, const char *s);
+/* {"model": ..., "lamsa": {...}, "direct": {...}} and a newline. */
+void lsa_write_json(FILE *f, const char *model, const lsa_result *lamsa,
+                    const lsa_result *direct);
+/* The readable table of both systems. */
+void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
+                     const lsa_result *direct);
+
+/* A CSV time-series file written atomically: rows go to a temporary file
+ * in the same directory, renamed into place by lsa_csv_commit. */
+typedef struct lsa_csv {
+    FILE *f;
+    char *path, *tmp_path;
+    int failed;
+} lsa_csv;
+
+int lsa_csv_open(lsa_csv *c, const char *dir, const char *name);
+int lsa_csv_row(const lsa_sample *row, void *csv); /* an lsa_sample_fn */
+int lsa_csv_commit(lsa_csv *c);                  /* 0 on success */
+void lsa_csv_abort(lsa_csv *c);                  /* removes the temporary */
+
+/* Writes `text` to dir/name atomically. */
+int lsa_write_file_atomic(const char *dir, const char *name, const char *text,
+                          size_t len);
+
+#endif

@@ -1,0 +1,116 @@
+/* actuation.c — free motion of the load under one force element: the
+ * spring after unlatching (spec §4, eq. 5) or the loading motor in direct
+ * actuation (spec §5, eq. 6). */
+#include "solver/actuation.h"
+
+#include <math.h>
+#include <string.h>
+
+void lsa_spring_actuation_init(lsa_free_motion *c, const lsa_system *sys,
+                               double latch_x, double latch_xdot)
+{
+    memset(c, 0, sizeof *c);
+    c->sys = sys;
+    c->element = &sys->part[LSA_ROLE_SPRING];
+    c->added_mass = sys->spring_mass / 3.0; /* spec §1: m_eff = m_load + m_s/3 */
+    c->latch_x = latch_x;
+    c->latch_xdot = latch_xdot;
+}
+
+void lsa_direct_actuation_init(lsa_free_motion *c, const lsa_system *sys)
+{
+    memset(c, 0, sizeof *c);
+    c->sys = sys;
+    c->element = lsa_loading_motor(sys);
+    c->direct = 1; /* spec §5: m_load, no spring; the motor moves the load by y = x_m */
+}
+
+static const double *element_states(const lsa_free_motion *c, const double *u)
+{
+    return c->element->nstates ? u + LSA_U_FREE_STATES : NULL;
+}
+
+double lsa_free_force(const lsa_free_motion *c, double t, const double *u)
+{
+    const lsa_part *e = c->element;
+    lamsa_force_fn force = c->direct ? e->desc->motor->force : e->desc->spring->force;
+    return force(e->self, t, u[LSA_U_Y], u[LSA_U_YDOT], element_states(c, u));
+}
+
+/* ÿ of eq. (5) / eq. (6); NaN outside the domain. */
+static double load_acceleration(lsa_free_motion *c, double t, const double *u, double *F)
+{
+    *F = lsa_free_force(c, t, u);
+    if (!isfinite(*F)) {
+        if (!c->nan_source) c->nan_source = c->direct ? "loading_motor" : "spring";
+        return NAN;
+    }
+    double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
+    double mass = lsa_load_mass(c->sys, y) + c->added_mass;
+    return (*F + lsa_load_geometric_force(c->sys, y, ydot)) / mass;
+}
+
+static int free_rhs(double t, const double *u, double *dudt, void *ctx)
+{
+    lsa_free_motion *c = ctx;
+    double F, a = load_acceleration(c, t, u, &F);
+    if (!isfinite(a)) return 1;
+    dudt[LSA_U_Y] = u[LSA_U_YDOT];
+    dudt[LSA_U_YDOT] = a;
+    if (c->element->nstates)
+        c->element->desc->state_derivative(c->element->self, t, u[LSA_U_Y], u[LSA_U_YDOT],
+                                           element_states(c, u), dudt + LSA_U_FREE_STATES);
+    return 0;
+}
+
+/* Take-off: the element's force reaches 0 (spec §4, §5). */
+static int free_events(double t, const double *u, double *g, void *ctx)
+{
+    g[0] = lsa_free_force(ctx, t, u);
+    if (!isfinite(g[0])) g[0] = 1.0;
+    return 0;
+}
+
+/* Spec §5: a force that drops to 0 without changing sign. */
+static int force_ended(void *ctx, double t, const double *u)
+{
+    return !(lsa_free_force(ctx, t, u) > 0);
+}
+
+static int free_observe(void *ctx, double t, const double *u, lsa_observation *o)
+{
+    lsa_free_motion *c = ctx;
+    double F, a = load_acceleration(c, t, u, &F);
+    if (!isfinite(a)) return 1;
+    double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
+    o->row = (lsa_sample){.t = t, .y = y, .ydot = ydot, .yddot = a,
+                          .x = c->latch_x, .xdot = c->latch_xdot,
+                          .spring_force = c->direct ? 0.0 : F,
+                          .motor_force = c->direct ? F : 0.0,
+                          .phase = c->direct ? 5 : 3};
+    lamsa_end_kinematics end;
+    lsa_end_kinematics(c->sys, y, ydot, a, &end);
+    o->track[LSA_TRACK_V] = fabs(end.velocity);
+    o->track[LSA_TRACK_A] = fabs(end.acceleration);
+    o->track[LSA_TRACK_KE] = lsa_load_kinetic_energy(c->sys, y, ydot);
+    o->track[LSA_TRACK_P] = fabs(lsa_load_mass(c->sys, y) * a * ydot); /* spec §7 P */
+    o->track[LSA_TRACK_F_UM] = INFINITY; /* no unlatching motor here */
+    return 0;
+}
+
+void lsa_free_motion_phase(lsa_free_motion *c, lsa_phase *ph, double t0, const double *u0)
+{
+    memset(ph, 0, sizeof *ph);
+    ph->dim = LSA_U_FREE_STATES + c->element->nstates;
+    ph->rhs = free_rhs;
+    ph->nterminal = 1;
+    ph->terminal = free_events;
+    ph->directions[0] = -1;
+    ph->observe = free_observe;
+    ph->ended = force_ended;
+    ph->ctx = c;
+    ph->t0 = t0;
+    ph->u0 = u0;
+    ph->breakpoints = c->element->breakpoints;
+    ph->nbreakpoints = c->element->nbreakpoints;
+}

@@ -1,0 +1,68 @@
+/* direct.c — direct actuation: the loading motor drives the load from rest
+ * (spec §5, eq. 6), the comparison system of the paper. */
+#include <math.h>
+
+#include "solver/actuation.h"
+#include "solver/report.h"
+#include "solver/workspace.h"
+
+#define DIRECT_HORIZON 1e6 /* bound, in units of the motor's time scale */
+
+/* sqrt(m L / F): time to cross its range (≤ 1 m) at its isometric force. */
+static double direct_time_scale(const lsa_system *sys, double F0)
+{
+    double L = fmin(lsa_motor_range(lsa_loading_motor(sys)), 1.0);
+    return sqrt(lsa_load_mass(sys, 0.0) * fmax(L, 1e-12) / F0);
+}
+
+static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
+                      lsa_integrator *it, lsa_result *r, const lsa_series *series,
+                      double *t_to)
+{
+    const lsa_part *motor = lsa_loading_motor(sys);
+    double F0 = lsa_motor_force(motor, INFINITY, 0.0, 0.0, NULL);
+    if (!(F0 > 0)) {
+        lsa_result_status(r, LAMSA_STATUS_NO_FORCE,
+                          "the loading motor (%s) exerts no force from rest (F = %g N)",
+                          motor->desc->name, F0);
+        return 0;
+    }
+    lsa_free_motion fm;
+    lsa_direct_actuation_init(&fm, sys);
+    double u0[LSA_MAX_DIM] = {0.0, 0.0};
+    if (motor->nstates) motor->desc->state_initial(motor->self, NULL, u0 + LSA_U_FREE_STATES);
+    lsa_phase ph;
+    lsa_free_motion_phase(&fm, &ph, 0.0, u0);
+    ph.time_scale = direct_time_scale(sys, F0);
+    ph.t_max = DIRECT_HORIZON * ph.time_scale;
+    ph.max_steps = s->max_steps;
+    lsa_tracker tr;
+    lsa_tracker_reset(&tr);
+    lsa_phase_series ps = {series, 0.0, *t_to};
+    lsa_phase_end end;
+    if (lsa_run_phase(it, &ph, s->rtol, s->atol, &tr, series ? &ps : NULL, &end) != 0)
+        return -1;
+    if (end.reason != 0 && end.reason != LSA_END_PREDICATE) {
+        lsa_result_phase_failure(r, it, &end, "direct actuation", fm.nan_source);
+        return 0;
+    }
+    lsa_result_takeoff(r, sys, &end);
+    lsa_result_extrema(r, &tr, 0);
+    *t_to = end.t;
+    return 0;
+}
+
+int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s,
+                        lsa_workspace *w, lsa_result *result, const lsa_series *series)
+{
+    double t_to = 0.0;
+    lsa_result_reset(result);
+    long evals0 = lsa_integrator_rhs_evals(w->integrator);
+    int rc = run_direct(sys, s, w->integrator, result, NULL, &t_to);
+    if (rc == 0 && series && result->status == LAMSA_STATUS_OK) {
+        lsa_result_reset(result); /* second run: rows at uniform times */
+        rc = run_direct(sys, s, w->integrator, result, series, &t_to);
+    }
+    result->rhs_evals = lsa_integrator_rhs_evals(w->integrator) - evals0;
+    return rc;
+}

@@ -1,0 +1,222 @@
+/* integrator_arkode.c — integrator.h on SUNDIALS ARKODE ERKStep with the
+ * Dormand–Prince 5(4) table, its root finding for events and its Hermite
+ * dense output (degree 5). */
+#include "solver/integrator.h"
+
+#include <arkode/arkode_erkstep.h>
+#include <float.h>
+#include <math.h>
+#include <nvector/nvector_serial.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sundials/sundials_context.h>
+
+struct lsa_integrator {
+    SUNContext sunctx;
+    void *mem;
+    N_Vector u;
+    N_Vector dense;
+    size_t dim;
+    lsa_problem problem;
+    int *events; /* directions */
+    int *fired;
+    size_t events_cap;
+    double t_prev, t_now;
+    double t_stop; /* stop time set in ARKODE (NAN: none yet) */
+    long rhs_done; /* evaluations of freed ARKODE memories */
+    char error[160];
+};
+
+/* ARKODE's messages go into it->error, not to stderr. */
+static void error_handler(int code, const char *module, const char *function, char *msg,
+                          void *data)
+{
+    lsa_integrator *it = data;
+    snprintf(it->error, sizeof it->error, "%s %s (%d): %s", module, function, code, msg);
+}
+
+static int rhs_adapter(sunrealtype t, N_Vector u, N_Vector dudt, void *data)
+{
+    lsa_integrator *it = data;
+    return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt),
+                           it->problem.ctx);
+}
+
+static int event_adapter(sunrealtype t, N_Vector u, sunrealtype *g, void *data)
+{
+    lsa_integrator *it = data;
+    if (it->problem.events(t, N_VGetArrayPointer(u), g, it->problem.ctx) < 0) return -1;
+    /* ARKODE rejects a function that is exactly 0 at a root and just after
+     * it (a force clipped at 0, a difference lost in round-off): count an
+     * exact 0 as already past the crossing in the event's direction. */
+    for (size_t k = 0; k < it->problem.nevents; k++)
+        if (g[k] == 0.0) g[k] = it->events[k] < 0 ? -DBL_MIN : DBL_MIN;
+    return 0;
+}
+
+lsa_integrator *lsa_integrator_new(void)
+{
+    lsa_integrator *it = calloc(1, sizeof *it);
+    if (!it) return NULL;
+    if (SUNContext_Create(NULL, &it->sunctx) != 0) {
+        free(it);
+        return NULL;
+    }
+    return it;
+}
+
+static long current_rhs_evals(const lsa_integrator *it)
+{
+    long n = 0;
+    if (it->mem) ERKStepGetNumRhsEvals(it->mem, &n);
+    return n;
+}
+
+static void release_memory(lsa_integrator *it)
+{
+    it->rhs_done += current_rhs_evals(it);
+    if (it->mem) ERKStepFree(&it->mem);
+    if (it->u) N_VDestroy(it->u);
+    if (it->dense) N_VDestroy(it->dense);
+    it->mem = NULL;
+    it->u = it->dense = NULL;
+    it->dim = 0;
+}
+
+void lsa_integrator_free(lsa_integrator *it)
+{
+    if (!it) return;
+    release_memory(it);
+    free(it->events);
+    free(it->fired);
+    SUNContext_Free(&it->sunctx);
+    free(it);
+}
+
+static int fail(lsa_integrator *it, const char *what, int flag)
+{
+    if (!it->error[0])
+        snprintf(it->error, sizeof it->error, "ARKODE %s failed (flag %d)", what, flag);
+    return -1;
+}
+
+/* Create ARKODE memory for it->u, or re-initialise the existing one. */
+static int prepare_memory(lsa_integrator *it, double t0)
+{
+    if (it->mem)
+        return ERKStepReInit(it->mem, rhs_adapter, t0, it->u) == ARK_SUCCESS ? 0
+               : fail(it, "ReInit", -1);
+    it->mem = ERKStepCreate(rhs_adapter, t0, it->u, it->sunctx);
+    if (!it->mem) return fail(it, "Create", -1);
+    int flag = ERKStepSetTableNum(it->mem, ARKODE_DORMAND_PRINCE_7_4_5);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetInterpolantType(it->mem, ARK_INTERP_HERMITE);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetInterpolantDegree(it->mem, 5);
+    return flag == ARK_SUCCESS ? 0 : fail(it, "setup", flag);
+}
+
+static int set_events(lsa_integrator *it, const lsa_problem *p)
+{
+    int flag = ERKStepRootInit(it->mem, (int)p->nevents, p->nevents ? event_adapter : NULL);
+    if (flag != ARK_SUCCESS) return fail(it, "RootInit", flag);
+    if (p->nevents == 0) return 0;
+    if (p->nevents > it->events_cap) {
+        int *grown = realloc(it->events, p->nevents * sizeof *grown);
+        if (!grown) return fail(it, "events allocation", -1);
+        it->events = grown;
+        grown = realloc(it->fired, p->nevents * sizeof *grown);
+        if (!grown) return fail(it, "events allocation", -1);
+        it->fired = grown;
+        it->events_cap = p->nevents;
+    }
+    for (size_t k = 0; k < p->nevents; k++) it->events[k] = p->directions ? p->directions[k] : 0;
+    if (p->directions) {
+        flag = ERKStepSetRootDirection(it->mem, it->events);
+        if (flag != ARK_SUCCESS) return fail(it, "SetRootDirection", flag);
+    }
+    ERKStepSetNoInactiveRootWarn(it->mem);
+    return 0;
+}
+
+int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
+                         const double *u0, double rtol, double atol)
+{
+    it->problem = *p;
+    it->error[0] = '\0';
+    if (it->dim != p->dim) release_memory(it);
+    if (!it->u) {
+        it->u = N_VNew_Serial((sunindextype)p->dim, it->sunctx);
+        it->dense = N_VNew_Serial((sunindextype)p->dim, it->sunctx);
+        if (!it->u || !it->dense) return fail(it, "N_VNew", -1);
+        it->dim = p->dim;
+    }
+    double *u = N_VGetArrayPointer(it->u);
+    for (size_t i = 0; i < p->dim; i++) u[i] = u0[i];
+    if (prepare_memory(it, t0) != 0) return -1;
+    int flag = ERKStepSStolerances(it->mem, rtol, atol);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetUserData(it->mem, it);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetErrHandlerFn(it->mem, error_handler, it);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetMaxNumSteps(it->mem, -1);
+    if (flag != ARK_SUCCESS) return fail(it, "options", flag);
+    it->t_prev = it->t_now = t0;
+    it->t_stop = NAN;
+    return set_events(it, p);
+}
+
+lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t,
+                                    double *u)
+{
+    double target = isfinite(t_stop) ? t_stop : DBL_MAX / 4;
+    if (target != it->t_stop) {
+        if (ERKStepSetStopTime(it->mem, target) != ARK_SUCCESS) {
+            fail(it, "SetStopTime", -1);
+            return LSA_STEP_FAILED;
+        }
+        it->t_stop = target;
+    }
+    sunrealtype tret = it->t_now;
+    /* In one-step mode tout only sets the scale of the first step. */
+    double tout = fmin(target, it->t_now + it->problem.time_scale);
+    int flag = ERKStepEvolve(it->mem, tout, it->u, &tret, ARK_ONE_STEP);
+    if (flag < 0) {
+        fail(it, "step", flag);
+        return LSA_STEP_FAILED;
+    }
+    /* The reported piece [t_prev, t_now] lies inside ARKODE's last internal
+     * step, where the dense output is valid. */
+    it->t_prev = it->t_now;
+    it->t_now = tret;
+    *t = tret;
+    const double *src = N_VGetArrayPointer(it->u);
+    for (size_t i = 0; i < it->dim; i++) u[i] = src[i];
+    if (flag == ARK_ROOT_RETURN) {
+        ERKStepGetRootInfo(it->mem, it->fired);
+        return LSA_STEP_EVENT;
+    }
+    return flag == ARK_TSTOP_RETURN ? LSA_STEP_STOP : LSA_STEP_OK;
+}
+
+const int *lsa_integrator_events(const lsa_integrator *it) { return it->fired; }
+
+int lsa_integrator_dense(lsa_integrator *it, double t, double *u)
+{
+    if (ERKStepGetDky(it->mem, t, 0, it->dense) != ARK_SUCCESS) return -1;
+    const double *src = N_VGetArrayPointer(it->dense);
+    for (size_t i = 0; i < it->dim; i++) u[i] = src[i];
+    return 0;
+}
+
+double lsa_integrator_step_start(const lsa_integrator *it) { return it->t_prev; }
+
+double lsa_integrator_last_step(const lsa_integrator *it)
+{
+    double h = 0;
+    if (it->mem) ERKStepGetLastStep(it->mem, &h);
+    return h;
+}
+
+long lsa_integrator_rhs_evals(const lsa_integrator *it)
+{
+    return it->rhs_done + current_rhs_evals(it);
+}
+
+const char *lsa_integrator_error(const lsa_integrator *it) { return it->error; }

@@ -1,0 +1,312 @@
+/* lamsa.c — one LaMSA simulation: loading (spec §2), unlatching (§3) and
+ * spring actuation (§4), with the metrics of §7. */
+#include <math.h>
+#include <string.h>
+
+#include "solver/actuation.h"
+#include "solver/loading.h"
+#include "solver/report.h"
+#include "solver/roots.h"
+#include "solver/unlatching.h"
+#include "solver/workspace.h"
+
+#define START_SCAN_POINTS 64  /* uniform scan for the latch's start time */
+#define ACTUATION_HORIZON 1e4 /* phase 3 bound, in units of its time scale */
+
+/* Phase spans of a first run, for the time-series rows of a second. */
+typedef struct lsa_spans {
+    double unlatch_t0, t_L, t_to;
+} lsa_spans;
+
+typedef struct lsa_run {
+    const lsa_system *sys;
+    const lsa_solver_settings *settings;
+    lsa_integrator *it;
+    lsa_result *result;
+    const lsa_series *series;  /* NULL on a first run            */
+    lsa_spans *spans;          /* filled (first) or read (second) */
+    lsa_loaded loaded;
+    lamsa_loaded_state context;
+    lsa_unlatching contact;
+    lsa_tracker tracker;
+    double u[LSA_MAX_DIM];
+} lsa_run;
+
+/* ---- after loading: the context components receive (spec §6.1) ---- */
+
+static int prepare_components(lsa_run *run)
+{
+    const lsa_system *sys = run->sys;
+    lamsa_latch_geometry g = {0, 0, 0};
+    lsa_latch_geometry(sys, 0.0, &g);
+    double m_eff = lsa_load_mass(sys, run->loaded.y0) + sys->spring_mass / 3.0;
+    run->context = (lamsa_loaded_state){sizeof(lamsa_loaded_state), run->loaded.y0,
+                                        run->loaded.spring_force, g.slope, sys->latch.mu,
+                                        m_eff, sys->latch.mass};
+    run->result->effective_mass = m_eff;
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
+        const lsa_part *p = &sys->part[r];
+        if (!p->desc->prepare) continue;
+        lamsa_status s = p->desc->prepare(p->self, &run->context);
+        if (s == LAMSA_STATUS_ERROR) return -1;
+        if (s != LAMSA_STATUS_OK) {
+            lsa_result_status(run->result, s, "%s (%s) reports %s at the end of loading",
+                              lsa_role_name((lsa_role)r), p->desc->name, lsa_status_name(s));
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* u at the start of unlatching: x = 0, ẋ = v0, W = 0, component states. */
+static void initial_contact_state(lsa_run *run)
+{
+    const lsa_system *sys = run->sys;
+    memset(run->u, 0, sizeof run->u);
+    run->u[LSA_U_XDOT] = sys->latch.v0;
+    const lsa_part *spring = &sys->part[LSA_ROLE_SPRING], *um = lsa_unlatching_motor(sys);
+    if (spring->nstates)
+        spring->desc->state_initial(spring->self, &run->context, run->u + LSA_U_CONTACT_STATES);
+    if (um->nstates)
+        um->desc->state_initial(um->self, &run->context,
+                                run->u + LSA_U_CONTACT_STATES + spring->nstates);
+}
+
+/* ---- the latch at rest waits for its motor (spec §3) ---- */
+
+typedef struct start_probe {
+    lsa_unlatching *contact;
+    const double *u;
+} start_probe;
+
+/* ẍ(t; x = 0, ẋ = 0) of eq. (2), s = +1: the latch's net outward push. */
+static double rest_acceleration(double t, void *ctx)
+{
+    start_probe *p = ctx;
+    lsa_contact q;
+    return lsa_contact_eval(p->contact, t, p->u, &q) == 0 ? q.xddot : NAN;
+}
+
+static int pushes(start_probe *p, double t) { return rest_acceleration(t, p) > 0; }
+
+/* First t in (lo, hi] where the push turns positive (hi pushes). */
+static double first_push(start_probe *p, double lo, double hi)
+{
+    double prev = lo;
+    for (int i = 1; i <= START_SCAN_POINTS; i++) {
+        double t = lo + (hi - lo) * i / START_SCAN_POINTS;
+        if (pushes(p, t)) {
+            double root = t;
+            if (lsa_find_root(rest_acceleration, p, prev, t, &root) != 0) root = t;
+            return root;
+        }
+        prev = t;
+    }
+    return hi;
+}
+
+/* Candidate times: the unlatching motor's and spring's breakpoints. */
+static size_t start_candidates(const lsa_system *sys, double *t)
+{
+    size_t n = 0;
+    const lsa_part *parts[2] = {lsa_unlatching_motor(sys), &sys->part[LSA_ROLE_SPRING]};
+    for (int k = 0; k < 2; k++)
+        for (uint32_t i = 0; i < parts[k]->nbreakpoints; i++) {
+            double v = parts[k]->breakpoints[i];
+            size_t j = n++;
+            for (; j > 0 && t[j - 1] > v; j--) t[j] = t[j - 1];
+            t[j] = v;
+        }
+    return n;
+}
+
+/* When the latch starts to slide; returns 0, or 1 if it never does. */
+static int latch_start_time(lsa_run *run, double *t_start)
+{
+    const lsa_system *sys = run->sys;
+    *t_start = 0.0;
+    if (sys->latch.v0 > 0 ||
+        (lsa_unlatching_motor(sys)->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH))
+        return 0;
+    start_probe p = {&run->contact, run->u};
+    if (pushes(&p, 0.0)) return 0;
+    double t[2 * LSA_MAX_BREAKPOINTS + 1], prev = 0.0;
+    size_t n = start_candidates(sys, t);
+    if (n) { /* fully activated, well after the last ramp */
+        t[n] = 10.0 * t[n - 1];
+        n++;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (pushes(&p, t[i])) {
+            *t_start = first_push(&p, prev, t[i]);
+            return 0;
+        }
+        prev = t[i];
+    }
+    return 1;
+}
+
+/* ---- phase 2 and 3 ---- */
+
+static const lsa_phase_series *phase_series(lsa_run *run, lsa_phase_series *ps,
+                                            double t0, double t1)
+{
+    if (!run->series || !(t1 > t0)) return NULL;
+    *ps = (lsa_phase_series){run->series, t0, t1};
+    return ps;
+}
+
+static double actuation_time_scale(const lsa_run *run)
+{
+    double F = fmax(fabs(run->loaded.spring_force), 1e-300);
+    return sqrt(run->result->effective_mass * fabs(run->loaded.y0) / F);
+}
+
+static int run_phase(lsa_run *run, lsa_phase *ph, const lsa_phase_series *ps,
+                     lsa_phase_end *end)
+{
+    ph->max_steps = run->settings->max_steps;
+    if (ph->time_scale <= 0) ph->time_scale = actuation_time_scale(run);
+    return lsa_run_phase(run->it, ph, run->settings->rtol, run->settings->atol,
+                         &run->tracker, ps, end);
+}
+
+/* Phase 3 from the end of contact (t_L, y, ẏ, spring states). */
+static int spring_actuation(lsa_run *run, double t_L, const lsa_sample *at_unlatch,
+                            const double *contact_u)
+{
+    const lsa_system *sys = run->sys;
+    lsa_free_motion fm;
+    lsa_spring_actuation_init(&fm, sys, at_unlatch->x, at_unlatch->xdot);
+    double u0[LSA_MAX_DIM] = {at_unlatch->y, at_unlatch->ydot};
+    memcpy(u0 + LSA_U_FREE_STATES, contact_u + LSA_U_CONTACT_STATES,
+           sys->part[LSA_ROLE_SPRING].nstates * sizeof *u0);
+    lsa_phase ph;
+    lsa_free_motion_phase(&fm, &ph, t_L, u0);
+    ph.time_scale = actuation_time_scale(run);
+    ph.t_max = t_L + ACTUATION_HORIZON * ph.time_scale;
+    lsa_phase_series ps;
+    lsa_phase_end end;
+    if (run_phase(run, &ph, phase_series(run, &ps, t_L, run->spans->t_to), &end) != 0)
+        return -1;
+    if (end.reason != 0 && end.reason != LSA_END_PREDICATE) {
+        lsa_result_phase_failure(run->result, run->it, &end, "spring actuation", fm.nan_source);
+        return 0;
+    }
+    lsa_result_takeoff(run->result, sys, &end);
+    run->spans->t_to = end.t;
+    return 0;
+}
+
+static void record_unlatch(lsa_run *run, double t_L, const lsa_sample *row, double work)
+{
+    lsa_result *r = run->result;
+    lsa_result_set(r, LSA_T_L, t_L);
+    lsa_result_set(r, LSA_Y_UNLATCH, lsa_end_displacement(run->sys, row->y));
+    lsa_result_set(r, LSA_W_UM, work);
+    r->xdot_unlatch = row->xdot;
+    run->spans->t_L = t_L;
+}
+
+/* Unlatching by integration, then actuation (or take-off in contact). */
+static int unlatch_and_actuate(lsa_run *run, double t_start)
+{
+    lsa_phase ph;
+    lsa_unlatching_phase(&run->contact, &ph, t_start, run->u);
+    ph.t_max = INFINITY;
+    lsa_phase_series ps;
+    lsa_phase_end end;
+    if (run_phase(run, &ph, phase_series(run, &ps, t_start, run->spans->t_L), &end) != 0)
+        return -1;
+    switch (end.reason) {
+    case LSA_EV_CONTACT_LOST:
+    case LSA_EV_EDGE:
+        record_unlatch(run, end.t, &end.at_end.row, end.u[LSA_U_WORK]);
+        return spring_actuation(run, end.t, &end.at_end.row, end.u);
+    case LSA_EV_SPRING_SLACK: /* take-off in contact, spec §3 */
+        record_unlatch(run, end.t, &end.at_end.row, end.u[LSA_U_WORK]);
+        lsa_result_takeoff(run->result, run->sys, &end);
+        run->spans->t_to = end.t;
+        return 0;
+    case LSA_EV_LATCH_REST:
+        lsa_result_status(run->result, LAMSA_STATUS_LATCH_STUCK,
+                          "the latch came to rest in contact at t = %.9g s, x = %.9g m",
+                          end.t, end.u[LSA_U_X]);
+        return 0;
+    default:
+        lsa_result_phase_failure(run->result, run->it, &end, "unlatching",
+                                 run->contact.nan_source);
+        return 0;
+    }
+}
+
+/* Contact at the start: jam, instantaneous release, or integration. */
+static int unlatching(lsa_run *run)
+{
+    initial_contact_state(run);
+    lsa_contact q;
+    if (lsa_contact_eval(&run->contact, 0.0, run->u, &q) != 0) {
+        if (isfinite(q.denominator) && q.denominator <= 0)
+            lsa_result_status(run->result, LAMSA_STATUS_FRICTION_JAM,
+                              "denominator of eq. (2) is %.6g kg <= 0 at the start of "
+                              "unlatching (Painleve's paradox)", q.denominator);
+        else
+            lsa_result_status(run->result, LAMSA_STATUS_SOLVER_FAILED,
+                              "unlatching cannot start: %s returned a non-finite value at x = 0",
+                              run->contact.nan_source ? run->contact.nan_source : "latch");
+        return 0;
+    }
+    double t_start;
+    if (latch_start_time(run, &t_start) != 0) {
+        lsa_result_status(run->result, LAMSA_STATUS_LATCH_STUCK,
+                          "the unlatching motor never overcomes friction and the spring at x = 0");
+        return 0;
+    }
+    run->spans->unlatch_t0 = t_start;
+    if (lsa_contact_eval(&run->contact, t_start, run->u, &q) == 0 && q.normal_y <= 0) {
+        lsa_observation o; /* instantaneous unlatching, spec §3 */
+        o.row = (lsa_sample){.y = q.y, .ydot = q.ydot, .x = 0.0, .xdot = run->u[LSA_U_XDOT]};
+        o.track[LSA_TRACK_F_UM] = q.motor_force;
+        run->tracker.value[LSA_TRACK_F_UM] = q.motor_force;
+        record_unlatch(run, t_start, &o.row, 0.0);
+        return spring_actuation(run, t_start, &o.row, run->u);
+    }
+    return unlatch_and_actuate(run, t_start);
+}
+
+static int simulate(lsa_run *run)
+{
+    lsa_result *r = run->result;
+    lsa_result_reset(r);
+    lsa_load_spring(run->sys, &run->loaded);
+    if (run->loaded.status != LAMSA_STATUS_OK) {
+        lsa_result_status(r, run->loaded.status, "%s", run->loaded.reason);
+        return 0;
+    }
+    lsa_result_set(r, LSA_Y0, lsa_end_displacement(run->sys, run->loaded.y0));
+    lsa_result_set(r, LSA_E_SPRING, run->loaded.E_spring);
+    int prepared = prepare_components(run);
+    if (prepared != 0) return prepared < 0 ? -1 : 0;
+    lsa_unlatching_init(&run->contact, run->sys, run->loaded.y0);
+    lsa_tracker_reset(&run->tracker);
+    long evals0 = lsa_integrator_rhs_evals(run->it);
+    int rc = unlatching(run);
+    r->rhs_evals = lsa_integrator_rhs_evals(run->it) - evals0;
+    if (rc == 0 && r->status == LAMSA_STATUS_OK) lsa_result_extrema(r, &run->tracker, 1);
+    return rc;
+}
+
+int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
+                       lsa_workspace *w, lsa_result *result, const lsa_series *series)
+{
+    lsa_spans spans = {0, 0, 0};
+    lsa_run run = {.sys = sys, .settings = s, .it = w->integrator, .result = result,
+                   .spans = &spans};
+    int rc = simulate(&run);
+    if (rc != 0 || !series) return rc;
+    run.series = series; /* second run, same trajectory, rows at uniform times */
+    lsa_result first = *result;
+    rc = simulate(&run);
+    result->rhs_evals += first.rhs_evals;
+    return rc;
+}

@@ -1,0 +1,54 @@
+/* metrics.c — the metric and status names of spec §7, and the per-thread
+ * workspace. */
+#include <stdlib.h>
+
+#include "solver/integrator.h"
+#include "solver/simulate.h"
+#include "solver/workspace.h"
+
+const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
+    [LSA_Y0] = {"y0", "m", "loaded displacement (at the end mass)", 0},
+    [LSA_T_L] = {"t_L", "s", "unlatching duration", 0},
+    [LSA_Y_UNLATCH] = {"y_unlatch", "m", "displacement when contact ends (end mass)", 0},
+    [LSA_T_TO] = {"t_to", "s", "take-off time", 1},
+    [LSA_V_TO] = {"v_to", "m/s", "velocity at take-off (end mass)", 1},
+    [LSA_V_MAX] = {"v_max", "m/s", "largest |velocity| (end mass)", 1},
+    [LSA_A_MAX] = {"a_max", "m/s^2", "largest |acceleration| (end mass)", 1},
+    [LSA_KE_MAX] = {"KE_max", "J", "largest kinetic energy of the load", 1},
+    [LSA_P_MAX] = {"P_max", "W", "largest |power| into the load", 1},
+    [LSA_F_UM_MIN] = {"F_um_min", "N", "smallest unlatching-motor force", 0},
+    [LSA_W_UM] = {"W_um", "J", "work of the unlatching motor", 0},
+    [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
+};
+
+const char *lsa_status_name(lamsa_status s)
+{
+    switch (s) {
+    case LAMSA_STATUS_OK: return "ok";
+    case LAMSA_STATUS_LOADING_FAILED: return "loading_failed";
+    case LAMSA_STATUS_LATCH_STUCK: return "latch_stuck";
+    case LAMSA_STATUS_FRICTION_JAM: return "friction_jam";
+    case LAMSA_STATUS_NO_FORCE: return "no_force";
+    case LAMSA_STATUS_SOLVER_FAILED: return "solver_failed";
+    default: return "error";
+    }
+}
+
+lsa_workspace *lsa_workspace_new(void)
+{
+    lsa_workspace *w = calloc(1, sizeof *w);
+    if (!w) return NULL;
+    w->integrator = lsa_integrator_new();
+    if (!w->integrator) {
+        free(w);
+        return NULL;
+    }
+    return w;
+}
+
+void lsa_workspace_free(lsa_workspace *w)
+{
+    if (!w) return;
+    lsa_integrator_free(w->integrator);
+    free(w);
+}

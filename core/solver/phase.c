@@ -1,0 +1,237 @@
+/* phase.c — the shared phase driver (phase.h). */
+#include "solver/phase.h"
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+void lsa_tracker_reset(lsa_tracker *tr)
+{
+    for (int k = 0; k < LSA_TRACK_COUNT; k++)
+        tr->value[k] = k == LSA_TRACK_F_UM ? INFINITY : 0.0;
+    tr->seen = 0;
+}
+
+void lsa_tracker_update(lsa_tracker *tr, const lsa_observation *o)
+{
+    for (int k = 0; k < LSA_TRACK_F_UM; k++)
+        if (o->track[k] > tr->value[k]) tr->value[k] = o->track[k];
+    if (o->track[LSA_TRACK_F_UM] < tr->value[LSA_TRACK_F_UM])
+        tr->value[LSA_TRACK_F_UM] = o->track[LSA_TRACK_F_UM];
+    tr->seen = 1;
+}
+
+/* ---- events: terminal ones, then d(tracked)/dt along the flow ---- */
+
+typedef struct driver {
+    const lsa_phase *ph;
+    size_t ntracked;
+    double delta; /* time step of the central difference */
+} driver;
+
+static size_t tracked_count(const lsa_phase *ph)
+{
+    return ph->track_f_um ? LSA_TRACK_COUNT : LSA_TRACK_F_UM;
+}
+
+/* Observation at (t + h, u + h·f): a point on the trajectory through (t, u)
+ * to first order, enough for a central difference. */
+static int observe_shifted(const lsa_phase *ph, double t, const double *u,
+                           const double *f, double h, lsa_observation *o)
+{
+    double v[LSA_MAX_DIM];
+    for (size_t i = 0; i < ph->dim; i++) v[i] = u[i] + h * f[i];
+    return ph->observe(ph->ctx, t + h, v, o);
+}
+
+/* dM/dt ≈ [M(t+δ) - M(t-δ)] / 2δ along the flow; one-sided where a side is
+ * outside the domain.  Only its sign changes matter: the extremum's value is
+ * evaluated exactly where the root lies, so the difference error enters the
+ * metric only quadratically. */
+static int flow_derivatives(driver *d, double t, const double *u, double *g)
+{
+    const lsa_phase *ph = d->ph;
+    double f[LSA_MAX_DIM];
+    if (ph->rhs(t, u, f, ph->ctx) != 0) {
+        for (size_t k = 0; k < d->ntracked; k++) g[k] = 0;
+        return 0;
+    }
+    lsa_observation plus, minus, centre;
+    int ok_plus = observe_shifted(ph, t, u, f, d->delta, &plus) == 0;
+    int ok_minus = observe_shifted(ph, t, u, f, -d->delta, &minus) == 0;
+    int ok_centre = (ok_plus && ok_minus) || ph->observe(ph->ctx, t, u, &centre) == 0;
+    for (size_t k = 0; k < d->ntracked; k++) {
+        if (ok_plus && ok_minus)
+            g[k] = (plus.track[k] - minus.track[k]) / (2 * d->delta);
+        else if (ok_plus && ok_centre)
+            g[k] = (plus.track[k] - centre.track[k]) / d->delta;
+        else if (ok_minus && ok_centre)
+            g[k] = (centre.track[k] - minus.track[k]) / d->delta;
+        else
+            g[k] = 0;
+    }
+    return 0;
+}
+
+static int driver_events(double t, const double *u, double *g, void *ctx)
+{
+    driver *d = ctx;
+    if (d->ph->nterminal && d->ph->terminal(t, u, g, d->ph->ctx) < 0) return -1;
+    return flow_derivatives(d, t, u, g + d->ph->nterminal);
+}
+
+static int driver_rhs(double t, const double *u, double *dudt, void *ctx)
+{
+    driver *d = ctx;
+    return d->ph->rhs(t, u, dudt, d->ph->ctx);
+}
+
+/* ---- series rows ---- */
+
+typedef struct sampler {
+    const lsa_phase_series *ps;
+    int next; /* index of the next uniform row */
+    double dt;
+    int failed;
+} sampler;
+
+static void sampler_init(sampler *s, const lsa_phase_series *ps)
+{
+    s->ps = ps;
+    s->next = 0;
+    s->failed = 0;
+    s->dt = ps ? (ps->t_last - ps->t_first) / (ps->series->samples - 1) : 0;
+}
+
+static void emit(sampler *s, const lsa_observation *o)
+{
+    if (s->ps->series->sink(&o->row, s->ps->series->ctx) != 0) s->failed = 1;
+}
+
+/* Rows at uniform times in [t_from, t_to], from the dense output. */
+static void sample_piece(sampler *s, lsa_integrator *it, const lsa_phase *ph,
+                         double t_to)
+{
+    if (!s->ps) return;
+    for (; s->next < s->ps->series->samples - 1; s->next++) {
+        double t = s->ps->t_first + s->next * s->dt;
+        if (t > t_to) break;
+        double u[LSA_MAX_DIM];
+        lsa_observation o;
+        if (lsa_integrator_dense(it, t, u) == 0 && ph->observe(ph->ctx, t, u, &o) == 0)
+            emit(s, &o);
+    }
+}
+
+/* ---- the step loop ---- */
+
+static double next_stop(const lsa_phase *ph, double t)
+{
+    for (size_t i = 0; i < ph->nbreakpoints; i++)
+        if (ph->breakpoints[i] > t * (1 + 4 * DBL_EPSILON) && ph->breakpoints[i] < ph->t_max)
+            return ph->breakpoints[i];
+    return ph->t_max;
+}
+
+/* First t in (t_lo, t_hi] with ended(t): bisection on the dense output of
+ * the step (spec §5: never take the step end). */
+static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
+                         double t_hi, double *u)
+{
+    for (int i = 0; i < 200 && t_hi - t_lo > 2 * DBL_EPSILON * fabs(t_hi); i++) {
+        double mid = 0.5 * (t_lo + t_hi);
+        if (lsa_integrator_dense(it, mid, u) != 0) break;
+        if (ph->ended(ph->ctx, mid, u)) t_hi = mid;
+        else t_lo = mid;
+    }
+    lsa_integrator_dense(it, t_hi, u);
+    return t_hi;
+}
+
+static int first_terminal(const lsa_phase *ph, const int *fired)
+{
+    for (size_t k = 0; k < ph->nterminal; k++)
+        if (fired[k]) return (int)k;
+    return -1;
+}
+
+static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t,
+                   const double *u)
+{
+    end->reason = reason;
+    end->t = t;
+    memcpy(end->u, u, ph->dim * sizeof *u);
+    if (ph->observe(ph->ctx, t, u, &end->at_end) != 0)
+        memset(&end->at_end, 0, sizeof end->at_end);
+}
+
+static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol,
+                 double atol, int *dirs)
+{
+    size_t nevents = ph->nterminal + d->ntracked;
+    for (size_t k = 0; k < nevents; k++) dirs[k] = k < ph->nterminal ? ph->directions[k] : 0;
+    lsa_problem p = {ph->dim, driver_rhs, nevents, driver_events, dirs, d, ph->time_scale};
+    return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);
+}
+
+/* One reported piece ended at (t, u) with result r.  Returns 1 when the
+ * phase is over (end filled). */
+static int handle_piece(lsa_integrator *it, const lsa_phase *ph, lsa_step_result r,
+                        double t, double *u, lsa_tracker *tr, lsa_phase_end *end)
+{
+    if (ph->ended && ph->ended(ph->ctx, t, u)) {
+        double t_end = bisect_end(it, ph, lsa_integrator_step_start(it), t, u);
+        finish(end, ph, LSA_END_PREDICATE, t_end, u);
+        return 1;
+    }
+    int k = r == LSA_STEP_EVENT ? first_terminal(ph, lsa_integrator_events(it)) : -1;
+    lsa_observation o;
+    if (k >= 0) {
+        finish(end, ph, k, t, u);
+        return 1;
+    }
+    if ((r == LSA_STEP_EVENT || r == LSA_STEP_STOP) && ph->observe(ph->ctx, t, u, &o) == 0)
+        lsa_tracker_update(tr, &o);
+    if (t >= ph->t_max) {
+        finish(end, ph, LSA_END_HORIZON, t, u);
+        return 1;
+    }
+    return 0;
+}
+
+int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double atol,
+                  lsa_tracker *tr, const lsa_phase_series *ps, lsa_phase_end *end)
+{
+    driver d = {ph, tracked_count(ph), 1e-9 * ph->time_scale};
+    int dirs[LSA_MAX_TERMINAL + LSA_TRACK_COUNT];
+    double u[LSA_MAX_DIM];
+    memcpy(u, ph->u0, ph->dim * sizeof *u);
+    sampler s;
+    sampler_init(&s, ps);
+    lsa_observation o;
+    if (ph->observe(ph->ctx, ph->t0, u, &o) == 0) lsa_tracker_update(tr, &o);
+    if (setup(it, ph, &d, rtol, atol, dirs) != 0) {
+        finish(end, ph, LSA_END_FAILED, ph->t0, u);
+        return 0;
+    }
+    double t = ph->t0;
+    for (long steps = 0;; steps++) {
+        if (steps >= ph->max_steps) {
+            finish(end, ph, LSA_END_STEPS, t, u);
+            break;
+        }
+        lsa_step_result r = lsa_integrator_step(it, next_stop(ph, t), &t, u);
+        if (r == LSA_STEP_FAILED) {
+            finish(end, ph, LSA_END_FAILED, t, u);
+            break;
+        }
+        double h = fabs(lsa_integrator_last_step(it));
+        if (h > 0) d.delta = 1e-4 * h;
+        int over = handle_piece(it, ph, r, t, u, tr, end);
+        sample_piece(&s, it, ph, over ? end->t : t);
+        if (over) break;
+    }
+    if (end->reason != LSA_END_FAILED) lsa_tracker_update(tr, &end->at_end);
+    if (ps) emit(&s, &end->at_end);
+    return s.failed ? -1 : 0;
+}

@@ -1,0 +1,87 @@
+/* phase.h — the driver every integrated phase shares (unlatching, spring
+ * actuation, direct actuation): step loop, terminal events, breakpoints,
+ * metric extrema on the continuous solution, time-series rows.
+ *
+ * Extrema (spec §7): a phase's observe() gives the tracked quantities
+ * (|v|, |a|, KE, P, F_um at the end mass).  Their time derivatives along
+ * the flow are added as extra event functions, so the integrator's root
+ * finding locates every interior extremum on its dense output; the
+ * quantities are evaluated there, at phase ends and at breakpoints. */
+#ifndef LSA_PHASE_H
+#define LSA_PHASE_H
+
+#include "solver/integrator.h"
+#include "solver/simulate.h"
+
+enum { LSA_TRACK_V, LSA_TRACK_A, LSA_TRACK_KE, LSA_TRACK_P, LSA_TRACK_F_UM,
+       LSA_TRACK_COUNT };
+
+#define LSA_MAX_DIM 16
+#define LSA_MAX_TERMINAL 6
+
+typedef struct lsa_observation {
+    lsa_sample row;                 /* the time-series row at (t, u) */
+    double track[LSA_TRACK_COUNT];  /* tracked quantities            */
+} lsa_observation;
+
+/* Extremes seen so far (maxima; minimum for F_um). */
+typedef struct lsa_tracker {
+    double value[LSA_TRACK_COUNT];
+    int seen;
+} lsa_tracker;
+
+void lsa_tracker_reset(lsa_tracker *tr);
+void lsa_tracker_update(lsa_tracker *tr, const lsa_observation *o);
+
+typedef struct lsa_phase {
+    size_t dim;
+    lsa_rhs_fn rhs;
+    /* Terminal events g_k, k < nterminal, each with a direction. */
+    size_t nterminal;
+    lsa_event_fn terminal;
+    int directions[LSA_MAX_TERMINAL];
+    /* Fills *o at (t, u); returns non-zero outside the domain. */
+    int (*observe)(void *ctx, double t, const double *u, lsa_observation *o);
+    /* Optional: an end that is not a sign change (a force that drops to 0
+     * without changing sign, spec §5): true if (t, u) is past it. */
+    int (*ended)(void *ctx, double t, const double *u);
+    int track_f_um;                 /* F_um is tracked in this phase    */
+    void *ctx;
+    double t0;
+    const double *u0;
+    double t_max;                   /* horizon: end as LSA_END_HORIZON  */
+    long max_steps;
+    const double *breakpoints;      /* increasing times                 */
+    size_t nbreakpoints;
+    double time_scale;              /* rough duration, for the first
+                                       difference step                 */
+} lsa_phase;
+
+typedef enum lsa_end_reason {
+    LSA_END_FAILED = -1,
+    LSA_END_HORIZON = -2,
+    LSA_END_STEPS = -3,
+    LSA_END_PREDICATE = -4 /* ended() became true          */
+    /* >= 0: index of the terminal event that fired */
+} lsa_end_reason;
+
+typedef struct lsa_phase_end {
+    int reason;
+    double t;
+    double u[LSA_MAX_DIM];
+    lsa_observation at_end;
+} lsa_phase_end;
+
+/* Series sampling inside one phase: rows at t_first + i·dt for
+ * i = 0..samples-2 and a row at the phase's end. */
+typedef struct lsa_phase_series {
+    const lsa_series *series;
+    double t_first, t_last;  /* the phase's span, from a first run */
+} lsa_phase_series;
+
+/* Runs the phase.  Returns 0 with *end filled, or -1 if a sink failed. */
+int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol,
+                  double atol, lsa_tracker *tr, const lsa_phase_series *ps,
+                  lsa_phase_end *end);
+
+#endif

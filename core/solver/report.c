@@ -1,0 +1,79 @@
+/* report.c — filling an lsa_result (report.h). */
+#include "solver/report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+void lsa_result_reset(lsa_result *r)
+{
+    long evals = r->rhs_evals;
+    memset(r, 0, sizeof *r);
+    for (int m = 0; m < LSA_METRIC_COUNT; m++) r->value[m] = NAN;
+    r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
+    r->rhs_evals = evals;
+}
+
+void lsa_result_set(lsa_result *r, lsa_metric m, double value)
+{
+    r->value[m] = value;
+    r->present |= 1u << m;
+}
+
+void lsa_result_status(lsa_result *r, lamsa_status s, const char *format, ...)
+{
+    r->status = s;
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(r->reason, sizeof r->reason, format, ap);
+    va_end(ap);
+}
+
+void lsa_result_extrema(lsa_result *r, const lsa_tracker *tr, int with_f_um)
+{
+    lsa_result_set(r, LSA_V_MAX, tr->value[LSA_TRACK_V]);
+    lsa_result_set(r, LSA_A_MAX, tr->value[LSA_TRACK_A]);
+    lsa_result_set(r, LSA_KE_MAX, tr->value[LSA_TRACK_KE]);
+    lsa_result_set(r, LSA_P_MAX, tr->value[LSA_TRACK_P]);
+    if (with_f_um) lsa_result_set(r, LSA_F_UM_MIN, tr->value[LSA_TRACK_F_UM]);
+}
+
+void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_end *end)
+{
+    const lsa_sample *row = &end->at_end.row;
+    lamsa_end_kinematics e;
+    lsa_end_kinematics(sys, row->y, row->ydot, row->yddot, &e);
+    lsa_result_set(r, LSA_T_TO, end->t);
+    lsa_result_set(r, LSA_V_TO, e.velocity);
+    r->ydot_takeoff = row->ydot;
+}
+
+static const char *end_reason_text(int reason)
+{
+    switch (reason) {
+    case LSA_END_HORIZON: return "no take-off within the integration bound";
+    case LSA_END_STEPS: return "step limit (solver.max_steps) reached";
+    default: return "integration failed";
+    }
+}
+
+void lsa_result_phase_failure(lsa_result *r, const lsa_integrator *it,
+                              const lsa_phase_end *end, const char *phase,
+                              const char *nan_source)
+{
+    const char *detail = end->reason == LSA_END_FAILED ? lsa_integrator_error(it) : "";
+    if (nan_source)
+        lsa_result_status(r, LAMSA_STATUS_SOLVER_FAILED,
+                          "%s: %s at t = %.9g s: %s returned a non-finite value %s", phase,
+                          end_reason_text(end->reason), end->t, nan_source, detail);
+    else
+        lsa_result_status(r, LAMSA_STATUS_SOLVER_FAILED, "%s: %s at t = %.9g s %s", phase,
+                          end_reason_text(end->reason), end->t, detail);
+}
+
+double lsa_end_displacement(const lsa_system *sys, double y)
+{
+    lamsa_end_kinematics e;
+    lsa_end_kinematics(sys, y, 0.0, 0.0, &e);
+    return e.displacement;
+}

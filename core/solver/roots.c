@@ -1,0 +1,38 @@
+/* roots.c — lsa_find_root on GSL's Brent solver (roots.h). */
+#include "solver/roots.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#define MAX_ITERATIONS 200
+
+int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
+                  double *root)
+{
+    if (lo > hi) {
+        double swap = lo;
+        lo = hi;
+        hi = swap;
+    }
+    double f_lo = f(lo, ctx), f_hi = f(hi, ctx);
+    if (f_lo == 0.0 || f_hi == 0.0) {
+        *root = f_lo == 0.0 ? lo : hi;
+        return 0;
+    }
+    gsl_function fn = {f, ctx};
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!s) return -1;
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int status = gsl_root_fsolver_set(s, &fn, lo, hi);
+    int converged = 0;
+    for (int i = 0; status == GSL_SUCCESS && i < MAX_ITERATIONS && !converged; i++) {
+        status = gsl_root_fsolver_iterate(s);
+        converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
+                                           gsl_root_fsolver_x_upper(s), 0.0,
+                                           4 * GSL_DBL_EPSILON) == GSL_SUCCESS;
+    }
+    *root = gsl_root_fsolver_root(s);
+    gsl_set_error_handler(old);
+    gsl_root_fsolver_free(s);
+    return converged ? 0 : -1;
+}

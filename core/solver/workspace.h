@@ -1,0 +1,11 @@
+/* workspace.h — what a per-thread lsa_workspace holds. */
+#ifndef LSA_WORKSPACE_H
+#define LSA_WORKSPACE_H
+
+#include "solver/integrator.h"
+
+struct lsa_workspace {
+    lsa_integrator *integrator; /* reused across runs (issue: reuse memory) */
+};
+
+#endif

@@ -1,0 +1,126 @@
+/* system.c — instantiating a model's components (system.h). */
+#include "system/system.h"
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+/* ---- the host table handed to plugins (plugin.h, lamsa_host) ---- */
+
+static void host_log(void *context, lamsa_log_level level, const char *format, ...)
+{
+    lsa_host_context *hc = context;
+    if (level > LAMSA_LOG_WARNING) return;
+    char text[1024];
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(text, sizeof text, format, ap);
+    va_end(ap);
+    if (level == LAMSA_LOG_ERROR) {
+        hc->errors++;
+        lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): %s", hc->role, hc->name, text);
+    } else {
+        lsa_diag_warning(hc->diag, (lsa_pos){0}, "%s (%s): %s", hc->role, hc->name, text);
+    }
+}
+
+static void host_error(void *context, const char *parameter, const char *format, ...)
+{
+    lsa_host_context *hc = context;
+    char text[1024];
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(text, sizeof text, format, ap);
+    va_end(ap);
+    hc->errors++;
+    if (parameter)
+        lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): parameter '%s': %s",
+                       hc->role, hc->name, parameter, text);
+    else
+        lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): %s", hc->role, hc->name, text);
+}
+
+static void read_breakpoints(lsa_part *p)
+{
+    p->nbreakpoints = 0;
+    if (!p->desc->breakpoints) return;
+    uint32_t n = p->desc->breakpoints(p->self, p->breakpoints, LSA_MAX_BREAKPOINTS);
+    p->nbreakpoints = n < LSA_MAX_BREAKPOINTS ? n : LSA_MAX_BREAKPOINTS;
+}
+
+static int create_part(lsa_system *sys, lsa_role role, const lsa_model *model,
+                       lsa_diag *diag)
+{
+    lsa_part *p = &sys->part[role];
+    const lsa_model_component *mc = &model->component[role];
+    p->desc = mc->desc;
+    p->host_context = (lsa_host_context){diag, lsa_role_name(role), mc->desc->name, 0};
+    p->host = (lamsa_host){sizeof(lamsa_host), LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
+                           &p->host_context, host_log, host_error};
+    p->self = mc->desc->create(&p->host, mc->values);
+    if (!p->self) {
+        if (!p->host_context.errors)
+            lsa_diag_error(diag, (lsa_pos){0}, "%s (%s, %s): create failed without a reason",
+                           p->host_context.role, p->host_context.name, mc->plugin_path);
+        return -1;
+    }
+    p->nstates = p->desc->state_count ? p->desc->state_count(p->self) : 0;
+    read_breakpoints(p);
+    return 0;
+}
+
+static void read_properties(lsa_system *sys)
+{
+    const lsa_part *latch = &sys->part[LSA_ROLE_LATCH];
+    memset(&sys->latch, 0, sizeof sys->latch);
+    sys->latch.struct_size = sizeof sys->latch;
+    sys->latch.max_latching_dist = 1.0 / 0.0;
+    latch->desc->latch->properties(latch->self, &sys->latch);
+    const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
+    sys->spring_mass = spring->desc->spring->mass(spring->self);
+    const lsa_part *load = &sys->part[LSA_ROLE_LOAD];
+    sys->ema = load->desc->load->ema(load->self);
+}
+
+int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag)
+{
+    memset(sys, 0, sizeof *sys);
+    sys->model = model;
+    for (int r = 0; r < LSA_ROLE_COUNT; r++)
+        if (create_part(sys, (lsa_role)r, model, diag) != 0) {
+            lsa_system_destroy(sys);
+            return -1;
+        }
+    read_properties(sys);
+    return 0;
+}
+
+void lsa_system_destroy(lsa_system *sys)
+{
+    for (int r = 0; r < LSA_ROLE_COUNT; r++)
+        if (sys->part[r].self) sys->part[r].desc->destroy(sys->part[r].self);
+    memset(sys, 0, sizeof *sys);
+}
+
+void lsa_end_kinematics(const lsa_system *s, double y, double ydot, double yddot,
+                        lamsa_end_kinematics *out)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
+    const lamsa_load_api *api = p->desc->load;
+    if (api->struct_size > offsetof(lamsa_load_api, end_kinematics) && api->end_kinematics) {
+        api->end_kinematics(p->self, y, ydot, yddot, out);
+        return;
+    }
+    /* spec §6.4, point_mass: displacement y/EMA, v = ẏ/EMA, a = ÿ/EMA */
+    *out = (lamsa_end_kinematics){y / s->ema, ydot / s->ema, yddot / s->ema};
+}
+
+double lsa_load_kinetic_energy(const lsa_system *s, double y, double ydot)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
+    const lamsa_load_api *api = p->desc->load;
+    if (api->struct_size > offsetof(lamsa_load_api, kinetic_energy) && api->kinetic_energy)
+        return api->kinetic_energy(p->self, y, ydot);
+    return 0.5 * lsa_load_mass(s, y) * ydot * ydot; /* spec §7 KE_max */
+}

@@ -1,0 +1,103 @@
+/* system.h — a model's components instantiated for one thread: the five
+ * plugin instances, the host table each was created with, and the
+ * properties that do not change during a simulation. */
+#ifndef LSA_SYSTEM_H
+#define LSA_SYSTEM_H
+
+#include "diag.h"
+#include "model/model.h"
+
+#define LSA_MAX_BREAKPOINTS 16
+
+/* The host side of one instance: what its host->log/error report to. */
+typedef struct lsa_host_context {
+    lsa_diag *diag;       /* where errors go (may change per run)       */
+    const char *role;     /* "latch", ...                                */
+    const char *name;     /* component name                              */
+    int errors;           /* errors this instance reported               */
+} lsa_host_context;
+
+typedef struct lsa_part {
+    const lamsa_component *desc;
+    lamsa_instance *self;
+    lamsa_host host;
+    lsa_host_context host_context;
+    uint32_t nstates;                      /* internal ODE states          */
+    uint32_t nbreakpoints;
+    double breakpoints[LSA_MAX_BREAKPOINTS];
+} lsa_part;
+
+typedef struct lsa_system {
+    lsa_part part[LSA_ROLE_COUNT];
+    lamsa_latch_properties latch;  /* m_L, μ, v0, latching distances, width */
+    double spring_mass;            /* kg                                    */
+    double ema;                    /* load's effective mechanical advantage */
+    const lsa_model *model;
+} lsa_system;
+
+/* Creates every instance; on failure reports (naming role, component and
+ * parameter) and returns -1 with nothing left to destroy. */
+int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag);
+void lsa_system_destroy(lsa_system *sys);
+
+/* ---- thin, inlined accessors in physical terms ---- */
+
+static inline const lsa_part *lsa_loading_motor(const lsa_system *s)
+{ return &s->part[LSA_ROLE_LOADING_MOTOR]; }
+static inline const lsa_part *lsa_unlatching_motor(const lsa_system *s)
+{ return &s->part[LSA_ROLE_UNLATCHING_MOTOR]; }
+
+/* F_sp(t, y, ẏ, z): spring force, positive towards y = 0 (spec §1). */
+static inline double lsa_spring_force(const lsa_system *s, double t, double y,
+                                      double ydot, const double *z)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_SPRING];
+    return p->desc->spring->force(p->self, t, y, ydot, z);
+}
+
+/* F(t, x_m, ẋ_m, z) of a motor part. */
+static inline double lsa_motor_force(const lsa_part *p, double t, double x,
+                                     double xdot, const double *z)
+{
+    return p->desc->motor->force(p->self, t, x, xdot, z);
+}
+
+static inline double lsa_motor_range(const lsa_part *p)
+{
+    return p->desc->motor->range(p->self);
+}
+
+static inline int lsa_latch_geometry(const lsa_system *s, double x,
+                                     lamsa_latch_geometry *g)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LATCH];
+    return p->desc->latch->geometry(p->self, x, g);
+}
+
+/* m_load(y), the load's effective mass (spec §6.4). */
+static inline double lsa_load_mass(const lsa_system *s, double y)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
+    return p->desc->load->effective_mass(p->self, y);
+}
+
+/* Velocity-dependent generalised force of the lever geometry (0 for a
+ * point mass). */
+static inline double lsa_load_geometric_force(const lsa_system *s, double y,
+                                              double ydot)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
+    const lamsa_load_api *api = p->desc->load;
+    return api->struct_size > offsetof(lamsa_load_api, geometric_force) &&
+                   api->geometric_force
+               ? api->geometric_force(p->self, y, ydot)
+               : 0.0;
+}
+
+/* Kinematics at the end mass (spec §6.4, §7). */
+void lsa_end_kinematics(const lsa_system *s, double y, double ydot, double yddot,
+                        lamsa_end_kinematics *out);
+/* Kinetic energy of load and lever, J (spec §7 KE). */
+double lsa_load_kinetic_energy(const lsa_system *s, double y, double ydot);
+
+#endif

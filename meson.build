@@ -1,0 +1,47 @@
+project('lamsa', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0.0',
+  default_options : ['c_std=c17', 'warning_level=3', 'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+
+# ---- dependencies (all Debian packages; see README) ----
+m_dep = cc.find_library('m')
+dl_dep = cc.find_library('dl', required : false)
+yaml_dep = dependency('yaml-0.1')
+gsl_dep = dependency('gsl')
+
+# SUNDIALS ships no pkg-config file on Debian: try its CMake package, then
+# plain find_library, and fail with a message that says what to install.
+sundials_dep = dependency('SUNDIALS', method : 'cmake',
+  modules : ['SUNDIALS::arkode', 'SUNDIALS::nvecserial'],
+  required : false)
+if not sundials_dep.found()
+  arkode_lib = cc.find_library('sundials_arkode', required : false)
+  nvec_lib = cc.find_library('sundials_nvecserial', required : false)
+  if not (arkode_lib.found() and nvec_lib.found()
+          and cc.has_header('arkode/arkode_erkstep.h'))
+    error('SUNDIALS ARKODE not found: install the Debian package libsundials-dev')
+  endif
+  sundials_dep = declare_dependency(dependencies : [arkode_lib, nvec_lib])
+endif
+
+# ---- where plugins live ----
+plugin_subdir = 'lamsa-1'
+plugin_install_dir = get_option('prefix') / get_option('libdir') / plugin_subdir
+plugin_build_dir = meson.project_build_root() / 'plugins'
+
+inc = include_directories('include')
+core_inc = include_directories('include', 'core')
+
+subdir('plugins')
+subdir('core')
+subdir('tests')
+subdir('bench')
+
+install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', subdir : 'lamsa')
+install_data('docs/plugin-abi.md', 'docs/model-format.md',
+  install_dir : get_option('datadir') / 'doc' / 'lamsa')
+install_data('models/cook2022-table-a1.yaml',
+  install_dir : get_option('datadir') / 'lamsa' / 'models')

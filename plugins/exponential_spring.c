@@ -1,0 +1,113 @@
+/*
+ * exponential_spring — a tendon-like spring stiffening exponentially with
+ * deformation (spec §6.2; Monroy et al. 2017; Cook et al. 2022, Table A1):
+ *
+ *   F_sp(y) = min(l_c k0 (e^(-y/l_c) - 1), F_max),
+ *
+ * positive (pushing towards y = 0) for the loaded y < 0; stiffness k0 at
+ * y = 0.
+ */
+#include <lamsa/plugin.h>
+#include <math.h>
+#include <stdlib.h>
+
+struct lamsa_instance {
+    double k0;    /* stiffness at rest, N/m   */
+    double l_c;   /* characteristic length, m */
+    double mass;  /* kg                       */
+    double f_max; /* N, may be +inf           */
+};
+
+enum { P_K0, P_L_C, P_MASS, P_F_MAX, P_REST_LENGTH, P_COUNT };
+
+static const lamsa_param params[P_COUNT] = {
+    {"k0", "N/m", NAN, 0.0, INFINITY,
+     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+     "Stiffness at zero deformation."},
+    {"l_c", "m", NAN, 0.0, INFINITY,
+     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+     "Characteristic length of the exponential stiffening."},
+    {"mass", "kg", 0.0, 0.0, INFINITY, 0u,
+     "Spring mass (a third of it moves with the load)."},
+    {"F_max", "N", INFINITY, 0.0, INFINITY,
+     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
+     "Force at which the spring saturates (.inf: never)."},
+    {"rest_length", "m", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
+     "Stress-free length (informational; the model uses displacements)."},
+};
+
+static lamsa_instance *create(const lamsa_host *host, const double *values)
+{
+    lamsa_instance *self = malloc(sizeof *self);
+    if (!self) {
+        host->error(host->context, NULL, "out of memory");
+        return NULL;
+    }
+    *self = (lamsa_instance){
+        .k0 = values[P_K0],
+        .l_c = values[P_L_C],
+        .mass = values[P_MASS],
+        .f_max = values[P_F_MAX],
+    };
+    return self;
+}
+
+static void destroy(lamsa_instance *self)
+{
+    free(self);
+}
+
+static double spring_force(const lamsa_instance *self, double t, double y,
+                           double ydot, const double *state)
+{
+    (void)t;
+    (void)ydot;
+    (void)state;
+    if (!isfinite(y))
+        return NAN;
+    /* l_c k0 (e^(-y/l_c) - 1), limited to F_max (spec §6.2);
+     * expm1 keeps it accurate for small |y|. */
+    double f = fmin(self->l_c * self->k0 * expm1(-y / self->l_c), self->f_max);
+    return isfinite(f) ? f : NAN; /* overflow with F_max = ∞ */
+}
+
+static double spring_mass(const lamsa_instance *self)
+{
+    return self->mass;
+}
+
+/* |y| at which the force reaches F_max: l_c ln(F_max/(l_c k0) + 1)
+ * (spec §6.2); ∞ for F_max = ∞. */
+static double spring_range(const lamsa_instance *self)
+{
+    return self->l_c * log1p(self->f_max / (self->l_c * self->k0));
+}
+
+static const lamsa_spring_api spring_api = {
+    .struct_size = sizeof(lamsa_spring_api),
+    .force = spring_force,
+    .mass = spring_mass,
+    .range = spring_range,
+};
+
+static const lamsa_component descriptor = {
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .struct_size = sizeof(lamsa_component),
+    .kind = LAMSA_KIND_SPRING,
+    .name = "exponential_spring",
+    .version = "1.0.0",
+    .summary = "Spring stiffening exponentially, saturating at F_max",
+    .citation = "Monroy et al. 2017",
+    .params = params,
+    .param_count = P_COUNT,
+    .param_size = sizeof(lamsa_param),
+    .create = create,
+    .destroy = destroy,
+    .spring = &spring_api,
+};
+
+LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
+{
+    return index == 0 ? &descriptor : NULL;
+}

@@ -1,0 +1,93 @@
+/*
+ * point_mass — an end mass driven through a lever of effective mechanical
+ * advantage EMA, small angles (spec §6.4; Cook et al. 2022, Appendix B,
+ * eq. B.5).  Its effective mass along y is constant; kinematics at the end
+ * mass are the host's default (divide by EMA).
+ */
+#include <lamsa/plugin.h>
+#include <math.h>
+#include <stdlib.h>
+
+struct lamsa_instance {
+    double m_load; /* effective mass along y, kg */
+    double ema;
+};
+
+enum { P_MASS, P_LEVER_MASS, P_EMA, P_COUNT };
+
+static const lamsa_param params[P_COUNT] = {
+    {"mass", "kg", NAN, 0.0, INFINITY,
+     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+     "End mass m_end being accelerated."},
+    {"lever_mass", "kg", 0.0, 0.0, INFINITY, 0u,
+     "Mass m_rod of the uniform lever carrying the end mass."},
+    {"EMA", "", 1.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
+     "Effective mechanical advantage: spring-end motion over end-mass motion."},
+};
+
+/* m_load = m_end/EMA² + m_rod((1 + 1/EMA)² + 3(1/EMA - 1)²)/12
+ * (spec §6.4; paper eq. B.5 with the end mass added). */
+static double lever_effective_mass(double m_end, double m_rod, double ema)
+{
+    double g = 1.0 / ema;
+    return m_end * g * g +
+           m_rod * ((1.0 + g) * (1.0 + g) + 3.0 * (g - 1.0) * (g - 1.0)) / 12.0;
+}
+
+static lamsa_instance *create(const lamsa_host *host, const double *values)
+{
+    lamsa_instance *self = malloc(sizeof *self);
+    if (!self) {
+        host->error(host->context, NULL, "out of memory");
+        return NULL;
+    }
+    self->ema = values[P_EMA];
+    self->m_load = lever_effective_mass(values[P_MASS], values[P_LEVER_MASS],
+                                        self->ema);
+    return self;
+}
+
+static void destroy(lamsa_instance *self)
+{
+    free(self);
+}
+
+/* Constant: y is unused. */
+static double effective_mass(const lamsa_instance *self, double y)
+{
+    (void)y;
+    return self->m_load;
+}
+
+static double load_ema(const lamsa_instance *self)
+{
+    return self->ema;
+}
+
+static const lamsa_load_api load_api = {
+    .struct_size = sizeof(lamsa_load_api),
+    .effective_mass = effective_mass,
+    .ema = load_ema,
+};
+
+static const lamsa_component descriptor = {
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .struct_size = sizeof(lamsa_component),
+    .kind = LAMSA_KIND_LOAD,
+    .name = "point_mass",
+    .version = "1.0.0",
+    .summary = "End mass on a lever of given EMA, small angles",
+    .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Appendix B",
+    .params = params,
+    .param_count = P_COUNT,
+    .param_size = sizeof(lamsa_param),
+    .create = create,
+    .destroy = destroy,
+    .load = &load_api,
+};
+
+LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
+{
+    return index == 0 ? &descriptor : NULL;
+}

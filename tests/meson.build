@@ -1,0 +1,9 @@
+cmocka_dep = dependency('cmocka')
+# Tests see only the build tree's plugins.
+test_env = environment()
+test_env.set('LAMSA_PLUGIN_PATH', plugin_build_dir)
+test_env.set('LAMSA_BUILTIN_PLUGIN_DIR', '')
+test_env.set('LAMSA_SHARED', meson.project_source_root() / '..' / 'shared')
+
+subdir('plugins')
+subdir('model')
