@@ -35,17 +35,28 @@ static size_t min3(size_t a, size_t b, size_t c)
     return m < c ? m : c;
 }
 
-static int same(char a, char b)
+/* Decodes up to WORD_MAX UTF-8 characters of s into code points, folding
+ * ASCII case (a stray byte stands for itself); SIZE_MAX if s is longer. */
+static size_t decode(const char *s, uint32_t *out)
 {
-    return tolower((unsigned char)a) == tolower((unsigned char)b);
+    size_t n = 0;
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        if (n == WORD_MAX)
+            return SIZE_MAX;
+        uint32_t c = *p++;
+        if (c >= 0xC0u)
+            while ((*p & 0xC0u) == 0x80u)
+                c = (c << 6) | (*p++ & 0x3Fu);
+        out[n++] = c < 0x80u ? (uint32_t)tolower((int)c) : c;
+    }
+    return n;
 }
 
 /* Optimal string alignment distance over a (la+1) x (lb+1) table. */
-size_t lsa_edit_distance(const char *a, const char *b)
+static size_t osa_distance(const uint32_t *a, size_t la, const uint32_t *b,
+                       size_t lb)
 {
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > WORD_MAX || lb > WORD_MAX)
-        return SIZE_MAX;
     size_t d[WORD_MAX + 1][WORD_MAX + 1];
     for (size_t i = 0; i <= la; i++)
         d[i][0] = i;
@@ -53,15 +64,24 @@ size_t lsa_edit_distance(const char *a, const char *b)
         d[0][j] = j;
     for (size_t i = 1; i <= la; i++) {
         for (size_t j = 1; j <= lb; j++) {
-            size_t cost = same(a[i - 1], b[j - 1]) ? 0 : 1;
+            size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
             d[i][j] = min3(d[i - 1][j] + 1, d[i][j - 1] + 1,
                            d[i - 1][j - 1] + cost);
-            if (i > 1 && j > 1 && same(a[i - 1], b[j - 2])
-                && same(a[i - 2], b[j - 1]) && d[i - 2][j - 2] + 1 < d[i][j])
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]
+                && d[i - 2][j - 2] + 1 < d[i][j])
                 d[i][j] = d[i - 2][j - 2] + 1;
         }
     }
     return d[la][lb];
+}
+
+size_t lsa_edit_distance(const char *a, const char *b)
+{
+    uint32_t ca[WORD_MAX], cb[WORD_MAX];
+    size_t la = decode(a, ca), lb = decode(b, cb);
+    if (la == SIZE_MAX || lb == SIZE_MAX)
+        return SIZE_MAX;
+    return osa_distance(ca, la, cb, lb);
 }
 
 const char *lsa_suggest(const char *word, const lsa_names *names)

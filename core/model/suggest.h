@@ -22,8 +22,8 @@ void lsa_names_init(lsa_names *n);
 void lsa_names_free(lsa_names *n);
 void lsa_names_add(lsa_names *n, const char *name); /* drops it on ENOMEM */
 
-/* Case-insensitive edit distance, capped: words longer than 64 bytes are
- * "far" (SIZE_MAX) from everything. */
+/* Edit distance between UTF-8 words, ignoring ASCII case; words longer
+ * than 64 characters are "far" (SIZE_MAX) from everything. */
 size_t lsa_edit_distance(const char *a, const char *b);
 
 /* The nearest near miss of `word` among `names`, or NULL. */

@@ -103,11 +103,14 @@ void lsa_free_motion_phase(lsa_free_motion *c, lsa_phase *ph, double t0, const d
     memset(ph, 0, sizeof *ph);
     ph->dim = LSA_U_FREE_STATES + c->element->nstates;
     ph->rhs = free_rhs;
-    ph->nterminal = 1;
+    /* Spring: take-off is a sign change of F_sp, located by root finding.
+     * Motor: its force may drop to 0 without changing sign (range end,
+     * window edge, clipping), so the end is found by ended() (spec §5). */
+    ph->nterminal = c->direct ? 0 : 1;
     ph->terminal = free_events;
     ph->directions[0] = -1;
     ph->observe = free_observe;
-    ph->ended = force_ended;
+    ph->ended = c->direct ? force_ended : NULL;
     ph->ctx = c;
     ph->t0 = t0;
     ph->u0 = u0;

@@ -49,6 +49,8 @@ lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop,
 /* After LSA_STEP_EVENT: flags[k] != 0 for the events that fired (the
  * backend's sign of the crossing). */
 const int *lsa_integrator_events(const lsa_integrator *it);
+/* Limit the step size (0: no limit) until the next start. */
+int lsa_integrator_set_max_step(lsa_integrator *it, double h_max);
 /* State at t inside the last step (dense output). */
 int lsa_integrator_dense(lsa_integrator *it, double t, double *u);
 /* Start time and size of the last step. */

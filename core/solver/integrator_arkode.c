@@ -156,6 +156,7 @@ int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
     if (flag == ARK_SUCCESS) flag = ERKStepSetUserData(it->mem, it);
     if (flag == ARK_SUCCESS) flag = ERKStepSetErrHandlerFn(it->mem, error_handler, it);
     if (flag == ARK_SUCCESS) flag = ERKStepSetMaxNumSteps(it->mem, -1);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetMaxStep(it->mem, 0.0);
     if (flag != ARK_SUCCESS) return fail(it, "options", flag);
     it->t_prev = it->t_now = t0;
     it->t_stop = NAN;
@@ -193,6 +194,11 @@ lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t
         return LSA_STEP_EVENT;
     }
     return flag == ARK_TSTOP_RETURN ? LSA_STEP_STOP : LSA_STEP_OK;
+}
+
+int lsa_integrator_set_max_step(lsa_integrator *it, double h_max)
+{
+    return ERKStepSetMaxStep(it->mem, h_max) == ARK_SUCCESS ? 0 : fail(it, "SetMaxStep", -1);
 }
 
 const int *lsa_integrator_events(const lsa_integrator *it) { return it->fired; }

@@ -21,13 +21,38 @@ void lsa_tracker_update(lsa_tracker *tr, const lsa_observation *o)
     tr->seen = 1;
 }
 
+#define LSA_MAX_PENDING 32
+
 /* ---- events: terminal ones, then d(tracked)/dt along the flow ---- */
 
 typedef struct driver {
     const lsa_phase *ph;
     size_t ntracked;
     double delta; /* time step of the central difference */
+    double rtol, atol;
+    double t_last;               /* the last clean piece end and its state */
+    double u_last[LSA_MAX_DIM];
+    /* Candidates found inside the current internal step, kept until the
+     * step is known to be clean (the force did not end inside it). */
+    lsa_observation pending[LSA_MAX_PENDING];
+    int npending;
 } driver;
+
+static void flush_pending(driver *d, lsa_tracker *tr)
+{
+    for (int i = 0; i < d->npending; i++) lsa_tracker_update(tr, &d->pending[i]);
+    d->npending = 0;
+}
+
+static void add_candidate(driver *d, lsa_tracker *tr, const lsa_observation *o)
+{
+    if (!d->ph->ended) {
+        lsa_tracker_update(tr, o);
+        return;
+    }
+    if (d->npending == LSA_MAX_PENDING) flush_pending(d, tr);
+    d->pending[d->npending++] = *o;
+}
 
 static size_t tracked_count(const lsa_phase *ph)
 {
@@ -133,10 +158,19 @@ static double next_stop(const lsa_phase *ph, double t)
     return ph->t_max;
 }
 
+static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol,
+                 double atol, int *dirs)
+{
+    size_t nevents = ph->nterminal + d->ntracked;
+    for (size_t k = 0; k < nevents; k++) dirs[k] = k < ph->nterminal ? ph->directions[k] : 0;
+    lsa_problem p = {ph->dim, driver_rhs, nevents, driver_events, dirs, d, ph->time_scale};
+    return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);
+}
+
 /* First t in (t_lo, t_hi] with ended(t): bisection on the dense output of
- * the step (spec §5: never take the step end). */
+ * the last step (spec §5: never take the step end). */
 static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
-                         double t_hi, double *u)
+                         double t_hi, double *u, lsa_observation *before)
 {
     for (int i = 0; i < 200 && t_hi - t_lo > 2 * DBL_EPSILON * fabs(t_hi); i++) {
         double mid = 0.5 * (t_lo + t_hi);
@@ -144,8 +178,51 @@ static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
         if (ph->ended(ph->ctx, mid, u)) t_hi = mid;
         else t_lo = mid;
     }
+    /* Metrics see the force's last instant (its left limit), take-off is
+     * the first instant without it. */
+    before->row.t = NAN;
+    if (lsa_integrator_dense(it, t_lo, u) != 0 || ph->observe(ph->ctx, t_lo, u, before) != 0)
+        before->row.t = NAN;
     lsa_integrator_dense(it, t_hi, u);
     return t_hi;
+}
+
+#define END_REFINE_ROUNDS 3
+#define END_REFINE_SHRINK 16.0
+
+/* The step in which the force dropped to 0 integrated its later stages
+ * with the force already gone, which pollutes its dense output (~ the
+ * local tolerance).  Re-integrate from the last clean state (t_a, u_a)
+ * with steps limited to 1/16 of the window, a few times, so that the step
+ * that finally straddles the end is tiny; then bisect on it. */
+static double refine_end(lsa_integrator *it, const lsa_phase *ph, driver *d, double t_a,
+                         double *u_a, double t_b, double *u, lsa_observation *before)
+{
+    for (int round = 0; round < END_REFINE_ROUNDS && t_b > t_a; round++) {
+        int dirs[LSA_MAX_TERMINAL + LSA_TRACK_COUNT];
+        lsa_phase restart = *ph;
+        restart.t0 = t_a;
+        restart.u0 = u_a;
+        double window = t_b - t_a, t = t_a;
+        if (setup(it, &restart, d, d->rtol, d->atol, dirs) != 0 ||
+            lsa_integrator_set_max_step(it, window / END_REFINE_SHRINK) != 0)
+            break;
+        memcpy(u, u_a, ph->dim * sizeof *u);
+        int found = 0;
+        /* the clean re-run may end slightly after t_b: allow one window more */
+        for (int steps = 0; steps < 4 * END_REFINE_SHRINK && !found; steps++) {
+            double t_prev = t;
+            if (lsa_integrator_step(it, t_b + window, &t, u) == LSA_STEP_FAILED)
+                return bisect_end(it, ph, t_prev, t, u, before);
+            if ((found = ph->ended(ph->ctx, t, u))) t_b = t;
+            else {
+                t_a = t;
+                memcpy(u_a, u, ph->dim * sizeof *u);
+            }
+        }
+        if (!found) break;
+    }
+    return bisect_end(it, ph, lsa_integrator_step_start(it), t_b, u, before);
 }
 
 static int first_terminal(const lsa_phase *ph, const int *fired)
@@ -165,24 +242,24 @@ static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t
         memset(&end->at_end, 0, sizeof end->at_end);
 }
 
-static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol,
-                 double atol, int *dirs)
-{
-    size_t nevents = ph->nterminal + d->ntracked;
-    for (size_t k = 0; k < nevents; k++) dirs[k] = k < ph->nterminal ? ph->directions[k] : 0;
-    lsa_problem p = {ph->dim, driver_rhs, nevents, driver_events, dirs, d, ph->time_scale};
-    return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);
-}
-
 /* One reported piece ended at (t, u) with result r.  Returns 1 when the
  * phase is over (end filled). */
-static int handle_piece(lsa_integrator *it, const lsa_phase *ph, lsa_step_result r,
-                        double t, double *u, lsa_tracker *tr, lsa_phase_end *end)
+static int handle_piece(lsa_integrator *it, driver *d, lsa_step_result r, double t,
+                        double *u, lsa_tracker *tr, lsa_phase_end *end)
 {
+    const lsa_phase *ph = d->ph;
     if (ph->ended && ph->ended(ph->ctx, t, u)) {
-        double t_end = bisect_end(it, ph, lsa_integrator_step_start(it), t, u);
+        d->npending = 0; /* found on a polluted step */
+        lsa_observation before;
+        double t_end = refine_end(it, ph, d, d->t_last, d->u_last, t, u, &before);
+        if (!isnan(before.row.t)) lsa_tracker_update(tr, &before);
         finish(end, ph, LSA_END_PREDICATE, t_end, u);
         return 1;
+    }
+    if (r != LSA_STEP_EVENT) { /* an event inside a step is not a clean restart point */
+        d->t_last = t;
+        memcpy(d->u_last, u, ph->dim * sizeof *u);
+        flush_pending(d, tr);
     }
     int k = r == LSA_STEP_EVENT ? first_terminal(ph, lsa_integrator_events(it)) : -1;
     lsa_observation o;
@@ -191,7 +268,7 @@ static int handle_piece(lsa_integrator *it, const lsa_phase *ph, lsa_step_result
         return 1;
     }
     if ((r == LSA_STEP_EVENT || r == LSA_STEP_STOP) && ph->observe(ph->ctx, t, u, &o) == 0)
-        lsa_tracker_update(tr, &o);
+        add_candidate(d, tr, &o);
     if (t >= ph->t_max) {
         finish(end, ph, LSA_END_HORIZON, t, u);
         return 1;
@@ -202,7 +279,15 @@ static int handle_piece(lsa_integrator *it, const lsa_phase *ph, lsa_step_result
 int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double atol,
                   lsa_tracker *tr, const lsa_phase_series *ps, lsa_phase_end *end)
 {
-    driver d = {ph, tracked_count(ph), 1e-9 * ph->time_scale};
+    static const driver blank;
+    driver d = blank;
+    d.ph = ph;
+    d.ntracked = tracked_count(ph);
+    d.delta = 1e-9 * ph->time_scale;
+    d.rtol = rtol;
+    d.atol = atol;
+    d.t_last = ph->t0;
+    memcpy(d.u_last, ph->u0, ph->dim * sizeof *d.u_last);
     int dirs[LSA_MAX_TERMINAL + LSA_TRACK_COUNT];
     double u[LSA_MAX_DIM];
     memcpy(u, ph->u0, ph->dim * sizeof *u);
@@ -227,7 +312,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
         }
         double h = fabs(lsa_integrator_last_step(it));
         if (h > 0) d.delta = 1e-4 * h;
-        int over = handle_piece(it, ph, r, t, u, tr, end);
+        int over = handle_piece(it, &d, r, t, u, tr, end);
         sample_piece(&s, it, ph, over ? end->t : t);
         if (over) break;
     }

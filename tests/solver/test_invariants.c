@@ -1,0 +1,206 @@
+/* test_invariants.c — spec §8 invariants and the statuses of spec §2–§3,
+ * checked against closed forms (never against lamsa's own output). */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "fixture.h"
+
+#define TABLE_A1 "models/cook2022-table-a1.yaml"
+
+/* ½ m_eff ẏ_to² + ½ m_L ẋ(t_L)² = E_spring + W_um + ½ m_L v0² (spec §8). */
+static void check_energy_balance(const fixture *f, double rel)
+{
+    const lsa_result *r = &f->lamsa;
+    assert_int_equal(r->status, LAMSA_STATUS_OK);
+    double m_L = f->system.latch.mass, v0 = f->system.latch.v0;
+    double lhs = 0.5 * r->effective_mass * r->ydot_takeoff * r->ydot_takeoff +
+                 0.5 * m_L * r->xdot_unlatch * r->xdot_unlatch;
+    double rhs = r->value[LSA_E_SPRING] + r->value[LSA_W_UM] + 0.5 * m_L * v0 * v0;
+    assert_close(lhs, rhs, rel, "energy balance");
+}
+
+static void energy_balance_frictionless(void **state)
+{
+    (void)state;
+    const char *masses[] = {"load.mass=1e-4", "load.mass=1e-3", "load.mass=1e-2",
+                            "load.mass=0.1", "load.mass=1"};
+    for (size_t i = 0; i < sizeof masses / sizeof *masses; i++) {
+        const char *sets[] = {masses[i]};
+        fixture f;
+        fixture_open(&f, TABLE_A1, sets, 1);
+        fixture_run(&f);
+        check_energy_balance(&f, 1e-8);
+        fixture_close(&f);
+    }
+}
+
+/* With v0 > 0 the latch's initial kinetic energy enters the balance. */
+static void energy_balance_with_latch_velocity(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.v0=0.05"};
+    fixture f;
+    fixture_open(&f, TABLE_A1, sets, 1);
+    fixture_run(&f);
+    check_energy_balance(&f, 1e-8);
+    fixture_close(&f);
+}
+
+/* Friction dissipates: the left side is strictly smaller (spec §8). */
+static void friction_dissipates(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu=0.02"};
+    fixture f;
+    fixture_open(&f, TABLE_A1, sets, 1);
+    fixture_run(&f);
+    const lsa_result *r = &f.lamsa;
+    assert_int_equal(r->status, LAMSA_STATUS_OK);
+    double m_L = f.system.latch.mass;
+    double lhs = 0.5 * r->effective_mass * r->ydot_takeoff * r->ydot_takeoff +
+                 0.5 * m_L * r->xdot_unlatch * r->xdot_unlatch;
+    assert_true(lhs < r->value[LSA_E_SPRING] + r->value[LSA_W_UM] - 1e-9);
+    fixture_close(&f);
+}
+
+/* Loading is quasi-static: the loading motor's v_max and r_act leave
+ * every LaMSA metric unchanged (spec §8, paper Fig. 3). */
+static void loading_motor_dynamics_do_not_matter(void **state)
+{
+    (void)state;
+    fixture base;
+    fixture_open(&base, TABLE_A1, NULL, 0);
+    fixture_run(&base);
+    const char *variants[][2] = {{"loading_motor.v_max=0.5", "loading_motor.r_act=10"},
+                                 {"loading_motor.v_max=.inf", "loading_motor.r_act=.inf"}};
+    for (size_t v = 0; v < 2; v++) {
+        fixture f;
+        fixture_open(&f, TABLE_A1, variants[v], 2);
+        fixture_run(&f);
+        assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
+        for (int m = 0; m < LSA_METRIC_COUNT; m++)
+            assert_close(f.lamsa.value[m], base.lamsa.value[m], 1e-12, lsa_metric_table[m].name);
+        fixture_close(&f);
+    }
+    fixture_close(&base);
+}
+
+/* Constant force F over range L from rest: v = sqrt(2 F L / m),
+ * t = sqrt(2 L m / F), a_max = F/m, P_max = F v (spec §8). */
+static void constant_force_direct_actuation(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open(&f, "tests/solver/models/constant-force.yaml", NULL, 0);
+    fixture_run(&f);
+    const double F = 20, L = 0.003, m = 0.01;
+    assert_int_equal(f.direct.status, LAMSA_STATUS_OK);
+    assert_close(f.direct.value[LSA_V_TO], sqrt(2 * F * L / m), 1e-9, "v_to");
+    assert_close(f.direct.value[LSA_T_TO], sqrt(2 * L * m / F), 1e-9, "t_to");
+    assert_close(f.direct.value[LSA_A_MAX], F / m, 1e-12, "a_max");
+    assert_close(f.direct.value[LSA_P_MAX], F * sqrt(2 * F * L / m), 1e-9, "P_max");
+    assert_close(f.direct.value[LSA_KE_MAX], F * L, 1e-9, "KE_max");
+    fixture_close(&f);
+}
+
+static lamsa_status lamsa_status_with(const char *const *sets, size_t n, fixture *f)
+{
+    fixture_open(f, TABLE_A1, sets, n);
+    fixture_run(f);
+    return f->lamsa.status;
+}
+
+/* Spec §3: μ F_sp(y0) ≥ F_um on a flat latch with v0 = 0 never starts. */
+static void latch_stuck_by_friction(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu=0.1"}; /* 0.1 × 4.43 N > 0.25 N */
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_LATCH_STUCK);
+    assert_true(lsa_result_has(&f.lamsa, LSA_Y0));
+    assert_false(lsa_result_has(&f.lamsa, LSA_T_TO));
+    fixture_close(&f);
+}
+
+static void loading_failed_below_min_latching_dist(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.min_latching_dist=0.0025"}; /* |y0| ≈ 2.01 mm */
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_LOADING_FAILED);
+    fixture_close(&f);
+}
+
+/* A latch sloped at x = 0 (negative runway) steeper than μ cannot hold. */
+static void loading_failed_latch_too_steep(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.runway=-1e-4", "latch.mu=0.5"}; /* slope 1/√3 > 0.5 */
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 2, &f), LAMSA_STATUS_LOADING_FAILED);
+    fixture_close(&f);
+}
+
+/* max_latching_dist clips y0 (spec §2 check 3), and E_spring follows the
+ * closed form ∫ l_c k0 (e^(-y/l_c) - 1) dy. */
+static void max_latching_dist_clips_y0(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.max_latching_dist=0.001"};
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_OK);
+    assert_close(f.lamsa.value[LSA_Y0], -0.001, 1e-15, "y0");
+    const double lc = 0.010, k0 = 2000, y0 = -0.001;
+    double E = lc * k0 * (lc * (exp(-y0 / lc) - 1) + y0); /* ∫_{y0}^0 */
+    assert_close(f.lamsa.value[LSA_E_SPRING], E, 1e-12, "E_spring");
+    fixture_close(&f);
+}
+
+/* Painlevé: den = m_L(1 + μ s) + m s (s - μ) ≤ 0 at x = 0 (spec §3). */
+static void friction_jam_at_start(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.runway=-1.9e-4", "latch.mu=5", "load.mass=1"};
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 3, &f), LAMSA_STATUS_FRICTION_JAM);
+    fixture_close(&f);
+}
+
+/* A fast latch (v0² ≥ F_sp(y0) R / m_eff) unlatches instantaneously. */
+static void instantaneous_unlatching(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.v0=5"};
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_OK);
+    assert_true(f.lamsa.value[LSA_T_L] == 0.0);
+    /* from rest at y0: all stored energy into m_eff */
+    double m = f.lamsa.effective_mass;
+    assert_close(0.5 * m * f.lamsa.ydot_takeoff * f.lamsa.ydot_takeoff,
+                 f.lamsa.value[LSA_E_SPRING], 1e-8, "energy");
+    fixture_close(&f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(energy_balance_frictionless),
+        cmocka_unit_test(energy_balance_with_latch_velocity),
+        cmocka_unit_test(friction_dissipates),
+        cmocka_unit_test(loading_motor_dynamics_do_not_matter),
+        cmocka_unit_test(constant_force_direct_actuation),
+        cmocka_unit_test(latch_stuck_by_friction),
+        cmocka_unit_test(loading_failed_below_min_latching_dist),
+        cmocka_unit_test(loading_failed_latch_too_steep),
+        cmocka_unit_test(max_latching_dist_clips_y0),
+        cmocka_unit_test(friction_jam_at_start),
+        cmocka_unit_test(instantaneous_unlatching),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

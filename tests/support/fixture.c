@@ -1,0 +1,73 @@
+/* fixture.c — see fixture.h. */
+#include "fixture.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static const char *env_path(const char *var, const char *relative)
+{
+    static char buf[4096];
+    const char *root = getenv(var);
+    if (!root) fail_msg("%s is not set (run the tests through meson test)", var);
+    snprintf(buf, sizeof buf, "%s/%s", root, relative);
+    return buf;
+}
+
+const char *source_path(const char *relative) { return env_path("LAMSA_SOURCE_ROOT", relative); }
+const char *shared_path(const char *relative) { return env_path("LAMSA_SHARED", relative); }
+
+static void fail_with_diag(const lsa_diag *d, const char *what)
+{
+    for (size_t i = 0; i < d->count; i++) print_error("%s\n", d->messages[i]);
+    fail_msg("%s failed", what);
+}
+
+void fixture_open(fixture *f, const char *model, const char *const *sets, size_t nsets)
+{
+    memset(f, 0, sizeof *f);
+    lsa_diag_init(&f->diag);
+    const char *dirs[1] = {getenv("LAMSA_PLUGIN_PATH")};
+    f->registry = lsa_registry_open(dirs, 1, &f->diag);
+    assert_non_null(f->registry);
+    if (f->diag.errors) fail_with_diag(&f->diag, "opening the plugin registry");
+    char path[4096];
+    snprintf(path, sizeof path, "%s", source_path(model));
+    if (lsa_model_load(path, f->registry, sets, nsets, &f->model, &f->diag) != 0)
+        fail_with_diag(&f->diag, "loading the model");
+    if (lsa_system_create(&f->system, &f->model, &f->diag) != 0)
+        fail_with_diag(&f->diag, "creating the system");
+    f->workspace = lsa_workspace_new();
+    assert_non_null(f->workspace);
+}
+
+void fixture_run(fixture *f)
+{
+    assert_int_equal(lsa_simulate_lamsa(&f->system, &f->model.solver, f->workspace,
+                                        &f->lamsa, NULL), 0);
+    assert_int_equal(lsa_simulate_direct(&f->system, &f->model.solver, f->workspace,
+                                         &f->direct, NULL), 0);
+}
+
+void fixture_close(fixture *f)
+{
+    lsa_workspace_free(f->workspace);
+    lsa_system_destroy(&f->system);
+    lsa_model_free(&f->model);
+    lsa_registry_close(f->registry);
+    lsa_diag_free(&f->diag);
+}
+
+void assert_close(double a, double b, double rel, const char *what)
+{
+    double err = fabs(a - b);
+    if (!(err <= rel * fabs(b)))
+        fail_msg("%s: got %.17g, expected %.17g (relative error %.3g > %.3g)", what, a, b,
+                 err / fabs(b), rel);
+}
