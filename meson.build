@@ -45,3 +45,9 @@ install_data('docs/plugin-abi.md', 'docs/model-format.md',
   install_dir : get_option('datadir') / 'doc' / 'lamsa')
 install_data('models/cook2022-table-a1.yaml',
   install_dir : get_option('datadir') / 'lamsa' / 'models')
+
+# `meson test --setup valgrind`: every test under memcheck, leaks are errors.
+add_test_setup('valgrind',
+  exe_wrapper : ['valgrind', '--error-exitcode=99', '--leak-check=full',
+                 '--errors-for-leak-kinds=definite', '--quiet'],
+  timeout_multiplier : 20)

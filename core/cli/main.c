@@ -187,7 +187,8 @@ static int run_model(const cli *c)
     int rc = EXIT_BAD_INPUT;
     lsa_result lamsa = {0}, direct = {0};
     run_outputs out = {0};
-    if (reg && lsa_model_load(c->model_path, reg, c->sets, c->nsets, &model, &d) == 0) {
+    if (reg && d.errors == 0 &&
+        lsa_model_load(c->model_path, reg, c->sets, c->nsets, &model, &d) == 0) {
         if (open_outputs(c->output_dir, &out) == 0)
             rc = simulate_both(&model, &d, &out, &lamsa, &direct);
         else

@@ -174,7 +174,7 @@ static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
         if (!c) break;
         const char *problem = descriptor_problem(c);
         if (problem) {
-            lsa_diag_error(diag, (lsa_pos){path, 0, 0},
+            lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
                            "plugin rejected: component %u ('%s', ABI %u.%u, "
                            "struct_size %u): %s (host ABI %u.%u)",
                            i, c->abi_major == LAMSA_ABI_MAJOR && c->name ? c->name : "?",
@@ -206,12 +206,12 @@ static void load_file(lsa_registry *r, const char *path, lsa_diag *diag)
 {
     void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
-        lsa_diag_error(diag, (lsa_pos){path, 0, 0}, "cannot load plugin: %s", dlerror());
+        lsa_diag_warning(diag, (lsa_pos){path, 0, 0}, "cannot load plugin: %s", dlerror());
         return;
     }
     void *sym = dlsym(handle, LAMSA_PLUGIN_ENTRY_NAME);
     if (!sym) {
-        lsa_diag_error(diag, (lsa_pos){path, 0, 0},
+        lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
                        "not a lamsa plugin: no exported symbol '%s'",
                        LAMSA_PLUGIN_ENTRY_NAME);
         dlclose(handle);

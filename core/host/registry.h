@@ -3,9 +3,10 @@
  * Searches directories in order (--plugin-path, then LAMSA_PLUGIN_PATH,
  * then the built-in plugin directory), dlopens every "*.so" with
  * RTLD_NOW | RTLD_LOCAL, validates each descriptor, and indexes the
- * components by name.  A broken plugin is reported (naming its file and the
- * problem) and skipped; two components with one name are an error naming
- * both files. */
+ * components by name.  A broken plugin is reported as a warning (naming
+ * its file and the problem) and skipped, so the others stay usable; two
+ * components with one name are an error naming both files (which one a
+ * model means would be ambiguous). */
 #ifndef LSA_REGISTRY_H
 #define LSA_REGISTRY_H
 
@@ -18,7 +19,7 @@ typedef struct lsa_registry lsa_registry;
 
 /* Loads every plugin found in `dirs` (each may itself be a ':'-separated
  * list; NULL entries are skipped).  Never returns NULL except on memory
- * exhaustion; problems go to `diag` as errors. */
+ * exhaustion; problems go to `diag`. */
 lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs,
                                 lsa_diag *diag);
 void lsa_registry_close(lsa_registry *r);

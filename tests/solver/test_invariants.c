@@ -187,6 +187,57 @@ static void instantaneous_unlatching(void **state)
     fixture_close(&f);
 }
 
+/* Reusing a workspace (integrator memory) gives bit-identical results, so
+ * numbers never depend on what ran before (sweeps, -o's second pass). */
+static void workspace_reuse_is_exact(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open(&f, TABLE_A1, NULL, 0);
+    fixture_run(&f);
+    lsa_result lamsa = f.lamsa, direct = f.direct;
+    fixture_run(&f); /* again, same workspace, in the same order */
+    lsa_result again_direct;
+    assert_int_equal(lsa_simulate_direct(&f.system, &f.model.solver, f.workspace,
+                                         &again_direct, NULL), 0); /* direct after direct */
+    for (int m = 0; m < LSA_METRIC_COUNT; m++) {
+        if (lsa_result_has(&lamsa, (lsa_metric)m))
+            assert_true(f.lamsa.value[m] == lamsa.value[m]);
+        if (lsa_result_has(&direct, (lsa_metric)m)) {
+            assert_true(f.direct.value[m] == direct.value[m]);
+            assert_true(again_direct.value[m] == direct.value[m]);
+        }
+    }
+    fixture_close(&f);
+}
+
+static int ignore_row(const lsa_sample *row, void *ctx)
+{
+    (void)row;
+    (*(int *)ctx)++;
+    return 0;
+}
+
+/* Asking for time-series rows does not change a single metric. */
+static void series_do_not_change_results(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open(&f, TABLE_A1, NULL, 0);
+    fixture_run(&f);
+    int rows = 0;
+    lsa_series series = {50, ignore_row, &rows};
+    lsa_result lamsa, direct;
+    assert_int_equal(lsa_simulate_lamsa(&f.system, &f.model.solver, f.workspace, &lamsa, &series), 0);
+    assert_int_equal(lsa_simulate_direct(&f.system, &f.model.solver, f.workspace, &direct, &series), 0);
+    assert_int_equal(rows, 3 * 50); /* two LaMSA phases and direct actuation */
+    for (int m = 0; m < LSA_METRIC_COUNT; m++) {
+        if (lsa_result_has(&lamsa, (lsa_metric)m)) assert_true(f.lamsa.value[m] == lamsa.value[m]);
+        if (lsa_result_has(&direct, (lsa_metric)m)) assert_true(f.direct.value[m] == direct.value[m]);
+    }
+    fixture_close(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -201,6 +252,8 @@ int main(void)
         cmocka_unit_test(max_latching_dist_clips_y0),
         cmocka_unit_test(friction_jam_at_start),
         cmocka_unit_test(instantaneous_unlatching),
+        cmocka_unit_test(workspace_reuse_is_exact),
+        cmocka_unit_test(series_do_not_change_results),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

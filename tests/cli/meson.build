@@ -1,0 +1,8 @@
+python = find_program('python3')
+test('cli', python,
+  args : [files('test_cli.py'), lamsa_exe, meson.project_source_root(), bad_model_dir,
+          broken_plugin_dir],
+  env : test_env,
+  depends : [plugin_modules, broken_plugin_modules],
+  suite : 'cli',
+  timeout : 300)
