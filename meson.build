@@ -41,6 +41,17 @@ subdir('tests')
 subdir('bench')
 
 install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', subdir : 'lamsa')
+
+# For third-party plugins: `pkg-config --cflags lamsa-plugin` and
+# `pkg-config --variable=plugindir lamsa-plugin` (header-only: a plugin
+# links nothing of lamsa).
+pkg = import('pkgconfig')
+pkg.generate(
+  name : 'lamsa-plugin',
+  filebase : 'lamsa-plugin',
+  description : 'Build lamsa component plugins (ABI ' + '1.0' + ')',
+  subdirs : [],
+  variables : ['plugindir=${libdir}/' + plugin_subdir])
 install_data('docs/plugin-abi.md', 'docs/model-format.md',
   install_dir : get_option('datadir') / 'doc' / 'lamsa')
 install_data('models/cook2022-table-a1.yaml',

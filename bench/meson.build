@@ -1,1 +1,40 @@
+# Benchmark of one simulation (bench/README.md).  Not a test: run it with
+#   meson test --benchmark -C BUILD        (or BUILD/bench/bench_simulate)
 
+# The five built-in components, compiled a second time as static libraries
+# from the same sources (builtin_plugins, plugins/meson.build) with the same
+# flags, their entry symbols renamed so they can share one program.
+bench_static_plugins = ['hill_muscle', 'linear_motor', 'exponential_spring',
+                        'rounded_latch', 'point_mass']
+bench_static_libs = []
+foreach name : bench_static_plugins
+  bench_static_libs += static_library('bench_' + name, builtin_plugins[name],
+    include_directories : [inc, include_directories('../plugins/common')],
+    c_args : ['-DLAMSA_PLUGIN_ENTRY=bench_entry_' + name],
+    dependencies : m_dep,
+    gnu_symbol_visibility : 'hidden',
+    install : false)
+endforeach
+
+bench_model = meson.project_source_root() / 'models' / 'cook2022-table-a1.yaml'
+
+bench_simulate = executable('bench_simulate', 'bench_simulate.c',
+  dependencies : liblamsa_dep,
+  link_with : bench_static_libs,
+  c_args : [
+    '-DLAMSA_BENCH_MODEL="' + bench_model + '"',
+    '-DLAMSA_BENCH_PLUGIN_DIR="' + plugin_build_dir + '"',
+    '-DLAMSA_BENCH_BUILDTYPE="' + get_option('buildtype') + '"',
+  ],
+  install : false)
+
+bench_env = environment()
+bench_env.set('LAMSA_PLUGIN_PATH', plugin_build_dir)
+bench_env.set('LAMSA_BUILTIN_PLUGIN_DIR', '')
+
+benchmark('simulate', bench_simulate,
+  args : ['--model', bench_model],
+  env : bench_env,
+  depends : plugin_modules,
+  timeout : 600,
+  verbose : true)
