@@ -43,7 +43,7 @@ static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
     if (lsa_run_phase(it, &ph, s->rtol, s->atol, &tr, series ? &ps : NULL, &end) != 0)
         return -1;
     if (end.reason != 0 && end.reason != LSA_END_PREDICATE) {
-        lsa_result_phase_failure(r, it, &end, "direct actuation", fm.nan_source);
+        lsa_result_phase_failure(r, sys, it, &end, "direct actuation", fm.nan_source);
         return 0;
     }
     lsa_result_takeoff(r, sys, &end);

@@ -105,7 +105,7 @@ static double first_push(start_probe *p, double lo, double hi)
     return hi;
 }
 
-/* Candidate times: the unlatching motor's and spring's breakpoints. */
+/* The unlatching motor's and spring's breakpoints, in increasing order. */
 static size_t start_candidates(const lsa_system *sys, double *t)
 {
     size_t n = 0;
@@ -190,7 +190,7 @@ static int spring_actuation(lsa_run *run, double t_L, const lsa_sample *at_unlat
     if (run_phase(run, &ph, phase_series(run, &ps, t_L, run->spans->t_to), &end) != 0)
         return -1;
     if (end.reason != 0 && end.reason != LSA_END_PREDICATE) {
-        lsa_result_phase_failure(run->result, run->it, &end, "spring actuation", fm.nan_source);
+        lsa_result_phase_failure(run->result, run->sys, run->it, &end, "spring actuation", fm.nan_source);
         return 0;
     }
     lsa_result_takeoff(run->result, sys, &end);
@@ -214,6 +214,9 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
     lsa_phase ph;
     lsa_unlatching_phase(&run->contact, &ph, t_start, run->u);
     ph.t_max = INFINITY;
+    double breakpoints[2 * LSA_MAX_BREAKPOINTS];
+    ph.nbreakpoints = start_candidates(run->sys, breakpoints);
+    ph.breakpoints = breakpoints;
     lsa_phase_series ps;
     lsa_phase_end end;
     if (run_phase(run, &ph, phase_series(run, &ps, t_start, run->spans->t_L), &end) != 0)
@@ -234,7 +237,7 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
                           end.t, end.u[LSA_U_X]);
         return 0;
     default:
-        lsa_result_phase_failure(run->result, run->it, &end, "unlatching",
+        lsa_result_phase_failure(run->result, run->sys, run->it, &end, "unlatching",
                                  run->contact.nan_source);
         return 0;
     }

@@ -39,15 +39,20 @@ static double loading_bound(const lsa_system *sys)
 }
 
 /* Scans |y| on a log grid up to `bound`; returns 1 with a bracket on the
- * first sign change, 0 if none, -1 if the motor cannot load at all. */
+ * first sign change, 0 if none, -1 if the motor cannot load at all, -2 if a
+ * component returned NaN (at *y_hi). */
 static int bracket_root(const lsa_system *sys, double bound, double *y_lo, double *y_hi)
 {
     double prev_y = -bound * pow(10.0, -GRID_DECADES);
     double prev_f = load_balance(prev_y, (void *)(uintptr_t)sys);
+    *y_hi = prev_y;
+    if (isnan(prev_f)) return -2;
     if (!(prev_f > 0)) return -1;
     for (int i = 1; i <= GRID_POINTS; i++) {
         double y = -bound * pow(10.0, -GRID_DECADES * (1.0 - (double)i / GRID_POINTS));
         double f = load_balance(y, (void *)(uintptr_t)sys);
+        *y_hi = y;
+        if (isnan(f)) return -2;
         if (!(f > 0)) {
             *y_lo = prev_y;
             *y_hi = y;
@@ -103,6 +108,13 @@ static int find_y0(const lsa_system *sys, lsa_loaded *out)
     double search = isfinite(bound) ? bound : UNBOUNDED_SEARCH;
     double y_lo, y_hi;
     int found = bracket_root(sys, search, &y_lo, &y_hi);
+    if (found == -2) {
+        out->status = LAMSA_STATUS_SOLVER_FAILED;
+        snprintf(out->reason, sizeof out->reason,
+                 "loading: the loading motor (%s) or spring (%s) returned NaN at y = %.9g m",
+                 lsa_loading_motor(sys)->desc->name, sys->part[LSA_ROLE_SPRING].desc->name, y_hi);
+        return -1;
+    }
     if (found < 0) {
         fail(out, "the loading motor cannot load the spring (y0 = 0)");
         return -1;

@@ -57,15 +57,29 @@ static const char *end_reason_text(int reason)
     }
 }
 
-void lsa_result_phase_failure(lsa_result *r, const lsa_integrator *it,
+/* "spring (exponential_spring)" for the role named `role`. */
+static const char *component_label(const lsa_system *sys, const char *role, char *buf,
+                                   size_t n)
+{
+    for (int k = 0; k < LSA_ROLE_COUNT; k++)
+        if (strcmp(lsa_role_name((lsa_role)k), role) == 0) {
+            snprintf(buf, n, "%s (%s)", role, sys->part[k].desc->name);
+            return buf;
+        }
+    return role;
+}
+
+void lsa_result_phase_failure(lsa_result *r, const lsa_system *sys, const lsa_integrator *it,
                               const lsa_phase_end *end, const char *phase,
                               const char *nan_source)
 {
     const char *detail = end->reason == LSA_END_FAILED ? lsa_integrator_error(it) : "";
+    char label[160];
     if (nan_source)
         lsa_result_status(r, LAMSA_STATUS_SOLVER_FAILED,
-                          "%s: %s at t = %.9g s: %s returned a non-finite value %s", phase,
-                          end_reason_text(end->reason), end->t, nan_source, detail);
+                          "%s: %s at t = %.9g s: %s returned a non-finite value; %s", phase,
+                          end_reason_text(end->reason), end->t,
+                          component_label(sys, nan_source, label, sizeof label), detail);
     else
         lsa_result_status(r, LAMSA_STATUS_SOLVER_FAILED, "%s: %s at t = %.9g s %s", phase,
                           end_reason_text(end->reason), end->t, detail);

@@ -15,7 +15,7 @@ void lsa_result_extrema(lsa_result *r, const lsa_tracker *tr, int with_f_um);
 /* Take-off at the end of a phase: t_to, v_to (end mass), raw ẏ. */
 void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_end *end);
 /* solver_failed from a phase end that is not a take-off. */
-void lsa_result_phase_failure(lsa_result *r, const lsa_integrator *it,
+void lsa_result_phase_failure(lsa_result *r, const lsa_system *sys, const lsa_integrator *it,
                               const lsa_phase_end *end, const char *phase,
                               const char *nan_source);
 /* End-mass displacement of spring coordinate y. */

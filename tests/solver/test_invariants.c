@@ -238,6 +238,20 @@ static void series_do_not_change_results(void **state)
     fixture_close(&f);
 }
 
+/* A component that returns NaN mid-run: a status naming it, no NaN metric. */
+static void faulty_component_is_a_status(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open(&f, "tests/solver/models/faulty-spring.yaml", NULL, 0);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_SOLVER_FAILED);
+    assert_non_null(strstr(f.lamsa.reason, "spring (faulty_spring) returned a non-finite value"));
+    assert_false(lsa_result_has(&f.lamsa, LSA_V_MAX));
+    assert_int_equal(f.direct.status, LAMSA_STATUS_OK); /* the spring plays no part */
+    fixture_close(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -254,6 +268,7 @@ int main(void)
         cmocka_unit_test(instantaneous_unlatching),
         cmocka_unit_test(workspace_reuse_is_exact),
         cmocka_unit_test(series_do_not_change_results),
+        cmocka_unit_test(faulty_component_is_a_status),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -33,7 +33,7 @@ void fixture_open(fixture *f, const char *model, const char *const *sets, size_t
 {
     memset(f, 0, sizeof *f);
     lsa_diag_init(&f->diag);
-    const char *dirs[1] = {getenv("LAMSA_PLUGIN_PATH")};
+    const char *dirs[1] = {getenv("LAMSA_PLUGIN_PATH")}; /* may be a ':' list */
     f->registry = lsa_registry_open(dirs, 1, &f->diag);
     assert_non_null(f->registry);
     if (f->diag.errors) fail_with_diag(&f->diag, "opening the plugin registry");

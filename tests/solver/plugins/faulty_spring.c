@@ -1,0 +1,61 @@
+/* faulty_spring.c — a test plugin: a linear spring (F = -k y) that, while
+ * the system moves (t finite), returns NaN once the load has risen above
+ * fail_above, the way a broken third-party plugin might.  The host must turn this into a solver_failed
+ * status naming the spring, never a crash or NaN metrics. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "lamsa/plugin.h"
+
+struct lamsa_instance {
+    double k;
+};
+
+static const lamsa_param params[] = {
+    {"k", "N/m", 2000.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "stiffness"},
+    {"fail_above", "m", -0.001, -INFINITY, 0.0, 0, "NaN for y above this"},
+};
+
+typedef struct faulty {
+    struct lamsa_instance base;
+    double fail_above;
+} faulty;
+
+static lamsa_instance *create(const lamsa_host *host, const double *values)
+{
+    (void)host;
+    faulty *f = malloc(sizeof *f);
+    if (!f) return NULL;
+    f->base.k = values[0];
+    f->fail_above = values[1];
+    return &f->base;
+}
+
+static void destroy(lamsa_instance *self) { free(self); }
+
+static double force(const lamsa_instance *self, double t, double y, double ydot,
+                    const double *state)
+{
+    (void)ydot, (void)state;
+    const faulty *f = (const faulty *)(const void *)self;
+    return isfinite(t) && y > f->fail_above ? NAN : -self->k * y;
+}
+
+static double mass(const lamsa_instance *self) { (void)self; return 0.0; }
+static double range(const lamsa_instance *self) { (void)self; return INFINITY; }
+
+static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), force, mass, range};
+
+static const lamsa_component descriptor = {
+    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,
+    .struct_size = sizeof(lamsa_component), .kind = LAMSA_KIND_SPRING,
+    .name = "faulty_spring", .version = "1.0.0", .summary = "test: NaN mid-stroke",
+    .citation = "lamsa test suite",
+    .params = params, .param_count = 2, .param_size = sizeof(lamsa_param),
+    .create = create, .destroy = destroy, .spring = &spring,
+};
+
+LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
+{
+    return index == 0 ? &descriptor : NULL;
+}
