@@ -20,21 +20,40 @@ liblamsa_sources = files(
   'output/csv.c',
 ) + model_sources
 
-liblamsa = shared_library('lamsa', liblamsa_sources,
+core_args = [
+  '-DLAMSA_PLUGIN_INSTALL_DIR="' + plugin_install_dir + '"',
+  '-DLAMSA_PLUGIN_BUILD_DIR="' + plugin_build_dir + '"',
+  '-DLAMSA_BUILD_CORE_DIR="' + meson.current_build_dir() + '"',
+  '-DLAMSA_VERSION="' + meson.project_version() + '"',
+]
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep]
+
+# The core as a static library: the CLI, tests and benchmark use its
+# internal interfaces; the installed shared liblamsa exports only the
+# public API of <lamsa/lamsa.h> (everything else hidden).
+lamsa_core = static_library('lamsa_core', liblamsa_sources,
   include_directories : core_inc,
-  dependencies : [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep],
-  c_args : [
-    '-DLAMSA_PLUGIN_INSTALL_DIR="' + plugin_install_dir + '"',
-    '-DLAMSA_PLUGIN_BUILD_DIR="' + plugin_build_dir + '"',
-    '-DLAMSA_BUILD_CORE_DIR="' + meson.current_build_dir() + '"',
-    '-DLAMSA_VERSION="' + meson.project_version() + '"',
-  ],
+  dependencies : core_deps,
+  c_args : core_args,
+  pic : true,
+  gnu_symbol_visibility : 'hidden')
+
+liblamsa = shared_library('lamsa', 'api.c',
+  include_directories : core_inc,
+  link_whole : lamsa_core,
+  dependencies : core_deps,
+  c_args : core_args,
+  gnu_symbol_visibility : 'hidden',
   version : meson.project_version(),
   install : true)
 
-liblamsa_dep = declare_dependency(link_with : liblamsa,
+liblamsa_dep = declare_dependency(link_with : lamsa_core,
   include_directories : core_inc,
-  dependencies : [m_dep, gsl_dep, sundials_dep])
+  dependencies : core_deps)
+
+# Users of the public API (tests/api) link the shared library.
+liblamsa_public_dep = declare_dependency(link_with : liblamsa,
+  include_directories : inc)
 
 lamsa_exe = executable('lamsa', 'cli/main.c',
   dependencies : liblamsa_dep,

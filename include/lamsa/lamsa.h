@@ -1,5 +1,75 @@
-/* lamsa/lamsa.h — public API of liblamsa (placeholder; filled in by the core). */
+/*
+ * lamsa/lamsa.h — the public C API of liblamsa: load a model file, run the
+ * LaMSA system and its direct-actuation comparison, read metrics.
+ *
+ * Handles are opaque.  A context holds the plugin registry and the
+ * messages (errors, warnings) of everything done through it; a simulation
+ * is one model with its plugin instances.  A simulation belongs to one
+ * thread at a time; separate simulations (even of one context) may run on
+ * separate threads concurrently, but the context's messages must then be
+ * read only after they are done.
+ *
+ * Statuses are those of <lamsa/plugin.h> (lamsa_status); metric names are
+ * those of the model specification §7 ("t_to", "v_max", ...).
+ */
 #ifndef LAMSA_LAMSA_H
 #define LAMSA_LAMSA_H
+
+#include <stddef.h>
+
 #include "lamsa/plugin.h"
+
+#ifdef __cplusplus
+extern "C" {
 #endif
+
+/* "MAJOR.MINOR.PATCH" of the library. */
+const char *lamsa_version(void);
+
+typedef struct lamsa_context lamsa_context;
+typedef struct lamsa_simulation lamsa_simulation;
+
+/* Which of the two systems of a model. */
+typedef enum lamsa_system_kind {
+    LAMSA_SYSTEM_LAMSA = 0,  /* loading, unlatching, spring actuation */
+    LAMSA_SYSTEM_DIRECT = 1  /* the loading motor drives the load      */
+} lamsa_system_kind;
+
+/* Opens the plugin registry: `plugin_path` (':'-separated, may be NULL),
+ * then $LAMSA_PLUGIN_PATH, then the installed plugin directory.  NULL only
+ * when out of memory; plugin problems become messages. */
+lamsa_context *lamsa_context_new(const char *plugin_path);
+void lamsa_context_free(lamsa_context *ctx);
+
+/* Messages so far ("FILE:LINE:COL: error: ...").  Valid until the next
+ * call that takes the context. */
+size_t lamsa_message_count(const lamsa_context *ctx);
+const char *lamsa_message(const lamsa_context *ctx, size_t index);
+
+/* Loads and instantiates a model file with overrides ("latch.mu=0.1").
+ * NULL on bad input; the reasons are messages of ctx. */
+lamsa_simulation *lamsa_simulation_load(lamsa_context *ctx, const char *model_path,
+                                        const char *const *sets, size_t nsets);
+void lamsa_simulation_free(lamsa_simulation *sim);
+
+/* Runs one system.  Returns 0 with *status set (any physical status is a
+ * result), -1 on an error (a message says why). */
+int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
+                         lamsa_status *status);
+
+/* After a run: the value of metric `name` for that system.  Returns 0, or
+ * -1 if the metric is unknown or does not exist for the run's status. */
+int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
+                            const char *name, double *value);
+
+/* After a run: why its status is not ok ("" if it is). */
+const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which);
+
+/* Name of a status ("ok", "latch_stuck", ...). */
+const char *lamsa_status_name(lamsa_status status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LAMSA_LAMSA_H */

@@ -1,0 +1,86 @@
+/* test_api.c — the public API of <lamsa/lamsa.h>, used as a library user
+ * would (only the public header, the shared liblamsa), checked against
+ * ../shared/reference/table-a1.csv (10 g, fv+act row). */
+#include <lamsa/lamsa.h>
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static const char *model_path(void)
+{
+    static char buf[4096];
+    snprintf(buf, sizeof buf, "%s/models/cook2022-table-a1.yaml", getenv("LAMSA_SOURCE_ROOT"));
+    return buf;
+}
+
+static void runs_the_default_model(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    assert_non_null(ctx);
+    lamsa_simulation *sim = lamsa_simulation_load(ctx, model_path(), NULL, 0);
+    assert_non_null(sim);
+    lamsa_status s = LAMSA_STATUS_ERROR;
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_int_equal(s, LAMSA_STATUS_OK);
+    assert_string_equal(lamsa_status_name(s), "ok");
+    double v = 0;
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_LAMSA, "v_to", &v), 0);
+    assert_true(fabs(v - 0.9245073681887327) < 1e-6 * 0.9245073681887327); /* reference */
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s), 0);
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, "P_max", &v), 0);
+    assert_true(fabs(v - 3.8244334461002434) < 1e-6 * 3.8244334461002434); /* reference */
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, "W_um", &v), -1);
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, "nonsense", &v), -1);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+static void overrides_and_statuses(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    const char *sets[] = {"latch.mu=0.1"};
+    lamsa_simulation *sim = lamsa_simulation_load(ctx, model_path(), sets, 1);
+    assert_non_null(sim);
+    lamsa_status s;
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_int_equal(s, LAMSA_STATUS_LATCH_STUCK);
+    double v;
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_LAMSA, "t_to", &v), -1);
+    assert_true(strlen(lamsa_simulation_reason(sim, LAMSA_SYSTEM_LAMSA)) > 0);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+static void bad_input_gives_messages(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    const char *sets[] = {"latch.radus=1"};
+    assert_null(lamsa_simulation_load(ctx, model_path(), sets, 1));
+    assert_true(lamsa_message_count(ctx) >= 1);
+    int found = 0;
+    for (size_t i = 0; i < lamsa_message_count(ctx); i++)
+        found |= strstr(lamsa_message(ctx, i), "did you mean 'radius'") != NULL;
+    assert_true(found);
+    assert_null(lamsa_simulation_load(ctx, "/nonexistent.yaml", NULL, 0));
+    lamsa_context_free(ctx);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(runs_the_default_model),
+        cmocka_unit_test(overrides_and_statuses),
+        cmocka_unit_test(bad_input_gives_messages),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
