@@ -91,23 +91,16 @@ static const lamsa_spring_api spring_api = {
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component),
+    LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_SPRING,
     .name = "exponential_spring",
     .version = "1.0.0",
     .summary = "Spring stiffening exponentially, saturating at F_max",
     .citation = "Monroy et al. 2017",
-    .params = params,
-    .param_count = P_COUNT,
-    .param_size = sizeof(lamsa_param),
+    LAMSA_PARAM_TABLE(params),
     .create = create,
     .destroy = destroy,
     .spring = &spring_api,
 };
 
-LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
-{
-    return index == 0 ? &descriptor : NULL;
-}
+LAMSA_PLUGIN_SINGLE(descriptor)

@@ -145,25 +145,18 @@ static const lamsa_motor_api motor_api = {
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component),
+    LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_MOTOR,
     .name = "hill_muscle",
     .version = "1.0.0",
     .summary = "Hill-type muscle with force-length, force-velocity, activation",
     .citation = "Rosario et al. 2016; Cook et al. 2022 Integr. Org. Biol. "
                 "4:obac032, Appendix A",
-    .params = params,
-    .param_count = P_COUNT,
-    .param_size = sizeof(lamsa_param),
+    LAMSA_PARAM_TABLE(params),
     .create = create,
     .destroy = destroy,
     .breakpoints = breakpoints,
     .motor = &motor_api,
 };
 
-LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
-{
-    return index == 0 ? &descriptor : NULL;
-}
+LAMSA_PLUGIN_SINGLE(descriptor)

@@ -88,23 +88,16 @@ static const lamsa_motor_api motor_api = {
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component),
+    LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_MOTOR,
     .name = "linear_motor",
     .version = "1.0.0",
     .summary = "Motor with a linear force-velocity relation over a fixed range",
     .citation = "Ilton et al. 2018",
-    .params = params,
-    .param_count = P_COUNT,
-    .param_size = sizeof(lamsa_param),
+    LAMSA_PARAM_TABLE(params),
     .create = create,
     .destroy = destroy,
     .motor = &motor_api,
 };
 
-LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
-{
-    return index == 0 ? &descriptor : NULL;
-}
+LAMSA_PLUGIN_SINGLE(descriptor)

@@ -71,23 +71,16 @@ static const lamsa_load_api load_api = {
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component),
+    LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_LOAD,
     .name = "point_mass",
     .version = "1.0.0",
     .summary = "End mass on a lever of given EMA, small angles",
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Appendix B",
-    .params = params,
-    .param_count = P_COUNT,
-    .param_size = sizeof(lamsa_param),
+    LAMSA_PARAM_TABLE(params),
     .create = create,
     .destroy = destroy,
     .load = &load_api,
 };
 
-LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
-{
-    return index == 0 ? &descriptor : NULL;
-}
+LAMSA_PLUGIN_SINGLE(descriptor)

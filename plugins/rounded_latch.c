@@ -102,23 +102,16 @@ static const lamsa_latch_api latch_api = {
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component),
+    LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_LATCH,
     .name = "rounded_latch",
     .version = "1.0.0",
     .summary = "Latch with a circular edge of radius R",
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Table A1",
-    .params = params,
-    .param_count = P_COUNT,
-    .param_size = sizeof(lamsa_param),
+    LAMSA_PARAM_TABLE(params),
     .create = create,
     .destroy = destroy,
     .latch = &latch_api,
 };
 
-LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
-{
-    return index == 0 ? &descriptor : NULL;
-}
+LAMSA_PLUGIN_SINGLE(descriptor)

@@ -319,6 +319,28 @@ typedef const lamsa_component *(*lamsa_plugin_entry_fn)(uint32_t index);
  *   { return index == 0 ? &my_component : NULL; }                        */
 LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index);
 
+/* ------------------------------------------------------------------ */
+/* Conveniences for writing a descriptor (optional)                      */
+/* ------------------------------------------------------------------ */
+
+/* The versioned head of a descriptor initialiser:
+ *   static const lamsa_component c = { LAMSA_COMPONENT_HEAD, .kind = ... }; */
+#define LAMSA_COMPONENT_HEAD                                                   \
+    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,                \
+    .struct_size = sizeof(lamsa_component)
+
+/* The parameter fields of a descriptor from a static array. */
+#define LAMSA_PARAM_TABLE(table)                                               \
+    .params = (table), .param_count = (uint32_t)(sizeof(table) / sizeof((table)[0])), \
+    .param_size = sizeof(lamsa_param)
+
+/* The entry point of a plugin file with one component. */
+#define LAMSA_PLUGIN_SINGLE(component)                                         \
+    LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)     \
+    {                                                                          \
+        return index == 0 ? &(component) : NULL;                               \
+    }
+
 #ifdef __cplusplus
 }
 #endif
