@@ -22,6 +22,7 @@ void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
         write_cell(f, direct, (lsa_metric)m);
         fputc('\n', f);
     }
+    fprintf(f, "%-10s %-6s  %16ld  %16ld\n", "evals", "", lamsa->rhs_evals, direct->rhs_evals);
     if (lamsa->status != LAMSA_STATUS_OK) fprintf(f, "\nLaMSA: %s\n", lamsa->reason);
     if (direct->status != LAMSA_STATUS_OK) fprintf(f, "direct: %s\n", direct->reason);
 }

@@ -50,24 +50,23 @@ static double load_acceleration(lsa_free_motion *c, double t, const double *u, d
     return (*F + lsa_load_geometric_force(c->sys, y, ydot)) / mass;
 }
 
-static int free_rhs(double t, const double *u, double *dudt, void *ctx)
+/* du/dt at (t, u) given ÿ = a. */
+static void free_rates(const lsa_free_motion *c, double t, const double *u, double a,
+                       double *dudt)
 {
-    lsa_free_motion *c = ctx;
-    double F, a = load_acceleration(c, t, u, &F);
-    if (!isfinite(a)) return 1;
     dudt[LSA_U_Y] = u[LSA_U_YDOT];
     dudt[LSA_U_YDOT] = a;
     if (c->element->nstates)
         c->element->desc->state_derivative(c->element->self, t, u[LSA_U_Y], u[LSA_U_YDOT],
                                            element_states(c, u), dudt + LSA_U_FREE_STATES);
-    return 0;
 }
 
-/* Take-off: the element's force reaches 0 (spec §4, §5). */
-static int free_events(double t, const double *u, double *g, void *ctx)
+static int free_rhs(double t, const double *u, double *dudt, void *ctx)
 {
-    g[0] = lsa_free_force(ctx, t, u);
-    if (!isfinite(g[0])) g[0] = 1.0;
+    lsa_free_motion *c = ctx;
+    double F, a = load_acceleration(c, t, u, &F);
+    if (!isfinite(a)) return 1;
+    free_rates(c, t, u, a, dudt);
     return 0;
 }
 
@@ -77,11 +76,14 @@ static int force_ended(void *ctx, double t, const double *u)
     return !(lsa_free_force(ctx, t, u) > 0);
 }
 
-static int free_observe(void *ctx, double t, const double *u, lsa_observation *o)
+static int free_observe(void *ctx, double t, const double *u, lsa_observation *o,
+                        double *dudt)
 {
     lsa_free_motion *c = ctx;
     double F, a = load_acceleration(c, t, u, &F);
+    o->event[0] = isfinite(F) ? F : 1.0; /* take-off: the force reaches 0 */
     if (!isfinite(a)) return 1;
+    if (dudt) free_rates(c, t, u, a, dudt);
     double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
     o->row = (lsa_sample){.t = t, .y = y, .ydot = ydot, .yddot = a,
                           .x = c->latch_x, .xdot = c->latch_xdot,
@@ -107,7 +109,6 @@ void lsa_free_motion_phase(lsa_free_motion *c, lsa_phase *ph, double t0, const d
      * Motor: its force may drop to 0 without changing sign (range end,
      * window edge, clipping), so the end is found by ended() (spec §5). */
     ph->nterminal = c->direct ? 0 : 1;
-    ph->terminal = free_events;
     ph->directions[0] = -1;
     ph->observe = free_observe;
     ph->ended = c->direct ? force_ended : NULL;

@@ -36,6 +36,7 @@ static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
     ph.time_scale = direct_time_scale(sys, F0);
     ph.t_max = DIRECT_HORIZON * ph.time_scale;
     ph.max_steps = s->max_steps;
+    ph.evaluations = &r->rhs_evals;
     lsa_tracker tr;
     lsa_tracker_reset(&tr);
     lsa_phase_series ps = {series, 0.0, *t_to};
@@ -57,12 +58,12 @@ int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s,
 {
     double t_to = 0.0;
     lsa_result_reset(result);
-    long evals0 = lsa_integrator_rhs_evals(w->integrator);
     int rc = run_direct(sys, s, w->integrator, result, NULL, &t_to);
     if (rc == 0 && series && result->status == LAMSA_STATUS_OK) {
+        long first_evals = result->rhs_evals;
         lsa_result_reset(result); /* second run: rows at uniform times */
         rc = run_direct(sys, s, w->integrator, result, series, &t_to);
+        result->rhs_evals += first_evals;
     }
-    result->rhs_evals = lsa_integrator_rhs_evals(w->integrator) - evals0;
     return rc;
 }

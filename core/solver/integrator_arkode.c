@@ -103,9 +103,11 @@ static int fail(lsa_integrator *it, const char *what, int flag)
 /* Create ARKODE memory for it->u, or re-initialise the existing one. */
 static int prepare_memory(lsa_integrator *it, double t0)
 {
-    if (it->mem)
+    if (it->mem) {
+        it->rhs_done += current_rhs_evals(it); /* ReInit zeroes ARKODE's counter */
         return ERKStepReInit(it->mem, rhs_adapter, t0, it->u) == ARK_SUCCESS ? 0
                : fail(it, "ReInit", -1);
+    }
     it->mem = ERKStepCreate(rhs_adapter, t0, it->u, it->sunctx);
     if (!it->mem) return fail(it, "Create", -1);
     int flag = ERKStepSetTableNum(it->mem, ARKODE_DORMAND_PRINCE_7_4_5);

@@ -166,6 +166,7 @@ static int run_phase(lsa_run *run, lsa_phase *ph, const lsa_phase_series *ps,
                      lsa_phase_end *end)
 {
     ph->max_steps = run->settings->max_steps;
+    ph->evaluations = &run->result->rhs_evals;
     if (ph->time_scale <= 0) ph->time_scale = actuation_time_scale(run);
     return lsa_run_phase(run->it, ph, run->settings->rtol, run->settings->atol,
                          &run->tracker, ps, end);
@@ -292,9 +293,7 @@ static int simulate(lsa_run *run)
     if (prepared != 0) return prepared < 0 ? -1 : 0;
     lsa_unlatching_init(&run->contact, run->sys, run->loaded.y0);
     lsa_tracker_reset(&run->tracker);
-    long evals0 = lsa_integrator_rhs_evals(run->it);
     int rc = unlatching(run);
-    r->rhs_evals = lsa_integrator_rhs_evals(run->it) - evals0;
     if (rc == 0 && r->status == LAMSA_STATUS_OK) lsa_result_extrema(r, &run->tracker, 1);
     return rc;
 }
@@ -308,8 +307,8 @@ int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
     int rc = simulate(&run);
     if (rc != 0 || !series) return rc;
     run.series = series; /* second run, same trajectory, rows at uniform times */
-    lsa_result first = *result;
+    long first_evals = result->rhs_evals;
     rc = simulate(&run);
-    result->rhs_evals += first.rhs_evals;
+    result->rhs_evals += first_evals;
     return rc;
 }

@@ -10,7 +10,7 @@
 
 #include "solver/roots.h"
 
-#define GRID_POINTS 400       /* log grid over GRID_DECADES below the bound */
+#define GRID_POINTS 120       /* log grid over GRID_DECADES below the bound */
 #define GRID_DECADES 12.0
 #define UNBOUNDED_SEARCH 1e3  /* m: search limit when every bound is ∞     */
 

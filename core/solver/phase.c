@@ -60,54 +60,46 @@ static size_t tracked_count(const lsa_phase *ph)
 }
 
 /* Observation at (t + h, u + h·f): a point on the trajectory through (t, u)
- * to first order, enough for a central difference. */
+ * to first order. */
 static int observe_shifted(const lsa_phase *ph, double t, const double *u,
                            const double *f, double h, lsa_observation *o)
 {
     double v[LSA_MAX_DIM];
     for (size_t i = 0; i < ph->dim; i++) v[i] = u[i] + h * f[i];
-    return ph->observe(ph->ctx, t + h, v, o);
+    return ph->observe(ph->ctx, t + h, v, o, NULL);
 }
 
-/* dM/dt ≈ [M(t+δ) - M(t-δ)] / 2δ along the flow; one-sided where a side is
- * outside the domain.  Only its sign changes matter: the extremum's value is
- * evaluated exactly where the root lies, so the difference error enters the
- * metric only quadratically. */
-static int flow_derivatives(driver *d, double t, const double *u, double *g)
-{
-    const lsa_phase *ph = d->ph;
-    double f[LSA_MAX_DIM];
-    if (ph->rhs(t, u, f, ph->ctx) != 0) {
-        for (size_t k = 0; k < d->ntracked; k++) g[k] = 0;
-        return 0;
-    }
-    lsa_observation plus, minus, centre;
-    int ok_plus = observe_shifted(ph, t, u, f, d->delta, &plus) == 0;
-    int ok_minus = observe_shifted(ph, t, u, f, -d->delta, &minus) == 0;
-    int ok_centre = (ok_plus && ok_minus) || ph->observe(ph->ctx, t, u, &centre) == 0;
-    for (size_t k = 0; k < d->ntracked; k++) {
-        if (ok_plus && ok_minus)
-            g[k] = (plus.track[k] - minus.track[k]) / (2 * d->delta);
-        else if (ok_plus && ok_centre)
-            g[k] = (plus.track[k] - centre.track[k]) / d->delta;
-        else if (ok_minus && ok_centre)
-            g[k] = (centre.track[k] - minus.track[k]) / d->delta;
-        else
-            g[k] = 0;
-    }
-    return 0;
-}
-
+/* Terminal events from the observation at (t, u), then dM/dt along the
+ * flow for each tracked M as a one-sided difference over δ =
+ * max(1e-6 h, 1e-8 τ), h the last step and τ the phase's time scale (the
+ * other side where the first leaves the domain); the floor keeps the
+ * difference above round-off in the phase's first tiny steps.  Only its sign changes
+ * matter: an extremum's value is evaluated exactly where the root lies, and
+ * a time error of O(δ) enters the metric as O(δ²).  Two evaluations of the
+ * equations of motion per call. */
 static int driver_events(double t, const double *u, double *g, void *ctx)
 {
     driver *d = ctx;
-    if (d->ph->nterminal && d->ph->terminal(t, u, g, d->ph->ctx) < 0) return -1;
-    return flow_derivatives(d, t, u, g + d->ph->nterminal);
+    const lsa_phase *ph = d->ph;
+    double f[LSA_MAX_DIM];
+    lsa_observation centre, shifted;
+    if (ph->evaluations) *ph->evaluations += 2;
+    int inside = ph->observe(ph->ctx, t, u, &centre, f) == 0;
+    for (size_t k = 0; k < ph->nterminal; k++) g[k] = centre.event[k];
+    double *dM = g + ph->nterminal, h = d->delta;
+    if (inside && observe_shifted(ph, t, u, f, h, &shifted) != 0) {
+        h = -h;
+        inside = observe_shifted(ph, t, u, f, h, &shifted) == 0;
+    }
+    for (size_t k = 0; k < d->ntracked; k++)
+        dM[k] = inside ? (shifted.track[k] - centre.track[k]) / h : 0.0;
+    return 0;
 }
 
 static int driver_rhs(double t, const double *u, double *dudt, void *ctx)
 {
     driver *d = ctx;
+    if (d->ph->evaluations) ++*d->ph->evaluations;
     return d->ph->rhs(t, u, dudt, d->ph->ctx);
 }
 
@@ -143,7 +135,7 @@ static void sample_piece(sampler *s, lsa_integrator *it, const lsa_phase *ph,
         if (t > t_to) break;
         double u[LSA_MAX_DIM];
         lsa_observation o;
-        if (lsa_integrator_dense(it, t, u) == 0 && ph->observe(ph->ctx, t, u, &o) == 0)
+        if (lsa_integrator_dense(it, t, u) == 0 && ph->observe(ph->ctx, t, u, &o, NULL) == 0)
             emit(s, &o);
     }
 }
@@ -181,7 +173,7 @@ static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
     /* Metrics see the force's last instant (its left limit), take-off is
      * the first instant without it. */
     before->row.t = NAN;
-    if (lsa_integrator_dense(it, t_lo, u) != 0 || ph->observe(ph->ctx, t_lo, u, before) != 0)
+    if (lsa_integrator_dense(it, t_lo, u) != 0 || ph->observe(ph->ctx, t_lo, u, before, NULL) != 0)
         before->row.t = NAN;
     lsa_integrator_dense(it, t_hi, u);
     return t_hi;
@@ -189,38 +181,74 @@ static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
 
 #define END_REFINE_ROUNDS 3
 #define END_REFINE_SHRINK 16.0
+#define END_APPROACH_MARGIN 1e-6 /* of the polluted step */
+#define END_APPROACH_STEPS 64
+
+/* Re-integrates from the clean state (*t_a, u_a) towards t_stop with steps
+ * of at most h_max (0: no limit).  Returns 1 when ended() holds (at *t_b),
+ * 0 when t_stop or the step budget is reached first, -1 on failure;
+ * (*t_a, u_a) follow the last clean step end. */
+static int approach_end(lsa_integrator *it, const lsa_phase *ph, driver *d, double *t_a,
+                        double *u_a, double t_stop, double h_max, double *t_b, double *u)
+{
+    int dirs[LSA_MAX_TERMINAL + LSA_TRACK_COUNT];
+    lsa_phase restart = *ph;
+    restart.t0 = *t_a;
+    restart.u0 = u_a;
+    if (setup(it, &restart, d, d->rtol, d->atol, dirs) != 0 ||
+        lsa_integrator_set_max_step(it, h_max) != 0)
+        return -1;
+    double t = *t_a;
+    for (int steps = 0; steps < END_APPROACH_STEPS; steps++) {
+        lsa_step_result r = lsa_integrator_step(it, t_stop, &t, u);
+        if (r == LSA_STEP_FAILED) return -1;
+        if (ph->ended(ph->ctx, t, u)) {
+            *t_b = t;
+            return 1;
+        }
+        *t_a = t;
+        memcpy(u_a, u, ph->dim * sizeof *u);
+        if (r == LSA_STEP_STOP || t >= t_stop) return 0;
+    }
+    return 0;
+}
+
+/* The fallback: steps limited to 1/16 of the window, a few times. */
+static int shrink_to_end(lsa_integrator *it, const lsa_phase *ph, driver *d, double *t_a,
+                         double *u_a, double *t_b, double *u)
+{
+    int found = 0;
+    for (int round = 0; round < END_REFINE_ROUNDS && *t_b > *t_a; round++) {
+        double window = *t_b - *t_a;
+        found = approach_end(it, ph, d, t_a, u_a, *t_b + window, window / END_REFINE_SHRINK,
+                             t_b, u);
+        if (found != 1) break;
+    }
+    return found;
+}
 
 /* The step in which the force dropped to 0 integrated its later stages
  * with the force already gone, which pollutes its dense output (~ the
- * local tolerance).  Re-integrate from the last clean state (t_a, u_a)
- * with steps limited to 1/16 of the window, a few times, so that the step
- * that finally straddles the end is tiny; then bisect on it. */
+ * local tolerance).  So: estimate the end on that step, re-integrate from
+ * the last clean state (t_a, u_a) to just before the estimate, and cross
+ * it with steps of a millionth of the polluted step, so that the step that
+ * straddles the end is tiny; then bisect on it (spec §5). */
 static double refine_end(lsa_integrator *it, const lsa_phase *ph, driver *d, double t_a,
                          double *u_a, double t_b, double *u, lsa_observation *before)
 {
-    for (int round = 0; round < END_REFINE_ROUNDS && t_b > t_a; round++) {
-        int dirs[LSA_MAX_TERMINAL + LSA_TRACK_COUNT];
-        lsa_phase restart = *ph;
-        restart.t0 = t_a;
-        restart.u0 = u_a;
-        double window = t_b - t_a, t = t_a;
-        if (setup(it, &restart, d, d->rtol, d->atol, dirs) != 0 ||
-            lsa_integrator_set_max_step(it, window / END_REFINE_SHRINK) != 0)
-            break;
-        memcpy(u, u_a, ph->dim * sizeof *u);
-        int found = 0;
-        /* the clean re-run may end slightly after t_b: allow one window more */
-        for (int steps = 0; steps < 4 * END_REFINE_SHRINK && !found; steps++) {
-            double t_prev = t;
-            if (lsa_integrator_step(it, t_b + window, &t, u) == LSA_STEP_FAILED)
-                return bisect_end(it, ph, t_prev, t, u, before);
-            if ((found = ph->ended(ph->ctx, t, u))) t_b = t;
-            else {
-                t_a = t;
-                memcpy(u_a, u, ph->dim * sizeof *u);
-            }
-        }
-        if (!found) break;
+    double estimate = bisect_end(it, ph, lsa_integrator_step_start(it), t_b, u, before);
+    double u_estimate[LSA_MAX_DIM];
+    lsa_observation before_estimate = *before;
+    memcpy(u_estimate, u, ph->dim * sizeof *u);
+    double margin = END_APPROACH_MARGIN * (t_b - t_a);
+    int found = approach_end(it, ph, d, &t_a, u_a, estimate - margin, 0.0, &t_b, u);
+    if (found == 0)
+        found = approach_end(it, ph, d, &t_a, u_a, t_b, 4 * margin, &t_b, u);
+    if (found == 0) found = shrink_to_end(it, ph, d, &t_a, u_a, &t_b, u);
+    if (found != 1) { /* keep the estimate: no cleaner end found */
+        memcpy(u, u_estimate, ph->dim * sizeof *u);
+        *before = before_estimate;
+        return estimate;
     }
     return bisect_end(it, ph, lsa_integrator_step_start(it), t_b, u, before);
 }
@@ -238,7 +266,7 @@ static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t
     end->reason = reason;
     end->t = t;
     memcpy(end->u, u, ph->dim * sizeof *u);
-    if (ph->observe(ph->ctx, t, u, &end->at_end) != 0)
+    if (ph->observe(ph->ctx, t, u, &end->at_end, NULL) != 0)
         memset(&end->at_end, 0, sizeof end->at_end);
 }
 
@@ -267,7 +295,7 @@ static int handle_piece(lsa_integrator *it, driver *d, lsa_step_result r, double
         finish(end, ph, k, t, u);
         return 1;
     }
-    if ((r == LSA_STEP_EVENT || r == LSA_STEP_STOP) && ph->observe(ph->ctx, t, u, &o) == 0)
+    if ((r == LSA_STEP_EVENT || r == LSA_STEP_STOP) && ph->observe(ph->ctx, t, u, &o, NULL) == 0)
         add_candidate(d, tr, &o);
     if (t >= ph->t_max) {
         finish(end, ph, LSA_END_HORIZON, t, u);
@@ -283,7 +311,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
     driver d = blank;
     d.ph = ph;
     d.ntracked = tracked_count(ph);
-    d.delta = 1e-9 * ph->time_scale;
+    d.delta = 1e-8 * ph->time_scale;
     d.rtol = rtol;
     d.atol = atol;
     d.t_last = ph->t0;
@@ -294,7 +322,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
     sampler s;
     sampler_init(&s, ps);
     lsa_observation o;
-    if (ph->observe(ph->ctx, ph->t0, u, &o) == 0) lsa_tracker_update(tr, &o);
+    if (ph->observe(ph->ctx, ph->t0, u, &o, NULL) == 0) lsa_tracker_update(tr, &o);
     if (setup(it, ph, &d, rtol, atol, dirs) != 0) {
         finish(end, ph, LSA_END_FAILED, ph->t0, u);
         return 0;
@@ -311,7 +339,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
             break;
         }
         double h = fabs(lsa_integrator_last_step(it));
-        if (h > 0) d.delta = 1e-4 * h;
+        if (h > 0) d.delta = fmax(1e-6 * h, 1e-8 * ph->time_scale);
         int over = handle_piece(it, &d, r, t, u, tr, end);
         sample_piece(&s, it, ph, over ? end->t : t);
         if (over) break;

@@ -20,8 +20,9 @@ enum { LSA_TRACK_V, LSA_TRACK_A, LSA_TRACK_KE, LSA_TRACK_P, LSA_TRACK_F_UM,
 #define LSA_MAX_TERMINAL 6
 
 typedef struct lsa_observation {
-    lsa_sample row;                 /* the time-series row at (t, u) */
-    double track[LSA_TRACK_COUNT];  /* tracked quantities            */
+    lsa_sample row;                 /* the time-series row at (t, u)    */
+    double track[LSA_TRACK_COUNT];  /* tracked quantities               */
+    double event[LSA_MAX_TERMINAL]; /* the phase's terminal event values */
 } lsa_observation;
 
 /* Extremes seen so far (maxima; minimum for F_um). */
@@ -36,12 +37,14 @@ void lsa_tracker_update(lsa_tracker *tr, const lsa_observation *o);
 typedef struct lsa_phase {
     size_t dim;
     lsa_rhs_fn rhs;
-    /* Terminal events g_k, k < nterminal, each with a direction. */
+    /* Terminal events g_k, k < nterminal (o->event), each with a direction. */
     size_t nterminal;
-    lsa_event_fn terminal;
     int directions[LSA_MAX_TERMINAL];
-    /* Fills *o at (t, u); returns non-zero outside the domain. */
-    int (*observe)(void *ctx, double t, const double *u, lsa_observation *o);
+    /* Fills *o at (t, u), and du/dt into `dudt` unless it is NULL: one
+     * evaluation of the equations of motion.  Returns non-zero outside the
+     * domain, with o->event still set (to values saying "ended"). */
+    int (*observe)(void *ctx, double t, const double *u, lsa_observation *o,
+                   double *dudt);
     /* Optional: an end that is not a sign change (a force that drops to 0
      * without changing sign, spec §5): true if (t, u) is past it. */
     int (*ended)(void *ctx, double t, const double *u);
@@ -55,6 +58,9 @@ typedef struct lsa_phase {
     size_t nbreakpoints;
     double time_scale;              /* rough duration, for the first
                                        difference step                 */
+    long *evaluations;              /* optional: += every evaluation of
+                                       the equations of motion (steps,
+                                       events, extrema)                */
 } lsa_phase;
 
 typedef enum lsa_end_reason {

@@ -7,11 +7,9 @@
 
 void lsa_result_reset(lsa_result *r)
 {
-    long evals = r->rhs_evals;
     memset(r, 0, sizeof *r);
     for (int m = 0; m < LSA_METRIC_COUNT; m++) r->value[m] = NAN;
     r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
-    r->rhs_evals = evals;
 }
 
 void lsa_result_set(lsa_result *r, lsa_metric m, double value)

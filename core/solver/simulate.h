@@ -47,7 +47,9 @@ typedef struct lsa_result {
     double xdot_unlatch;   /* latch velocity when contact ended, m/s      */
     double ydot_takeoff;   /* load velocity at take-off, m/s              */
     double effective_mass; /* m_eff, kg                                   */
-    long rhs_evals;        /* right-hand-side evaluations of this run     */
+    long rhs_evals;        /* evaluations of the equations of motion in
+                              this run: integrator stages, event and
+                              extremum functions (3 per call)          */
 } lsa_result;
 
 static inline int lsa_result_has(const lsa_result *r, lsa_metric m)

@@ -69,38 +69,43 @@ int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *
     return 0;
 }
 
+/* du/dt from the contact quantities q at (t, u). */
+static void contact_rates(const lsa_unlatching *c, double t, const double *u,
+                          const lsa_contact *q, double *dudt)
+{
+    dudt[LSA_U_X] = u[LSA_U_XDOT];
+    dudt[LSA_U_XDOT] = q->xddot;
+    dudt[LSA_U_WORK] = q->motor_force * u[LSA_U_XDOT]; /* W_um = ∫ F_um dx, spec §7 */
+    const lsa_part *spring = &c->sys->part[LSA_ROLE_SPRING];
+    if (c->ns)
+        spring->desc->state_derivative(spring->self, t, q->y, q->ydot, spring_states(c, u),
+                                       dudt + LSA_U_CONTACT_STATES);
+    const lsa_part *um = lsa_unlatching_motor(c->sys);
+    if (c->nm)
+        um->desc->state_derivative(um->self, t, u[LSA_U_X], u[LSA_U_XDOT], motor_states(c, u),
+                                   dudt + LSA_U_CONTACT_STATES + c->ns);
+}
+
 static int contact_rhs(double t, const double *u, double *dudt, void *ctx)
 {
     lsa_unlatching *c = ctx;
     lsa_contact q;
     if (lsa_contact_eval(c, t, u, &q) != 0) return 1; /* trial stage past an end */
-    dudt[LSA_U_X] = u[LSA_U_XDOT];
-    dudt[LSA_U_XDOT] = q.xddot;
-    dudt[LSA_U_WORK] = q.motor_force * u[LSA_U_XDOT]; /* W_um = ∫ F_um dx, spec §7 */
-    const lamsa_component *sd = c->sys->part[LSA_ROLE_SPRING].desc;
-    if (c->ns)
-        sd->state_derivative(c->sys->part[LSA_ROLE_SPRING].self, t, q.y, q.ydot,
-                             spring_states(c, u), dudt + LSA_U_CONTACT_STATES);
-    const lsa_part *um = lsa_unlatching_motor(c->sys);
-    if (c->nm)
-        um->desc->state_derivative(um->self, t, u[LSA_U_X], u[LSA_U_XDOT], motor_states(c, u),
-                                   dudt + LSA_U_CONTACT_STATES + c->ns);
+    contact_rates(c, t, u, &q, dudt);
     return 0;
 }
 
 /* Phase ends (spec §3): contact lost, the load at the latch's edge, the
- * spring slack while in contact, the latch at rest. */
-static int contact_events(double t, const double *u, double *g, void *ctx)
+ * spring slack while in contact, the latch at rest.  Outside the domain
+ * (past an end) the load counts as released. */
+static void contact_events(const lsa_unlatching *c, const double *u, const lsa_contact *q,
+                           int outside, double *g)
 {
-    lsa_unlatching *c = ctx;
-    lsa_contact q;
-    int outside = lsa_contact_eval(c, t, u, &q) != 0; /* past the end: not in contact */
-    g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : q.normal_y;
+    g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : q->normal_y;
     g[LSA_EV_EDGE] = isfinite(c->sys->latch.max_width) ? u[LSA_U_X] - c->sys->latch.max_width
                                                        : -1.0;
-    g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q.spring_force;
+    g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q->spring_force;
     g[LSA_EV_LATCH_REST] = u[LSA_U_XDOT];
-    return 0;
 }
 
 /* Contact forces (spec §7, eqs. B.6–B.7) from N_y = F_N (cos θ + μ sin θ). */
@@ -115,11 +120,15 @@ static void contact_forces(const lsa_unlatching *c, const lsa_contact *q, lsa_sa
     row->load_friction = -mu * F_N * sin_t;
 }
 
-static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o)
+static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o,
+                           double *dudt)
 {
     lsa_unlatching *c = ctx;
     lsa_contact q;
-    if (lsa_contact_eval(c, t, u, &q) != 0) return 1;
+    int outside = lsa_contact_eval(c, t, u, &q) != 0;
+    contact_events(c, u, &q, outside, o->event);
+    if (outside) return 1;
+    if (dudt) contact_rates(c, t, u, &q, dudt);
     lsa_sample *row = &o->row;
     *row = (lsa_sample){.t = t, .y = q.y, .ydot = q.ydot, .yddot = q.yddot,
                         .x = u[LSA_U_X], .xdot = u[LSA_U_XDOT],
@@ -142,7 +151,6 @@ void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0, const dou
     ph->dim = LSA_U_CONTACT_STATES + c->ns + c->nm;
     ph->rhs = contact_rhs;
     ph->nterminal = LSA_EV_UNLATCH_COUNT;
-    ph->terminal = contact_events;
     ph->directions[LSA_EV_CONTACT_LOST] = -1;
     ph->directions[LSA_EV_EDGE] = +1;
     ph->directions[LSA_EV_SPRING_SLACK] = -1;
