@@ -95,7 +95,7 @@ static int free_observe(void *ctx, double t, const double *u, lsa_observation *o
     o->track[LSA_TRACK_V] = fabs(end.velocity);
     o->track[LSA_TRACK_A] = fabs(end.acceleration);
     o->track[LSA_TRACK_KE] = lsa_load_kinetic_energy(c->sys, y, ydot);
-    o->track[LSA_TRACK_P] = fabs(lsa_load_mass(c->sys, y) * a * ydot); /* spec §7 P */
+    o->track[LSA_TRACK_P] = fabs(lsa_load_power(c->sys, y, ydot, a)); /* spec §7 P */
     o->track[LSA_TRACK_F_UM] = INFINITY; /* no unlatching motor here */
     return 0;
 }

@@ -140,7 +140,7 @@ static int contact_observe(void *ctx, double t, const double *u, lsa_observation
     o->track[LSA_TRACK_V] = fabs(end.velocity);
     o->track[LSA_TRACK_A] = fabs(end.acceleration);
     o->track[LSA_TRACK_KE] = lsa_load_kinetic_energy(c->sys, q.y, q.ydot);
-    o->track[LSA_TRACK_P] = fabs(lsa_load_mass(c->sys, q.y) * q.yddot * q.ydot);
+    o->track[LSA_TRACK_P] = fabs(lsa_load_power(c->sys, q.y, q.ydot, q.yddot));
     o->track[LSA_TRACK_F_UM] = q.motor_force;
     return 0;
 }

@@ -94,6 +94,14 @@ static inline double lsa_load_geometric_force(const lsa_system *s, double y,
                : 0.0;
 }
 
+/* Power into the load and lever, W: d(KE)/dt = ẏ (m_load(y) ÿ - F_geo)
+ * (spec §7 P = m_load ÿ ẏ for a point mass, where F_geo = 0). */
+static inline double lsa_load_power(const lsa_system *s, double y, double ydot,
+                                    double yddot)
+{
+    return ydot * (lsa_load_mass(s, y) * yddot - lsa_load_geometric_force(s, y, ydot));
+}
+
 /* Kinematics at the end mass (spec §6.4, §7). */
 void lsa_end_kinematics(const lsa_system *s, double y, double ydot, double yddot,
                         lamsa_end_kinematics *out);
