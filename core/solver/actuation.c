@@ -112,6 +112,7 @@ void lsa_free_motion_phase(lsa_free_motion *c, lsa_phase *ph, double t0, const d
     ph->directions[0] = -1;
     ph->observe = free_observe;
     ph->ended = c->direct ? force_ended : NULL;
+    ph->handover_event = -1;
     ph->ctx = c;
     ph->t0 = t0;
     ph->u0 = u0;

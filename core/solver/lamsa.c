@@ -63,7 +63,7 @@ static void initial_contact_state(lsa_run *run)
 {
     const lsa_system *sys = run->sys;
     memset(run->u, 0, sizeof run->u);
-    run->u[LSA_U_XDOT] = sys->latch.v0;
+    run->u[LSA_U_QDOT] = sys->latch.v0;
     const lsa_part *spring = &sys->part[LSA_ROLE_SPRING], *um = lsa_unlatching_motor(sys);
     if (spring->nstates)
         spring->desc->state_initial(spring->self, &run->context, run->u + LSA_U_CONTACT_STATES);
@@ -209,19 +209,34 @@ static void record_unlatch(lsa_run *run, double t_L, const lsa_sample *row, doub
     run->spans->t_L = t_L;
 }
 
+/* Integrates contact from (t0, run->u), switching to the steep form where
+ * the surface turns steep (unlatching.h); *end is the phase's real end. */
+static int integrate_contact(lsa_run *run, double t0, lsa_phase_end *end)
+{
+    double breakpoints[2 * LSA_MAX_BREAKPOINTS];
+    size_t nbreakpoints = start_candidates(run->sys, breakpoints);
+    lsa_phase_series ps;
+    const lsa_phase_series *series = phase_series(run, &ps, t0, run->spans->t_L);
+    if (lsa_latch_is_steep(&run->contact, 0.0)) lsa_contact_to_steep(&run->contact, t0, run->u);
+    for (double t = t0;;) {
+        lsa_phase ph;
+        lsa_unlatching_phase(&run->contact, &ph, t, run->u);
+        ph.t_max = INFINITY;
+        ph.nbreakpoints = nbreakpoints;
+        ph.breakpoints = breakpoints;
+        if (run_phase(run, &ph, series, end) != 0) return -1;
+        if (end->reason != LSA_EV_STEEP || run->contact.steep) return 0;
+        t = end->t; /* same motion, now in the load's coordinate */
+        memcpy(run->u, end->u, ph.dim * sizeof *run->u);
+        lsa_contact_to_steep(&run->contact, t, run->u);
+    }
+}
+
 /* Unlatching by integration, then actuation (or take-off in contact). */
 static int unlatch_and_actuate(lsa_run *run, double t_start)
 {
-    lsa_phase ph;
-    lsa_unlatching_phase(&run->contact, &ph, t_start, run->u);
-    ph.t_max = INFINITY;
-    double breakpoints[2 * LSA_MAX_BREAKPOINTS];
-    ph.nbreakpoints = start_candidates(run->sys, breakpoints);
-    ph.breakpoints = breakpoints;
-    lsa_phase_series ps;
     lsa_phase_end end;
-    if (run_phase(run, &ph, phase_series(run, &ps, t_start, run->spans->t_L), &end) != 0)
-        return -1;
+    if (integrate_contact(run, t_start, &end) != 0) return -1;
     switch (end.reason) {
     case LSA_EV_CONTACT_LOST:
     case LSA_EV_EDGE:
@@ -235,7 +250,7 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
     case LSA_EV_LATCH_REST:
         lsa_result_status(run->result, LAMSA_STATUS_LATCH_STUCK,
                           "the latch came to rest in contact at t = %.9g s, x = %.9g m",
-                          end.t, end.u[LSA_U_X]);
+                          end.t, end.at_end.row.x);
         return 0;
     default:
         lsa_result_phase_failure(run->result, run->sys, run->it, &end, "unlatching",
@@ -269,7 +284,7 @@ static int unlatching(lsa_run *run)
     run->spans->unlatch_t0 = t_start;
     if (lsa_contact_eval(&run->contact, t_start, run->u, &q) == 0 && q.normal_y <= 0) {
         lsa_observation o; /* instantaneous unlatching, spec §3 */
-        o.row = (lsa_sample){.y = q.y, .ydot = q.ydot, .x = 0.0, .xdot = run->u[LSA_U_XDOT]};
+        o.row = (lsa_sample){.y = q.y, .ydot = q.ydot, .x = 0.0, .xdot = run->u[LSA_U_QDOT]};
         o.track[LSA_TRACK_F_UM] = q.motor_force;
         run->tracker.value[LSA_TRACK_F_UM] = q.motor_force;
         record_unlatch(run, t_start, &o.row, 0.0);

@@ -321,6 +321,9 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
     memcpy(u, ph->u0, ph->dim * sizeof *u);
     sampler s;
     sampler_init(&s, ps);
+    while (ps && s.next < ps->series->samples - 1 && ph->t0 > ps->t_first &&
+           ps->t_first + s.next * s.dt <= ph->t0)
+        s.next++;
     lsa_observation o;
     if (ph->observe(ph->ctx, ph->t0, u, &o, NULL) == 0) lsa_tracker_update(tr, &o);
     if (setup(it, ph, &d, rtol, atol, dirs) != 0) {
@@ -345,6 +348,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
         if (over) break;
     }
     if (end->reason != LSA_END_FAILED) lsa_tracker_update(tr, &end->at_end);
-    if (ps) emit(&s, &end->at_end);
+    if (ps && !(ph->handover_event >= 0 && end->reason == ph->handover_event))
+        emit(&s, &end->at_end);
     return s.failed ? -1 : 0;
 }

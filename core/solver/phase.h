@@ -58,6 +58,9 @@ typedef struct lsa_phase {
     size_t nbreakpoints;
     double time_scale;              /* rough duration, for the first
                                        difference step                 */
+    int handover_event;             /* terminal event after which the same
+                                       physical phase continues in other
+                                       coordinates (no end row), or -1   */
     long *evaluations;              /* optional: += every evaluation of
                                        the equations of motion (steps,
                                        events, extrema)                */
@@ -84,6 +87,8 @@ typedef struct lsa_phase_series {
     const lsa_series *series;
     double t_first, t_last;  /* the phase's span, from a first run */
 } lsa_phase_series;
+/* (A phase starting after t_first continues the grid: rows at or before
+ * its start were written by the part before it.) */
 
 /* Runs the phase.  Returns 0 with *end filled, or -1 if a sink failed. */
 int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol,

@@ -1,8 +1,21 @@
 /* unlatching.c — phase 2, latch and load in contact (spec §3). */
 #include "solver/unlatching.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
+
+/* The rise of the surface at its edge (for the steep form's edge event):
+ * y_L just inside max_width, since a vertical edge is outside the surface. */
+static double edge_rise(const lsa_system *sys, double height0)
+{
+    double w = sys->latch.max_width;
+    lamsa_latch_geometry g;
+    if (!isfinite(w)) return INFINITY;
+    if (lsa_latch_geometry(sys, w, &g) == 0 || lsa_latch_geometry(sys, nextafter(w, 0.0), &g) == 0)
+        return g.height - height0;
+    return INFINITY;
+}
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
 {
@@ -15,6 +28,10 @@ void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
     c->spring_mass = sys->spring_mass;
     c->ns = sys->part[LSA_ROLE_SPRING].nstates;
     c->nm = lsa_unlatching_motor(sys)->nstates;
+    const lamsa_latch_api *api = sys->part[LSA_ROLE_LATCH].desc->latch;
+    c->can_switch = api->struct_size > offsetof(lamsa_latch_api, position_at_rise) &&
+                    api->position_at_rise != NULL;
+    c->rise_edge = c->can_switch ? edge_rise(sys, c->height0) : INFINITY;
 }
 
 static const double *spring_states(const lsa_unlatching *c, const double *u)
@@ -27,19 +44,6 @@ static const double *motor_states(const lsa_unlatching *c, const double *u)
     return c->nm ? u + LSA_U_CONTACT_STATES + c->ns : NULL;
 }
 
-/* Eq. (2) with s = +1: the latch slides outwards (ẋ ≥ 0) throughout the
- * phase, which ends when it comes to rest. */
-static void latch_acceleration(const lsa_unlatching *c, double xdot, lsa_contact *q)
-{
-    const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
-    const double slope = q->g.slope, curv = q->g.curvature, F = q->drive_force;
-    const double F_um = q->motor_force;
-    double numerator = F_um + slope * F + mu * (F_um * slope - F) -
-                       xdot * xdot * m * (slope * curv - mu * curv);
-    q->denominator = m_L + m * slope * slope + mu * (m_L * slope - m * slope);
-    q->xddot = numerator / q->denominator;
-}
-
 static int note_nan(lsa_unlatching *c, const char *who, double v)
 {
     if (isfinite(v)) return 0;
@@ -47,42 +51,128 @@ static int note_nan(lsa_unlatching *c, const char *who, double v)
     return 1;
 }
 
-int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
+/* Spring, motor and load terms once the kinematics (x, ẋ, y, ẏ) are set. */
+static int contact_forces_at(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
 {
     const lsa_system *sys = c->sys;
-    const double x = u[LSA_U_X], xdot = u[LSA_U_XDOT];
-    q->denominator = NAN;
-    if (lsa_latch_geometry(sys, x, &q->g) != 0) return 1;
-    /* eq. (3): the load rides on the latch surface */
-    q->y = c->y0 + q->g.height - c->height0;
-    q->ydot = q->g.slope * xdot;
     q->spring_force = lsa_spring_force(sys, t, q->y, q->ydot, spring_states(c, u));
-    q->motor_force = lsa_motor_force(lsa_unlatching_motor(sys), t, x, xdot, motor_states(c, u));
+    q->motor_force =
+        lsa_motor_force(lsa_unlatching_motor(sys), t, q->x, q->xdot, motor_states(c, u));
     if (note_nan(c, "spring", q->spring_force) || note_nan(c, "unlatching_motor", q->motor_force))
         return 1;
     q->drive_force = q->spring_force + lsa_load_geometric_force(sys, q->y, q->ydot);
     q->mass = lsa_load_mass(sys, q->y) + c->spring_mass / 3.0; /* spec §1 m_eff */
-    latch_acceleration(c, xdot, q);
-    q->yddot = q->g.curvature * xdot * xdot + q->g.slope * q->xddot; /* eq. (3) */
-    q->normal_y = q->drive_force - q->mass * q->yddot;               /* eq. (4) */
-    if (!(q->denominator > 0) || !isfinite(q->xddot)) return 1;
     return 0;
+}
+
+/* Shallow form.  Eq. (2) with s = +1 (the latch slides outwards, ẋ ≥ 0,
+ * throughout the phase, which ends when it comes to rest). */
+static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
+{
+    lamsa_latch_geometry g;
+    q->x = u[LSA_U_Q];
+    q->xdot = u[LSA_U_QDOT];
+    if (lsa_latch_geometry(c->sys, q->x, &g) != 0) return 1;
+    q->y = c->y0 + g.height - c->height0; /* eq. (3) */
+    q->ydot = g.slope * q->xdot;
+    q->slope = g.slope;
+    q->cos_theta = 1.0 / sqrt(1.0 + g.slope * g.slope);
+    q->sin_theta = g.slope * q->cos_theta;
+    if (contact_forces_at(c, t, u, q) != 0) return 1;
+    const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
+    const double s1 = g.slope, k = g.curvature, F = q->drive_force, F_um = q->motor_force;
+    double numerator = F_um + s1 * F + mu * (F_um * s1 - F) -
+                       q->xdot * q->xdot * m * (s1 * k - mu * k); /* eq. (2) */
+    q->denominator = m_L + m * s1 * s1 + mu * (m_L * s1 - m * s1);
+    q->xddot = numerator / q->denominator;
+    q->yddot = k * q->xdot * q->xdot + s1 * q->xddot; /* eq. (3) */
+    q->normal_y = F - m * q->yddot;                  /* eq. (4) */
+    return q->denominator > 0 && isfinite(q->xddot) ? 0 : 1;
+}
+
+/* Surface at rise h in p = 1/y_L' and κ = y_L''/y_L'^3; beyond the edge a
+ * vertical wall (p = κ = 0), reached only by trial stages and root
+ * bracketing of the edge event. */
+static int steep_surface(const lsa_unlatching *c, double rise, double *x, double *p,
+                         double *kappa)
+{
+    const lsa_part *latch = &c->sys->part[LSA_ROLE_LATCH];
+    if (rise >= c->rise_edge) {
+        *x = c->sys->latch.max_width;
+        *p = *kappa = 0.0;
+        return 0;
+    }
+    *x = latch->desc->latch->position_at_rise(latch->self, rise);
+    lamsa_latch_geometry g;
+    if (!isfinite(*x) || lsa_latch_geometry(c->sys, *x, &g) != 0 || !(g.slope > 0)) return 1;
+    *p = 1.0 / g.slope;
+    *kappa = g.curvature * *p * *p * *p;
+    return isfinite(*kappa) ? 0 : 1;
+}
+
+/* Steep form.  Eq. (2) with ẋ = p ẏ, ẍ = p ÿ - κ ẏ² (from eq. 3) and
+ * multiplied through by p², s = +1:
+ *   ÿ = [F_um p + F + μ F_um - μ F p + κ ẏ² m_L (p + μ)] / D,
+ *   D = m + m_L p² + μ p (m_L - m),
+ * finite at a vertical tangent (p → 0). */
+static int steep_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
+{
+    double p, kappa;
+    q->y = u[LSA_U_Q];
+    q->ydot = u[LSA_U_QDOT];
+    if (steep_surface(c, q->y - c->y0, &q->x, &p, &kappa) != 0) return 1;
+    q->xdot = p * q->ydot;
+    q->slope = p > 0 ? 1.0 / p : INFINITY;
+    q->cos_theta = p / sqrt(1.0 + p * p);
+    q->sin_theta = 1.0 / sqrt(1.0 + p * p);
+    if (contact_forces_at(c, t, u, q) != 0) return 1;
+    const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
+    const double F = q->drive_force, F_um = q->motor_force;
+    double D = m + m_L * p * p + mu * p * (m_L - m);
+    q->denominator = D * q->slope * q->slope; /* eq. (2)'s, where finite */
+    q->yddot = (F_um * p + F + mu * F_um - mu * F * p +
+                kappa * q->ydot * q->ydot * m_L * (p + mu)) / D;
+    q->xddot = p * q->yddot - kappa * q->ydot * q->ydot;
+    q->normal_y = F - m * q->yddot; /* eq. (4) */
+    return D > 0 && isfinite(q->yddot) ? 0 : 1;
+}
+
+int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
+{
+    q->denominator = NAN;
+    return c->steep ? steep_eval(c, t, u, q) : shallow_eval(c, t, u, q);
+}
+
+int lsa_latch_is_steep(const lsa_unlatching *c, double x)
+{
+    lamsa_latch_geometry g;
+    return c->can_switch && lsa_latch_geometry(c->sys, x, &g) == 0 && fabs(g.slope) > 1.0;
+}
+
+void lsa_contact_to_steep(lsa_unlatching *c, double t, double *u)
+{
+    lsa_contact q;
+    c->steep = 0;
+    shallow_eval(c, t, u, &q);
+    u[LSA_U_Q] = q.y;
+    u[LSA_U_QDOT] = q.ydot;
+    c->steep = 1;
 }
 
 /* du/dt from the contact quantities q at (t, u). */
 static void contact_rates(const lsa_unlatching *c, double t, const double *u,
                           const lsa_contact *q, double *dudt)
 {
-    dudt[LSA_U_X] = u[LSA_U_XDOT];
-    dudt[LSA_U_XDOT] = q->xddot;
-    dudt[LSA_U_WORK] = q->motor_force * u[LSA_U_XDOT]; /* W_um = ∫ F_um dx, spec §7 */
+    dudt[LSA_U_Q] = u[LSA_U_QDOT];
+    dudt[LSA_U_QDOT] = c->steep ? q->yddot : q->xddot;
+    dudt[LSA_U_WORK] = q->motor_force * q->xdot; /* W_um = ∫ F_um dx, spec §7 */
     const lsa_part *spring = &c->sys->part[LSA_ROLE_SPRING];
     if (c->ns)
         spring->desc->state_derivative(spring->self, t, q->y, q->ydot, spring_states(c, u),
                                        dudt + LSA_U_CONTACT_STATES);
     const lsa_part *um = lsa_unlatching_motor(c->sys);
     if (c->nm)
-        um->desc->state_derivative(um->self, t, u[LSA_U_X], u[LSA_U_XDOT], motor_states(c, u),
+        um->desc->state_derivative(um->self, t, q->x, q->xdot, motor_states(c, u),
                                    dudt + LSA_U_CONTACT_STATES + c->ns);
 }
 
@@ -96,28 +186,30 @@ static int contact_rhs(double t, const double *u, double *dudt, void *ctx)
 }
 
 /* Phase ends (spec §3): contact lost, the load at the latch's edge, the
- * spring slack while in contact, the latch at rest.  Outside the domain
- * (past an end) the load counts as released. */
+ * spring slack while in contact, the latch at rest; and, in the shallow
+ * form, the surface turning steep (a change of coordinates, not an end).
+ * Outside the domain (past an end) the load counts as released. */
 static void contact_events(const lsa_unlatching *c, const double *u, const lsa_contact *q,
                            int outside, double *g)
 {
+    double width = c->sys->latch.max_width;
     g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : q->normal_y;
-    g[LSA_EV_EDGE] = isfinite(c->sys->latch.max_width) ? u[LSA_U_X] - c->sys->latch.max_width
-                                                       : -1.0;
+    if (c->steep) g[LSA_EV_EDGE] = (u[LSA_U_Q] - c->y0) - c->rise_edge;
+    else g[LSA_EV_EDGE] = isfinite(width) ? u[LSA_U_Q] - width : -1.0;
     g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q->spring_force;
-    g[LSA_EV_LATCH_REST] = u[LSA_U_XDOT];
+    g[LSA_EV_LATCH_REST] = u[LSA_U_QDOT]; /* ẋ, or ẏ = ẋ/p with p > 0 */
+    g[LSA_EV_STEEP] = c->steep || !c->can_switch || outside ? -1.0 : fabs(q->slope) - 1.0;
 }
 
 /* Contact forces (spec §7, eqs. B.6–B.7) from N_y = F_N (cos θ + μ sin θ). */
 static void contact_forces(const lsa_unlatching *c, const lsa_contact *q, lsa_sample *row)
 {
     const double mu = c->sys->latch.mu;
-    double cos_t = 1.0 / sqrt(1.0 + q->g.slope * q->g.slope), sin_t = q->g.slope * cos_t;
-    double F_N = q->normal_y / (cos_t + mu * sin_t);
-    row->latch_normal = F_N * sin_t;
-    row->latch_friction = -mu * F_N * cos_t;
-    row->load_normal = -F_N * cos_t;
-    row->load_friction = -mu * F_N * sin_t;
+    double F_N = q->normal_y / (q->cos_theta + mu * q->sin_theta);
+    row->latch_normal = F_N * q->sin_theta;
+    row->latch_friction = -mu * F_N * q->cos_theta;
+    row->load_normal = -F_N * q->cos_theta;
+    row->load_friction = -mu * F_N * q->sin_theta;
 }
 
 static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o,
@@ -131,7 +223,7 @@ static int contact_observe(void *ctx, double t, const double *u, lsa_observation
     if (dudt) contact_rates(c, t, u, &q, dudt);
     lsa_sample *row = &o->row;
     *row = (lsa_sample){.t = t, .y = q.y, .ydot = q.ydot, .yddot = q.yddot,
-                        .x = u[LSA_U_X], .xdot = u[LSA_U_XDOT],
+                        .x = q.x, .xdot = q.xdot,
                         .spring_force = q.spring_force, .motor_force = q.motor_force,
                         .phase = 2};
     contact_forces(c, &q, row);
@@ -155,7 +247,9 @@ void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0, const dou
     ph->directions[LSA_EV_EDGE] = +1;
     ph->directions[LSA_EV_SPRING_SLACK] = -1;
     ph->directions[LSA_EV_LATCH_REST] = -1;
+    ph->directions[LSA_EV_STEEP] = +1;
     ph->observe = contact_observe;
+    ph->handover_event = LSA_EV_STEEP;
     ph->track_f_um = 1;
     ph->ctx = c;
     ph->t0 = t0;

@@ -1,40 +1,58 @@
-/* unlatching.h — phase 2: latch and load in contact (spec §3, eqs. 2–4). */
+/* unlatching.h — phase 2: latch and load in contact (spec §3, eqs. 2–4).
+ *
+ * Two parametrisations of the same motion.  Where the latch surface is
+ * shallow (|y_L'| ≤ 1) the state is the latch's (x, ẋ) and eq. (2) gives ẍ.
+ * Where it is steep — up to the vertical tangent at a rounded latch's edge,
+ * where x is a singular coordinate (spec §6.3) — the state is the load's
+ * (y, ẏ), x follows from the latch's position_at_rise, and eq. (2) is
+ * rewritten in p = 1/y_L' and κ = y_L''/y_L'^3, both finite at the edge
+ * (docs/solver.md).  A latch without position_at_rise stays in x. */
 #ifndef LSA_UNLATCHING_H
 #define LSA_UNLATCHING_H
 
 #include "solver/phase.h"
 
-/* State layout: u = [x, ẋ, W_um, spring states..., motor states...]. */
-enum { LSA_U_X = 0, LSA_U_XDOT = 1, LSA_U_WORK = 2, LSA_U_CONTACT_STATES = 3 };
+/* State layout: u = [q, q̇, W_um, spring states..., motor states...] with
+ * q = x (shallow form) or q = y (steep form). */
+enum { LSA_U_Q = 0, LSA_U_QDOT = 1, LSA_U_WORK = 2, LSA_U_CONTACT_STATES = 3 };
 
 /* Terminal events of the phase, in priority order. */
 enum { LSA_EV_CONTACT_LOST = 0, LSA_EV_EDGE, LSA_EV_SPRING_SLACK,
-       LSA_EV_LATCH_REST, LSA_EV_UNLATCH_COUNT };
+       LSA_EV_LATCH_REST, LSA_EV_STEEP, LSA_EV_UNLATCH_COUNT };
 
 typedef struct lsa_unlatching {
     const lsa_system *sys;
-    double y0;        /* loaded displacement, m        */
-    double height0;   /* y_L(0)                        */
+    double y0;          /* loaded displacement, m                  */
+    double height0;     /* y_L(0)                                  */
+    double rise_edge;   /* y_L(max_width) - y_L(0): the edge in y  */
     double spring_mass;
-    uint32_t ns, nm;  /* spring and motor state counts */
-    const char *nan_source; /* first component that returned NaN */
+    uint32_t ns, nm;    /* spring and motor state counts           */
+    int steep;          /* 1: the state is (y, ẏ)                   */
+    int can_switch;     /* the latch has position_at_rise          */
+    const char *nan_source; /* first component that returned NaN   */
 } lsa_unlatching;
 
 /* The contact quantities at one state. */
 typedef struct lsa_contact {
-    lamsa_latch_geometry g;
-    double y, ydot, yddot;   /* load, eq. (3)                    */
-    double xddot;            /* latch, eq. (2)                   */
+    double x, xdot, xddot;     /* latch, eq. (2)                       */
+    double y, ydot, yddot;     /* load, eq. (3)                        */
+    double slope;              /* y_L' (may be +inf at the edge)       */
+    double cos_theta, sin_theta; /* contact normal from the y axis     */
     double spring_force, drive_force, motor_force;
-    double mass;             /* m_eff = m_load(y) + m_spring/3   */
-    double denominator;      /* of eq. (2)                       */
-    double normal_y;         /* N_y = F - m ÿ, eq. (4)           */
+    double mass;               /* m_eff = m_load(y) + m_spring/3       */
+    double denominator;        /* of eq. (2), shallow form             */
+    double normal_y;           /* N_y = F - m ÿ, eq. (4)               */
 } lsa_contact;
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0);
 /* 0, or non-zero where (t, u) is outside the model's domain. */
 int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q);
-/* The phase description (rhs, events, observe) from (t0, u0). */
+/* Is the surface steep (|y_L'| > 1) at latch position x? */
+int lsa_latch_is_steep(const lsa_unlatching *c, double x);
+/* Rewrite a shallow-form state u in the steep form, in place. */
+void lsa_contact_to_steep(lsa_unlatching *c, double t, double *u);
+/* The phase description (rhs, events, observe) from (t0, u0), in the form
+ * c->steep says. */
 void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0,
                           const double *u0);
 

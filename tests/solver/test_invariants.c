@@ -52,6 +52,25 @@ static void energy_balance_with_latch_velocity(void **state)
     fixture_close(&f);
 }
 
+/* Near a rounded latch's vertical edge (spec §6.3): very light loads stay
+ * in contact until the load is almost at the edge (rise → R), where x is a
+ * singular coordinate; the energy balance must still hold. */
+static void energy_balance_up_to_the_vertical_edge(void **state)
+{
+    (void)state;
+    const char *masses[] = {"load.mass=1e-6", "load.mass=1e-7", "load.mass=1e-8"};
+    for (size_t i = 0; i < sizeof masses / sizeof *masses; i++) {
+        const char *sets[] = {masses[i], "spring.mass=0"};
+        fixture f;
+        fixture_open(&f, TABLE_A1, sets, 2);
+        fixture_run(&f);
+        double rise = f.lamsa.value[LSA_Y_UNLATCH] - f.lamsa.value[LSA_Y0];
+        assert_true(rise > 0.9 * 2.0e-4); /* within 10 % of R from the edge */
+        check_energy_balance(&f, 1e-8);
+        fixture_close(&f);
+    }
+}
+
 /* Friction dissipates: the left side is strictly smaller (spec §8). */
 static void friction_dissipates(void **state)
 {
@@ -257,6 +276,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(energy_balance_frictionless),
         cmocka_unit_test(energy_balance_with_latch_velocity),
+        cmocka_unit_test(energy_balance_up_to_the_vertical_edge),
         cmocka_unit_test(friction_dissipates),
         cmocka_unit_test(loading_motor_dynamics_do_not_matter),
         cmocka_unit_test(constant_force_direct_actuation),

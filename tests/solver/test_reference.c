@@ -122,11 +122,51 @@ static void table_a1_at_default_tolerance(void **state)
     check_all_rows("solver.rtol=1e-8", "solver.atol=1e-12", 1e-4);
 }
 
+/* ../shared/reference/fig3.csv: P_max against load mass, 1e-5 … 1 kg, for
+ * LaMSA and the three direct-actuation motors of Table A1 (light loads
+ * leave the latch far up its curve, through the steep form of
+ * docs/solver.md). */
+static void fig3_power_curves(void **state)
+{
+    (void)state;
+    FILE *f = fopen(shared_path("reference/fig3.csv"), "r");
+    assert_non_null(f);
+    char line[1024];
+    assert_non_null(fgets(line, sizeof line, f)); /* header, columns below */
+    static const char *const motors[3][3] = {{"fv+act", "5", "200"},
+                                             {"act_only", ".inf", "200"},
+                                             {"fv_only", "5", ".inf"}};
+    int rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        double v[5];
+        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4]) != 5) continue;
+        for (int k = 0; k < 3; k++) {
+            char mass[64], vmax[64], ract[64], what[96];
+            snprintf(mass, sizeof mass, "load.mass=%.17g", v[0]);
+            snprintf(vmax, sizeof vmax, "loading_motor.v_max=%s", motors[k][1]);
+            snprintf(ract, sizeof ract, "loading_motor.r_act=%s", motors[k][2]);
+            const char *sets[] = {mass, vmax, ract};
+            fixture fx;
+            fixture_open(&fx, "models/cook2022-table-a1.yaml", sets, 3);
+            fixture_run(&fx);
+            snprintf(what, sizeof what, "m = %g: LaMSA P_max", v[0]);
+            if (k == 0) assert_close(fx.lamsa.value[LSA_P_MAX], v[1], 1e-6, what);
+            snprintf(what, sizeof what, "m = %g: direct (%s) P_max", v[0], motors[k][0]);
+            assert_close(fx.direct.value[LSA_P_MAX], v[2 + k], 1e-6, what);
+            fixture_close(&fx);
+        }
+        rows++;
+    }
+    fclose(f);
+    assert_true(rows >= 10);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(table_a1_at_tight_tolerance),
         cmocka_unit_test(table_a1_at_default_tolerance),
+        cmocka_unit_test(fig3_power_curves),
     };
     return cmocka_run_group_tests(tests, read_reference, NULL);
 }
