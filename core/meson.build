@@ -18,6 +18,7 @@ liblamsa_sources = files(
   'output/json.c',
   'output/table.c',
   'output/csv.c',
+  'output/describe.c',
 ) + model_sources
 
 core_args = [
@@ -59,3 +60,10 @@ lamsa_exe = executable('lamsa', 'cli/main.c',
   dependencies : liblamsa_dep,
   c_args : ['-DLAMSA_VERSION="' + meson.project_version() + '"'],
   install : true)
+
+# `ninja components-doc` regenerates docs/components.md from the built-in
+# plugins' parameter tables (tests/cli checks it is current).
+run_target('components-doc',
+  command : ['sh', '-c', 'LAMSA_BUILTIN_PLUGIN_DIR= LAMSA_PLUGIN_PATH="$1" "$2" describe --markdown > "$3"',
+             'sh', plugin_build_dir, lamsa_exe, meson.project_source_root() / 'docs' / 'components.md'],
+  depends : plugin_modules)

@@ -18,6 +18,8 @@ enum { EXIT_RESULT = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2 };
 static const char usage[] =
     "usage: lamsa run MODEL.yaml [options]   simulate a model (LaMSA and direct actuation)\n"
     "       lamsa list [--plugin-path DIRS]   list the available components\n"
+    "       lamsa describe NAME               a component's parameters, kind, version, citation\n"
+    "       lamsa describe --markdown         every component, as docs/components.md\n"
     "       lamsa --help | --version\n"
     "\n"
     "options of run:\n"
@@ -31,7 +33,7 @@ static const char usage[] =
 
 typedef struct cli {
     const char *command, *model_path, *plugin_path, *output_dir;
-    int json;
+    int json, markdown;
     const char **sets;
     size_t nsets;
 } cli;
@@ -47,6 +49,7 @@ static int parse_args(int argc, char **argv, cli *c)
         {"help", no_argument, 0, 'h'},       {"version", no_argument, 0, 'V'},
         {"json", no_argument, 0, 'j'},       {"output", required_argument, 0, 'o'},
         {"set", required_argument, 0, 's'},  {"plugin-path", required_argument, 0, 'p'},
+        {"markdown", no_argument, 0, 'm'},
         {0, 0, 0, 0}};
     c->sets = calloc((size_t)argc, sizeof *c->sets);
     if (!c->sets) return EXIT_INTERNAL;
@@ -59,6 +62,7 @@ static int parse_args(int argc, char **argv, cli *c)
         case 'o': c->output_dir = optarg; break;
         case 's': c->sets[c->nsets++] = optarg; break;
         case 'p': c->plugin_path = optarg; break;
+        case 'm': c->markdown = 1; break;
         default: fputs(usage, stderr); return EXIT_BAD_INPUT;
         }
     }
@@ -96,6 +100,30 @@ static int list_components(const cli *c)
                cp->version, cp->summary);
     }
     int rc = reg && d.errors == 0 ? EXIT_RESULT : EXIT_BAD_INPUT;
+    lsa_registry_close(reg);
+    lsa_diag_free(&d);
+    return rc;
+}
+
+static int describe(const cli *c)
+{
+    lsa_diag d;
+    lsa_diag_init(&d);
+    lsa_registry *reg = open_registry(c, &d);
+    int rc = EXIT_BAD_INPUT;
+    const char *path = NULL;
+    const lamsa_component *cp = reg && c->model_path ? lsa_registry_find(reg, c->model_path, &path)
+                                                     : NULL;
+    if (reg && c->markdown && !c->model_path)
+        rc = lsa_describe_markdown(stdout, reg) == 0 ? EXIT_RESULT : EXIT_INTERNAL;
+    else if (cp) {
+        lsa_describe_text(stdout, cp, path);
+        rc = EXIT_RESULT;
+    } else if (c->model_path)
+        fprintf(stderr, "lamsa: no component named '%s' (see 'lamsa list')\n", c->model_path);
+    else
+        fputs("lamsa: describe needs a component name or --markdown\n", stderr);
+    print_diag(&d);
     lsa_registry_close(reg);
     lsa_diag_free(&d);
     return rc;
@@ -213,6 +241,7 @@ int main(int argc, char **argv)
     if (rc < 0) {
         if (strcmp(c.command, "run") == 0) rc = run_model(&c);
         else if (strcmp(c.command, "list") == 0) rc = list_components(&c);
+        else if (strcmp(c.command, "describe") == 0) rc = describe(&c);
         else {
             fprintf(stderr, "lamsa: unknown command '%s' (try 'lamsa --help')\n", c.command);
             rc = EXIT_BAD_INPUT;

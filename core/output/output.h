@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 
+#include "host/registry.h"
 #include "solver/simulate.h"
 
 /* A JSON string literal of s. */
@@ -15,6 +16,11 @@ void lsa_write_json(FILE *f, const char *model, const lsa_result *lamsa,
 /* The readable table of both systems. */
 void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
                      const lsa_result *direct);
+
+/* `lamsa describe NAME`: kind, version, citation, file, parameters. */
+void lsa_describe_text(FILE *f, const lamsa_component *c, const char *path);
+/* `lamsa describe --markdown`: docs/components.md for every component. */
+int lsa_describe_markdown(FILE *f, const lsa_registry *r);
 
 /* A CSV time-series file written atomically: rows go to a temporary file
  * in the same directory, renamed into place by lsa_csv_commit. */

@@ -6,3 +6,8 @@ test('cli', python,
   depends : [plugin_modules, broken_plugin_modules],
   suite : 'cli',
   timeout : 300)
+
+test('components_doc', find_program('sh'),
+  args : [files('check_components_doc.sh'), lamsa_exe,
+          meson.project_source_root() / 'docs' / 'components.md'],
+  env : test_env, depends : plugin_modules, suite : 'cli')

@@ -178,6 +178,20 @@ class Plugins(unittest.TestCase):
             self.assertIn(name, r.stdout)
 
 
+class Describe(unittest.TestCase):
+    def test_describe_component(self):
+        r = run("describe", "rounded_latch")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for token in ("rounded_latch", "latch", "radius", "m", "required", "mu",
+                      "max_latching_dist", "inf]", "citation:"):
+            self.assertIn(token, r.stdout)
+
+    def test_describe_unknown(self):
+        r = run("describe", "no_such_component")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no_such_component", r.stderr)
+
+
 class Usage(unittest.TestCase):
     def test_help_and_version(self):
         r = run("--help")
