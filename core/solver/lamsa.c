@@ -15,7 +15,7 @@
 
 /* Phase spans of a first run, for the time-series rows of a second. */
 typedef struct lsa_spans {
-    double unlatch_t0, t_L, t_to;
+    double t_L, t_to;
 } lsa_spans;
 
 typedef struct lsa_run {
@@ -281,7 +281,7 @@ static int unlatching(lsa_run *run)
                           "the unlatching motor never overcomes friction and the spring at x = 0");
         return 0;
     }
-    run->spans->unlatch_t0 = t_start;
+    run->result->t_release = t_start;
     if (lsa_contact_eval(&run->contact, t_start, run->u, &q) == 0 && q.normal_y <= 0) {
         lsa_observation o; /* instantaneous unlatching, spec §3 */
         o.row = (lsa_sample){.y = q.y, .ydot = q.ydot, .x = 0.0, .xdot = run->u[LSA_U_QDOT]};
@@ -316,7 +316,7 @@ static int simulate(lsa_run *run)
 int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
                        lsa_workspace *w, lsa_result *result, const lsa_series *series)
 {
-    lsa_spans spans = {0, 0, 0};
+    lsa_spans spans = {0, 0};
     lsa_run run = {.sys = sys, .settings = s, .it = w->integrator, .result = result,
                    .spans = &spans};
     int rc = simulate(&run);

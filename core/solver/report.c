@@ -9,7 +9,7 @@ void lsa_result_reset(lsa_result *r)
 {
     memset(r, 0, sizeof *r);
     for (int m = 0; m < LSA_METRIC_COUNT; m++) r->value[m] = NAN;
-    r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
+    r->t_release = r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
 }
 
 void lsa_result_set(lsa_result *r, lsa_metric m, double value)

@@ -44,6 +44,8 @@ typedef struct lsa_result {
     char reason[512];      /* why, for a status other than ok            */
     /* Raw quantities for invariant checks (spec §8), in the spring's
      * coordinate: */
+    double t_release;      /* when the latch started to slide, s (0 unless
+                              it waited for its motor, spec §3)         */
     double xdot_unlatch;   /* latch velocity when contact ended, m/s      */
     double ydot_takeoff;   /* load velocity at take-off, m/s              */
     double effective_mass; /* m_eff, kg                                   */

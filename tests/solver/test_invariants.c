@@ -271,6 +271,75 @@ static void faulty_component_is_a_status(void **state)
     fixture_close(&f);
 }
 
+/* An unlatching motor with an activation ramp: the latch waits at rest
+ * until μ F_sp(y0) = F_um(t) = F_max r_act t (spec §3), then slides. */
+static void latch_waits_for_ramping_motor(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open(&f, "tests/solver/models/muscle-unlatching.yaml", NULL, 0);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
+    const double lc = 0.010, k0 = 2000, y0 = f.lamsa.value[LSA_Y0];
+    double F_sp = lc * k0 * (exp(-y0 / lc) - 1); /* exponential spring, spec §6.2 */
+    double t_star = 0.1 * F_sp / (1.0 * 100.0);
+    assert_close(f.lamsa.t_release, t_star, 1e-9, "release time");
+    assert_true(f.lamsa.value[LSA_T_L] > t_star);
+    fixture_close(&f);
+}
+
+/* A latch thrown with v0 against friction and no pull comes to rest while
+ * still in contact: latch_stuck (spec §3, the case the reference misses). */
+static void sliding_latch_comes_to_rest(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu=0.1", "latch.v0=0.01", "unlatching_motor.F_max=1e-3"};
+    fixture f;
+    assert_int_equal(lamsa_status_with(sets, 3, &f), LAMSA_STATUS_LATCH_STUCK);
+    assert_non_null(strstr(f.lamsa.reason, "came to rest"));
+    fixture_close(&f);
+}
+
+/* Heavy load, light latch and strong friction on a latch flat at x = 0:
+ * eq. (2)'s denominator m_L(1 + μ s) + m s (s - μ) turns negative just past
+ * s ≈ m_L/(m μ), but contact is lost first (spec §3), so the run is never a
+ * friction_jam — trial stages past contact loss must not count. */
+static void no_jam_from_trial_stages(void **state)
+{
+    (void)state;
+    const char *masses[] = {"load.mass=1", "load.mass=0.1"};
+    for (int i = 0; i < 2; i++) {
+        const char *sets[] = {masses[i], "latch.mu=0.2", "unlatching_motor.F_max=5",
+                              "latch.mass=1e-5"};
+        fixture f;
+        lamsa_status s = lamsa_status_with(sets, 4, &f);
+        assert_true(s == LAMSA_STATUS_OK || s == LAMSA_STATUS_LATCH_STUCK);
+        fixture_close(&f);
+    }
+}
+
+/* For the Table A1 system, friction μ from 0 to 0.05: take-off kinetic
+ * energy falls and the unlatching time rises monotonically (issue 3). */
+static void friction_monotonic(void **state)
+{
+    (void)state;
+    double prev_ke = INFINITY, prev_tl = 0;
+    for (int i = 0; i <= 10; i++) {
+        char mu[64];
+        snprintf(mu, sizeof mu, "latch.mu=%g", 0.005 * i);
+        const char *sets[] = {mu};
+        fixture f;
+        assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_OK);
+        double ke = 0.5 * f.model.component[LSA_ROLE_LOAD].values[0] *
+                    f.lamsa.value[LSA_V_TO] * f.lamsa.value[LSA_V_TO];
+        assert_true(ke < prev_ke);
+        assert_true(f.lamsa.value[LSA_T_L] > prev_tl);
+        prev_ke = ke;
+        prev_tl = f.lamsa.value[LSA_T_L];
+        fixture_close(&f);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -289,6 +358,10 @@ int main(void)
         cmocka_unit_test(workspace_reuse_is_exact),
         cmocka_unit_test(series_do_not_change_results),
         cmocka_unit_test(faulty_component_is_a_status),
+        cmocka_unit_test(latch_waits_for_ramping_motor),
+        cmocka_unit_test(sliding_latch_comes_to_rest),
+        cmocka_unit_test(no_jam_from_trial_stages),
+        cmocka_unit_test(friction_monotonic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

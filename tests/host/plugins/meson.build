@@ -13,3 +13,4 @@ endforeach
 host_plugin_dir = meson.current_build_dir()
 
 subdir('exports')
+subdir('cxx') # cxx_plugin_modules (empty without a C++ compiler)

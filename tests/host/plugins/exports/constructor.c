@@ -3,7 +3,7 @@
  * it: a plugin has no constructors, destructors or writable globals. */
 #include "minimal_spring.h"
 
-static int loaded_count;
+static volatile int loaded_count; /* volatile: kept by any optimiser */
 
 __attribute__((constructor)) static void on_load(void)
 {

@@ -1,14 +1,14 @@
-/* links_lamsa — exports-check test plugin: links liblamsa (and calls into
- * it, so --as-needed keeps the NEEDED entry).  check_exports.sh must reject
- * it: a plugin links nothing of lamsa. */
+/* links_lamsa — exports-check test plugin: links the shared liblamsa (and
+ * calls into it, so --as-needed keeps the NEEDED entry).  check_exports.sh
+ * must reject it: a plugin links nothing of lamsa. */
 #include "minimal_spring.h"
 
-#include "host/registry.h"
+#include <lamsa/lamsa.h>
 
 static lamsa_instance *linked_create(const lamsa_host *host,
                                      const double *values)
 {
-    if (!lsa_role_name(LSA_ROLE_SPRING)[0]) return NULL;
+    if (!lamsa_version()[0]) return NULL;
     return minimal_create(host, values);
 }
 

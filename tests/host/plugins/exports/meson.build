@@ -3,13 +3,13 @@
 #   baseline      a minimal well-built plugin: what the toolchain alone puts
 #                 into a module (the check's reference)
 #   extra_export  default visibility: exports a helper and a global
-#   links_lamsa   links liblamsa (a NEEDED entry)
+#   links_lamsa   links the shared liblamsa (a NEEDED entry)
 #   constructor   a constructor and a writable static
 # The check must pass on baseline and fail on each of the others.
 exports_cases = {
   'baseline' : {'vis' : 'hidden', 'deps' : []},
   'extra_export' : {'vis' : '', 'deps' : []},
-  'links_lamsa' : {'vis' : 'hidden', 'deps' : [liblamsa_dep]},
+  'links_lamsa' : {'vis' : 'hidden', 'deps' : [liblamsa_public_dep]},
   'constructor' : {'vis' : 'hidden', 'deps' : []},
 }
 exports_modules = {}

@@ -1,0 +1,321 @@
+/* test_registry.c — the plugin loader over real directories of modules
+ * (core/host/registry.c): a broken plugin is a warning naming its file and
+ * problem and is skipped, a duplicate name is an error naming both files, the built-ins load
+ * with their kinds, a directory reached twice is searched once, and the
+ * descriptor-size rule of the versioning scheme.
+ *
+ * Directories (absolute, from tests/host/meson.build):
+ *   BROKEN_PLUGIN_DIR   tests/plugins/broken: six broken modules and one
+ *                       valid one (test_extra_spring)
+ *   DUP_PLUGIN_DIR      two modules defining duplicate_name
+ *   PLUGIN_BUILD_DIR    the five built-in plugins
+ *   HOST_PLUGIN_DIR     tests/host/plugins: size_exact, size_short
+ *   CXX_PLUGIN_DIR      a plugin written in C++ (defined only when a C++
+ *                       compiler was found)
+ *   SCRATCH_PARENT      where this test makes scratch directories */
+#define _DEFAULT_SOURCE /* symlink, setenv, unsetenv */
+#include "host_test.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static lsa_diag diag;
+
+static int setup(void **state)
+{
+    (void)state;
+    lsa_diag_init(&diag);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    lsa_diag_free(&diag);
+    return 0;
+}
+
+/* ---- tests/plugins/broken: each broken file named with its problem ---- */
+
+/* Asserts the broken directory's six diagnostics, each naming its file
+ * (under `dir`, which may be a scratch copy with other file names). */
+static void expect_broken_diagnostics(const char *dir, const char *prefix)
+{
+    char name[256], detail[128];
+#define BROKEN(file) (snprintf(name, sizeof name, "%s" file, prefix), join(dir, name))
+    expect_warning(&diag, BROKEN("no_entry.so"),
+                 "not a lamsa plugin: no exported symbol 'lamsa_plugin_descriptor'");
+    expect_warning(&diag, BROKEN("wrong_major.so"), "plugin rejected: component 0 ('?', ABI 99.0",
+                 ": ABI major version mismatch (host ABI 1.0)");
+    expect_warning(&diag, BROKEN("newer_minor.so"),
+                 "plugin rejected: component 0 ('newer_minor_spring', ABI 1.1,",
+                 ": built against a newer ABI minor version (host ABI 1.0)");
+    expect_warning(&diag, BROKEN("short_struct.so"), "component 0 ('short_struct_spring', ABI 1.0, "
+                 "struct_size 16)", ": descriptor struct_size too small");
+    snprintf(detail, sizeof detail, "struct_size %zu)", sizeof(lamsa_component));
+    expect_warning(&diag, BROKEN("null_create.so"), "component 0 ('null_create_spring'", detail,
+                 ": create or destroy is NULL");
+    expect_warning(&diag, BROKEN("wrong_kind_table.so"), "component 0 ('wrong_kind_table_spring'",
+                 detail, ": kind spring but no spring table");
+#undef BROKEN
+}
+
+static void broken_files_are_named_with_their_problem(void **state)
+{
+    (void)state;
+    lsa_registry *r = open_one(BROKEN_PLUGIN_DIR, &diag);
+    expect_broken_diagnostics(BROKEN_PLUGIN_DIR, "");
+    expect_counts(&diag, 6, 0);
+    expect_no_message_with(&diag, "good_extra");
+    /* Only the valid component is indexed; the rejected ones are not. */
+    assert_int_equal(lsa_registry_count(r), 1);
+    const char *path = NULL;
+    const lamsa_component *c = lsa_registry_find(r, "test_extra_spring", &path);
+    assert_non_null(c);
+    assert_int_equal(c->kind, LAMSA_KIND_SPRING);
+    assert_string_equal(path, join(BROKEN_PLUGIN_DIR, "good_extra.so"));
+    const char *rejected[] = {"no_entry_spring", "wrong_major_spring", "newer_minor_spring",
+                              "short_struct_spring", "null_create_spring",
+                              "wrong_kind_table_spring"};
+    for (size_t i = 0; i < sizeof rejected / sizeof *rejected; i++)
+        assert_null(lsa_registry_find(r, rejected[i], NULL));
+    lsa_registry_close(r);
+}
+
+/* good_extra.so sorts first in its directory; here a valid module sorts
+ * after every broken one, so it loads only if loading goes on past them. */
+static void loading_continues_past_broken_files(void **state)
+{
+    (void)state;
+    char *dir = scratch_dir(SCRATCH_PARENT, "after-broken");
+    const char *broken[] = {"no_entry.so", "wrong_major.so", "newer_minor.so",
+                            "short_struct.so", "null_create.so", "wrong_kind_table.so"};
+    for (size_t i = 0; i < sizeof broken / sizeof *broken; i++) {
+        char name[64];
+        snprintf(name, sizeof name, "a_%s", broken[i]);
+        assert_int_equal(symlink(join(BROKEN_PLUGIN_DIR, broken[i]), join(dir, name)), 0);
+    }
+    assert_int_equal(symlink(join(BROKEN_PLUGIN_DIR, "good_extra.so"), join(dir, "z_good.so")), 0);
+    lsa_registry *r = open_one(dir, &diag);
+    expect_broken_diagnostics(dir, "a_");
+    expect_counts(&diag, 6, 0);
+    const char *path = NULL;
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", &path));
+    assert_string_equal(path, join(dir, "z_good.so"));
+    lsa_registry_close(r);
+    remove_scratch_dir(dir);
+}
+
+/* Files that are not plugins: a non-ELF "*.so" is an error naming it;
+ * hidden files and other names are not looked at; a missing directory is
+ * no error. */
+static void non_plugin_files(void **state)
+{
+    (void)state;
+    char *dir = scratch_dir(SCRATCH_PARENT, "garbage");
+    const char *files[] = {"garbage.so", ".hidden.so", "notes.txt", "lib.so.1"};
+    for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+        FILE *f = fopen(join(dir, files[i]), "w");
+        assert_non_null(f);
+        fputs("not an ELF file\n", f);
+        fclose(f);
+    }
+    lsa_registry *r = open_one(dir, &diag);
+    expect_warning(&diag, join(dir, "garbage.so"), "cannot load plugin: ");
+    expect_counts(&diag, 1, 0);
+    assert_int_equal(lsa_registry_count(r), 0);
+    lsa_registry_close(r);
+
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    r = open_one(join(dir, "no-such-directory"), &diag);
+    expect_clean(&diag);
+    assert_int_equal(lsa_registry_count(r), 0);
+    lsa_registry_close(r);
+    remove_scratch_dir(dir);
+}
+
+/* ---- duplicates ---- */
+
+static void duplicate_name_names_both_files(void **state)
+{
+    (void)state;
+    lsa_registry *r = open_one(DUP_PLUGIN_DIR, &diag);
+    char expected[8192];
+    snprintf(expected, sizeof expected,
+             "component 'duplicate_name' is defined twice: in %s and in %s",
+             join(DUP_PLUGIN_DIR, "dup_a.so"), join(DUP_PLUGIN_DIR, "dup_b.so"));
+    expect_error(&diag, join(DUP_PLUGIN_DIR, "dup_b.so"), expected);
+    expect_counts(&diag, 1, 1);
+    /* The first one found (name order) stays usable. */
+    const char *path = NULL;
+    assert_non_null(lsa_registry_find(r, "duplicate_name", &path));
+    assert_string_equal(path, join(DUP_PLUGIN_DIR, "dup_a.so"));
+    assert_int_equal(lsa_registry_count(r), 1);
+    lsa_registry_close(r);
+}
+
+/* ---- the built-in plugins ---- */
+
+static const struct {
+    const char *name;
+    uint32_t kind;
+} builtins[] = {
+    {"exponential_spring", LAMSA_KIND_SPRING}, {"hill_muscle", LAMSA_KIND_MOTOR},
+    {"linear_motor", LAMSA_KIND_MOTOR},       {"point_mass", LAMSA_KIND_LOAD},
+    {"rounded_latch", LAMSA_KIND_LATCH},
+};
+#define NBUILTINS (sizeof builtins / sizeof *builtins)
+
+/* How many components the built-in directory holds, opened once: the five
+ * above and any the library has grown since (0 until measured). */
+static size_t builtin_count;
+
+/* The five built-ins, each from <dir>/<name>.so, and every component of
+ * the directory exactly once. */
+static void expect_builtins(const lsa_registry *r, const char *dir)
+{
+    assert_true(lsa_registry_count(r) >= NBUILTINS);
+    if (builtin_count) assert_int_equal(lsa_registry_count(r), builtin_count);
+    for (size_t i = 0; i < lsa_registry_count(r); i++) {
+        const char *path = NULL;
+        assert_non_null(lsa_registry_at(r, i, &path));
+        if (strncmp(path, dir, strlen(dir)) != 0) fail_msg("%s is not in %s", path, dir);
+    }
+    for (size_t i = 0; i < NBUILTINS; i++) {
+        const char *path = NULL;
+        const lamsa_component *c = lsa_registry_find(r, builtins[i].name, &path);
+        if (!c) fail_msg("built-in component %s not found", builtins[i].name);
+        assert_int_equal(c->kind, builtins[i].kind);
+        assert_string_equal(c->name, builtins[i].name);
+        char file[256];
+        snprintf(file, sizeof file, "%s.so", builtins[i].name);
+        assert_string_equal(path, join(dir, file));
+    }
+}
+
+static void builtins_load_with_their_kinds(void **state)
+{
+    (void)state;
+    lsa_registry *r = open_one(PLUGIN_BUILD_DIR, &diag);
+    expect_clean(&diag);
+    expect_builtins(r, PLUGIN_BUILD_DIR);
+    builtin_count = lsa_registry_count(r);
+    /* Roles follow kinds and the motors' role bits. */
+    const lamsa_component *motor = lsa_registry_find(r, "linear_motor", NULL);
+    assert_true(lsa_role_accepts(LSA_ROLE_LOADING_MOTOR, motor));
+    assert_true(lsa_role_accepts(LSA_ROLE_UNLATCHING_MOTOR, motor));
+    assert_false(lsa_role_accepts(LSA_ROLE_SPRING, motor));
+    assert_true(lsa_role_accepts(LSA_ROLE_LATCH, lsa_registry_find(r, "rounded_latch", NULL)));
+    assert_null(lsa_registry_find(r, "no_such_component", NULL));
+    lsa_registry_close(r);
+}
+
+/* One directory given twice, as a ':' list, with a trailing slash, with
+ * "/.", and through a symlink: searched once, so no duplicate errors. */
+static void same_directory_twice_is_searched_once(void **state)
+{
+    (void)state;
+    const char *twice[2] = {PLUGIN_BUILD_DIR, PLUGIN_BUILD_DIR};
+    lsa_registry *r = lsa_registry_open(twice, 2, &diag);
+    expect_clean(&diag);
+    expect_builtins(r, PLUGIN_BUILD_DIR);
+    lsa_registry_close(r);
+
+    r = open_one(PLUGIN_BUILD_DIR ":" PLUGIN_BUILD_DIR "/:" PLUGIN_BUILD_DIR "/.", &diag);
+    expect_clean(&diag);
+    expect_builtins(r, PLUGIN_BUILD_DIR);
+    lsa_registry_close(r);
+
+    char *dir = scratch_dir(SCRATCH_PARENT, "symlink");
+    char linkpath[4096];
+    snprintf(linkpath, sizeof linkpath, "%s", join(dir, "plugins-link"));
+    assert_int_equal(symlink(PLUGIN_BUILD_DIR, linkpath), 0);
+    const char *via_link[3] = {linkpath, PLUGIN_BUILD_DIR "/", PLUGIN_BUILD_DIR};
+    r = lsa_registry_open(via_link, 3, &diag);
+    expect_clean(&diag);
+    expect_builtins(r, linkpath); /* found first through the link */
+    lsa_registry_close(r);
+    remove_scratch_dir(dir);
+}
+
+/* The search path the CLI uses, with LAMSA_PLUGIN_PATH and the built-in
+ * directory both the build's plugins/: one search, no duplicates. */
+static void search_path_naming_builtin_dir_twice(void **state)
+{
+    (void)state;
+    assert_int_equal(setenv("LAMSA_PLUGIN_PATH", PLUGIN_BUILD_DIR, 1), 0);
+    assert_int_equal(setenv("LAMSA_BUILTIN_PLUGIN_DIR", PLUGIN_BUILD_DIR "/", 1), 0);
+    const char *dirs[3];
+    size_t n = lsa_plugin_search_path(PLUGIN_BUILD_DIR, dirs);
+    assert_int_equal(n, 3);
+    lsa_registry *r = lsa_registry_open(dirs, n, &diag);
+    expect_clean(&diag);
+    expect_builtins(r, PLUGIN_BUILD_DIR);
+    lsa_registry_close(r);
+    unsetenv("LAMSA_PLUGIN_PATH");
+    unsetenv("LAMSA_BUILTIN_PLUGIN_DIR");
+}
+
+/* ---- the descriptor-size rule (versioning) ---- */
+
+/* At ABI 1.0 the smallest acceptable descriptor is the whole 1.0 struct:
+ * struct_size == sizeof(lamsa_component) loads, one pointer less (not
+ * covering the `load` table pointer) is refused. */
+static void descriptor_size_rule(void **state)
+{
+    (void)state;
+    lsa_registry *r = open_one(HOST_PLUGIN_DIR, &diag);
+    char detail[128];
+    snprintf(detail, sizeof detail, "component 0 ('size_short_spring', ABI 1.0, struct_size %zu)",
+             sizeof(lamsa_component) - sizeof(void *));
+    expect_warning(&diag, join(HOST_PLUGIN_DIR, "size_short.so"), detail,
+                 ": descriptor struct_size too small");
+    expect_counts(&diag, 1, 0);
+    const lamsa_component *c = lsa_registry_find(r, "size_exact_spring", NULL);
+    assert_non_null(c);
+    assert_int_equal(c->struct_size, sizeof(lamsa_component));
+    assert_null(lsa_registry_find(r, "size_short_spring", NULL));
+    assert_int_equal(lsa_registry_count(r), 1);
+    lsa_registry_close(r);
+}
+
+#ifdef CXX_PLUGIN_DIR
+/* A plugin written in C++ loads like any other (the entry point has C
+ * linkage through the header's extern "C"). */
+static void cxx_plugin_loads(void **state)
+{
+    (void)state;
+    lsa_registry *r = open_one(CXX_PLUGIN_DIR, &diag);
+    expect_clean(&diag);
+    const char *path = NULL;
+    const lamsa_component *c = lsa_registry_find(r, "cxx_spring", &path);
+    assert_non_null(c);
+    assert_int_equal(c->kind, LAMSA_KIND_SPRING);
+    assert_string_equal(path, join(CXX_PLUGIN_DIR, "cxx_spring.so"));
+    assert_int_equal(c->param_count, 1);
+    assert_string_equal(lsa_param_at(c, 0)->name, "k");
+    lsa_registry_close(r);
+}
+#endif
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(broken_files_are_named_with_their_problem, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(loading_continues_past_broken_files, setup, teardown),
+        cmocka_unit_test_setup_teardown(non_plugin_files, setup, teardown),
+        cmocka_unit_test_setup_teardown(duplicate_name_names_both_files, setup, teardown),
+        cmocka_unit_test_setup_teardown(builtins_load_with_their_kinds, setup, teardown),
+        cmocka_unit_test_setup_teardown(same_directory_twice_is_searched_once, setup, teardown),
+        cmocka_unit_test_setup_teardown(search_path_naming_builtin_dir_twice, setup, teardown),
+        cmocka_unit_test_setup_teardown(descriptor_size_rule, setup, teardown),
+#ifdef CXX_PLUGIN_DIR
+        cmocka_unit_test_setup_teardown(cxx_plugin_loads, setup, teardown),
+#endif
+    };
+    return cmocka_run_group_tests_name("host registry", tests, NULL, NULL);
+}
