@@ -4,7 +4,9 @@
 #include "host/registry.h"
 
 #include <dirent.h>
+#include <errno.h>
 #include <dlfcn.h>
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -73,9 +75,17 @@ static int valid_identifier(const char *s)
     return 1;
 }
 
+/* Exactly the table of the descriptor's kind is set (plugin.h). */
+static int other_tables_set(const lamsa_component *c)
+{
+    int n = (c->motor != NULL) + (c->spring != NULL) + (c->latch != NULL) + (c->load != NULL);
+    return n > 1;
+}
+
 /* Checks the kind-specific table; returns a problem description or NULL. */
 static const char *kind_problem(const lamsa_component *c)
 {
+    if (other_tables_set(c)) return "tables of more than one kind are set";
     switch (c->kind) {
     case LAMSA_KIND_MOTOR:
         if (!c->motor) return "kind motor but no motor table";
@@ -109,16 +119,51 @@ static const char *kind_problem(const lamsa_component *c)
     }
 }
 
+#define KNOWN_PARAM_FLAGS                                                              \
+    (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_INF_OK | LAMSA_PARAM_BOOLEAN |                   \
+     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE | LAMSA_PARAM_DERIVED)
+
+static int name_repeated(const lamsa_component *c, uint32_t i)
+{
+    for (uint32_t j = 0; j < i; j++)
+        if (strcmp(lsa_param_at(c, j)->name, lsa_param_at(c, i)->name) == 0) return 1;
+    return 0;
+}
+
+/* Is a default inside the parameter's own declared range? */
+static int default_in_range(const lamsa_param *p)
+{
+    double v = p->default_value;
+    if (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) return 1;
+    if (isinf(v) && !(p->flags & LAMSA_PARAM_INF_OK)) return 0;
+    if (p->flags & LAMSA_PARAM_MIN_EXCLUSIVE ? !(v > p->min) : !(v >= p->min)) return 0;
+    return p->flags & LAMSA_PARAM_MAX_EXCLUSIVE ? v < p->max : v <= p->max;
+}
+
+static const char *one_param_problem(const lamsa_component *c, uint32_t i)
+{
+    const lamsa_param *p = lsa_param_at(c, i);
+    if (!valid_identifier(p->name) || !p->unit || !p->doc)
+        return "a parameter lacks a valid name, unit or doc";
+    if (strcmp(p->name, "plugin") == 0) return "a parameter is named 'plugin' (reserved)";
+    if (name_repeated(c, i)) return "two parameters have the same name";
+    if (p->flags & ~KNOWN_PARAM_FLAGS) return "a parameter has unknown flag bits";
+    if ((p->flags & LAMSA_PARAM_REQUIRED) && (p->flags & LAMSA_PARAM_DERIVED))
+        return "a parameter is both REQUIRED and DERIVED";
+    if (!(p->min <= p->max)) return "a parameter has min > max or NaN bounds";
+    if ((p->flags & LAMSA_PARAM_BOOLEAN) && !(p->min == 0 && p->max == 1))
+        return "a BOOLEAN parameter's bounds are not [0, 1]";
+    if (!default_in_range(p)) return "a parameter's default lies outside its own range";
+    return NULL;
+}
+
 static const char *param_problem(const lamsa_component *c)
 {
     if (c->param_count && (!c->params || c->param_size < PARAM_V1_0_SIZE))
         return "parameter table missing or its entries too short";
     for (uint32_t i = 0; i < c->param_count; i++) {
-        const lamsa_param *p = lsa_param_at(c, i);
-        if (!valid_identifier(p->name) || !p->unit || !p->doc)
-            return "a parameter lacks a valid name, unit or doc";
-        if (!(p->min <= p->max))
-            return "a parameter has min > max or NaN bounds";
+        const char *problem = one_param_problem(c, i);
+        if (problem) return problem;
     }
     return NULL;
 }
@@ -163,23 +208,40 @@ static int add_entry(lsa_registry *r, const lamsa_component *c, const char *path
     return 0;
 }
 
+/* The component's name for a message, read only where the descriptor's
+ * declared size and major version say the field is there. */
+static const char *name_if_present(const lamsa_component *c)
+{
+    if (c->abi_major != LAMSA_ABI_MAJOR ||
+        c->struct_size < offsetof(lamsa_component, name) + sizeof(char *) || !c->name)
+        return "?";
+    return c->name;
+}
+
 /* Adds every valid descriptor an entry function enumerates; returns how
  * many were added. */
 static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
                            const char *path, lsa_diag *diag)
 {
     size_t added = 0;
+    const lamsa_component *first = NULL;
     for (uint32_t i = 0; i < MAX_COMPONENTS_PER_FILE; i++) {
         const lamsa_component *c = entry(i);
         if (!c) break;
+        if (c == first) { /* an entry point that ignores its index */
+            lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
+                             "plugin's entry point returns its first descriptor again for "
+                             "index %u: it must return NULL past the last", i);
+            break;
+        }
+        if (!first) first = c;
         const char *problem = descriptor_problem(c);
         if (problem) {
             lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
                            "plugin rejected: component %u ('%s', ABI %u.%u, "
                            "struct_size %u): %s (host ABI %u.%u)",
-                           i, c->abi_major == LAMSA_ABI_MAJOR && c->name ? c->name : "?",
-                           c->abi_major, c->abi_minor, c->struct_size, problem,
-                           LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+                           i, name_if_present(c), c->abi_major, c->abi_minor, c->struct_size,
+                           problem, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
             continue;
         }
         if (add_entry(r, c, path, diag) == 0) added++;
@@ -219,8 +281,14 @@ static void load_file(lsa_registry *r, const char *path, lsa_diag *diag)
     }
     lamsa_plugin_entry_fn entry;
     memcpy(&entry, &sym, sizeof entry); /* object → function pointer (POSIX) */
-    if (add_entry_fn(r, entry, path, diag) == 0 || keep_handle(r, handle) != 0)
+    if (keep_handle(r, handle) != 0) { /* before any descriptor points into it */
         dlclose(handle);
+        return;
+    }
+    if (add_entry_fn(r, entry, path, diag) == 0) {
+        r->nhandles--;
+        dlclose(handle);
+    }
 }
 
 static int is_plugin_file(const char *name)
@@ -238,7 +306,13 @@ static int compare_names(const void *a, const void *b)
 static void load_dir(lsa_registry *r, const char *dir, lsa_diag *diag)
 {
     DIR *d = opendir(dir);
-    if (!d) return; /* a search path entry that does not exist is not an error */
+    if (!d) { /* a search path entry that does not exist is not a problem */
+        if (errno != ENOENT)
+            lsa_diag_warning(diag, (lsa_pos){dir, 0, 0},
+                             "plugin search path entry skipped: %s (a directory is expected)",
+                             strerror(errno));
+        return;
+    }
     char **names = NULL;
     size_t n = 0;
     for (struct dirent *e; (e = readdir(d));) {

@@ -83,6 +83,29 @@ static void read_properties(lsa_system *sys)
     sys->ema = load->desc->load->ema(load->self);
 }
 
+/* The solver's state vector has room for LSA_MAX_COMPONENT_STATES. */
+static int states_fit(const lsa_system *sys, lsa_diag *diag)
+{
+    const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
+    const lsa_part *um = &sys->part[LSA_ROLE_UNLATCHING_MOTOR];
+    const lsa_part *lm = &sys->part[LSA_ROLE_LOADING_MOTOR];
+    if (spring->nstates + um->nstates > LSA_MAX_COMPONENT_STATES) {
+        lsa_diag_error(diag, (lsa_pos){0},
+                       "spring (%s) and unlatching_motor (%s) declare %u internal states "
+                       "together; at most %d are supported",
+                       spring->desc->name, um->desc->name, spring->nstates + um->nstates,
+                       LSA_MAX_COMPONENT_STATES);
+        return 0;
+    }
+    if (lm->nstates > LSA_MAX_COMPONENT_STATES) {
+        lsa_diag_error(diag, (lsa_pos){0},
+                       "loading_motor (%s) declares %u internal states; at most %d are supported",
+                       lm->desc->name, lm->nstates, LSA_MAX_COMPONENT_STATES);
+        return 0;
+    }
+    return 1;
+}
+
 int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag)
 {
     memset(sys, 0, sizeof *sys);
@@ -92,6 +115,10 @@ int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag)
             lsa_system_destroy(sys);
             return -1;
         }
+    if (!states_fit(sys, diag)) {
+        lsa_system_destroy(sys);
+        return -1;
+    }
     read_properties(sys);
     return 0;
 }

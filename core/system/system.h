@@ -8,6 +8,10 @@
 #include "model/model.h"
 
 #define LSA_MAX_BREAKPOINTS 16
+/* Internal ODE states the solver carries beside the mechanical state (3
+ * during unlatching), per integrated phase: the spring's and unlatching
+ * motor's together, or the loading motor's (solver/phase.h LSA_MAX_DIM). */
+#define LSA_MAX_COMPONENT_STATES 13
 
 /* The host side of one instance: what its host->log/error report to. */
 typedef struct lsa_host_context {

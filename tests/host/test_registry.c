@@ -52,7 +52,8 @@ static void expect_broken_diagnostics(const char *dir, const char *prefix)
     expect_warning(&diag, BROKEN("newer_minor.so"),
                  "plugin rejected: component 0 ('newer_minor_spring', ABI 1.1,",
                  ": built against a newer ABI minor version (host ABI 1.0)");
-    expect_warning(&diag, BROKEN("short_struct.so"), "component 0 ('short_struct_spring', ABI 1.0, "
+    /* its name lies beyond its declared size: not read */
+    expect_warning(&diag, BROKEN("short_struct.so"), "component 0 ('?', ABI 1.0, "
                  "struct_size 16)", ": descriptor struct_size too small");
     snprintf(detail, sizeof detail, "struct_size %zu)", sizeof(lamsa_component));
     expect_warning(&diag, BROKEN("null_create.so"), "component 0 ('null_create_spring'", detail,

@@ -159,6 +159,14 @@ DEFECT(param_doc_null, params[1].doc = NULL)
 DEFECT(param_min_above_max, params[0].min = 2.0; params[0].max = 1.0)
 DEFECT(param_min_nan, params[0].min = NAN)
 DEFECT(param_max_nan, params[1].max = NAN)
+DEFECT(param_named_plugin, params[1].name = "plugin")
+DEFECT(param_name_twice, params[1].name = "k")
+DEFECT(param_unknown_flag, params[0].flags |= 0x80000000u)
+DEFECT(param_required_derived, params[0].flags |= LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)
+DEFECT(param_boolean_bounds, params[1].flags = LAMSA_PARAM_BOOLEAN; params[1].max = 2.0)
+DEFECT(param_default_below, params[0].default_value = 0.0) /* min 0 exclusive */
+DEFECT(param_default_inf, params[1].default_value = INFINITY) /* ∞ not allowed */
+DEFECT(spring_and_motor_tables, c->motor = &motor)
 DEFECT(kind_0, c->kind = 0)
 DEFECT(kind_5, c->kind = 5)
 DEFECT(motor_table_null, c->motor = NULL)
@@ -225,6 +233,22 @@ static const defect defects[] = {
     {"param min > max", LAMSA_KIND_SPRING, param_min_above_max, BOUNDS_PROBLEM, NULL},
     {"param min NaN", LAMSA_KIND_SPRING, param_min_nan, BOUNDS_PROBLEM, NULL},
     {"param max NaN", LAMSA_KIND_SPRING, param_max_nan, BOUNDS_PROBLEM, NULL},
+    {"param named plugin", LAMSA_KIND_SPRING, param_named_plugin,
+     "a parameter is named 'plugin' (reserved)", NULL},
+    {"param name twice", LAMSA_KIND_SPRING, param_name_twice, "two parameters have the same name",
+     NULL},
+    {"param unknown flag", LAMSA_KIND_SPRING, param_unknown_flag,
+     "a parameter has unknown flag bits", NULL},
+    {"param required and derived", LAMSA_KIND_SPRING, param_required_derived,
+     "a parameter is both REQUIRED and DERIVED", NULL},
+    {"boolean bounds", LAMSA_KIND_SPRING, param_boolean_bounds,
+     "a BOOLEAN parameter's bounds are not [0, 1]", NULL},
+    {"default below min", LAMSA_KIND_SPRING, param_default_below,
+     "a parameter's default lies outside its own range", NULL},
+    {"default inf not allowed", LAMSA_KIND_SPRING, param_default_inf,
+     "a parameter's default lies outside its own range", NULL},
+    {"two kind tables", LAMSA_KIND_SPRING, spring_and_motor_tables,
+     "tables of more than one kind are set", NULL},
     {"kind 0", LAMSA_KIND_SPRING, kind_0, "unknown component kind", NULL},
     {"kind 5", LAMSA_KIND_SPRING, kind_5, "unknown component kind", NULL},
     {"motor table NULL", LAMSA_KIND_MOTOR, motor_table_null, "kind motor but no motor table",
@@ -331,7 +355,8 @@ static void valid_components_are_accepted(void **state)
     expect_accepted("no parameters");
     /* min == max, infinite bounds, an empty unit */
     reset(LAMSA_KIND_SPRING);
-    params[0].min = params[0].max = 3.0;
+    params[0].min = params[0].max = params[0].default_value = 3.0;
+    params[0].flags = 0u; /* a one-point range is inclusive */
     params[1].min = -INFINITY;
     params[1].unit = "";
     expect_accepted("bounds");
