@@ -9,8 +9,10 @@
  * each alike.  One workspace serves every run (reusing the integrator
  * memory is part of what is measured).  Reported per measurement: median
  * and min µs per simulation over the repetitions, right-hand-side
- * evaluations per simulation; and the process's peak RSS.  A check that the
- * plugin and the static path give bit-identical results ends the run. */
+ * evaluations per simulation; and the process's peak RSS.  Two checks end
+ * the run: the plugin and the static path give bit-identical results, and
+ * every repeated run of a measurement equals its first (workspace reuse
+ * changes nothing). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
@@ -62,7 +64,13 @@ static const char usage[] =
     "  --model PATH        model file (default " LAMSA_BENCH_MODEL ")\n"
     "  --seconds S         timed wall time per measurement, s (default 1)\n"
     "  --repetitions N     repetitions per measurement (default 5; >= 1)\n"
-    "  --warmup S          warm-up wall time per measurement, s (default 0.1)\n"
+    "  --warmup S          warm-up wall time per measurement, s (default 0.1;\n"
+    "                      0: only the one untimed reference run)\n"
+    "  --runs N            a fixed N simulations per repetition instead of\n"
+    "                      --seconds (for instruction counts, bench/README.md)\n"
+    "  --loading L         only plugin or static components (default both)\n"
+    "  --system S          only lamsa or direct (default both)\n"
+    "  --tolerance T       only model or default (default both)\n"
     "  --plugin-path DIRS  plugin directories (default $LAMSA_PLUGIN_PATH, else\n"
     "                      " LAMSA_BENCH_PLUGIN_DIR ")\n"
     "  --json              print one JSON object instead of the table\n"
@@ -74,6 +82,8 @@ typedef struct options {
     const char *model, *plugin_path;
     double seconds, warmup;
     int repetitions, json;
+    long runs;                           /* > 0: fixed count per repetition */
+    int loading, system, tolerance;      /* index selected, -1: all         */
 } options;
 
 /* ---- one way of providing the components: plugins or static ---- */
@@ -94,6 +104,7 @@ enum { PROV_PLUGIN, PROV_STATIC, PROV_COUNT };
 
 static const char *const system_names[SYS_COUNT] = {"lamsa", "direct"};
 static const char *const tol_names[TOL_COUNT] = {"model", "default"};
+static const char *const prov_names[PROV_COUNT] = {"plugin", "static"};
 
 typedef struct measurement {
     provider *prov;
@@ -104,7 +115,9 @@ typedef struct measurement {
     long sims;            /* timed simulations, all repetitions  */
     double timed_s;       /* timed wall time, all repetitions    */
     double median, min;
+    int active;           /* selected by --loading/--system/--tolerance */
     int mismatch;         /* a later run differed from reference */
+    char why[512];        /* how (the first time)                 */
 } measurement;
 
 static double now_s(void)
@@ -114,10 +127,27 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static long peak_rss_kib(void)
+/* Peak resident set size, KiB: getrusage's ru_maxrss, and Linux's VmHWM
+ * (-1 where /proc is absent).  ru_maxrss survives execve, so under a
+ * launcher that forks from a big process (meson test is Python) it reports
+ * the launcher's peak; VmHWM is this program image's own. */
+typedef struct rss {
+    long maxrss, hwm;
+} rss;
+
+static rss peak_rss(void)
 {
+    rss r = {-1, -1};
     struct rusage ru;
-    return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_maxrss : -1; /* KiB on Linux */
+    if (getrusage(RUSAGE_SELF, &ru) == 0) r.maxrss = ru.ru_maxrss; /* KiB on Linux */
+    FILE *f = fopen("/proc/self/status", "r");
+    if (f) {
+        char line[256];
+        while (fgets(line, sizeof line, f))
+            if (strncmp(line, "VmHWM:", 6) == 0) r.hwm = strtol(line + 6, NULL, 10);
+        fclose(f);
+    }
+    return r;
 }
 
 static void print_diag(const lsa_diag *d)
@@ -242,47 +272,48 @@ static int report_failure(const measurement *m)
     return -1;
 }
 
+static void check_repeat(measurement *m, const lsa_result *r, const char *which)
+{
+    char why[200];
+    if (m->mismatch || results_identical(&m->reference, r, why, sizeof why)) return;
+    char what[160];
+    describe(m, what, sizeof what);
+    snprintf(m->why, sizeof m->why, "%s: %s run differs from the first: %s", what, which,
+             why);
+    m->mismatch = 1;
+}
+
+/* The reference run, then (warm-up > 0) runs until `seconds` have passed,
+ * at least three in all. */
 static int warm_up(measurement *m, lsa_workspace *w, double seconds)
 {
-    lsa_result r;
+    lsa_result r = {0};
     if (simulate(m, w, &m->reference) != 0) return report_failure(m);
+    if (seconds <= 0) return 0;
     double t0 = now_s();
     for (int n = 1; n < 3 || now_s() - t0 < seconds; n++) {
         if (simulate(m, w, &r) != 0) return report_failure(m);
-        char why[256];
-        if (!m->mismatch && !results_identical(&m->reference, &r, why, sizeof why)) {
-            char what[160];
-            describe(m, what, sizeof what);
-            fprintf(stderr, "bench_simulate: %s: run %d differs from the first: %s\n",
-                    what, n + 1, why);
-            m->mismatch = 1;
-        }
+        check_repeat(m, &r, "a warm-up");
     }
     return 0;
 }
 
-/* One repetition: simulate until `seconds` of wall time have passed. */
-static int repetition(measurement *m, lsa_workspace *w, double seconds, int rep)
+/* One repetition: simulate until `seconds` of wall time have passed, or
+ * exactly `runs` times if runs > 0. */
+static int repetition(measurement *m, lsa_workspace *w, double seconds, long runs, int rep)
 {
-    lsa_result r;
+    lsa_result r = {0};
     long n = 0;
     double t0 = now_s(), t;
     do {
         if (simulate(m, w, &r) != 0) return report_failure(m);
         n++;
         t = now_s();
-    } while (t - t0 < seconds);
+    } while (runs > 0 ? n < runs : t - t0 < seconds);
     m->us_per_sim[rep] = 1e6 * (t - t0) / (double)n;
     m->sims += n;
     m->timed_s += t - t0;
-    char why[256];
-    if (!m->mismatch && !results_identical(&m->reference, &r, why, sizeof why)) {
-        char what[160];
-        describe(m, what, sizeof what);
-        fprintf(stderr, "bench_simulate: %s: a timed run differs from the first: %s\n",
-                what, why);
-        m->mismatch = 1;
-    }
+    check_repeat(m, &r, "a timed");
     return 0;
 }
 
@@ -325,9 +356,13 @@ typedef struct summary {
     const options *opt;
     const provider *prov;           /* [PROV_COUNT] */
     const measurement *m;           /* [PROV_COUNT][SYS_COUNT][TOL_COUNT] */
-    long rss_setup, rss_end;        /* KiB */
-    int identical;
-    char why[256];                  /* when not identical */
+    const char *model_name;
+    rss rss_setup, rss_warm, rss_end; /* KiB */
+    int pairs;                      /* plugin/static pairs compared */
+    int pairs_identical;            /* 1: all compared pairs agree  */
+    char pair_why[300];
+    int repeatable;                 /* 1: every run equal to its first */
+    char repeat_why[600];
 } summary;
 
 static const measurement *at(const summary *s, int p, int sys, int tol)
@@ -338,67 +373,89 @@ static const measurement *at(const summary *s, int p, int sys, int tol)
 static void print_table(const summary *s)
 {
     const options *o = s->opt;
-    const provider *pl = &s->prov[PROV_PLUGIN];
-    printf("lamsa simulation benchmark: %s (%s)\n", pl->model.name, o->model);
-    printf("build: %s, %s; %d repetitions of >= %.3g s per measurement "
-           "(>= %.3g s timed), %.3g s warm-up; CLOCK_MONOTONIC\n",
-           LAMSA_BENCH_BUILDTYPE, __VERSION__, o->repetitions,
-           o->seconds / o->repetitions, o->seconds, o->warmup);
-    printf("\n%-7s %-7s %-8s %-15s %12s %12s %10s %8s %-6s\n", "loading", "system",
-           "tol", "rtol/atol", "median us", "min us", "rhs evals", "sims", "status");
+    printf("lamsa simulation benchmark: %s (%s)\n", s->model_name, o->model);
+    if (o->runs > 0)
+        printf("build: %s, %s; %d repetitions of %ld simulations per measurement, "
+               "warm-up %.3g s; CLOCK_MONOTONIC\n",
+               LAMSA_BENCH_BUILDTYPE, __VERSION__, o->repetitions, o->runs, o->warmup);
+    else
+        printf("build: %s, %s; %d repetitions of >= %.3g s per measurement "
+               "(>= %.3g s timed), warm-up %.3g s; CLOCK_MONOTONIC\n",
+               LAMSA_BENCH_BUILDTYPE, __VERSION__, o->repetitions,
+               o->seconds / o->repetitions, o->seconds, o->warmup);
+    printf("\n%-7s %-7s %-8s %-13s %11s %11s %10s %8s  %s\n", "loading", "system", "tol",
+           "rtol/atol", "median us", "min us", "rhs evals", "sims", "status");
     for (int p = 0; p < PROV_COUNT; p++)
         for (int sys = 0; sys < SYS_COUNT; sys++)
             for (int tol = 0; tol < TOL_COUNT; tol++) {
                 const measurement *m = at(s, p, sys, tol);
+                if (!m->active) continue;
                 char tols[32];
                 snprintf(tols, sizeof tols, "%.0e/%.0e", m->settings.rtol, m->settings.atol);
-                printf("%-7s %-7s %-8s %-15s %12.2f %12.2f %10ld %8ld %-6s\n",
-                       m->prov->name, system_names[sys], tol_names[tol], tols, m->median,
-                       m->min, m->reference.rhs_evals, m->sims,
-                       lsa_status_name(m->reference.status));
+                printf("%-7s %-7s %-8s %-13s %11.1f %11.1f %10ld %8ld  %s\n", prov_names[p],
+                       system_names[sys], tol_names[tol], tols, m->median, m->min,
+                       m->reference.rhs_evals, m->sims, lsa_status_name(m->reference.status));
             }
-    printf("\nstatic / plugin, median us:");
-    for (int sys = 0; sys < SYS_COUNT; sys++)
-        for (int tol = 0; tol < TOL_COUNT; tol++)
-            printf("  %s@%s %.3f", system_names[sys], tol_names[tol],
-                   at(s, PROV_STATIC, sys, tol)->median / at(s, PROV_PLUGIN, sys, tol)->median);
-    printf("\nsetup (registry + model load + system create, one shot): plugin %.0f us, "
-           "static %.0f us\n",
-           s->prov[PROV_PLUGIN].setup_us, s->prov[PROV_STATIC].setup_us);
-    printf("peak RSS: %ld KiB after setup, %ld KiB at the end\n", s->rss_setup, s->rss_end);
-    if (s->identical)
-        printf("check: plugin and static results identical (status, %d metrics, rhs_evals, "
-               "bit for bit, all 4 runs; every repeated run equal to the first): OK\n",
-               LSA_METRIC_COUNT);
+    if (s->pairs) {
+        printf("\nstatic / plugin (median):");
+        for (int sys = 0; sys < SYS_COUNT; sys++)
+            for (int tol = 0; tol < TOL_COUNT; tol++)
+                if (at(s, PROV_PLUGIN, sys, tol)->active && at(s, PROV_STATIC, sys, tol)->active)
+                    printf("  %s/%s %.3f", system_names[sys], tol_names[tol],
+                           at(s, PROV_STATIC, sys, tol)->median /
+                               at(s, PROV_PLUGIN, sys, tol)->median);
+        printf("\n");
+    } else {
+        printf("\n");
+    }
+    printf("setup (registry + model load + system create, one shot):");
+    for (int p = 0; p < PROV_COUNT; p++)
+        if (s->prov[p].registry) printf(" %s %.0f us", prov_names[p], s->prov[p].setup_us);
+    printf("\npeak RSS (VmHWM): %ld KiB after setup, %ld after warm-up, %ld at the end; "
+           "getrusage ru_maxrss at the end: %ld KiB\n",
+           s->rss_setup.hwm, s->rss_warm.hwm, s->rss_end.hwm, s->rss_end.maxrss);
+    if (!s->pairs)
+        printf("check plugin vs static: skipped (needs both loadings)\n");
+    else if (s->pairs_identical)
+        printf("check plugin vs static: identical in %d of %d pairs (status, %d metrics, "
+               "rhs_evals, raw quantities; bit for bit): OK\n",
+               s->pairs, s->pairs, LSA_METRIC_COUNT);
     else
-        printf("check: FAILED: %s\n", s->why);
+        printf("check plugin vs static: FAILED: %s\n", s->pair_why);
+    if (s->repeatable)
+        printf("check repeated runs: every run equal to its measurement's first: OK\n");
+    else
+        printf("check repeated runs: FAILED: %s\n", s->repeat_why);
 }
 
 static void print_json(const summary *s)
 {
     const options *o = s->opt;
     printf("{\n  \"model\": ");
-    json_string(stdout, s->prov[PROV_PLUGIN].model.name);
+    json_string(stdout, s->model_name);
     printf(",\n  \"file\": ");
     json_string(stdout, o->model);
     printf(",\n  \"buildtype\": ");
     json_string(stdout, LAMSA_BENCH_BUILDTYPE);
     printf(",\n  \"compiler\": ");
     json_string(stdout, __VERSION__);
-    printf(",\n  \"seconds\": %.17g,\n  \"repetitions\": %d,\n  \"warmup_seconds\": %.17g,\n",
-           o->seconds, o->repetitions, o->warmup);
+    printf(",\n  \"seconds\": %.6g,\n  \"runs\": %ld,\n  \"repetitions\": %d,\n"
+           "  \"warmup_seconds\": %.6g,\n",
+           o->runs > 0 ? 0.0 : o->seconds, o->runs > 0 ? o->runs : 0, o->repetitions,
+           o->warmup);
     printf("  \"measurements\": [\n");
     int first = 1;
     for (int p = 0; p < PROV_COUNT; p++)
         for (int sys = 0; sys < SYS_COUNT; sys++)
             for (int tol = 0; tol < TOL_COUNT; tol++) {
                 const measurement *m = at(s, p, sys, tol);
+                if (!m->active) continue;
                 printf("%s    {\"loading\": \"%s\", \"system\": \"%s\", \"tolerance\": \"%s\", "
-                       "\"rtol\": %.17g, \"atol\": %.17g, \"status\": \"%s\", "
+                       "\"rtol\": %.6g, \"atol\": %.6g, \"status\": \"%s\", "
                        "\"rhs_evals\": %ld, \"us_per_sim_median\": %.6g, "
                        "\"us_per_sim_min\": %.6g, \"sims\": %ld, \"timed_seconds\": %.6g, "
                        "\"us_per_sim\": [",
-                       first ? "" : ",\n", m->prov->name, system_names[sys], tol_names[tol],
+                       first ? "" : ",\n", prov_names[p], system_names[sys], tol_names[tol],
                        m->settings.rtol, m->settings.atol, lsa_status_name(m->reference.status),
                        m->reference.rhs_evals, m->median, m->min, m->sims, m->timed_s);
                 for (int r = 0; r < o->repetitions; r++)
@@ -406,16 +463,28 @@ static void print_json(const summary *s)
                 printf("]}");
                 first = 0;
             }
-    printf("\n  ],\n  \"setup_us\": {\"plugin\": %.6g, \"static\": %.6g},\n",
-           s->prov[PROV_PLUGIN].setup_us, s->prov[PROV_STATIC].setup_us);
-    printf("  \"peak_rss_kib\": {\"after_setup\": %ld, \"end\": %ld},\n", s->rss_setup,
-           s->rss_end);
-    printf("  \"identical\": %s", s->identical ? "true" : "false");
-    if (!s->identical) {
-        printf(",\n  \"difference\": ");
-        json_string(stdout, s->why);
+    printf("\n  ],\n  \"setup_us\": {");
+    first = 1;
+    for (int p = 0; p < PROV_COUNT; p++)
+        if (s->prov[p].registry) {
+            printf("%s\"%s\": %.6g", first ? "" : ", ", prov_names[p], s->prov[p].setup_us);
+            first = 0;
+        }
+    printf("},\n  \"peak_rss_kib\": {\"vmhwm_after_setup\": %ld, \"vmhwm_after_warmup\": %ld, "
+           "\"vmhwm_end\": %ld, \"ru_maxrss_end\": %ld},\n",
+           s->rss_setup.hwm, s->rss_warm.hwm, s->rss_end.hwm, s->rss_end.maxrss);
+    printf("  \"plugin_vs_static\": {\"pairs\": %d, \"identical\": %s", s->pairs,
+           !s->pairs ? "null" : s->pairs_identical ? "true" : "false");
+    if (s->pairs && !s->pairs_identical) {
+        printf(", \"difference\": ");
+        json_string(stdout, s->pair_why);
     }
-    printf("\n}\n");
+    printf("},\n  \"repeatable\": {\"identical\": %s", s->repeatable ? "true" : "false");
+    if (!s->repeatable) {
+        printf(", \"difference\": ");
+        json_string(stdout, s->repeat_why);
+    }
+    printf("}\n}\n");
 }
 
 /* ---- arguments ---- */
@@ -433,15 +502,26 @@ static int parse_double(const char *opt, const char *s, double *out, double lo)
     return 0;
 }
 
+static int pick(const char *opt, const char *v, const char *const *names, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(v, names[i]) == 0) return i;
+    fprintf(stderr, "bench_simulate: %s wants %s or %s, not '%s'\n", opt, names[0], names[1],
+            v);
+    return -1;
+}
+
 static int parse_args(int argc, char **argv, options *o)
 {
-    *o = (options){LAMSA_BENCH_MODEL, NULL, 1.0, 0.1, 5, 0};
+    *o = (options){LAMSA_BENCH_MODEL, NULL, 1.0, 0.1, 5, 0, 0, -1, -1, -1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         int takes = strcmp(a, "--model") == 0 || strcmp(a, "--seconds") == 0 ||
                     strcmp(a, "--repetitions") == 0 || strcmp(a, "--warmup") == 0 ||
-                    strcmp(a, "--plugin-path") == 0;
+                    strcmp(a, "--plugin-path") == 0 || strcmp(a, "--runs") == 0 ||
+                    strcmp(a, "--loading") == 0 || strcmp(a, "--system") == 0 ||
+                    strcmp(a, "--tolerance") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             fputs(usage, stdout);
             exit(0);
@@ -463,6 +543,19 @@ static int parse_args(int argc, char **argv, options *o)
             if (parse_double(a, v, &o->seconds, 1e-6) != 0) return -1;
         } else if (strcmp(a, "--warmup") == 0) {
             if (parse_double(a, v, &o->warmup, 0.0) != 0) return -1;
+        } else if (strcmp(a, "--loading") == 0) {
+            if ((o->loading = pick(a, v, prov_names, PROV_COUNT)) < 0) return -1;
+        } else if (strcmp(a, "--system") == 0) {
+            if ((o->system = pick(a, v, system_names, SYS_COUNT)) < 0) return -1;
+        } else if (strcmp(a, "--tolerance") == 0) {
+            if ((o->tolerance = pick(a, v, tol_names, TOL_COUNT)) < 0) return -1;
+        } else if (strcmp(a, "--runs") == 0) {
+            double r;
+            if (parse_double(a, v, &r, 1.0) != 0 || r != floor(r) || r > 1e9) {
+                fprintf(stderr, "bench_simulate: --runs wants an integer 1..1e9\n");
+                return -1;
+            }
+            o->runs = (long)r;
         } else {
             double r;
             if (parse_double(a, v, &r, 1.0) != 0 || r != floor(r) || r > 1000) {
@@ -481,22 +574,34 @@ int main(int argc, char **argv)
     if (parse_args(argc, argv, &o) != 0) return 2;
 
     provider prov[PROV_COUNT];
-    if (provider_open(&prov[PROV_PLUGIN], "plugin", &o) != 0) return 2;
-    if (provider_open(&prov[PROV_STATIC], "static", &o) != 0) {
-        provider_close(&prov[PROV_PLUGIN]);
-        return 2;
+    memset(prov, 0, sizeof prov);
+    const char *model_name = NULL;
+    for (int p = 0; p < PROV_COUNT; p++) {
+        if (o.loading >= 0 && o.loading != p) continue;
+        if (provider_open(&prov[p], prov_names[p], &o) != 0) {
+            for (int q = 0; q < p; q++) provider_close(&prov[q]);
+            return 2;
+        }
+        model_name = prov[p].model.name;
     }
 
     enum { NM = PROV_COUNT * SYS_COUNT * TOL_COUNT };
     measurement m[NM];
     memset(m, 0, sizeof m);
     int rc = 0;
-    lsa_workspace *w = lsa_workspace_new();
+    lsa_workspace *w = lsa_workspace_new(); /* one for every run */
     if (!w) rc = 1;
     for (int i = 0; i < NM && rc == 0; i++) {
-        m[i].prov = &prov[i / (SYS_COUNT * TOL_COUNT)];
+        int p = i / (SYS_COUNT * TOL_COUNT);
+        m[i].prov = &prov[p];
         m[i].sys = (i / TOL_COUNT) % SYS_COUNT;
         m[i].tol = i % TOL_COUNT;
+        m[i].active = (o.loading < 0 || o.loading == p) &&
+                      (o.system < 0 || o.system == m[i].sys) &&
+                      (o.tolerance < 0 || o.tolerance == m[i].tol);
+        if (!m[i].active) continue;
+        /* The model file's settings; "default" replaces its tolerances by
+         * the spec defaults (max_steps, samples stay the model's). */
         m[i].settings = m[i].prov->model.solver;
         if (m[i].tol == TOL_DEFAULT) {
             lsa_solver_settings d;
@@ -508,44 +613,51 @@ int main(int argc, char **argv)
         if (!m[i].us_per_sim) rc = 1;
     }
 
-    summary s = {&o, prov, m, peak_rss_kib(), 0, 1, ""};
+    summary s = {&o, prov, m, model_name, peak_rss(), {-1, -1}, {-1, -1}, 0, 0, "", 1, ""};
 
     for (int i = 0; i < NM && rc == 0; i++)
-        if (warm_up(&m[i], w, o.warmup) != 0) rc = 1;
-    /* Round-robin: repetition r of every measurement before repetition r+1. */
+        if (m[i].active && warm_up(&m[i], w, o.warmup) != 0) rc = 1;
+    s.rss_warm = peak_rss();
+    /* Round-robin: repetition r of every measurement before repetition r+1,
+     * so that a slow spell of the machine touches every measurement alike. */
     for (int r = 0; r < o.repetitions && rc == 0; r++)
         for (int i = 0; i < NM && rc == 0; i++)
-            if (repetition(&m[i], w, o.seconds / o.repetitions, r) != 0) rc = 1;
+            if (m[i].active && repetition(&m[i], w, o.seconds / o.repetitions, o.runs, r) != 0)
+                rc = 1;
 
     if (rc == 0) {
-        s.rss_end = peak_rss_kib();
+        s.rss_end = peak_rss();
         for (int i = 0; i < NM; i++) {
+            if (!m[i].active) continue;
             summarise(&m[i], o.repetitions);
-            if (m[i].mismatch && s.identical) {
-                s.identical = 0;
-                describe(&m[i], s.why, sizeof s.why);
-                strncat(s.why, ": repeated runs differ", sizeof s.why - strlen(s.why) - 1);
+            if (m[i].mismatch && s.repeatable) {
+                s.repeatable = 0;
+                snprintf(s.repeat_why, sizeof s.repeat_why, "%s", m[i].why);
             }
         }
-        for (int sys = 0; sys < SYS_COUNT && s.identical; sys++)
-            for (int tol = 0; tol < TOL_COUNT && s.identical; tol++) {
+        s.pairs_identical = 1;
+        for (int sys = 0; sys < SYS_COUNT; sys++)
+            for (int tol = 0; tol < TOL_COUNT; tol++) {
+                const measurement *a = at(&s, PROV_PLUGIN, sys, tol);
+                const measurement *b = at(&s, PROV_STATIC, sys, tol);
+                if (!a->active || !b->active) continue;
+                s.pairs++;
                 char why[200];
-                if (!results_identical(&at(&s, PROV_PLUGIN, sys, tol)->reference,
-                                       &at(&s, PROV_STATIC, sys, tol)->reference, why,
-                                       sizeof why)) {
-                    s.identical = 0;
-                    snprintf(s.why, sizeof s.why, "plugin vs static, %s at %s tolerance: %s",
+                if (s.pairs_identical &&
+                    !results_identical(&a->reference, &b->reference, why, sizeof why)) {
+                    s.pairs_identical = 0;
+                    snprintf(s.pair_why, sizeof s.pair_why, "%s at %s tolerance: %s",
                              system_names[sys], tol_names[tol], why);
                 }
             }
         if (o.json) print_json(&s);
         else print_table(&s);
-        if (!s.identical) rc = 1;
+        if (!s.pairs_identical || !s.repeatable) rc = 1;
     }
 
     for (int i = 0; i < NM; i++) free(m[i].us_per_sim);
     lsa_workspace_free(w);
-    provider_close(&prov[PROV_STATIC]);
-    provider_close(&prov[PROV_PLUGIN]);
+    for (int p = PROV_COUNT - 1; p >= 0; p--)
+        if (prov[p].registry) provider_close(&prov[p]);
     return rc;
 }
