@@ -5,16 +5,15 @@
 #include <math.h>
 #include <string.h>
 
-/* The rise of the surface at its edge (for the steep form's edge event):
- * y_L just inside max_width, since a vertical edge is outside the surface. */
-static double edge_rise(const lsa_system *sys, double height0)
+/* The surface at its edge: at max_width, or just inside it where a
+ * vertical edge is outside the surface.  Returns 0 if found (finite). */
+static int edge_surface(const lsa_system *sys, lamsa_latch_geometry *g)
 {
     double w = sys->latch.max_width;
-    lamsa_latch_geometry g;
-    if (!isfinite(w)) return INFINITY;
-    if (lsa_latch_geometry(sys, w, &g) == 0 || lsa_latch_geometry(sys, nextafter(w, 0.0), &g) == 0)
-        return g.height - height0;
-    return INFINITY;
+    if (!isfinite(w)) return -1;
+    if (lsa_latch_geometry(sys, w, g) == 0 || lsa_latch_geometry(sys, nextafter(w, 0.0), g) == 0)
+        return isfinite(g->height) ? 0 : -1;
+    return -1;
 }
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
@@ -31,7 +30,8 @@ void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
     const lamsa_latch_api *api = sys->part[LSA_ROLE_LATCH].desc->latch;
     c->can_switch = api->struct_size > offsetof(lamsa_latch_api, position_at_rise) &&
                     api->position_at_rise != NULL;
-    c->rise_edge = c->can_switch ? edge_rise(sys, c->height0) : INFINITY;
+    c->edge_known = edge_surface(sys, &c->edge) == 0;
+    c->rise_edge = c->edge_known ? c->edge.height - c->height0 : INFINITY;
 }
 
 static const double *spring_states(const lsa_unlatching *c, const double *u)
@@ -65,6 +65,20 @@ static int contact_forces_at(lsa_unlatching *c, double t, const double *u, lsa_c
     return 0;
 }
 
+/* The surface at x; past the edge its quadratic continuation from the
+ * edge, reached only by trial stages and root bracketing of the edge event
+ * (so a step can cross x = max_width and the event be located). */
+static int shallow_surface(const lsa_unlatching *c, double x, lamsa_latch_geometry *g)
+{
+    double past = x - c->sys->latch.max_width;
+    if (!(past > 0) || !c->edge_known) return lsa_latch_geometry(c->sys, x, g);
+    if (!isfinite(c->edge.slope) || !isfinite(c->edge.curvature)) return 1;
+    *g = (lamsa_latch_geometry){
+        c->edge.height + past * (c->edge.slope + 0.5 * past * c->edge.curvature),
+        c->edge.slope + past * c->edge.curvature, c->edge.curvature};
+    return 0;
+}
+
 /* Shallow form.  Eq. (2) with s = +1 (the latch slides outwards, ẋ ≥ 0,
  * throughout the phase, which ends when it comes to rest). */
 static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
@@ -72,7 +86,7 @@ static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contac
     lamsa_latch_geometry g;
     q->x = u[LSA_U_Q];
     q->xdot = u[LSA_U_QDOT];
-    if (lsa_latch_geometry(c->sys, q->x, &g) != 0) return 1;
+    if (shallow_surface(c, q->x, &g) != 0) return 1;
     q->y = c->y0 + g.height - c->height0; /* eq. (3) */
     q->ydot = g.slope * q->xdot;
     q->slope = g.slope;

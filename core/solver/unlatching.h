@@ -25,6 +25,8 @@ typedef struct lsa_unlatching {
     double y0;          /* loaded displacement, m                  */
     double height0;     /* y_L(0)                                  */
     double rise_edge;   /* y_L(max_width) - y_L(0): the edge in y  */
+    lamsa_latch_geometry edge; /* surface at the edge, if finite     */
+    int edge_known;     /* edge holds a finite surface             */
     double spring_mass;
     uint32_t ns, nm;    /* spring and motor state counts           */
     int steep;          /* 1: the state is (y, ẏ)                   */
