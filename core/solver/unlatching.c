@@ -104,23 +104,27 @@ static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contac
     return q->denominator > 0 && isfinite(q->xddot) ? 0 : 1;
 }
 
-/* Surface at rise h in p = 1/y_L' and κ = y_L''/y_L'^3; beyond the edge a
- * vertical wall (p = κ = 0), reached only by trial stages and root
- * bracketing of the edge event. */
+/* Surface at rise h in p = 1/y_L' and κ = y_L''/y_L'^3.  At and past the
+ * edge (reached by the edge event, trial stages and root bracketing) p and
+ * κ keep their values at the edge, so ẋ = p ẏ stays continuous there (for
+ * a vertical edge p is ~0 and κ ~ 1/R, its limits). */
 static int steep_surface(const lsa_unlatching *c, double rise, double *x, double *p,
                          double *kappa)
 {
     const lsa_part *latch = &c->sys->part[LSA_ROLE_LATCH];
-    if (rise >= c->rise_edge) {
-        *x = c->sys->latch.max_width;
-        *p = *kappa = 0.0;
-        return 0;
-    }
-    *x = latch->desc->latch->position_at_rise(latch->self, rise);
     lamsa_latch_geometry g;
-    if (!isfinite(*x) || lsa_latch_geometry(c->sys, *x, &g) != 0 || !(g.slope > 0)) return 1;
+    double past = rise - c->rise_edge;
+    if (past >= 0) {
+        g = c->edge;
+        *x = c->sys->latch.max_width;
+    } else {
+        *x = latch->desc->latch->position_at_rise(latch->self, rise);
+        if (!isfinite(*x) || lsa_latch_geometry(c->sys, *x, &g) != 0) return 1;
+    }
+    if (!(g.slope > 0)) return 1;
     *p = 1.0 / g.slope;
     *kappa = g.curvature * *p * *p * *p;
+    if (past > 0) *x += past * *p;
     return isfinite(*kappa) ? 0 : 1;
 }
 
