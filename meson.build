@@ -49,13 +49,13 @@ pkg = import('pkgconfig')
 pkg.generate(
   name : 'lamsa-plugin',
   filebase : 'lamsa-plugin',
-  description : 'Build lamsa component plugins (ABI ' + '1.0' + ')',
+  description : 'Build lamsa component plugins (ABI 1.1)',
   subdirs : [],
   variables : ['plugindir=${libdir}/' + plugin_subdir])
-install_data('docs/plugin-abi.md', 'docs/model-format.md',
-  install_dir : get_option('datadir') / 'doc' / 'lamsa')
-install_data('models/cook2022-table-a1.yaml',
-  install_dir : get_option('datadir') / 'lamsa' / 'models')
+install_subdir('docs', install_dir : get_option('datadir') / 'doc' / 'lamsa',
+  strip_directory : true)
+install_subdir('models', install_dir : get_option('datadir') / 'lamsa' / 'models',
+  strip_directory : true)
 
 # `meson test --setup valgrind`: every test under memcheck, leaks are errors.
 add_test_setup('valgrind',

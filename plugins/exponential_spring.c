@@ -7,6 +7,8 @@
  * positive (pushing towards y = 0) for the loaded y < 0; stiffness k0 at
  * y = 0.
  */
+#include "spring_laws.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
 #include <stdlib.h>
@@ -63,12 +65,8 @@ static double spring_force(const lamsa_instance *self, double t, double y,
     (void)t;
     (void)ydot;
     (void)state;
-    if (!isfinite(y))
-        return NAN;
-    /* l_c k0 (e^(-y/l_c) - 1), limited to F_max (spec §6.2);
-     * expm1 keeps it accurate for small |y|. */
-    double f = fmin(self->l_c * self->k0 * expm1(-y / self->l_c), self->f_max);
-    return isfinite(f) ? f : NAN; /* overflow with F_max = ∞ */
+    /* l_c k0 (e^(-y/l_c) - 1), limited to F_max (spec §6.2). */
+    return exponential_law_force(self->k0, self->l_c, self->f_max, y);
 }
 
 static double spring_mass(const lamsa_instance *self)
@@ -80,7 +78,7 @@ static double spring_mass(const lamsa_instance *self)
  * (spec §6.2); ∞ for F_max = ∞. */
 static double spring_range(const lamsa_instance *self)
 {
-    return self->l_c * log1p(self->f_max / (self->l_c * self->k0));
+    return exponential_law_range(self->k0, self->l_c, self->f_max);
 }
 
 static const lamsa_spring_api spring_api = {

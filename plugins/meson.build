@@ -9,6 +9,22 @@ builtin_plugins = {
   'point_mass' : files('point_mass.c'),
 }
 
+# Springs and latches of the complete library (issue 3).
+builtin_plugins += {
+  'linear_spring' : files('linear_spring.c'),
+  'linear_elastic_extensional' : files('linear_elastic_extensional.c'),
+  'exponential_elastic_extensional' : files('exponential_elastic_extensional.c'),
+  'standard_linear_solid' : files('standard_linear_solid.c'),
+  'parabolic_latch' : files('parabolic_latch.c', 'common/latch_common.c'),
+}
+
+# Motors and loads of the complete library (issue 3).
+builtin_plugins += {
+  'two_part_muscle' : files('two_part_muscle.c'),
+  'deactivating_motor' : files('deactivating_motor.c'),
+  'rotating_mass' : files('rotating_mass.c'),
+}
+
 plugin_modules = []
 foreach name, srcs : builtin_plugins
   plugin_modules += shared_module(name, srcs,

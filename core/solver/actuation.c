@@ -47,7 +47,12 @@ static double load_acceleration(lsa_free_motion *c, double t, const double *u, d
     }
     double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
     double mass = lsa_load_mass(c->sys, y) + c->added_mass;
-    return (*F + lsa_load_geometric_force(c->sys, y, ydot)) / mass;
+    double F_geo = lsa_load_geometric_force(c->sys, y, ydot);
+    if (!isfinite(mass) || !isfinite(F_geo)) {
+        if (!c->nan_source) c->nan_source = "load";
+        return NAN;
+    }
+    return (*F + F_geo) / mass;
 }
 
 /* du/dt at (t, u) given ÿ = a. */

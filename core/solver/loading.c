@@ -29,12 +29,14 @@ static double load_balance(double y, void *params)
            relaxed_spring_force(sys, y);
 }
 
-/* bound = min(max_latching_dist, spring range, motor range) (spec §2). */
+/* bound = min(max_latching_dist, spring range, motor range) (spec §2), and
+ * the load's geometric range (ABI 1.1, e.g. a lever's). */
 static double loading_bound(const lsa_system *sys)
 {
     const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
     double b = sys->latch.max_latching_dist;
     b = fmin(b, spring->desc->spring->range(spring->self));
+    b = fmin(b, lsa_load_range(sys));
     return fmin(b, lsa_motor_range(lsa_loading_motor(sys)));
 }
 

@@ -10,6 +10,7 @@ void lsa_result_reset(lsa_result *r)
     memset(r, 0, sizeof *r);
     for (int m = 0; m < LSA_METRIC_COUNT; m++) r->value[m] = NAN;
     r->t_release = r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
+    r->kinetic_takeoff = NAN;
 }
 
 void lsa_result_set(lsa_result *r, lsa_metric m, double value)
@@ -44,6 +45,8 @@ void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_en
     lsa_result_set(r, LSA_T_TO, end->t);
     lsa_result_set(r, LSA_V_TO, e.velocity);
     r->ydot_takeoff = row->ydot;
+    r->kinetic_takeoff = lsa_load_kinetic_energy(sys, row->y, row->ydot) +
+                         0.5 * (row->phase == 5 ? 0.0 : sys->spring_mass / 3.0) * row->ydot * row->ydot;
 }
 
 static const char *end_reason_text(int reason)

@@ -48,6 +48,9 @@ typedef struct lsa_result {
                               it waited for its motor, spec §3)         */
     double xdot_unlatch;   /* latch velocity when contact ended, m/s      */
     double ydot_takeoff;   /* load velocity at take-off, m/s              */
+    double kinetic_takeoff;/* KE of load, lever and spring (m_s/3) at
+                              take-off, J (spec §8's left side, less the
+                              latch's)                                  */
     double effective_mass; /* m_eff, kg                                   */
     long rhs_evals;        /* evaluations of the equations of motion in
                               this run: integrator stages, event and

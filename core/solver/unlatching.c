@@ -62,7 +62,7 @@ static int contact_forces_at(lsa_unlatching *c, double t, const double *u, lsa_c
         return 1;
     q->drive_force = q->spring_force + lsa_load_geometric_force(sys, q->y, q->ydot);
     q->mass = lsa_load_mass(sys, q->y) + c->spring_mass / 3.0; /* spec §1 m_eff */
-    return 0;
+    return note_nan(c, "load", q->drive_force) || note_nan(c, "load", q->mass);
 }
 
 /* The surface at x; past the edge its quadratic continuation from the

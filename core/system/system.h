@@ -4,6 +4,9 @@
 #ifndef LSA_SYSTEM_H
 #define LSA_SYSTEM_H
 
+#include <math.h>
+#include <stddef.h>
+
 #include "diag.h"
 #include "model/model.h"
 
@@ -96,6 +99,16 @@ static inline double lsa_load_geometric_force(const lsa_system *s, double y,
                    api->geometric_force
                ? api->geometric_force(p->self, y, ydot)
                : 0.0;
+}
+
+/* The load's range (ABI 1.1; +inf for a 1.0 plugin or without one). */
+static inline double lsa_load_range(const lsa_system *s)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
+    const lamsa_load_api *api = p->desc->load;
+    return api->struct_size > offsetof(lamsa_load_api, range) && api->range
+               ? api->range(p->self)
+               : (double)INFINITY;
 }
 
 /* Power into the load and lever, W: d(KE)/dt = ẏ (m_load(y) ÿ - F_geo)

@@ -52,9 +52,12 @@
 extern "C" {
 #endif
 
-/* ABI version this header describes. */
+/* ABI version this header describes.
+ *   1.0  the first ABI
+ *   1.1  lamsa_load_api.range appended (a lever's geometric limit bounds
+ *        the loading search, like a spring's or motor's range) */
 #define LAMSA_ABI_MAJOR 1u
-#define LAMSA_ABI_MINOR 0u
+#define LAMSA_ABI_MINOR 1u
 
 /* Name of the one exported entry symbol, and how to export it.  Build
  * plugins with -fvisibility=hidden so this is the only exported symbol. */
@@ -252,6 +255,10 @@ typedef struct lamsa_load_api {
     /* Optional (NULL: ½ m_load ẏ²): kinetic energy of load and lever, J. */
     double (*kinetic_energy)(const lamsa_instance *self, double y,
                              double ydot);
+    /* Since 1.1, optional (NULL or absent: +inf): the largest |y| the load's
+     * geometry allows when loaded, m; it bounds the loading search (spec
+     * §2) as the spring's and motor's ranges do. */
+    double (*range)(const lamsa_instance *self);
 } lamsa_load_api;
 
 /* ------------------------------------------------------------------ */

@@ -43,18 +43,21 @@ static int teardown(void **state)
  * (under `dir`, which may be a scratch copy with other file names). */
 static void expect_broken_diagnostics(const char *dir, const char *prefix)
 {
-    char name[256], detail[128];
+    char name[256], detail[128], host_abi[64], newer[96], shorter[96];
 #define BROKEN(file) (snprintf(name, sizeof name, "%s" file, prefix), join(dir, name))
+    snprintf(host_abi, sizeof host_abi, "(host ABI %u.%u)", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+    snprintf(newer, sizeof newer, "plugin rejected: component 0 ('newer_minor_spring', ABI %u.%u,",
+             LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR + 1);
+    snprintf(shorter, sizeof shorter, "component 0 ('?', ABI %u.%u, struct_size 16)",
+             LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
     expect_warning(&diag, BROKEN("no_entry.so"),
                  "not a lamsa plugin: no exported symbol 'lamsa_plugin_descriptor'");
-    expect_warning(&diag, BROKEN("wrong_major.so"), "plugin rejected: component 0 ('?', ABI 99.0",
-                 ": ABI major version mismatch (host ABI 1.0)");
-    expect_warning(&diag, BROKEN("newer_minor.so"),
-                 "plugin rejected: component 0 ('newer_minor_spring', ABI 1.1,",
-                 ": built against a newer ABI minor version (host ABI 1.0)");
+    expect_warning(&diag, BROKEN("wrong_major.so"), "plugin rejected: component 0 ('?', ABI 99.",
+                 ": ABI major version mismatch ", host_abi);
+    expect_warning(&diag, BROKEN("newer_minor.so"), newer,
+                 ": built against a newer ABI minor version ", host_abi);
     /* its name lies beyond its declared size: not read */
-    expect_warning(&diag, BROKEN("short_struct.so"), "component 0 ('?', ABI 1.0, "
-                 "struct_size 16)", ": descriptor struct_size too small");
+    expect_warning(&diag, BROKEN("short_struct.so"), shorter, ": descriptor struct_size too small");
     snprintf(detail, sizeof detail, "struct_size %zu)", sizeof(lamsa_component));
     expect_warning(&diag, BROKEN("null_create.so"), "component 0 ('null_create_spring'", detail,
                  ": create or destroy is NULL");
@@ -270,8 +273,8 @@ static void descriptor_size_rule(void **state)
     (void)state;
     lsa_registry *r = open_one(HOST_PLUGIN_DIR, &diag);
     char detail[128];
-    snprintf(detail, sizeof detail, "component 0 ('size_short_spring', ABI 1.0, struct_size %zu)",
-             sizeof(lamsa_component) - sizeof(void *));
+    snprintf(detail, sizeof detail, "component 0 ('size_short_spring', ABI %u.%u, struct_size %zu)",
+             LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, sizeof(lamsa_component) - sizeof(void *));
     expect_warning(&diag, join(HOST_PLUGIN_DIR, "size_short.so"), detail,
                  ": descriptor struct_size too small");
     expect_counts(&diag, 1, 0);

@@ -61,7 +61,7 @@ static const lamsa_spring_api good_spring = {sizeof(lamsa_spring_api), fake_forc
 static const lamsa_latch_api good_latch = {sizeof(lamsa_latch_api), fake_geometry,
                                            fake_properties, NULL};
 static const lamsa_load_api good_load = {sizeof(lamsa_load_api), fake_of_y, fake_scalar, NULL,
-                                         NULL, NULL};
+                                         NULL, NULL, NULL};
 
 /* The mutable copies a test case edits, and what the entry returns. */
 static lamsa_param params[2];
@@ -201,10 +201,10 @@ DEFECT(load_ema_null, load.ema = NULL)
 #define BOUNDS_PROBLEM "a parameter has min > max or NaN bounds"
 
 static const defect defects[] = {
-    {"abi_major 0", LAMSA_KIND_SPRING, major_0, "ABI major version mismatch", "('?', ABI 0.0"},
-    {"abi_major 2", LAMSA_KIND_SPRING, major_2, "ABI major version mismatch", "('?', ABI 2.0"},
+    {"abi_major 0", LAMSA_KIND_SPRING, major_0, "ABI major version mismatch", "('?', ABI 0.1"},
+    {"abi_major 2", LAMSA_KIND_SPRING, major_2, "ABI major version mismatch", "('?', ABI 2.1"},
     {"newer minor", LAMSA_KIND_SPRING, minor_newer, "built against a newer ABI minor version",
-     "('tested', ABI 1.1"},
+     "('tested', ABI 1.2"}, /* LAMSA_ABI_MINOR + 1 */
     {"struct_size 0", LAMSA_KIND_SPRING, size_0, "descriptor struct_size too small",
      "struct_size 0)"},
     {"struct_size - 1", LAMSA_KIND_SPRING, size_one_less, "descriptor struct_size too small",

@@ -8,4 +8,50 @@ test('components', test_components,
   depends : plugin_modules,
   suite : 'plugins')
 
+# The springs and latch of the complete library (issue 3), through a harness
+# that loads plugins as the host does (plugin_harness.h).
+plugin_harness = static_library('plugin_harness', 'plugin_harness.c',
+  include_directories : inc,
+  dependencies : [cmocka_dep, m_dep, dl_dep])
+test_springs_latches = executable('test_springs_latches',
+  'test_springs_latches.c',
+  include_directories : inc,
+  link_with : plugin_harness,
+  dependencies : [cmocka_dep, m_dep])
+test('springs_latches', test_springs_latches,
+  env : test_env,
+  depends : plugin_modules,
+  suite : 'plugins')
+
+# Each example model of these components runs to take-off, LaMSA and direct.
+springs_latches_examples = []
+foreach name : ['linear_spring', 'linear_elastic_extensional',
+                'exponential_elastic_extensional', 'standard_linear_solid',
+                'parabolic_latch']
+  springs_latches_examples += meson.project_source_root() / 'models' / ('example-' + name + '.yaml')
+endforeach
+test('springs_latches_examples', find_program('sh'),
+  args : [files('check_examples.sh'), lamsa_exe] + springs_latches_examples,
+  env : test_env,
+  depends : plugin_modules,
+  suite : 'plugins')
+
+# The motors and loads of the complete library (issue 3).
+test_motors_loads = executable('test_motors_loads', 'test_motors_loads.c',
+  include_directories : inc,
+  dependencies : [cmocka_dep, m_dep, dl_dep])
+test('motors_loads', test_motors_loads,
+  env : test_env,
+  depends : plugin_modules,
+  suite : 'plugins')
+motors_loads_examples = []
+foreach name : ['two_part_muscle', 'deactivating_motor', 'rotating_mass']
+  motors_loads_examples += meson.project_source_root() / 'models' / ('example-' + name + '.yaml')
+endforeach
+test('motors_loads_examples', find_program('sh'),
+  args : [files('check_examples.sh'), lamsa_exe] + motors_loads_examples,
+  env : test_env,
+  depends : plugin_modules,
+  suite : 'plugins')
+
 subdir('broken')

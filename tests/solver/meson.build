@@ -5,16 +5,19 @@ fixture_dep = declare_dependency(link_with : fixture_lib,
   dependencies : [liblamsa_dep, cmocka_dep])
 
 # Test-only plugins, in a directory of their own added to the plugin path.
-solver_test_plugins = [shared_module('faulty_spring', 'plugins/faulty_spring.c',
-  name_prefix : '', include_directories : inc, dependencies : m_dep,
-  gnu_symbol_visibility : 'hidden')]
+solver_test_plugins = []
+foreach name : ['faulty_spring', 'point_mass_v1_0']
+  solver_test_plugins += shared_module(name, 'plugins/' + name + '.c',
+    name_prefix : '', include_directories : inc, dependencies : m_dep,
+    gnu_symbol_visibility : 'hidden')
+endforeach
 solver_test_env = environment()
 solver_test_env.set('LAMSA_PLUGIN_PATH', plugin_build_dir + ':' + meson.current_build_dir())
 solver_test_env.set('LAMSA_BUILTIN_PLUGIN_DIR', '')
 solver_test_env.set('LAMSA_SOURCE_ROOT', meson.project_source_root())
 solver_test_env.set('LAMSA_SHARED', meson.project_source_root() / '..' / 'shared')
 
-foreach t : ['reference', 'invariants']
+foreach t : ['reference', 'invariants', 'components']
   test(t, executable('test_' + t, 'test_' + t + '.c', dependencies : fixture_dep),
     env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
     suite : 'solver', timeout : 300)

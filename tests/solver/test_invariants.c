@@ -340,6 +340,27 @@ static void friction_monotonic(void **state)
     }
 }
 
+/* A plugin built against ABI 1.0 (shorter load table, abi_minor 0) loads
+ * in this 1.1 host and gives the same physics as the built-in point mass. */
+static void plugin_of_older_minor_runs(void **state)
+{
+    (void)state;
+    fixture base, old;
+    fixture_open(&base, TABLE_A1, NULL, 0);
+    fixture_run(&base);
+    fixture_open(&old, "tests/solver/models/point-mass-v1-0.yaml", NULL, 0);
+    assert_int_equal(old.system.part[LSA_ROLE_LOAD].desc->abi_minor, 0);
+    fixture_run(&old);
+    assert_int_equal(old.lamsa.status, LAMSA_STATUS_OK);
+    for (int m = 0; m < LSA_METRIC_COUNT; m++) {
+        assert_true(old.lamsa.value[m] == base.lamsa.value[m]);
+        if (lsa_result_has(&base.direct, (lsa_metric)m))
+            assert_true(old.direct.value[m] == base.direct.value[m]);
+    }
+    fixture_close(&old);
+    fixture_close(&base);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -362,6 +383,7 @@ int main(void)
         cmocka_unit_test(sliding_latch_comes_to_rest),
         cmocka_unit_test(no_jam_from_trial_stages),
         cmocka_unit_test(friction_monotonic),
+        cmocka_unit_test(plugin_of_older_minor_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,228 @@
+/* plugin_harness.c — see plugin_harness.h. */
+#include "plugin_harness.h"
+
+#include <dlfcn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int harness_load(harness_plugin *plugins, size_t n)
+{
+    const char *dir = getenv("LAMSA_PLUGIN_PATH");
+    if (!dir) {
+        fprintf(stderr, "LAMSA_PLUGIN_PATH is not set\n");
+        return -1;
+    }
+    for (size_t i = 0; i < n; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s.so", dir, plugins[i].name);
+        plugins[i].handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+        if (!plugins[i].handle) {
+            fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
+            return -1;
+        }
+        void *sym = dlsym(plugins[i].handle, LAMSA_PLUGIN_ENTRY_NAME);
+        if (!sym) {
+            fprintf(stderr, "%s: no %s\n", path, LAMSA_PLUGIN_ENTRY_NAME);
+            return -1;
+        }
+        lamsa_plugin_entry_fn entry;
+        memcpy(&entry, &sym, sizeof entry); /* object → function pointer */
+        plugins[i].component = entry(0);
+        if (!plugins[i].component || entry(1) != NULL) {
+            fprintf(stderr, "%s: expected exactly one descriptor\n", path);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void harness_unload(harness_plugin *plugins, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (plugins[i].handle)
+            dlclose(plugins[i].handle);
+}
+
+/* ---- the fake host ---- */
+
+harness_errors harness_last_errors;
+
+static void fake_log(void *context, lamsa_log_level level, const char *format,
+                     ...)
+{
+    (void)context;
+    (void)level;
+    (void)format;
+}
+
+static void fake_error(void *context, const char *parameter,
+                       const char *format, ...)
+{
+    harness_errors *e = context;
+    e->count++;
+    snprintf(e->parameter, sizeof e->parameter, "%s",
+             parameter ? parameter : "");
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(e->message, sizeof e->message, format, ap);
+    va_end(ap);
+}
+
+const lamsa_host harness_host = {
+    .struct_size = sizeof(lamsa_host),
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .context = &harness_last_errors,
+    .log = fake_log,
+    .error = fake_error,
+};
+
+/* ---- parameter values ---- */
+
+int harness_param_index(const lamsa_component *c, const char *name)
+{
+    for (uint32_t i = 0; i < c->param_count; i++)
+        if (strcmp(c->params[i].name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
+const lamsa_param *harness_param(const lamsa_component *c, const char *name)
+{
+    int i = harness_param_index(c, name);
+    if (i < 0)
+        fail_msg("%s has no parameter %s", c->name, name);
+    return &c->params[i];
+}
+
+int harness_value_allowed(const lamsa_param *p, double v)
+{
+    if (isnan(v))
+        return (p->flags & LAMSA_PARAM_DERIVED) != 0;
+    if (isinf(v) && v > 0 && !(p->flags & LAMSA_PARAM_INF_OK))
+        return 0;
+    if ((p->flags & LAMSA_PARAM_BOOLEAN) && v != 0.0 && v != 1.0)
+        return 0;
+    if ((p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min))
+        return 0;
+    if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
+        return 0;
+    return 1;
+}
+
+/* Defaults, overridden by `set`; NaN for absent DERIVED parameters.  Fails
+ * the test on an unknown name, a missing required value or a value the host
+ * would refuse: create only ever sees valid single values. */
+static void fill_values(const lamsa_component *c, const named_value *set,
+                        double *values)
+{
+    assert_true(c->param_count <= HARNESS_MAX_PARAMS);
+    for (uint32_t i = 0; i < c->param_count; i++)
+        values[i] = (c->params[i].flags &
+                     (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
+                        ? NAN
+                        : c->params[i].default_value;
+    for (const named_value *s = set; s->name; s++) {
+        int i = harness_param_index(c, s->name);
+        if (i < 0)
+            fail_msg("%s has no parameter %s", c->name, s->name);
+        values[i] = s->value;
+    }
+    for (uint32_t i = 0; i < c->param_count; i++)
+        if (!harness_value_allowed(&c->params[i], values[i]))
+            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
+                     values[i]);
+}
+
+lamsa_instance *harness_make(const lamsa_component *c, const named_value *set)
+{
+    double values[HARNESS_MAX_PARAMS];
+    fill_values(c, set, values);
+    memset(&harness_last_errors, 0, sizeof harness_last_errors);
+    lamsa_instance *self = c->create(&harness_host, values);
+    if (!self)
+        fail_msg("%s: create failed: %s: %s", c->name,
+                 harness_last_errors.parameter, harness_last_errors.message);
+    assert_int_equal(harness_last_errors.count, 0);
+    return self;
+}
+
+void harness_expect_rejected(const lamsa_component *c, const named_value *set,
+                             const char *parameter)
+{
+    double values[HARNESS_MAX_PARAMS];
+    fill_values(c, set, values);
+    memset(&harness_last_errors, 0, sizeof harness_last_errors);
+    lamsa_instance *self = c->create(&harness_host, values);
+    if (self) {
+        c->destroy(self);
+        fail_msg("%s: create accepted an inconsistent set (%s)", c->name,
+                 parameter);
+    }
+    assert_true(harness_last_errors.count >= 1);
+    assert_string_equal(harness_last_errors.parameter, parameter);
+    assert_true(strlen(harness_last_errors.message) > 0);
+}
+
+/* ---- descriptors ---- */
+
+static int is_identifier(const char *s)
+{
+    if (!s || !(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
+                (*s >= 'a' && *s <= 'z')))
+        return 0;
+    for (; *s; s++)
+        if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
+              (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9')))
+            return 0;
+    return 1;
+}
+
+void harness_check_descriptor(const harness_plugin *plugin)
+{
+    const lamsa_component *c = plugin->component;
+    assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
+    assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
+    assert_int_equal(c->struct_size, sizeof(lamsa_component));
+    assert_int_equal(c->param_size, sizeof(lamsa_param));
+    assert_int_equal(c->kind, plugin->kind);
+    assert_string_equal(c->name, plugin->name);
+    assert_non_null(c->version);
+    assert_true(c->summary && *c->summary);
+    assert_true(c->citation && *c->citation);
+    assert_non_null(c->create);
+    assert_non_null(c->destroy);
+    assert_true((c->motor != NULL) == (c->kind == LAMSA_KIND_MOTOR));
+    assert_true((c->spring != NULL) == (c->kind == LAMSA_KIND_SPRING));
+    assert_true((c->latch != NULL) == (c->kind == LAMSA_KIND_LATCH));
+    assert_true((c->load != NULL) == (c->kind == LAMSA_KIND_LOAD));
+    /* Internal states come as a complete set or not at all. */
+    assert_true((c->state_count != NULL) == (c->state_initial != NULL));
+    assert_true((c->state_count != NULL) == (c->state_derivative != NULL));
+
+    assert_non_null(c->params);
+    assert_true(c->param_count > 0 && c->param_count <= HARNESS_MAX_PARAMS);
+    for (uint32_t j = 0; j < c->param_count; j++) {
+        const lamsa_param *p = &c->params[j];
+        if (!is_identifier(p->name))
+            fail_msg("%s: parameter %u has a bad name", c->name, j);
+        for (uint32_t k = 0; k < j; k++)
+            assert_string_not_equal(p->name, c->params[k].name);
+        assert_non_null(p->unit);
+        if (!p->doc || strlen(p->doc) < 10)
+            fail_msg("%s.%s has no doc", c->name, p->name);
+        assert_false(isnan(p->min));
+        assert_false(isnan(p->max));
+        assert_true(p->min <= p->max);
+        assert_false((p->flags & LAMSA_PARAM_REQUIRED) &&
+                     (p->flags & LAMSA_PARAM_DERIVED));
+        if (p->flags & LAMSA_PARAM_BOOLEAN) {
+            assert_true(p->min == 0.0 && p->max == 1.0);
+        }
+        if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
+            !harness_value_allowed(p, p->default_value))
+            fail_msg("%s.%s: default %g outside its bounds", c->name, p->name,
+                     p->default_value);
+    }
+}

@@ -1,0 +1,1257 @@
+/*
+ * test_motors_loads.c — unit tests of the motors and loads of the complete
+ * library (issue 3): two_part_muscle, deactivating_motor, rotating_mass
+ * (and point_mass, for the rotating mass's small-angle limit).
+ *
+ * Each plugin is loaded as the host would load it (dlopen from
+ * $LAMSA_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL, the one entry symbol), created
+ * through a fake host table, and every function is checked against closed
+ * forms of spec §6.1 / §6.4 and docs/rotating-mass.md written out again
+ * here, and where possible against a second, independent route (finite
+ * differences of the kinetic energy and of θ(t), the balance of eq. 2).
+ */
+#include <lamsa/plugin.h>
+
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+/* ------------------------------------------------------------------ */
+/* Loading plugins                                                      */
+/* ------------------------------------------------------------------ */
+
+enum { TWO_PART, DEACT, ROTATING, POINT, N_PLUGINS };
+
+static const char *const plugin_names[N_PLUGINS] = {
+    "two_part_muscle", "deactivating_motor", "rotating_mass", "point_mass",
+};
+static const uint32_t plugin_kinds[N_PLUGINS] = {
+    LAMSA_KIND_MOTOR, LAMSA_KIND_MOTOR, LAMSA_KIND_LOAD, LAMSA_KIND_LOAD,
+};
+
+static void *handles[N_PLUGINS];
+static const lamsa_component *components[N_PLUGINS];
+
+static int load_plugins(void **state)
+{
+    (void)state;
+    const char *dir = getenv("LAMSA_PLUGIN_PATH");
+    if (!dir) {
+        fprintf(stderr, "LAMSA_PLUGIN_PATH is not set\n");
+        return -1;
+    }
+    for (int i = 0; i < N_PLUGINS; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s.so", dir, plugin_names[i]);
+        handles[i] = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+        if (!handles[i]) {
+            fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
+            return -1;
+        }
+        void *sym = dlsym(handles[i], LAMSA_PLUGIN_ENTRY_NAME);
+        if (!sym) {
+            fprintf(stderr, "%s: no %s\n", path, LAMSA_PLUGIN_ENTRY_NAME);
+            return -1;
+        }
+        lamsa_plugin_entry_fn entry;
+        memcpy(&entry, &sym, sizeof entry); /* object → function pointer */
+        components[i] = entry(0);
+        if (!components[i] || entry(1) != NULL) {
+            fprintf(stderr, "%s: expected exactly one descriptor\n", path);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int unload_plugins(void **state)
+{
+    (void)state;
+    for (int i = 0; i < N_PLUGINS; i++)
+        if (handles[i])
+            dlclose(handles[i]);
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* A fake host                                                          */
+/* ------------------------------------------------------------------ */
+
+typedef struct fake_context {
+    int errors;
+    char parameter[64]; /* of the last error; "" for NULL */
+    char message[256];
+} fake_context;
+
+static void fake_log(void *context, lamsa_log_level level, const char *format,
+                     ...)
+{
+    (void)context;
+    (void)level;
+    (void)format;
+}
+
+static void fake_error(void *context, const char *parameter,
+                       const char *format, ...)
+{
+    fake_context *c = context;
+    c->errors++;
+    snprintf(c->parameter, sizeof c->parameter, "%s",
+             parameter ? parameter : "");
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(c->message, sizeof c->message, format, ap);
+    va_end(ap);
+}
+
+static fake_context host_context;
+static const lamsa_host host = {
+    .struct_size = sizeof(lamsa_host),
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .context = &host_context,
+    .log = fake_log,
+    .error = fake_error,
+};
+
+/* ------------------------------------------------------------------ */
+/* Parameter values by name, as the host would assemble them            */
+/* ------------------------------------------------------------------ */
+
+typedef struct named_value {
+    const char *name;
+    double value;
+} named_value;
+#define END_VALUES {NULL, 0.0}
+
+#define MAX_PARAMS 32
+
+static int param_index(const lamsa_component *c, const char *name)
+{
+    for (uint32_t i = 0; i < c->param_count; i++)
+        if (strcmp(c->params[i].name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
+static const lamsa_param *param_of(int plugin, const char *name)
+{
+    int i = param_index(components[plugin], name);
+    if (i < 0)
+        fail_msg("%s has no parameter %s", plugin_names[plugin], name);
+    return &components[plugin]->params[i];
+}
+
+/* Whether v satisfies p's bounds and flags (the host's check). */
+static int value_allowed(const lamsa_param *p, double v)
+{
+    if (isnan(v))
+        return (p->flags & LAMSA_PARAM_DERIVED) != 0;
+    if (isinf(v) && v > 0 && !(p->flags & LAMSA_PARAM_INF_OK))
+        return 0;
+    if ((p->flags & LAMSA_PARAM_BOOLEAN) && v != 0.0 && v != 1.0)
+        return 0;
+    if ((p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min))
+        return 0;
+    if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
+        return 0;
+    return 1;
+}
+
+/* Defaults, overridden by `set`; fails the test on an unknown name, a
+ * missing required value or a value the host would refuse. */
+static void fill_values(const lamsa_component *c, const named_value *set,
+                        double *values)
+{
+    assert_true(c->param_count <= MAX_PARAMS);
+    for (uint32_t i = 0; i < c->param_count; i++)
+        values[i] = (c->params[i].flags &
+                     (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
+                        ? NAN
+                        : c->params[i].default_value;
+    for (const named_value *s = set; s->name; s++) {
+        int i = param_index(c, s->name);
+        if (i < 0)
+            fail_msg("%s has no parameter %s", c->name, s->name);
+        values[i] = s->value;
+    }
+    for (uint32_t i = 0; i < c->param_count; i++)
+        if (!value_allowed(&c->params[i], values[i]))
+            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
+                     values[i]);
+}
+
+static lamsa_instance *make(int plugin, const named_value *set)
+{
+    double values[MAX_PARAMS];
+    fill_values(components[plugin], set, values);
+    memset(&host_context, 0, sizeof host_context);
+    lamsa_instance *self = components[plugin]->create(&host, values);
+    if (!self)
+        fail_msg("%s: create failed: %s: %s", plugin_names[plugin],
+                 host_context.parameter, host_context.message);
+    assert_int_equal(host_context.errors, 0);
+    return self;
+}
+
+/* create must refuse `set`, naming `parameter`. */
+static void expect_rejected(int plugin, const named_value *set,
+                            const char *parameter)
+{
+    double values[MAX_PARAMS];
+    fill_values(components[plugin], set, values);
+    memset(&host_context, 0, sizeof host_context);
+    lamsa_instance *self = components[plugin]->create(&host, values);
+    if (self) {
+        components[plugin]->destroy(self);
+        fail_msg("%s: create accepted an inconsistent set (%s)",
+                 plugin_names[plugin], parameter);
+    }
+    assert_true(host_context.errors >= 1);
+    assert_string_equal(host_context.parameter, parameter);
+    assert_true(strlen(host_context.message) > 0);
+}
+
+static void destroy(int plugin, lamsa_instance *self)
+{
+    components[plugin]->destroy(self);
+}
+
+/* ------------------------------------------------------------------ */
+/* Comparisons                                                          */
+/* ------------------------------------------------------------------ */
+
+#define expect_close(actual, expected, rtol)                                  \
+    do {                                                                      \
+        double a_ = (actual), e_ = (expected);                                \
+        if (!(fabs(a_ - e_) <= (rtol) * fabs(e_) || a_ == e_))                \
+            fail_msg("%s = %.17g, expected %.17g (rtol %g)", #actual, a_, e_, \
+                     (double)(rtol));                                         \
+    } while (0)
+
+/* |actual - expected| ≤ tol. */
+#define expect_near(actual, expected, tol)                                    \
+    do {                                                                      \
+        double a_ = (actual), e_ = (expected);                                \
+        if (!(fabs(a_ - e_) <= (tol)))                                        \
+            fail_msg("%s = %.17g, expected %.17g (tol %g)", #actual, a_, e_,  \
+                     (double)(tol));                                          \
+    } while (0)
+
+#define expect_nan(actual)                                                    \
+    do {                                                                      \
+        double a_ = (actual);                                                 \
+        if (!isnan(a_))                                                       \
+            fail_msg("%s = %.17g, expected NaN", #actual, a_);                \
+    } while (0)
+
+#define RTOL 1e-13
+#define HALF_PI 1.5707963267948966
+
+/* ------------------------------------------------------------------ */
+/* Descriptors and parameter tables                                     */
+/* ------------------------------------------------------------------ */
+
+static int is_identifier(const char *s)
+{
+    if (!s || !(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
+                (*s >= 'a' && *s <= 'z')))
+        return 0;
+    for (; *s; s++)
+        if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
+              (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9')))
+            return 0;
+    return 1;
+}
+
+static void check_param_table(const lamsa_component *c)
+{
+    assert_non_null(c->params);
+    assert_true(c->param_count > 0 && c->param_count <= MAX_PARAMS);
+    assert_int_equal(c->param_size, sizeof(lamsa_param));
+    for (uint32_t j = 0; j < c->param_count; j++) {
+        const lamsa_param *p = &c->params[j];
+        if (!is_identifier(p->name))
+            fail_msg("%s: parameter %u has a bad name", c->name, j);
+        for (uint32_t k = 0; k < j; k++)
+            assert_string_not_equal(p->name, c->params[k].name);
+        assert_non_null(p->unit);
+        if (!p->doc || strlen(p->doc) < 10)
+            fail_msg("%s.%s has no doc", c->name, p->name);
+        assert_false(isnan(p->min));
+        assert_false(isnan(p->max));
+        assert_true(p->min <= p->max);
+        assert_false((p->flags & LAMSA_PARAM_REQUIRED) &&
+                     (p->flags & LAMSA_PARAM_DERIVED));
+        if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
+            !value_allowed(p, p->default_value))
+            fail_msg("%s.%s: default %g outside its bounds", c->name, p->name,
+                     p->default_value);
+    }
+}
+
+static void test_descriptors(void **state)
+{
+    (void)state;
+    for (int i = 0; i < N_PLUGINS; i++) {
+        const lamsa_component *c = components[i];
+        assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
+        assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
+        assert_int_equal(c->struct_size, sizeof(lamsa_component));
+        assert_int_equal(c->kind, plugin_kinds[i]);
+        assert_string_equal(c->name, plugin_names[i]);
+        assert_non_null(c->version);
+        assert_true(c->summary && *c->summary);
+        assert_true(c->citation && *c->citation);
+        assert_non_null(c->create);
+        assert_non_null(c->destroy);
+        assert_true((c->motor != NULL) == (c->kind == LAMSA_KIND_MOTOR));
+        assert_true((c->spring != NULL) == (c->kind == LAMSA_KIND_SPRING));
+        assert_true((c->latch != NULL) == (c->kind == LAMSA_KIND_LATCH));
+        assert_true((c->load != NULL) == (c->kind == LAMSA_KIND_LOAD));
+        /* No internal ODE states in any of them. */
+        assert_null(c->state_count);
+        assert_null(c->state_initial);
+        assert_null(c->state_derivative);
+        check_param_table(c);
+    }
+    /* two_part_muscle: loading or unlatching, an activation breakpoint. */
+    const lamsa_motor_api *m = components[TWO_PART]->motor;
+    assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
+    assert_int_equal(m->roles, LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING);
+    assert_int_equal(m->flags, 0);
+    assert_true(m->force && m->range);
+    assert_null(components[TWO_PART]->prepare);
+    assert_non_null(components[TWO_PART]->breakpoints);
+    /* deactivating_motor: unlatching only, holds the latch, prepared. */
+    m = components[DEACT]->motor;
+    assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
+    assert_int_equal(m->roles, LAMSA_ROLE_UNLATCHING);
+    assert_int_equal(m->flags, LAMSA_MOTOR_HOLDS_LATCH);
+    assert_true(m->force && m->range);
+    assert_non_null(components[DEACT]->prepare);
+    assert_null(components[DEACT]->breakpoints);
+    /* rotating_mass: every optional load function. */
+    const lamsa_load_api *d = components[ROTATING]->load;
+    assert_int_equal(d->struct_size, sizeof(lamsa_load_api));
+    assert_true(d->effective_mass && d->ema && d->geometric_force &&
+                d->end_kinematics && d->kinetic_energy && d->range);
+    assert_null(components[ROTATING]->prepare);
+    assert_null(components[ROTATING]->breakpoints);
+}
+
+static double default_of(int plugin, const char *name)
+{
+    return param_of(plugin, name)->default_value;
+}
+
+static uint32_t flags_of(int plugin, const char *name)
+{
+    return param_of(plugin, name)->flags;
+}
+
+static void test_spec_defaults(void **state)
+{
+    (void)state;
+    /* Spec §6.1: F_max, l_CEopt, L_PEE0 (0.9), L_initial (required),
+     * r_act (200), dW_des (0.15), dW_asc (0.15). */
+    assert_int_equal(components[TWO_PART]->param_count, 7);
+    assert_true(flags_of(TWO_PART, "F_max") & LAMSA_PARAM_REQUIRED);
+    assert_true(flags_of(TWO_PART, "l_CEopt") & LAMSA_PARAM_REQUIRED);
+    assert_true(flags_of(TWO_PART, "L_initial") & LAMSA_PARAM_REQUIRED);
+    assert_true(default_of(TWO_PART, "L_PEE0") == 0.9);
+    assert_true(default_of(TWO_PART, "r_act") == 200.0);
+    assert_true(default_of(TWO_PART, "dW_des") == 0.15);
+    assert_true(default_of(TWO_PART, "dW_asc") == 0.15);
+    assert_string_equal(param_of(TWO_PART, "r_act")->unit, "1/s");
+    assert_string_equal(param_of(TWO_PART, "l_CEopt")->unit, "m");
+    /* Spec §6.1: r_deact (1/s), no default. */
+    assert_int_equal(components[DEACT]->param_count, 1);
+    assert_true(flags_of(DEACT, "r_deact") & LAMSA_PARAM_REQUIRED);
+    assert_string_equal(param_of(DEACT, "r_deact")->unit, "1/s");
+    /* Spec §6.4: mass, lever_mass (0), L1, L2, theta0. */
+    assert_int_equal(components[ROTATING]->param_count, 5);
+    assert_true(flags_of(ROTATING, "mass") & LAMSA_PARAM_REQUIRED);
+    assert_true(default_of(ROTATING, "lever_mass") == 0.0);
+    assert_true(flags_of(ROTATING, "L1") & LAMSA_PARAM_REQUIRED);
+    assert_true(flags_of(ROTATING, "L2") & LAMSA_PARAM_REQUIRED);
+    assert_true(flags_of(ROTATING, "theta0") & LAMSA_PARAM_REQUIRED);
+    assert_string_equal(param_of(ROTATING, "theta0")->unit, "rad");
+    /* ∞ only where spec §6 allows it: the muscle's r_act. */
+    for (int i = TWO_PART; i <= ROTATING; i++)
+        for (uint32_t j = 0; j < components[i]->param_count; j++) {
+            const lamsa_param *p = &components[i]->params[j];
+            int listed = i == TWO_PART && strcmp(p->name, "r_act") == 0;
+            if (listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
+                fail_msg("%s.%s: INF_OK should be %d", plugin_names[i],
+                         p->name, listed);
+        }
+    /* The host refuses out-of-table values before create sees them. */
+    assert_false(value_allowed(param_of(ROTATING, "theta0"), HALF_PI));
+    assert_false(value_allowed(param_of(ROTATING, "theta0"), -HALF_PI));
+    assert_false(value_allowed(param_of(ROTATING, "theta0"), 2.0));
+    assert_true(value_allowed(param_of(ROTATING, "theta0"), -1.5));
+    assert_false(value_allowed(param_of(ROTATING, "L1"), 0.0));
+    assert_false(value_allowed(param_of(ROTATING, "L2"), -1.0));
+    assert_false(value_allowed(param_of(ROTATING, "mass"), 0.0));
+    assert_true(value_allowed(param_of(ROTATING, "lever_mass"), 0.0));
+    assert_false(value_allowed(param_of(DEACT, "r_deact"), 0.0));
+    assert_false(value_allowed(param_of(DEACT, "r_deact"), INFINITY));
+    assert_true(value_allowed(param_of(TWO_PART, "r_act"), INFINITY));
+    assert_false(value_allowed(param_of(TWO_PART, "dW_des"), 0.0));
+}
+
+/* ------------------------------------------------------------------ */
+/* two_part_muscle (spec §6.1), written out again                       */
+/* ------------------------------------------------------------------ */
+
+typedef struct muscle_params {
+    double f_max, l_opt, l_pee0, l_initial, r_act, dw_des, dw_asc;
+} muscle_params;
+
+static const muscle_params MUSCLE = {20.0, 0.010, 0.9, 0.010, 200.0, 0.15,
+                                     0.15};
+
+#define MUSCLE_SET(p)                                                       \
+    {"F_max", (p).f_max}, {"l_CEopt", (p).l_opt}, {"L_PEE0", (p).l_pee0},   \
+        {"L_initial", (p).l_initial}, {"r_act", (p).r_act},                 \
+        {"dW_des", (p).dw_des}, {"dW_asc", (p).dw_asc}
+
+static lamsa_instance *make_muscle(muscle_params p)
+{
+    const named_value set[] = {MUSCLE_SET(p), END_VALUES};
+    return make(TWO_PART, set);
+}
+
+static double ref_activation(muscle_params p, double t)
+{
+    if (t == INFINITY || p.r_act == INFINITY)
+        return 1.0;
+    double q = p.r_act * t < 1.0 ? p.r_act * t : 1.0;
+    return q <= 0.0 ? 0.001 : q;
+}
+
+static double ref_isometric(muscle_params p, double l_ce)
+{
+    double r = l_ce / p.l_opt - 1.0;
+    return l_ce >= p.l_opt ? exp(-pow(fabs(r) / p.dw_des, 1.5))
+                           : exp(-pow(fabs(r) / p.dw_asc, 3.0));
+}
+
+/* F_CE of spec §6.1 at activation q, CE length l and velocity v. */
+static double ref_contractile(muscle_params p, double q, double l, double v)
+{
+    double fi = ref_isometric(p, l);
+    double a_c = 0.25 * (1.0 + 3.0 * q) / 4.0 * (l >= p.l_opt ? fi : 1.0);
+    double b_c = 2.25 * (3.0 + 4.0 * q) / 7.0;
+    double a = a_c, b = b_c;
+    if (v > 0.0) {
+        a = -1.5 * q * fi;
+        b = q * fi * (1.0 - 1.5) / (q * fi + a_c) * b_c / 2.0;
+    }
+    return p.f_max * ((q * fi + a) / (1.0 - v / (p.l_opt * b)) - a);
+}
+
+static double ref_parallel(muscle_params p, double l)
+{
+    double k = 2.0 * p.f_max / pow(p.l_opt * (p.dw_des + 1.0 - p.l_pee0), 2.5);
+    return l >= p.l_pee0 * p.l_opt ? k * pow(l - p.l_pee0 * p.l_opt, 2.5) : 0.0;
+}
+
+static double ref_muscle(muscle_params p, double t, double x, double xdot)
+{
+    double l = p.l_initial - x, v = -xdot, q = ref_activation(p, t);
+    return fmax(ref_contractile(p, q, l, v), 0.0) + fmax(ref_parallel(p, l), 0.0);
+}
+
+static double muscle(const lamsa_instance *m, double t, double x, double xdot)
+{
+    return components[TWO_PART]->motor->force(m, t, x, xdot, NULL);
+}
+
+static void test_two_part_isometric(void **state)
+{
+    (void)state;
+    lamsa_instance *m = make_muscle(MUSCLE);
+    /* At l_CE = l_CEopt (x = 0): F_max from the CE, plus the PEE stretched
+     * by 0.1 l_CEopt: 2 F_max (0.1/0.25)^2.5. */
+    expect_close(muscle(m, INFINITY, 0.0, 0.0),
+                 20.0 + 2.0 * 20.0 * pow(0.1 / 0.25, 2.5), RTOL);
+    /* Ascending limb (l_CE < l_CEopt, x > 0): ν = 3, dW_asc; the PEE pulls
+     * only while l_CE ≥ 0.9 l_CEopt. */
+    expect_close(muscle(m, INFINITY, 0.0005, 0.0),
+                 20.0 * exp(-pow(0.05 / 0.15, 3.0)) +
+                     2.0 * 20.0 * pow(0.05 / 0.25, 2.5),
+                 1e-12);
+    expect_close(muscle(m, INFINITY, 0.002, 0.0),
+                 20.0 * exp(-pow(0.2 / 0.15, 3.0)), 1e-12);
+    /* Descending limb (l_CE > l_CEopt, x < 0): ν = 1.5, dW_des.  At
+     * l_CE = (1 + dW_des) l_CEopt the PEE pulls exactly 2 F_max (K_PEE's
+     * definition) and F_isom = e^-1. */
+    expect_close(muscle(m, INFINITY, -0.0015, 0.0),
+                 20.0 * exp(-1.0) + 40.0, 1e-12);
+    expect_close(muscle(m, INFINITY, -0.0005, 0.0),
+                 20.0 * exp(-pow(0.05 / 0.15, 1.5)) +
+                     2.0 * 20.0 * pow(0.15 / 0.25, 2.5),
+                 1e-12);
+    /* Against the written-out model at more points (its spec form loses
+     * about 1e-16 F_max to cancellation: an absolute floor). */
+    const double xs[] = {-0.004, -0.002, -1e-4, 1e-4, 0.001, 0.0015, 0.0025,
+                         0.003, 0.004, 0.009};
+    for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++) {
+        double ref = ref_muscle(MUSCLE, INFINITY, xs[i], 0.0);
+        expect_near(muscle(m, INFINITY, xs[i], 0.0), ref,
+                    1e-12 * ref + 1e-14 * 20.0);
+    }
+    /* At l_CE = 0.1 l_CEopt, isometric: exactly F_max F_isom. */
+    expect_close(muscle(m, INFINITY, 0.009, 0.0),
+                 20.0 * exp(-pow(0.9 / 0.15, 3.0)), 1e-12);
+    /* No window: far from the optimum the force is small but not cut. */
+    assert_true(muscle(m, INFINITY, 0.0045, 0.0) > 0.0);
+    /* range = L_initial - 0.7 l_CEopt: the loading search bound only. */
+    expect_close(components[TWO_PART]->motor->range(m), 0.003, 1e-12);
+    destroy(TWO_PART, m);
+
+    /* l_CE = L_initial - x [fix]: with L_initial = 1.2 l_CEopt the CE is
+     * optimal at x = 0.2 l_CEopt, and at x = 0 it is on the descending
+     * limb. */
+    muscle_params longer = MUSCLE;
+    longer.l_initial = 0.012;
+    m = make_muscle(longer);
+    double pee_at_opt = 2.0 * 20.0 * pow(0.1 / 0.25, 2.5);
+    expect_close(muscle(m, INFINITY, 0.002, 0.0), 20.0 + pee_at_opt, 1e-12);
+    expect_close(muscle(m, INFINITY, 0.0, 0.0),
+                 20.0 * exp(-pow(0.2 / 0.15, 1.5)) +
+                     2.0 * 20.0 * pow(0.3 / 0.25, 2.5),
+                 1e-12);
+    expect_close(components[TWO_PART]->motor->range(m), 0.012 - 0.007, 1e-12);
+    destroy(TWO_PART, m);
+
+    /* L_initial < 0.7 l_CEopt: range ≤ 0 is returned as is. */
+    muscle_params too_short = MUSCLE;
+    too_short.l_initial = 0.006;
+    m = make_muscle(too_short);
+    assert_true(components[TWO_PART]->motor->range(m) < 0.0);
+    expect_close(components[TWO_PART]->motor->range(m), -0.001, 1e-12);
+    destroy(TWO_PART, m);
+}
+
+static void test_two_part_parallel_element(void **state)
+{
+    (void)state;
+    /* Around the threshold l_CE = L_PEE0 l_CEopt = 9 mm (x = 1 mm), F
+     * minus the isometric CE force is the PEE's. */
+    lamsa_instance *m = make_muscle(MUSCLE);
+    double x0 = 0.001; /* l_CE = 0.9 l_CEopt exactly (in exact arithmetic) */
+    double ce_only = 20.0 * exp(-pow(0.1 / 0.15, 3.0));
+    /* Just shorter than the PEE's rest length: no PEE force. */
+    double shorter = x0 + 1e-9;
+    expect_close(muscle(m, INFINITY, shorter, 0.0),
+                 20.0 * ref_isometric(MUSCLE, 0.010 - shorter), 1e-12);
+    /* Just longer: K_PEE (1e-9)^2.5, tiny but positive. */
+    double longer = x0 - 1e-6;
+    double k = 2.0 * 20.0 / pow(0.010 * 0.25, 2.5);
+    expect_close(muscle(m, INFINITY, longer, 0.0) -
+                     20.0 * ref_isometric(MUSCLE, 0.010 - longer),
+                 k * pow(1e-6, 2.5), 1e-6);
+    expect_close(muscle(m, INFINITY, x0, 0.0), ce_only, 1e-9);
+    /* Continuous through the threshold: only the CE's force on either
+     * side. */
+    expect_close(muscle(m, INFINITY, x0 - 1e-12, 0.0),
+                 20.0 * ref_isometric(MUSCLE, 0.010 - (x0 - 1e-12)), 1e-12);
+    expect_close(muscle(m, INFINITY, x0 + 1e-12, 0.0),
+                 20.0 * ref_isometric(MUSCLE, 0.010 - (x0 + 1e-12)), 1e-12);
+    destroy(TWO_PART, m);
+
+    /* Another PEE rest length and width: K_PEE = 2 F_max/(l (dW_des + 1 -
+     * L_PEE0))^2.5. */
+    muscle_params p = {5.0, 0.02, 0.95, 0.024, 100.0, 0.3, 0.4};
+    m = make_muscle(p);
+    double k2 = 2.0 * 5.0 / pow(0.02 * (0.3 + 1.0 - 0.95), 2.5);
+    double l = 0.024 - 0.001; /* x = 1 mm */
+    expect_close(muscle(m, INFINITY, 0.001, 0.0),
+                 5.0 * exp(-pow((l / 0.02 - 1.0) / 0.3, 1.5)) +
+                     k2 * pow(l - 0.95 * 0.02, 2.5),
+                 1e-12);
+    /* At (1 + dW_des) l_CEopt = 26 mm (x = -2 mm): 2 F_max + F_max/e. */
+    expect_close(muscle(m, INFINITY, -0.002, 0.0), 10.0 + 5.0 * exp(-1.0),
+                 1e-12);
+    destroy(TWO_PART, m);
+}
+
+static void test_two_part_concentric(void **state)
+{
+    (void)state;
+    lamsa_instance *m = make_muscle(MUSCLE);
+    /* Shortening (ẋ > 0, v_CE < 0), full activation, l_CE = 0.95 l_CEopt
+     * (ascending: A_rel = 0.25), B_rel = 2.25:
+     * F_CE = F_max [(F_isom + 0.25)/(1 + ẋ/(l 2.25)) - 0.25]. */
+    double x = 0.0005, fi = exp(-pow(0.05 / 0.15, 3.0));
+    double pee = 2.0 * 20.0 * pow(0.05 / 0.25, 2.5);
+    const double speeds[] = {1e-4, 0.005, 0.01, 0.02};
+    for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
+        double v = speeds[i];
+        double ce = 20.0 * ((fi + 0.25) / (1.0 + v / (0.010 * 2.25)) - 0.25);
+        expect_close(muscle(m, INFINITY, x, v), ce + pee, 1e-12);
+    }
+    /* Descending limb (l_CE = 1.05 l_CEopt): A_rel = 0.25 F_isom. */
+    x = -0.0005;
+    fi = exp(-pow(0.05 / 0.15, 1.5));
+    pee = 2.0 * 20.0 * pow(0.15 / 0.25, 2.5);
+    double v = 0.01;
+    double ce = 20.0 * ((fi + 0.25 * fi) / (1.0 + v / (0.010 * 2.25)) -
+                        0.25 * fi);
+    expect_close(muscle(m, INFINITY, x, v), ce + pee, 1e-12);
+    /* Max shortening speed: F_CE = 0 at ẋ = l B_rel q F_isom/A_rel; beyond,
+     * the CE is clipped at 0 and only the PEE is left (here slack). */
+    x = 0.002; /* l_CE = 0.8 l_CEopt: PEE slack */
+    fi = exp(-pow(0.2 / 0.15, 3.0));
+    double v_zero = 0.010 * 2.25 * fi / 0.25;
+    expect_near(muscle(m, INFINITY, x, v_zero), 0.0, 1e-12);
+    assert_true(muscle(m, INFINITY, x, 0.999 * v_zero) > 0.0);
+    assert_true(muscle(m, INFINITY, x, 1.001 * v_zero) == 0.0);
+    assert_true(muscle(m, INFINITY, x, 1.0) == 0.0);
+    /* Partial activation changes A_rel and B_rel (q = 0.5 at t = 2.5 ms). */
+    double q = 0.5, a = 0.25 * (1.0 + 3.0 * q) / 4.0,
+           b = 2.25 * (3.0 + 4.0 * q) / 7.0;
+    v = 0.003;
+    expect_close(muscle(m, 0.0025, x, v),
+                 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a), 1e-12);
+    /* Against the written-out model on a grid. */
+    const double ts[] = {0.0, 1e-4, 0.0025, 0.005, INFINITY};
+    const double xs[] = {-0.002, 0.0, 0.0008, 0.002};
+    const double vs[] = {0.0, 1e-3, 0.01, 0.05};
+    for (size_t i = 0; i < 5; i++)
+        for (size_t j = 0; j < 4; j++)
+            for (size_t k = 0; k < 4; k++)
+                expect_near(muscle(m, ts[i], xs[j], vs[k]),
+                            ref_muscle(MUSCLE, ts[i], xs[j], vs[k]),
+                            1e-12 * 20.0);
+    destroy(TWO_PART, m);
+}
+
+static void test_two_part_eccentric(void **state)
+{
+    (void)state;
+    lamsa_instance *m = make_muscle(MUSCLE);
+    /* Lengthening (ẋ < 0, v_CE > 0), q = 1, l_CE = 0.95 l_CEopt:
+     * A_rel = -1.5 F_isom, B_rel = F_isom (1 - 1.5)/(F_isom + 0.25) ·
+     * 2.25/2 (Haeufle et al. 2014). */
+    double x = 0.0005, fi = exp(-pow(0.05 / 0.15, 3.0));
+    double pee = 2.0 * 20.0 * pow(0.05 / 0.25, 2.5);
+    double a = -1.5 * fi, b = fi * -0.5 / (fi + 0.25) * 2.25 / 2.0;
+    const double speeds[] = {1e-4, 0.003, 0.01, 0.1};
+    for (size_t i = 0; i < sizeof speeds / sizeof speeds[0]; i++) {
+        double v = speeds[i];
+        double ce = 20.0 * ((fi + a) / (1.0 - v / (0.010 * b)) - a);
+        expect_close(muscle(m, INFINITY, x, -v), ce + pee, 1e-12);
+        assert_true(ce > 20.0 * fi); /* lengthening resists more */
+    }
+    /* Continuous at v_CE = 0, the eccentric slope S_ecc = 2 times the
+     * concentric one, and the force tends to F_ecc q F_isom F_max. */
+    double f0 = muscle(m, INFINITY, x, 0.0), h = 1e-7;
+    expect_close(muscle(m, INFINITY, x, -1e-15), f0, 1e-12);
+    double slope_ecc = (muscle(m, INFINITY, x, -h) - f0) / h;
+    double slope_conc = (f0 - muscle(m, INFINITY, x, h)) / h;
+    expect_close(slope_ecc / slope_conc, 2.0, 1e-4);
+    expect_close(muscle(m, INFINITY, x, -1e6), 1.5 * 20.0 * fi + pee, 1e-6);
+    /* Descending limb, partial activation: A_rel,conc carries F_isom. */
+    x = -0.001;
+    fi = exp(-pow(0.1 / 0.15, 1.5));
+    double q = 0.4, a_c = 0.25 * (1.0 + 3.0 * q) / 4.0 * fi;
+    double b_c = 2.25 * (3.0 + 4.0 * q) / 7.0;
+    a = -1.5 * q * fi;
+    b = q * fi * -0.5 / (q * fi + a_c) * b_c / 2.0;
+    double v = 0.004;
+    pee = 2.0 * 20.0 * pow(0.2 / 0.25, 2.5);
+    expect_close(muscle(m, 0.002, x, -v),
+                 20.0 * ((q * fi + a) / (1.0 - v / (0.010 * b)) - a) + pee,
+                 1e-12);
+    /* Against the written-out model on a grid. */
+    const double ts[] = {0.0, 1e-4, 0.0025, INFINITY};
+    const double xs[] = {-0.002, 0.0, 0.0008, 0.002};
+    const double vs[] = {-1e-3, -0.01, -0.05, -1.0};
+    for (size_t i = 0; i < 4; i++)
+        for (size_t j = 0; j < 4; j++)
+            for (size_t k = 0; k < 4; k++)
+                expect_close(muscle(m, ts[i], xs[j], vs[k]),
+                             ref_muscle(MUSCLE, ts[i], xs[j], vs[k]), 1e-12);
+    destroy(TWO_PART, m);
+}
+
+static void test_two_part_activation(void **state)
+{
+    (void)state;
+    lamsa_instance *m = make_muscle(MUSCLE);
+    /* Isometric at l_CE = 0.8 l_CEopt (PEE slack): F = F_max q F_isom. */
+    double x = 0.002, fi = exp(-pow(0.2 / 0.15, 3.0));
+    /* q = min(r_act t, 1) with r_act = 200/s. */
+    expect_close(muscle(m, 0.001, x, 0.0), 20.0 * 0.2 * fi, 1e-12);
+    expect_close(muscle(m, 0.0025, x, 0.0), 20.0 * 0.5 * fi, 1e-12);
+    expect_close(muscle(m, 0.005, x, 0.0), 20.0 * fi, 1e-12);
+    expect_close(muscle(m, 0.5, x, 0.0), 20.0 * fi, 1e-12);
+    expect_close(muscle(m, INFINITY, x, 0.0), 20.0 * fi, 1e-12);
+    /* q = 0.001 where min(r_act t, 1) ≤ 0 (t ≤ 0), as spec §6.1 states;
+     * for 0 < r_act t the ramp itself (here 2e-5). */
+    expect_close(muscle(m, 0.0, x, 0.0), 20.0 * 0.001 * fi, 1e-12);
+    expect_close(muscle(m, -1.0, x, 0.0), 20.0 * 0.001 * fi, 1e-12);
+    expect_close(muscle(m, 1e-7, x, 0.0), 20.0 * 2e-5 * fi, 1e-12);
+    /* However small the activation, its force is not lost against A_rel
+     * (q = 2e-18 at t = 1e-20 s): F = F_max q F_isom at rest, so a direct
+     * actuation does not "take off" at t = 0+. */
+    expect_close(muscle(m, 1e-20, x, 0.0), 20.0 * 2e-18 * fi, 1e-12);
+    assert_true(muscle(m, 1e-300, x, 0.0) > 0.0);
+    /* The activation also enters A_rel and B_rel when shortening: q floor
+     * 0.001 at t = 0. */
+    double q = 0.001, a = 0.25 * (1.0 + 3.0 * q) / 4.0,
+           b = 2.25 * (3.0 + 4.0 * q) / 7.0, v = 1e-5;
+    expect_close(muscle(m, 0.0, x, v),
+                 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a), 1e-10);
+    assert_true(muscle(m, 0.0, x, v) > 0.0);
+    /* The ramp ends at t = 1/r_act: one breakpoint. */
+    double times[2] = {-1.0, -1.0};
+    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 2), 1);
+    expect_close(times[0], 1.0 / 200.0, RTOL);
+    assert_true(times[1] == -1.0);
+    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 0), 1);
+    destroy(TWO_PART, m);
+
+    /* r_act = ∞: fully active at once, no breakpoint. */
+    muscle_params instant = MUSCLE;
+    instant.r_act = INFINITY;
+    m = make_muscle(instant);
+    expect_close(muscle(m, 0.0, x, 0.0), 20.0 * fi, 1e-12);
+    expect_close(muscle(m, 1e-9, x, 0.0), 20.0 * fi, 1e-12);
+    expect_close(muscle(m, INFINITY, x, 0.0), 20.0 * fi, 1e-12);
+    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 2), 0);
+    destroy(TWO_PART, m);
+}
+
+static void test_two_part_domain_and_create(void **state)
+{
+    (void)state;
+    lamsa_instance *m = make_muscle(MUSCLE);
+    expect_nan(muscle(m, INFINITY, NAN, 0.0));
+    expect_nan(muscle(m, INFINITY, INFINITY, 0.0));
+    expect_nan(muscle(m, INFINITY, 0.0, NAN));
+    expect_nan(muscle(m, INFINITY, 0.0, -INFINITY));
+    expect_nan(muscle(m, NAN, 0.0, 0.0));
+    expect_nan(muscle(m, -INFINITY, 0.0, 0.0));
+    /* Never negative, even lengthening fast at a long length. */
+    assert_true(muscle(m, 0.001, 0.009, 10.0) >= 0.0);
+    assert_true(muscle(m, 0.001, -0.01, -10.0) >= 0.0);
+    destroy(TWO_PART, m);
+
+    /* K_PEE needs L_PEE0 < 1 + dW_des. */
+    muscle_params bad = MUSCLE;
+    bad.l_pee0 = 1.15;
+    const named_value equal[] = {MUSCLE_SET(bad), END_VALUES};
+    expect_rejected(TWO_PART, equal, "L_PEE0");
+    bad.l_pee0 = 2.0;
+    const named_value above[] = {MUSCLE_SET(bad), END_VALUES};
+    expect_rejected(TWO_PART, above, "L_PEE0");
+    bad.l_pee0 = 1.1;
+    const named_value below[] = {MUSCLE_SET(bad), END_VALUES};
+    destroy(TWO_PART, make(TWO_PART, below));
+    /* Only the required parameters: the defaults of spec §6.1. */
+    const named_value minimal[] = {{"F_max", 20.0}, {"l_CEopt", 0.010},
+                                   {"L_initial", 0.010}, END_VALUES};
+    m = make(TWO_PART, minimal);
+    expect_close(muscle(m, 0.001, 0.0005, 0.004),
+                 ref_muscle(MUSCLE, 0.001, 0.0005, 0.004), 1e-12);
+    destroy(TWO_PART, m);
+}
+
+/* ------------------------------------------------------------------ */
+/* deactivating_motor (spec §6.1)                                       */
+/* ------------------------------------------------------------------ */
+
+static lamsa_loaded_state loaded_state(double spring_force, double slope,
+                                       double mu)
+{
+    return (lamsa_loaded_state){
+        .struct_size = sizeof(lamsa_loaded_state),
+        .y0 = -0.002,
+        .spring_force = spring_force,
+        .latch_slope = slope,
+        .mu = mu,
+        .effective_mass = 0.01,
+        .latch_mass = 0.003,
+    };
+}
+
+static double deact(const lamsa_instance *m, double t)
+{
+    return components[DEACT]->motor->force(m, t, 1e-5, 0.1, NULL);
+}
+
+static lamsa_status prepare(int plugin, lamsa_instance *self,
+                            const lamsa_loaded_state *s)
+{
+    memset(&host_context, 0, sizeof host_context);
+    return components[plugin]->prepare(self, s);
+}
+
+static void test_deactivating_hold(void **state)
+{
+    (void)state;
+    const named_value set[] = {{"r_deact", 500.0}, END_VALUES};
+    lamsa_instance *m = make(DEACT, set);
+    /* Not prepared: the force is undefined. */
+    expect_nan(deact(m, 0.0));
+    expect_nan(deact(m, 1e-3));
+    assert_true(components[DEACT]->motor->range(m) == INFINITY);
+
+    /* A rounded latch entered at u = R/2: y_L'(0) = 1/√3, θ0 = 30°;
+     * μ = 0.2 < 1/√3.  F_hold = F (0.2 cos 30° - sin 30°)/(cos 30° +
+     * 0.2 sin 30°). */
+    double F = 4.45, slope = 1.0 / sqrt(3.0), mu = 0.2;
+    lamsa_loaded_state s = loaded_state(F, slope, mu);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
+    assert_int_equal(host_context.errors, 0);
+    double c = sqrt(3.0) / 2.0, sn = 0.5;
+    double f_hold = F * (mu * c - sn) / (c + mu * sn);
+    expect_close(deact(m, 0.0), f_hold, 1e-14);
+    assert_true(f_hold < 0.0); /* pushing the latch in */
+    /* It balances eq. (2) at rest (s = +1): F_um (1 + μ y') + F_sp (y' - μ)
+     * = 0, so ẍ(0) = 0. */
+    double hold = deact(m, 0.0);
+    expect_near(hold * (1.0 + mu * slope) + F * (slope - mu), 0.0, 1e-14 * F);
+    /* ... and is the same as the slope form F (μ - y')/(1 + μ y'). */
+    expect_close(hold, F * (mu - slope) / (1.0 + mu * slope), 1e-14);
+    /* F(t) = F_hold e^(-r_deact t). */
+    const double ts[] = {1e-6, 1e-4, 1e-3, 2e-3, 0.01, 0.1};
+    for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++)
+        expect_close(deact(m, ts[i]), f_hold * exp(-500.0 * ts[i]), 1e-14);
+    expect_close(deact(m, 1.0 / 500.0), f_hold / exp(1.0), 1e-14);
+    assert_true(deact(m, INFINITY) == 0.0); /* fully deactivated */
+    expect_close(deact(m, -1e-3), f_hold, 1e-14); /* holds before t = 0 */
+    expect_nan(deact(m, NAN));
+    expect_nan(components[DEACT]->motor->force(m, 0.0, NAN, 0.0, NULL));
+    /* The force does not depend on the latch's x, ẋ. */
+    expect_close(components[DEACT]->motor->force(m, 1e-3, 1e-4, 2.0, NULL),
+                 f_hold * exp(-0.5), 1e-14);
+
+    /* Re-preparing replaces F_hold: frictionless 3-4-5 latch, slope 0.75,
+     * F_hold = -F tan θ0 = -0.75 F. */
+    s = loaded_state(10.0, 0.75, 0.0);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
+    expect_close(deact(m, 0.0), -7.5, 1e-14);
+    expect_close(deact(m, 0.002), -7.5 * exp(-1.0), 1e-14);
+    /* A very steep latch, y' = 100, μ = 0.5 (F_hold → -F/μ as y' → ∞). */
+    s = loaded_state(2.0, 100.0, 0.5);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
+    c = 1.0 / sqrt(1.0 + 1e4);
+    sn = 100.0 * c;
+    expect_close(deact(m, 0.0), 2.0 * (0.5 * c - sn) / (c + 0.5 * sn), 1e-13);
+    destroy(DEACT, m);
+
+    /* Another rate. */
+    const named_value slow[] = {{"r_deact", 20.0}, END_VALUES};
+    m = make(DEACT, slow);
+    s = loaded_state(4.45, 1.0 / sqrt(3.0), 0.2);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
+    expect_close(deact(m, 0.05), f_hold * exp(-1.0), 1e-14);
+    destroy(DEACT, m);
+}
+
+static void test_deactivating_stuck(void **state)
+{
+    (void)state;
+    const named_value set[] = {{"r_deact", 500.0}, END_VALUES};
+    lamsa_instance *m = make(DEACT, set);
+    /* y_L'(0) ≤ μ: friction alone holds the latch; deactivating cannot
+     * release it (spec §6.1, the reference's inverted test [fix]). */
+    lamsa_loaded_state s = loaded_state(4.45, 0.1, 0.2);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
+    assert_int_equal(host_context.errors, 0);
+    s = loaded_state(4.45, 0.2, 0.2); /* exactly at the friction limit */
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
+    s = loaded_state(4.45, 0.0, 0.0); /* a flat latch, frictionless */
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
+    s = loaded_state(4.45, -0.3, 0.0); /* sloping the other way */
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
+    /* Just steeper than friction: holds (with a tiny negative force). */
+    s = loaded_state(4.45, nextafter(0.2, 1.0), 0.2);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
+    assert_true(deact(m, 0.0) < 0.0 && deact(m, 0.0) > -1e-12);
+    /* A non-finite loaded state is an error, reported. */
+    s = loaded_state(NAN, 0.5, 0.2);
+    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_ERROR);
+    assert_true(host_context.errors >= 1 && strlen(host_context.message) > 0);
+    expect_nan(deact(m, 0.0));
+    destroy(DEACT, m);
+}
+
+/* ------------------------------------------------------------------ */
+/* rotating_mass (spec §6.4, docs/rotating-mass.md)                     */
+/* ------------------------------------------------------------------ */
+
+typedef struct lever_params {
+    double mass, lever_mass, l1, l2, theta0;
+} lever_params;
+
+#define LEVER_SET(p)                                                          \
+    {"mass", (p).mass}, {"lever_mass", (p).lever_mass}, {"L1", (p).l1},      \
+        {"L2", (p).l2}, {"theta0", (p).theta0}
+
+static lamsa_instance *make_lever(lever_params p)
+{
+    const named_value set[] = {LEVER_SET(p), END_VALUES};
+    return make(ROTATING, set);
+}
+
+/* I/L1², from I = M L2² + m (L1 + L2)²/12 + m ((L2 - L1)/2)² (Appendix C,
+ * eq. B.2), not from the EMA form. */
+static double ref_m_int(lever_params p)
+{
+    double inertia = p.mass * p.l2 * p.l2 +
+                     p.lever_mass * (p.l1 + p.l2) * (p.l1 + p.l2) / 12.0 +
+                     p.lever_mass * (p.l2 - p.l1) * (p.l2 - p.l1) / 4.0;
+    return inertia / (p.l1 * p.l1);
+}
+
+/* The lever angle θ at spring coordinate y: sin θ = sin θ0 + y/L1. */
+static double ref_theta(lever_params p, double y)
+{
+    return asin(sin(p.theta0) + y / p.l1);
+}
+
+static double ref_mass(lever_params p, double y)
+{
+    double c = cos(ref_theta(p, y));
+    return ref_m_int(p) / (c * c);
+}
+
+static const lamsa_load_api *lever_api(void)
+{
+    return components[ROTATING]->load;
+}
+
+static lamsa_end_kinematics end_at(const lamsa_instance *l, double y,
+                                   double ydot, double yddot)
+{
+    lamsa_end_kinematics e = {-1.0, -1.0, -1.0};
+    lever_api()->end_kinematics(l, y, ydot, yddot, &e);
+    return e;
+}
+
+/* The lever geometries the tests sweep. */
+static const lever_params LEVERS[] = {
+    {0.01, 0.0, 0.004, 0.004, 0.0},     /* EMA 1, no rod               */
+    {0.01, 0.0005, 0.004, 0.006, -0.3}, /* EMA 2/3, rod, tilted back   */
+    {0.002, 0.003, 0.01, 0.0025, 0.7},  /* EMA 4, heavy rod, tilted    */
+    {0.05, 0.01, 0.02, 0.1, -1.2},      /* EMA 0.2, near the edge      */
+};
+#define N_LEVERS (sizeof LEVERS / sizeof LEVERS[0])
+
+/* Spring coordinates inside each lever's geometry: fractions of the room
+ * L1 (1 + sin θ0) behind and L1 (1 - sin θ0) ahead of the rest angle. */
+static double y_at(lever_params p, double fraction)
+{
+    double s0 = sin(p.theta0);
+    return fraction < 0 ? fraction * p.l1 * (1.0 + s0)
+                        : fraction * p.l1 * (1.0 - s0);
+}
+
+static const double FRACTIONS[] = {-0.95, -0.6, -0.25, -1e-3, 0.0, 1e-3,
+                                   0.3, 0.8};
+#define N_FRACTIONS (sizeof FRACTIONS / sizeof FRACTIONS[0])
+
+static void test_rotating_mass_and_energy(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < N_LEVERS; i++) {
+        lever_params p = LEVERS[i];
+        lamsa_instance *l = make_lever(p);
+        expect_close(lever_api()->ema(l), p.l1 / p.l2, RTOL);
+        /* m_int: the EMA form of Appendix C equals I/L1². */
+        double g = p.l2 / p.l1;
+        expect_close(p.mass * g * g +
+                         p.lever_mass * ((1 + g) * (1 + g) + 3 * (g - 1) * (g - 1)) / 12.0,
+                     ref_m_int(p), 1e-14);
+        for (size_t k = 0; k < N_FRACTIONS; k++) {
+            double y = y_at(p, FRACTIONS[k]);
+            /* m(y) = m_int / cos²θ. */
+            expect_close(lever_api()->effective_mass(l, y), ref_mass(p, y),
+                         1e-12);
+            /* T = ½ I θ̇² with θ̇ = ẏ/(L1 cos θ): computed through I. */
+            double ydot = 0.7;
+            double inertia = ref_m_int(p) * p.l1 * p.l1;
+            double theta_dot = ydot / (p.l1 * cos(ref_theta(p, y)));
+            expect_close(lever_api()->kinetic_energy(l, y, ydot),
+                         0.5 * inertia * theta_dot * theta_dot, 1e-12);
+            expect_close(lever_api()->kinetic_energy(l, y, -ydot),
+                         lever_api()->kinetic_energy(l, y, ydot), RTOL);
+            assert_true(lever_api()->kinetic_energy(l, y, 0.0) == 0.0);
+            /* Consistent with the mass: T = ½ m(y) ẏ². */
+            expect_close(lever_api()->kinetic_energy(l, y, ydot),
+                         0.5 * lever_api()->effective_mass(l, y) * ydot * ydot,
+                         1e-14);
+        }
+        /* At the rest angle: m(0) = m_int / cos²θ0. */
+        expect_close(lever_api()->effective_mass(l, 0.0),
+                     ref_m_int(p) / (cos(p.theta0) * cos(p.theta0)), 1e-13);
+        destroy(ROTATING, l);
+    }
+}
+
+static void test_rotating_geometric_force(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < N_LEVERS; i++) {
+        lever_params p = LEVERS[i];
+        lamsa_instance *l = make_lever(p);
+        for (size_t k = 0; k < N_FRACTIONS; k++) {
+            double y = y_at(p, FRACTIONS[k]), ydot = 1.3;
+            double th = ref_theta(p, y), s = sin(th), c = cos(th);
+            /* F_geo = -m_int sin θ ẏ² / (L1 cos⁴θ). */
+            double f = lever_api()->geometric_force(l, y, ydot);
+            expect_near(f, -ref_m_int(p) * s * ydot * ydot / (p.l1 * pow(c, 4)),
+                        1e-11 * fabs(ref_m_int(p) * ydot * ydot / (p.l1 * pow(c, 4))));
+            /* = -½ m'(y) ẏ², m'(y) from central differences of the
+             * kinetic energy, m(y) = 2 T(y, 1). */
+            double h = 1e-6 * p.l1 * c * c;
+            double dm = (2.0 * lever_api()->kinetic_energy(l, y + h, 1.0) -
+                         2.0 * lever_api()->kinetic_energy(l, y - h, 1.0)) /
+                        (2.0 * h);
+            double scale = ref_m_int(p) / (p.l1 * pow(c, 4)) * ydot * ydot;
+            expect_near(f, -0.5 * dm * ydot * ydot, 1e-6 * scale);
+            /* Quadratic and even in ẏ. */
+            expect_close(lever_api()->geometric_force(l, y, -2.0 * ydot), 4.0 * f,
+                         1e-14);
+            assert_true(lever_api()->geometric_force(l, y, 0.0) == 0.0);
+        }
+        /* At θ = 0 (y = -L1 sin θ0) the lever's inertia is stationary. */
+        double y_flat = -p.l1 * sin(p.theta0);
+        expect_near(lever_api()->geometric_force(l, y_flat, 2.0), 0.0,
+                    1e-12 * ref_m_int(p) * 4.0 / p.l1);
+        destroy(ROTATING, l);
+    }
+}
+
+/* The paper's form (C.4), m_int/cos θ ÿ = F sin α - m_int sin θ ẏ²/(L1
+ * cos³ θ) with sin α = cos θ, and ours, m(y) ÿ = F + F_geo, give the same
+ * ÿ (docs/rotating-mass.md §3). */
+static void test_rotating_matches_appendix_c(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < N_LEVERS; i++) {
+        lever_params p = LEVERS[i];
+        lamsa_instance *l = make_lever(p);
+        double m_int = ref_m_int(p);
+        for (size_t k = 0; k < N_FRACTIONS; k++) {
+            double y = y_at(p, FRACTIONS[k]), ydot = -0.9, F = 3.0;
+            double th = ref_theta(p, y), s = sin(th), c = cos(th);
+            double sin_alpha = sin(HALF_PI - th); /* α = π/2 - θ */
+            double paper = (F * sin_alpha -
+                            m_int * s * ydot * ydot / (p.l1 * c * c * c)) /
+                           (m_int / c);
+            double ours = (F + lever_api()->geometric_force(l, y, ydot)) /
+                          lever_api()->effective_mass(l, y);
+            expect_close(ours, paper, 1e-11);
+            /* ... and the torque balance (C.1) F sin α L1 = I θ̈ (θ̈ sums
+             * two terms that nearly cancel near the edge: tolerance on
+             * their size). */
+            lamsa_end_kinematics e = end_at(l, y, ydot, ours);
+            double inertia = m_int * p.l1 * p.l1;
+            double centripetal = inertia * fabs(s) * ydot * ydot /
+                                 (p.l1 * p.l1 * c * c * c);
+            expect_near(e.acceleration / p.l2 * inertia, F * sin_alpha * p.l1,
+                        1e-13 * (fabs(F * p.l1) + centripetal));
+        }
+        destroy(ROTATING, l);
+    }
+}
+
+/* θ(t) of a spring trajectory y(t) = y + ẏ t + ½ ÿ t². */
+static double theta_along(lever_params p, double y, double ydot, double yddot,
+                          double t)
+{
+    return ref_theta(p, y + ydot * t + 0.5 * yddot * t * t);
+}
+
+static void test_rotating_end_kinematics(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < N_LEVERS; i++) {
+        lever_params p = LEVERS[i];
+        lamsa_instance *l = make_lever(p);
+        for (size_t k = 0; k < N_FRACTIONS; k++) {
+            double y = y_at(p, FRACTIONS[k]), ydot = 0.8, yddot = -250.0;
+            double th = ref_theta(p, y), c = cos(th), s = sin(th);
+            lamsa_end_kinematics e = end_at(l, y, ydot, yddot);
+            /* Arc length L2 (θ - θ0), speed L2 ẏ/(L1 cos θ), tangential
+             * acceleration L2 (ÿ/(L1 cos θ) + sin θ ẏ²/(L1² cos³θ)). */
+            expect_near(e.displacement, p.l2 * (th - p.theta0),
+                        2e-15 * p.l2 * (fabs(th) + fabs(p.theta0) + 1.0) / c);
+            expect_close(e.velocity, p.l2 * ydot / (p.l1 * c), 1e-13);
+            expect_close(e.acceleration,
+                         p.l2 * (yddot / (p.l1 * c) +
+                                 s * ydot * ydot / (p.l1 * p.l1 * c * c * c)),
+                         1e-12);
+            /* Independently: differentiate θ(t) numerically. */
+            double h = 1e-4 * p.l1 * c / fabs(ydot);
+            double tp = theta_along(p, y, ydot, yddot, h),
+                   tm = theta_along(p, y, ydot, yddot, -h),
+                   t0 = theta_along(p, y, ydot, yddot, 0.0);
+            expect_close(e.velocity, p.l2 * (tp - tm) / (2.0 * h), 1e-5);
+            double scale = p.l2 * (fabs(yddot) / (p.l1 * c) +
+                                   ydot * ydot / (p.l1 * p.l1 * c * c * c));
+            expect_near(e.acceleration, p.l2 * (tp - 2.0 * t0 + tm) / (h * h),
+                        1e-4 * scale);
+        }
+        /* Zero at rest; the displacement is odd about y = 0 only for
+         * θ0 = 0. */
+        lamsa_end_kinematics e = end_at(l, 0.0, 0.0, 0.0);
+        assert_true(e.displacement == 0.0 && e.velocity == 0.0 &&
+                    e.acceleration == 0.0);
+        /* Loaded (y < 0): the end mass sits behind its rest position. */
+        assert_true(end_at(l, y_at(p, -0.5), 0.0, 0.0).displacement < 0.0);
+        /* The displacement keeps full relative precision at tiny y. */
+        double tiny = 1e-12 * p.l1;
+        expect_close(end_at(l, tiny, 0.0, 0.0).displacement,
+                     p.l2 * tiny / (p.l1 * cos(p.theta0)), 1e-9);
+        destroy(ROTATING, l);
+    }
+}
+
+/* θ0 = 0, |y| ≪ L1: the point_mass of the same EMA (spec §6.4, §8). */
+static void test_rotating_small_angle_limit(void **state)
+{
+    (void)state;
+    const lever_params cases[] = {
+        {0.01, 0.0, 0.004, 0.004, 0.0},
+        {0.01, 0.004, 0.1, 0.05, 0.0},   /* EMA 2 */
+        {0.002, 0.003, 0.025, 0.1, 0.0}, /* EMA 0.25 */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        lever_params p = cases[i];
+        double ema = p.l1 / p.l2;
+        const named_value pm[] = {{"mass", p.mass}, {"lever_mass", p.lever_mass},
+                                  {"EMA", ema}, END_VALUES};
+        lamsa_instance *point = make(POINT, pm);
+        lamsa_instance *l = make_lever(p);
+        double m_point = components[POINT]->load->effective_mass(point, 0.0);
+        expect_close(lever_api()->ema(l), components[POINT]->load->ema(point),
+                     1e-15);
+        const double eps[] = {1e-8, 1e-6, 1e-4};
+        for (size_t k = 0; k < sizeof eps / sizeof eps[0]; k++) {
+            double y = -eps[k] * p.l1, ydot = 1.5, yddot = 400.0;
+            double rel = 2.0 * eps[k] * eps[k] + 1e-14; /* O((y/L1)²) */
+            expect_close(lever_api()->effective_mass(l, y), m_point, rel);
+            expect_close(lever_api()->kinetic_energy(l, y, ydot),
+                         0.5 * m_point * ydot * ydot, rel);
+            /* F_geo → 0: relative to the inertial force m ÿ. */
+            double f_geo = lever_api()->geometric_force(l, y, ydot);
+            assert_true(fabs(f_geo) <= 2.0 * eps[k] * m_point * ydot * ydot / p.l1);
+            lamsa_end_kinematics e = end_at(l, y, ydot, yddot);
+            expect_close(e.displacement, y / ema, rel);
+            expect_close(e.velocity, ydot / ema, rel);
+            expect_near(e.acceleration, yddot / ema,
+                        (rel + eps[k] * ydot * ydot / (p.l1 * yddot)) *
+                            fabs(yddot / ema) * 2.0);
+        }
+        expect_close(lever_api()->effective_mass(l, 0.0), m_point, 1e-14);
+        assert_true(lever_api()->geometric_force(l, 0.0, 3.0) == 0.0);
+        destroy(ROTATING, l);
+        destroy(POINT, point);
+    }
+}
+
+static void test_rotating_outside_geometry(void **state)
+{
+    (void)state;
+    lever_params p = {0.01, 0.0005, 0.004, 0.006, 0.5};
+    lamsa_instance *l = make_lever(p);
+    double s0 = sin(0.5);
+    /* |sin θ0 + y/L1| ≥ 1: the lever at or past ±90°. */
+    const double outside[] = {-p.l1 * (1.0 + s0) * (1.0 + 1e-12),
+                              -p.l1 * (1.0 + s0) * 1.01,
+                              p.l1 * (1.0 - s0) * (1.0 + 1e-12),
+                              p.l1 * (1.0 - s0) + 1e-9,
+                              -1.0, 1.0, NAN, INFINITY, -INFINITY};
+    for (size_t k = 0; k < sizeof outside / sizeof outside[0]; k++) {
+        double y = outside[k];
+        expect_nan(lever_api()->effective_mass(l, y));
+        expect_nan(lever_api()->geometric_force(l, y, 1.0));
+        expect_nan(lever_api()->kinetic_energy(l, y, 1.0));
+        lamsa_end_kinematics e = end_at(l, y, 1.0, 1.0);
+        expect_nan(e.displacement);
+        expect_nan(e.velocity);
+        expect_nan(e.acceleration);
+    }
+    /* Just inside: finite (if large). */
+    double y_in = nextafter(-p.l1 * (1.0 + s0), 0.0) * (1.0 - 1e-9);
+    assert_true(isfinite(lever_api()->effective_mass(l, y_in)));
+    /* Non-finite velocities or accelerations. */
+    expect_nan(lever_api()->geometric_force(l, 0.0, NAN));
+    expect_nan(lever_api()->kinetic_energy(l, 0.0, INFINITY));
+    lamsa_end_kinematics e = end_at(l, 0.0, 1.0, NAN);
+    expect_nan(e.acceleration);
+    destroy(ROTATING, l);
+}
+
+static void test_rotating_range_and_create(void **state)
+{
+    (void)state;
+    lever_params p = {0.01, 0.0, 0.004, 0.004, 0.0};
+    lamsa_instance *l = make_lever(p);
+    /* The loading search may go to the lever at -90°: |y| = L1 (1 + sin θ0). */
+    expect_close(lever_api()->range(l), 0.004, 1e-15);
+    expect_nan(lever_api()->effective_mass(l, -0.004)); /* the limit itself */
+    assert_true(isfinite(lever_api()->effective_mass(l, -0.004 * (1 - 1e-9))));
+    destroy(ROTATING, l);
+
+    /* Tilted forward, there is more room behind. */
+    p.theta0 = 0.5;
+    l = make_lever(p);
+    expect_close(lever_api()->range(l), 0.004 * (1 + sin(0.5)), 1e-15);
+    destroy(ROTATING, l);
+
+    /* Values each allowed, together an effective mass that overflows. */
+    const named_value huge[] = {{"mass", 1e300}, {"L1", 1e-10}, {"L2", 1e10},
+                                {"theta0", 0.0}, END_VALUES};
+    expect_rejected(ROTATING, huge, "mass");
+    /* Only the required parameters. */
+    const named_value minimal[] = {{"mass", 0.01}, {"L1", 0.004},
+                                   {"L2", 0.002}, {"theta0", -0.2},
+                                   END_VALUES};
+    l = make(ROTATING, minimal);
+    lever_params q = {0.01, 0.0, 0.004, 0.002, -0.2};
+    expect_close(lever_api()->effective_mass(l, -0.001), ref_mass(q, -0.001),
+                 1e-12);
+    destroy(ROTATING, l);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_descriptors),
+        cmocka_unit_test(test_spec_defaults),
+        cmocka_unit_test(test_two_part_isometric),
+        cmocka_unit_test(test_two_part_parallel_element),
+        cmocka_unit_test(test_two_part_concentric),
+        cmocka_unit_test(test_two_part_eccentric),
+        cmocka_unit_test(test_two_part_activation),
+        cmocka_unit_test(test_two_part_domain_and_create),
+        cmocka_unit_test(test_deactivating_hold),
+        cmocka_unit_test(test_deactivating_stuck),
+        cmocka_unit_test(test_rotating_mass_and_energy),
+        cmocka_unit_test(test_rotating_geometric_force),
+        cmocka_unit_test(test_rotating_matches_appendix_c),
+        cmocka_unit_test(test_rotating_end_kinematics),
+        cmocka_unit_test(test_rotating_small_angle_limit),
+        cmocka_unit_test(test_rotating_outside_geometry),
+        cmocka_unit_test(test_rotating_range_and_create),
+    };
+    return cmocka_run_group_tests_name("motors_loads", tests, load_plugins,
+                                       unload_plugins);
+}
