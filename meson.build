@@ -57,8 +57,11 @@ install_subdir('docs', install_dir : get_option('datadir') / 'doc' / 'lamsa',
 install_subdir('models', install_dir : get_option('datadir') / 'lamsa' / 'models',
   strip_directory : true)
 
-# `meson test --setup valgrind`: every test under memcheck, leaks are errors.
+# `meson test --setup valgrind`: every compiled test under memcheck, leaks
+# are errors (tests that are shell or Python scripts, suite 'script', would
+# only check the interpreter, so they are left out).
 add_test_setup('valgrind',
   exe_wrapper : ['valgrind', '--error-exitcode=99', '--leak-check=full',
                  '--errors-for-leak-kinds=definite', '--quiet'],
+  exclude_suites : ['script'],
   timeout_multiplier : 20)

@@ -5,4 +5,4 @@ test('api', executable('test_api', 'test_api.c',
 # liblamsa exports the public API and nothing else.
 test('api_exports', find_program('sh'),
   args : [files('check_exports.sh'), liblamsa],
-  suite : 'api')
+  suite : ['api', 'script'])

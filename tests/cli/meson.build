@@ -4,10 +4,10 @@ test('cli', python,
           broken_plugin_dir],
   env : test_env,
   depends : [plugin_modules, broken_plugin_modules],
-  suite : 'cli',
+  suite : ['cli', 'script'],
   timeout : 300)
 
 test('components_doc', find_program('sh'),
   args : [files('check_components_doc.sh'), lamsa_exe,
           meson.project_source_root() / 'docs' / 'components.md'],
-  env : test_env, depends : plugin_modules, suite : 'cli')
+  env : test_env, depends : plugin_modules, suite : ['cli', 'script'])

@@ -84,7 +84,7 @@ test('host_exports_builtin', sh,
   args : [check_exports, '--baseline', exports_modules['baseline'], plugin_modules,
           example_plugin, cxx_plugin_modules],
   env : exports_env,
-  suite : 'host')
+  suite : ['host', 'script'])
 # Each broken module must fail for its own reason (--expect TEXT).
 exports_rejects = {
   'extra_export' : [exports_modules['extra_export'],
@@ -103,7 +103,7 @@ foreach name, what : exports_rejects
             '--baseline', exports_modules['baseline'], what[0]],
     env : exports_env,
     depends : broken_plugin_modules,
-    suite : 'host')
+    suite : ['host', 'script'])
 endforeach
 
 # The doc's example is this directory's example_spring.c, byte for byte.
@@ -111,4 +111,4 @@ test('host_doc_example', sh,
   args : [files('check_doc_example.sh'),
           meson.project_source_root() / 'docs' / 'plugin-abi.md',
           files('example_spring.c')],
-  suite : 'host')
+  suite : ['host', 'script'])
