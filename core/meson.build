@@ -56,7 +56,8 @@ liblamsa_dep = declare_dependency(link_with : lamsa_core,
 liblamsa_public_dep = declare_dependency(link_with : liblamsa,
   include_directories : inc)
 
-lamsa_exe = executable('lamsa', 'cli/main.c',
+lamsa_exe = executable('lamsa', 'cli/main.c', 'cli/cmd_sweep.c', 'cli/cmd_sensitivity.c',
+  'cli/cmd_plot.c',
   dependencies : liblamsa_dep,
   c_args : ['-DLAMSA_VERSION="' + meson.project_version() + '"'],
   install : true)

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli/commands.h"
 #include "diag.h"
 #include "host/registry.h"
 #include "model/model.h"
@@ -234,8 +235,20 @@ static int run_model(const cli *c)
     return rc;
 }
 
+/* Subcommands with options of their own (commands.h). */
+static const struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+} subcommands[] = {
+    {"sweep", lsa_cmd_sweep},
+    {"sensitivity", lsa_cmd_sensitivity},
+    {"plot", lsa_cmd_plot},
+};
+
 int main(int argc, char **argv)
 {
+    for (size_t i = 0; argc > 1 && i < sizeof subcommands / sizeof *subcommands; i++)
+        if (strcmp(argv[1], subcommands[i].name) == 0) return subcommands[i].run(argc - 1, argv + 1);
     cli c = {0};
     int rc = parse_args(argc, argv, &c);
     if (rc < 0) {

@@ -11,6 +11,7 @@
 
 #include "diag.h"
 #include "host/registry.h"
+#include "model/sweep.h"
 
 typedef struct lsa_solver_settings {
     double rtol;     /* relative tolerance (spec §7 default 1e-8)       */
@@ -37,7 +38,39 @@ typedef struct lsa_model {
     /* Owned by the model: the "--set '...'" labels value_pos may point at. */
     char **set_labels;
     size_t set_label_count;
+    /* The sweep section and expression parameters (naxes 0 and
+     * nexpressions 0 when the file has none); component[].values hold the
+     * values at the sweep's point 0 with every expression evaluated. */
+    lsa_sweep sweep;
 } lsa_model;
+
+/* Per-role parameter values of one point of a model: the buffers are owned
+ * by the caller, values[r] sized component[r].desc->param_count. */
+typedef struct lsa_point_values {
+    double *values[LSA_ROLE_COUNT];
+} lsa_point_values;
+
+/* Fills `out` (allocated by the caller) with the parameter values of sweep
+ * point `index`: the model's values, the point's axis values, then every
+ * expression evaluated in order; each value is checked against its
+ * parameter's range like a value in the file.  Returns 0, or -1 with a
+ * message in `why` (e.g. "latch.radius = -1e-3 at this point is outside
+ * (0, inf) m") — the point is then not simulated (a sweep records it with
+ * status "bad_parameter" and goes on).  Thread-safe for distinct `out`. */
+int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
+                    char *why, size_t why_size);
+
+/* Re-evaluates every expression parameter in `values` (in order) from the
+ * other values in it — after a caller changed one, e.g. a sensitivity's
+ * perturbation — and checks the results as lsa_model_point does.  The
+ * free sweep variables take their point-0 values.  Returns 0 or -1 (why). */
+int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
+                                char *why, size_t why_size);
+
+/* Copies the model's values into freshly allocated buffers (free with
+ * lsa_point_values_free); returns 0 or -1 (out of memory). */
+int lsa_point_values_alloc(const lsa_model *model, lsa_point_values *out);
+void lsa_point_values_free(lsa_point_values *v);
 
 void lsa_solver_settings_default(lsa_solver_settings *s);
 

@@ -50,7 +50,7 @@ static void read_breakpoints(lsa_part *p)
 }
 
 static int create_part(lsa_system *sys, lsa_role role, const lsa_model *model,
-                       lsa_diag *diag)
+                       const double *values, lsa_diag *diag)
 {
     lsa_part *p = &sys->part[role];
     const lsa_model_component *mc = &model->component[role];
@@ -58,7 +58,7 @@ static int create_part(lsa_system *sys, lsa_role role, const lsa_model *model,
     p->host_context = (lsa_host_context){diag, lsa_role_name(role), mc->desc->name, 0};
     p->host = (lamsa_host){sizeof(lamsa_host), LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
                            &p->host_context, host_log, host_error};
-    p->self = mc->desc->create(&p->host, mc->values);
+    p->self = mc->desc->create(&p->host, values);
     if (!p->self) {
         if (!p->host_context.errors)
             lsa_diag_error(diag, (lsa_pos){0}, "%s (%s, %s): create failed without a reason",
@@ -108,10 +108,18 @@ static int states_fit(const lsa_system *sys, lsa_diag *diag)
 
 int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag)
 {
+    lsa_point_values values;
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) values.values[r] = model->component[r].values;
+    return lsa_system_create_with(sys, model, &values, diag);
+}
+
+int lsa_system_create_with(lsa_system *sys, const lsa_model *model,
+                           const lsa_point_values *values, lsa_diag *diag)
+{
     memset(sys, 0, sizeof *sys);
     sys->model = model;
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        if (create_part(sys, (lsa_role)r, model, diag) != 0) {
+        if (create_part(sys, (lsa_role)r, model, values->values[r], diag) != 0) {
             lsa_system_destroy(sys);
             return -1;
         }

@@ -45,6 +45,10 @@ typedef struct lsa_system {
 /* Creates every instance; on failure reports (naming role, component and
  * parameter) and returns -1 with nothing left to destroy. */
 int lsa_system_create(lsa_system *sys, const lsa_model *model, lsa_diag *diag);
+/* The same with other parameter values (a sweep point, a perturbed
+ * parameter): values[r] replaces model->component[r].values. */
+int lsa_system_create_with(lsa_system *sys, const lsa_model *model,
+                           const lsa_point_values *values, lsa_diag *diag);
 void lsa_system_destroy(lsa_system *sys);
 
 /* ---- thin, inlined accessors in physical terms ---- */

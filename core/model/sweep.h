@@ -1,0 +1,51 @@
+/* sweep.h — parameter sweeps and coupled parameters in a model (issue 4).
+ *
+ * A model may carry
+ *  - a `sweep:` section: axes, each a component parameter ("load.mass") or
+ *    a free variable (an identifier without a dot), with its values
+ *    (linspace, logspace or an explicit list);
+ *  - expression parameters: a parameter whose value in the file is a string
+ *    "= EXPR" (libmatheval syntax), of swept variables and of other
+ *    components' parameters, written `role.param` in the expression
+ *    (lamsa rewrites the dot to "__" for libmatheval).
+ * The grid's points are numbered in row-major order: the LAST axis varies
+ * fastest.  Format and rules: docs/model-format.md, "Sweeps". */
+#ifndef LSA_SWEEP_H
+#define LSA_SWEEP_H
+
+#include <stddef.h>
+
+#include "diag.h"
+
+typedef struct lsa_sweep_axis {
+    char *name;      /* as written: "load.mass" or a free variable "s"       */
+    int role;        /* lsa_role of the parameter, or -1 for a free variable */
+    int param;       /* index in that component's parameter table, or -1     */
+    double *values;  /* count values, in the order written / generated       */
+    size_t count;
+    lsa_pos pos;
+} lsa_sweep_axis;
+
+typedef struct lsa_expression {
+    int role, param; /* the parameter whose value it gives                   */
+    char *text;      /* as written, without the leading "="                   */
+    void *evaluator; /* libmatheval's, over the rewritten names              */
+    char **names;    /* the names it uses, as written ("load.mass", "s")     */
+    size_t nnames;
+    lsa_pos pos;
+} lsa_expression;
+
+typedef struct lsa_sweep {
+    lsa_sweep_axis *axes;
+    size_t naxes;
+    lsa_expression *expressions; /* in an order where each expression's
+                                    inputs come before it (cycles are a
+                                    load error)                          */
+    size_t nexpressions;
+    size_t points;               /* product of the axes' counts; 1 if none */
+} lsa_sweep;
+
+/* Coordinates of point `index`: coord[k] = axes[k].values[i_k]. */
+void lsa_sweep_coordinates(const lsa_sweep *s, size_t index, double *coord);
+
+#endif
