@@ -21,10 +21,10 @@
  * from the host's μ ≥ y_L'(0) loading test (spec §2) and from the t = 0
  * stuck test (spec §3): it starts in exact balance by construction.
  */
+#include "instance.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stddef.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     const lamsa_host *host; /* for prepare's errors (valid until destroy) */
@@ -42,22 +42,12 @@ static const lamsa_param params[P_COUNT] = {
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance motor = {
         .host = host,
         .r_deact = values[P_R_DEACT],
         .f_hold = NAN, /* not prepared yet */
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &motor, sizeof motor);
 }
 
 /* F_hold = F_sp(y0)(μ cos θ0 - sin θ0)/(cos θ0 + μ sin θ0), θ0 = atan(y_L'(0)):
@@ -72,8 +62,7 @@ static double holding_force(double spring_force, double slope, double mu)
 }
 
 /* Whether the loaded state carries field f (it has since 1.0). */
-#define HAS(s, f) (offsetof(lamsa_loaded_state, f) + sizeof (s)->f <= \
-                   (s)->struct_size)
+#define HAS(s, f) STRUCT_HAS_FIELD(lamsa_loaded_state, s, f)
 
 static lamsa_status prepare(lamsa_instance *self,
                             const lamsa_loaded_state *loaded)
@@ -140,7 +129,7 @@ static const lamsa_component descriptor = {
                 "specification section 6.1)",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .prepare = prepare,
     .motor = &motor_api,
 };

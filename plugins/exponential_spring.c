@@ -7,18 +7,11 @@
  * positive (pushing towards y = 0) for the loaded y < 0; stiffness k0 at
  * y = 0.
  */
-#include "spring_laws.h"
+#include "instance.h"
+#include "spring_common.h" /* the instance: an elastic spring */
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
-
-struct lamsa_instance {
-    double k0;    /* stiffness at rest, N/m   */
-    double l_c;   /* characteristic length, m */
-    double mass;  /* kg                       */
-    double f_max; /* N, may be +inf           */
-};
 
 enum { P_K0, P_L_C, P_MASS, P_F_MAX, P_REST_LENGTH, P_COUNT };
 
@@ -40,52 +33,22 @@ static const lamsa_param params[P_COUNT] = {
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
-        .k0 = values[P_K0],
+    elastic_spring spring = {
+        .stiffness = values[P_K0],
         .l_c = values[P_L_C],
         .mass = values[P_MASS],
         .f_max = values[P_F_MAX],
     };
-    return self;
+    return instance_copy(host, &spring, sizeof spring);
 }
 
-static void destroy(lamsa_instance *self)
-{
-    free(self);
-}
-
-static double spring_force(const lamsa_instance *self, double t, double y,
-                           double ydot, const double *state)
-{
-    (void)t;
-    (void)ydot;
-    (void)state;
-    /* l_c k0 (e^(-y/l_c) - 1), limited to F_max (spec §6.2). */
-    return exponential_law_force(self->k0, self->l_c, self->f_max, y);
-}
-
-static double spring_mass(const lamsa_instance *self)
-{
-    return self->mass;
-}
-
-/* |y| at which the force reaches F_max: l_c ln(F_max/(l_c k0) + 1)
- * (spec §6.2); ∞ for F_max = ∞. */
-static double spring_range(const lamsa_instance *self)
-{
-    return exponential_law_range(self->k0, self->l_c, self->f_max);
-}
-
+/* l_c k0 (e^(-y/l_c) - 1), limited to F_max; range
+ * l_c ln(F_max/(l_c k0) + 1) (spec §6.2). */
 static const lamsa_spring_api spring_api = {
     .struct_size = sizeof(lamsa_spring_api),
-    .force = spring_force,
-    .mass = spring_mass,
-    .range = spring_range,
+    .force = exponential_spring_force,
+    .mass = elastic_spring_mass,
+    .range = exponential_spring_range,
 };
 
 static const lamsa_component descriptor = {
@@ -97,7 +60,7 @@ static const lamsa_component descriptor = {
     .citation = "Monroy et al. 2017",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .spring = &spring_api,
 };
 

@@ -8,9 +8,11 @@
  * non-zero only in the window L_initial - 1.3 L_opt ≤ x ≤ L_initial - 0.7 L_opt
  * (0.7 ≤ L ≤ 1.3), and never negative.
  */
+#include "activation.h"
+#include "instance.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     double f_max;     /* N                       */
@@ -54,12 +56,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         host->error(host->context, "s", "s must be non-zero");
         return NULL;
     }
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance muscle = {
         .f_max = values[P_F_MAX],
         .v_max = values[P_V_MAX],
         .l_opt = values[P_L_OPT],
@@ -71,12 +68,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         .b_l = values[P_B_L],
         .s = values[P_S],
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &muscle, sizeof muscle);
 }
 
 /* exp(-|(L^b - 1)/s|^a), Rosario et al. 2016 (spec §6.1). */
@@ -97,9 +89,7 @@ static double force_velocity(const lamsa_instance *m, double xdot)
 /* max(0, min(r_act t, 1)); 1 for t = ∞ (relaxed) or r_act = ∞ (spec §6.1). */
 static double activation(const lamsa_instance *m, double t)
 {
-    if (t == INFINITY || isinf(m->r_act))
-        return 1.0;
-    return fmax(0.0, fmin(m->r_act * t, 1.0));
+    return fmax(0.0, activation_ramp(m->r_act, t));
 }
 
 static double muscle_force(const lamsa_instance *self, double t, double x,
@@ -129,11 +119,7 @@ static double muscle_range(const lamsa_instance *self)
 static uint32_t breakpoints(const lamsa_instance *self, double *times,
                             uint32_t capacity)
 {
-    if (isinf(self->r_act))
-        return 0;
-    if (capacity >= 1)
-        times[0] = 1.0 / self->r_act;
-    return 1;
+    return activation_breakpoints(self->r_act, times, capacity);
 }
 
 static const lamsa_motor_api motor_api = {
@@ -154,7 +140,7 @@ static const lamsa_component descriptor = {
                 "4:obac032, Appendix A",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .breakpoints = breakpoints,
     .motor = &motor_api,
 };

@@ -6,16 +6,11 @@
  *   a linear spring with k = E A / L, mass = rho A L, F_max = sigma_f A,
  *   rest_length = L:  F_sp(y) = -k y, limited to ±F_max.
  */
-#include "extensional.h"
-#include "spring_laws.h"
+#include "extensional.h" /* the instance: an elastic spring */
+#include "instance.h"
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
-
-struct lamsa_instance {
-    extensional_spring bar; /* k, mass, F_max, rest length */
-};
 
 static const lamsa_param params[EXTENSIONAL_PARAM_COUNT] = {
     EXTENSIONAL_PARAMS,
@@ -23,50 +18,19 @@ static const lamsa_param params[EXTENSIONAL_PARAM_COUNT] = {
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
+    elastic_spring bar;
+    if (extensional_read(host, values, &bar) != 0)
         return NULL;
-    }
-    if (extensional_read(host, values, &self->bar) != 0) {
-        free(self);
-        return NULL;
-    }
-    return self;
+    return instance_copy(host, &bar, sizeof bar);
 }
 
-static void destroy(lamsa_instance *self)
-{
-    free(self);
-}
-
-static double spring_force(const lamsa_instance *self, double t, double y,
-                           double ydot, const double *state)
-{
-    (void)t;
-    (void)ydot;
-    (void)state;
-    /* -k y with k = E A / L, limited to ±sigma_f A (spec §6.2). */
-    return linear_law_force(self->bar.stiffness, self->bar.f_max, y);
-}
-
-/* rho A L (spec §6.2). */
-static double spring_mass(const lamsa_instance *self)
-{
-    return self->bar.mass;
-}
-
-/* F_max/k = sigma_f L / E (spec §6.2); ∞ for sigma_f = ∞. */
-static double spring_range(const lamsa_instance *self)
-{
-    return linear_law_range(self->bar.stiffness, self->bar.f_max);
-}
-
+/* -k y with k = E A / L, limited to ±sigma_f A; mass rho A L; range
+ * F_max/k = sigma_f L / E, ∞ for sigma_f = ∞ (spec §6.2). */
 static const lamsa_spring_api spring_api = {
     .struct_size = sizeof(lamsa_spring_api),
-    .force = spring_force,
-    .mass = spring_mass,
-    .range = spring_range,
+    .force = linear_spring_force,
+    .mass = elastic_spring_mass,
+    .range = linear_spring_range,
 };
 
 static const lamsa_component descriptor = {
@@ -79,7 +43,7 @@ static const lamsa_component descriptor = {
                 "2020",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .spring = &spring_api,
 };
 

@@ -6,9 +6,10 @@
  *
  * clipped at 0 unless it brakes (pushes back when faster than Vf·v_max).
  */
+#include "instance.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     double f_max;            /* N                       */
@@ -38,24 +39,14 @@ static const lamsa_param params[P_COUNT] = {
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance motor = {
         .f_max = values[P_F_MAX],
         .v_max = values[P_V_MAX],
         .range = values[P_RANGE],
         .voltage_fraction = values[P_VOLTAGE_FRACTION],
         .braking = values[P_BRAKING] != 0.0,
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &motor, sizeof motor);
 }
 
 static double motor_force(const lamsa_instance *self, double t, double x,
@@ -96,7 +87,7 @@ static const lamsa_component descriptor = {
     .citation = "Ilton et al. 2018",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .motor = &motor_api,
 };
 

@@ -6,17 +6,11 @@
  *
  * positive (pushing towards y = 0) for the loaded y < 0; range F_max/k.
  */
-#include "spring_laws.h"
+#include "instance.h"
+#include "spring_common.h" /* the instance: an elastic spring */
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
-
-struct lamsa_instance {
-    double k;     /* stiffness, N/m  */
-    double mass;  /* kg              */
-    double f_max; /* N, may be +inf  */
-};
 
 enum { P_K, P_MASS, P_F_MAX, P_REST_LENGTH, P_COUNT };
 
@@ -35,51 +29,20 @@ static const lamsa_param params[P_COUNT] = {
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
-        .k = values[P_K],
+    elastic_spring spring = {
+        .stiffness = values[P_K],
         .mass = values[P_MASS],
         .f_max = values[P_F_MAX],
     };
-    return self;
+    return instance_copy(host, &spring, sizeof spring);
 }
 
-static void destroy(lamsa_instance *self)
-{
-    free(self);
-}
-
-static double spring_force(const lamsa_instance *self, double t, double y,
-                           double ydot, const double *state)
-{
-    (void)t;
-    (void)ydot;
-    (void)state;
-    /* -k y, limited to ±F_max (spec §6.2). */
-    return linear_law_force(self->k, self->f_max, y);
-}
-
-static double spring_mass(const lamsa_instance *self)
-{
-    return self->mass;
-}
-
-/* |y| at which the force reaches F_max: F_max/k (spec §6.2); ∞ for
- * F_max = ∞. */
-static double spring_range(const lamsa_instance *self)
-{
-    return linear_law_range(self->k, self->f_max);
-}
-
+/* -k y, limited to ±F_max; range F_max/k (spec §6.2). */
 static const lamsa_spring_api spring_api = {
     .struct_size = sizeof(lamsa_spring_api),
-    .force = spring_force,
-    .mass = spring_mass,
-    .range = spring_range,
+    .force = linear_spring_force,
+    .mass = elastic_spring_mass,
+    .range = linear_spring_range,
 };
 
 static const lamsa_component descriptor = {
@@ -91,7 +54,7 @@ static const lamsa_component descriptor = {
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Table A1",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .spring = &spring_api,
 };
 

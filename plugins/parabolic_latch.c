@@ -7,11 +7,11 @@
  * (max_width = w + runway) with the finite slope 2 c w.  Unlike the rounded
  * latch's vertical edge, the edge point itself is on the surface.
  */
+#include "instance.h"
 #include "latch_common.h"
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 typedef struct parabola {
     double c; /* coefficient, 1/m      */
@@ -60,22 +60,12 @@ static double parabola_u_at_height(const void *shape, double h)
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
+    lamsa_instance latch = {
+        .shape = {.c = values[P_COEFFICIENT], .w = values[P_WIDTH]},
+    };
+    if (latch_common_read(host, values, latch.shape.w, &latch.common) != 0)
         return NULL;
-    }
-    self->shape = (parabola){.c = values[P_COEFFICIENT], .w = values[P_WIDTH]};
-    if (latch_common_read(host, values, self->shape.w, &self->common) != 0) {
-        free(self);
-        return NULL;
-    }
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &latch, sizeof latch);
 }
 
 static int latch_geometry(const lamsa_instance *self, double x,
@@ -89,8 +79,7 @@ static void latch_properties(const lamsa_instance *self,
                              lamsa_latch_properties *p)
 {
     /* The load slides off the edge at u = w (spec §6.3). */
-    latch_common_properties(&self->common, self->shape.w + self->common.runway,
-                            p);
+    latch_common_properties(&self->common, p);
 }
 
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
@@ -117,7 +106,7 @@ static const lamsa_component descriptor = {
                 "2020",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .latch = &latch_api,
 };
 

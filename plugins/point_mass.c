@@ -4,9 +4,11 @@
  * eq. B.5).  Its effective mass along y is constant; kinematics at the end
  * mass are the host's default (divide by EMA).
  */
+#include "instance.h"
+#include "lever.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     double m_load; /* effective mass along y, kg */
@@ -25,31 +27,16 @@ static const lamsa_param params[P_COUNT] = {
      "Effective mechanical advantage: spring-end motion over end-mass motion."},
 };
 
-/* m_load = m_end/EMA² + m_rod((1 + 1/EMA)² + 3(1/EMA - 1)²)/12
- * (spec §6.4; paper eq. B.5 with the end mass added). */
-static double lever_effective_mass(double m_end, double m_rod, double ema)
-{
-    double g = 1.0 / ema;
-    return m_end * g * g +
-           m_rod * ((1.0 + g) * (1.0 + g) + 3.0 * (g - 1.0) * (g - 1.0)) / 12.0;
-}
-
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    self->ema = values[P_EMA];
-    self->m_load = lever_effective_mass(values[P_MASS], values[P_LEVER_MASS],
-                                        self->ema);
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    double ema = values[P_EMA];
+    lamsa_instance load = {
+        /* I/L1², constant at small angles (spec §6.4, eq. B.5). */
+        .m_load = lever_reduced_mass(values[P_MASS], values[P_LEVER_MASS],
+                                     1.0 / ema),
+        .ema = ema,
+    };
+    return instance_copy(host, &load, sizeof load);
 }
 
 /* Constant: y is unused. */
@@ -79,7 +66,7 @@ static const lamsa_component descriptor = {
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Appendix B",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .load = &load_api,
 };
 

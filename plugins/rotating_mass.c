@@ -21,9 +21,11 @@
  * tangential acceleration L2 θ̈.  Outside the geometry (|sin θ| ≥ 1) every
  * function returns NaN.
  */
+#include "instance.h"
+#include "lever.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 #define HALF_PI 1.5707963267948966 /* π/2 */
 
@@ -57,33 +59,18 @@ static const lamsa_param params[P_COUNT] = {
      "sits at L1 sin(theta) along the spring axis."},
 };
 
-/* m_int = I/L1² = M/EMA² + m((1 + 1/EMA)² + 3(1/EMA - 1)²)/12, EMA = L1/L2
- * (paper Appendix C, from I = M L2² + m(L1 + L2)²/12 + m((L2 - L1)/2)²,
- * eq. B.2 with the end mass added; spec §6.4). */
-static double intermediate_mass(double m_end, double m_rod, double l1,
-                                double l2)
-{
-    double g = l2 / l1; /* 1/EMA */
-    return m_end * g * g +
-           m_rod * ((1.0 + g) * (1.0 + g) + 3.0 * (g - 1.0) * (g - 1.0)) / 12.0;
-}
-
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    double m_int = intermediate_mass(values[P_MASS], values[P_LEVER_MASS],
-                                     values[P_L1], values[P_L2]);
+    /* m_int = I/L1² with EMA = L1/L2 (paper Appendix C; spec §6.4). */
+    double m_int = lever_reduced_mass(values[P_MASS], values[P_LEVER_MASS],
+                                      values[P_L2] / values[P_L1]);
     if (!(isfinite(m_int) && m_int > 0.0)) {
         host->error(host->context, "mass",
                     "the lever's effective mass I/L1^2 = %g kg is not a "
                     "positive finite number", m_int);
         return NULL;
     }
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance lever = {
         .m_int = m_int,
         .l1 = values[P_L1],
         .l2 = values[P_L2],
@@ -91,12 +78,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         .sin0 = sin(values[P_THETA0]),
         .cos0 = cos(values[P_THETA0]),
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &lever, sizeof lever);
 }
 
 /* The lever at spring coordinate y: sin θ = sin θ0 + y/L1 and
@@ -213,7 +195,7 @@ static const lamsa_component descriptor = {
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Appendix C",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .load = &load_api,
 };
 

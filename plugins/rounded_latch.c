@@ -6,11 +6,11 @@
  * quarter circle y_L(u) = R(1 - sqrt(1 - u²/R²)) for 0 ≤ u < R; at u = R the
  * tangent is vertical and the surface ends (max_width = R + runway).
  */
+#include "instance.h"
 #include "latch_common.h"
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     latch_common common;
@@ -54,22 +54,10 @@ static double circle_u_at_height(const void *shape, double h)
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
+    lamsa_instance latch = {.radius = values[P_RADIUS]};
+    if (latch_common_read(host, values, latch.radius, &latch.common) != 0)
         return NULL;
-    }
-    self->radius = values[P_RADIUS];
-    if (latch_common_read(host, values, self->radius, &self->common) != 0) {
-        free(self);
-        return NULL;
-    }
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &latch, sizeof latch);
 }
 
 static int latch_geometry(const lamsa_instance *self, double x,
@@ -83,8 +71,7 @@ static void latch_properties(const lamsa_instance *self,
                              lamsa_latch_properties *p)
 {
     /* The load slides off the edge at u = R (spec §6.3). */
-    latch_common_properties(&self->common, self->radius + self->common.runway,
-                            p);
+    latch_common_properties(&self->common, p);
 }
 
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
@@ -110,7 +97,7 @@ static const lamsa_component descriptor = {
     .citation = "Cook et al. 2022, Integr. Org. Biol. 4:obac032, Table A1",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .latch = &latch_api,
 };
 

@@ -14,11 +14,11 @@
  * starting fully relaxed at the end of the quasi-static loading,
  * F(0) = -k_inf y0; at t = ∞ (loading) the force is the relaxed -k_inf y.
  */
+#include "instance.h"
 #include "spring_laws.h"
 
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 struct lamsa_instance {
     double k1;         /* k_0, the series spring, N/m                 */
@@ -77,23 +77,13 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
                     "(k_0 + k2)/eta overflows", eta);
         return NULL;
     }
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance solid = {
         .k1 = k_0,
         .k_inf = k_inf,
         .relax_rate = relax_rate,
         .mass = values[P_MASS],
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &solid, sizeof solid);
 }
 
 /* The relaxed force -k_inf y (spec §6.2, t = ∞): the fixed point of the
@@ -171,7 +161,7 @@ static const lamsa_component descriptor = {
                 "Integr. Org. Biol. 4:obac032; Didcock et al. 2020",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .state_count = state_count,
     .state_initial = state_initial,
     .state_derivative = state_derivative,

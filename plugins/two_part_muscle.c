@@ -9,9 +9,11 @@
  * Unlike hill_muscle the force has no length window: the range
  * L_initial - 0.7 l_CEopt only bounds the loading search.
  */
+#include "activation.h"
+#include "instance.h"
+
 #include <lamsa/plugin.h>
 #include <math.h>
-#include <stdlib.h>
 
 /* Fixed shape constants of the model (spec §6.1; Haeufle et al. 2014). */
 #define NU_DESCENDING 1.5 /* force-length exponent, l_CE ≥ l_CEopt     */
@@ -78,12 +80,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
                     values[P_L_PEE0], 1.0 + values[P_DW_DES]);
         return NULL;
     }
-    lamsa_instance *self = malloc(sizeof *self);
-    if (!self) {
-        host->error(host->context, NULL, "out of memory");
-        return NULL;
-    }
-    *self = (lamsa_instance){
+    lamsa_instance muscle = {
         .f_max = values[P_F_MAX],
         .l_opt = values[P_L_CEOPT],
         .l_pee0 = values[P_L_PEE0] * values[P_L_CEOPT],
@@ -94,21 +91,14 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         .k_pee = pee_stiffness(values[P_F_MAX], values[P_L_CEOPT],
                                values[P_DW_DES], values[P_L_PEE0]),
     };
-    return self;
-}
-
-static void destroy(lamsa_instance *self)
-{
-    free(self);
+    return instance_copy(host, &muscle, sizeof muscle);
 }
 
 /* q = min(r_act t, 1), Q_MIN when that is ≤ 0; 1 at t = ∞ (relaxed) or for
  * r_act = ∞ (spec §6.1). */
 static double activation(const lamsa_instance *m, double t)
 {
-    if (t == INFINITY || isinf(m->r_act))
-        return 1.0;
-    double q = fmin(m->r_act * t, 1.0);
+    double q = activation_ramp(m->r_act, t);
     return q > 0.0 ? q : Q_MIN;
 }
 
@@ -201,11 +191,7 @@ static double muscle_range(const lamsa_instance *self)
 static uint32_t breakpoints(const lamsa_instance *self, double *times,
                             uint32_t capacity)
 {
-    if (isinf(self->r_act))
-        return 0;
-    if (capacity >= 1)
-        times[0] = 1.0 / self->r_act;
-    return 1;
+    return activation_breakpoints(self->r_act, times, capacity);
 }
 
 static const lamsa_motor_api motor_api = {
@@ -227,7 +213,7 @@ static const lamsa_component descriptor = {
                 "Integr. Org. Biol. 4:obac032",
     LAMSA_PARAM_TABLE(params),
     .create = create,
-    .destroy = destroy,
+    .destroy = instance_free,
     .breakpoints = breakpoints,
     .motor = &motor_api,
 };

@@ -6,11 +6,14 @@
  *
  * A plugin puts EXTENSIONAL_PARAMS first in its parameter table, its own
  * parameters after, at values[EXTENSIONAL_PARAM_COUNT + i], and reads the
- * mapping with extensional_read.  Header-only, compiled into each module
- * with hidden visibility: not part of the plugin ABI.
+ * mapping into its elastic spring (spring_common.h) with extensional_read.
+ * Header-only, compiled into each module with hidden visibility: not part
+ * of the plugin ABI.
  */
 #ifndef LAMSA_EXTENSIONAL_H
 #define LAMSA_EXTENSIONAL_H
+
+#include "spring_common.h"
 
 #include <lamsa/plugin.h>
 #include <math.h>
@@ -35,29 +38,21 @@
      LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                         \
      "Failure stress, where the force saturates (.inf: never)."}
 
-/* The spring a bar makes. */
-typedef struct extensional_spring {
-    double stiffness;   /* E A / L, N/m: k (linear) or k0 (exponential) */
-    double mass;        /* rho A L, kg                                  */
-    double f_max;       /* sigma_f A, N, may be +inf                    */
-    double rest_length; /* L, m                                         */
-} extensional_spring;
-
 /* Map values[0 .. EXTENSIONAL_PARAM_COUNT-1] (E, A, L, rho, sigma_f) to the
- * spring, spec §6.2: k = E A / L, mass = rho A L, F_max = sigma_f A,
- * rest_length = L.  Each value is valid alone (the host checked it); their
- * products must be too.  Returns 0, or -1 after host->error. */
+ * spring a bar makes, spec §6.2: k = E A / L (k0 of the exponential law),
+ * mass = rho A L, F_max = sigma_f A; its rest length L is informational.
+ * *out's l_c is left 0.  Each value is valid alone (the host checked it);
+ * their products must be too.  Returns 0, or -1 after host->error. */
 static inline int extensional_read(const lamsa_host *host,
                                    const double *values,
-                                   extensional_spring *out)
+                                   elastic_spring *out)
 {
     enum { P_E, P_A, P_L, P_RHO, P_SIGMA_F };
     double e = values[P_E], a = values[P_A], l = values[P_L];
-    *out = (extensional_spring){
+    *out = (elastic_spring){
         .stiffness = e * a / l,           /* k = E A / L, spec §6.2     */
         .mass = values[P_RHO] * a * l,    /* m = rho A L, spec §6.2     */
         .f_max = values[P_SIGMA_F] * a,   /* F_max = sigma_f A, §6.2    */
-        .rest_length = l,
     };
     if (!(isfinite(out->stiffness) && out->stiffness > 0.0)) {
         host->error(host->context, "E",

@@ -4,7 +4,7 @@
  */
 #include "latch_common.h"
 
-#include <stddef.h>
+#include "instance.h"
 
 enum { P_MASS, P_MU, P_V0, P_MIN_DIST, P_MAX_DIST, P_RUNWAY };
 
@@ -17,6 +17,7 @@ int latch_common_read(const lamsa_host *host, const double *values,
     out->min_latching_dist = values[P_MIN_DIST];
     out->max_latching_dist = values[P_MAX_DIST];
     out->runway = values[P_RUNWAY];
+    out->curve_length = curve_length;
     if (out->min_latching_dist > out->max_latching_dist) {
         host->error(host->context, "min_latching_dist",
                     "min_latching_dist (%g m) exceeds max_latching_dist (%g m)",
@@ -35,10 +36,9 @@ int latch_common_read(const lamsa_host *host, const double *values,
 }
 
 /* Whether field f of *p lies within the struct_size the host declared. */
-#define FITS(p, f) (offsetof(lamsa_latch_properties, f) + sizeof (p)->f \
-                    <= (p)->struct_size)
+#define FITS(p, f) STRUCT_HAS_FIELD(lamsa_latch_properties, p, f)
 
-void latch_common_properties(const latch_common *c, double max_width,
+void latch_common_properties(const latch_common *c,
                              lamsa_latch_properties *p)
 {
     if (FITS(p, mass))
@@ -52,7 +52,7 @@ void latch_common_properties(const latch_common *c, double max_width,
     if (FITS(p, max_latching_dist))
         p->max_latching_dist = c->max_latching_dist;
     if (FITS(p, max_width))
-        p->max_width = max_width;
+        p->max_width = c->curve_length + c->runway; /* the edge, spec §6.3 */
 }
 
 int latch_common_geometry(const latch_common *c, const void *shape,

@@ -41,6 +41,7 @@ typedef struct latch_common {
     double min_latching_dist; /* m                             */
     double max_latching_dist; /* m, may be +inf                */
     double runway;            /* m, may be negative            */
+    double curve_length;      /* extent of the curved part along u, m */
 } latch_common;
 
 /* Shape of the curved part at surface coordinate u ≥ 0: fill *g, return 0,
@@ -48,15 +49,17 @@ typedef struct latch_common {
 typedef int (*latch_shape_fn)(const void *shape, double u,
                               lamsa_latch_geometry *g);
 
-/* Copy the common values (values[0 .. LATCH_COMMON_PARAM_COUNT-1]) and check
- * them against each other and against `curve_length`, the extent of the
- * curved part along u (the runway must satisfy -runway < curve_length).
+/* Copy the common values (values[0 .. LATCH_COMMON_PARAM_COUNT-1]) and
+ * `curve_length`, the extent of the curved part along u, and check them
+ * against each other (the runway must satisfy -runway < curve_length).
  * Returns 0, or -1 after host->error. */
 int latch_common_read(const lamsa_host *host, const double *values,
                       double curve_length, latch_common *out);
 
-/* Fill what fits of *p (p->struct_size set by the host). */
-void latch_common_properties(const latch_common *c, double max_width,
+/* Fill what fits of *p (p->struct_size set by the host); the load slides
+ * off the edge at the end of the curve, max_width = curve_length + runway
+ * (spec §6.3). */
+void latch_common_properties(const latch_common *c,
                              lamsa_latch_properties *p);
 
 /* Geometry at latch coordinate x: flat (y_L = 0) for u = x - runway < 0,

@@ -1,18 +1,19 @@
 # Unit tests of the built-in component plugins, and purpose-built broken
-# plugins for the host loader's tests (broken/).
-test_components = executable('test_components', 'test_components.c',
+# plugins for the host loader's tests (broken/).  Each test program loads
+# its plugins as the host does through one harness (plugin_harness.h).
+plugin_harness = static_library('plugin_harness', 'plugin_harness.c',
   include_directories : inc,
   dependencies : [cmocka_dep, m_dep, dl_dep])
+test_components = executable('test_components', 'test_components.c',
+  include_directories : inc,
+  link_with : plugin_harness,
+  dependencies : [cmocka_dep, m_dep])
 test('components', test_components,
   env : test_env,
   depends : plugin_modules,
   suite : 'plugins')
 
-# The springs and latch of the complete library (issue 3), through a harness
-# that loads plugins as the host does (plugin_harness.h).
-plugin_harness = static_library('plugin_harness', 'plugin_harness.c',
-  include_directories : inc,
-  dependencies : [cmocka_dep, m_dep, dl_dep])
+# The springs and latch of the complete library (issue 3).
 test_springs_latches = executable('test_springs_latches',
   'test_springs_latches.c',
   include_directories : inc,
@@ -39,7 +40,8 @@ test('springs_latches_examples', find_program('sh'),
 # The motors and loads of the complete library (issue 3).
 test_motors_loads = executable('test_motors_loads', 'test_motors_loads.c',
   include_directories : inc,
-  dependencies : [cmocka_dep, m_dep, dl_dep])
+  link_with : plugin_harness,
+  dependencies : [cmocka_dep, m_dep])
 test('motors_loads', test_motors_loads,
   env : test_env,
   depends : plugin_modules,

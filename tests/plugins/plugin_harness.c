@@ -44,6 +44,36 @@ void harness_unload(harness_plugin *plugins, size_t n)
             dlclose(plugins[i].handle);
 }
 
+/* ---- the test program's set ---- */
+
+static harness_plugin *set_plugins;
+static size_t set_count;
+
+void harness_use(harness_plugin *plugins, size_t n)
+{
+    set_plugins = plugins;
+    set_count = n;
+}
+
+int harness_setup(void **state)
+{
+    (void)state;
+    return harness_load(set_plugins, set_count);
+}
+
+int harness_teardown(void **state)
+{
+    (void)state;
+    harness_unload(set_plugins, set_count);
+    return 0;
+}
+
+const lamsa_component *component(int plugin)
+{
+    assert_true(plugin >= 0 && (size_t)plugin < set_count);
+    return set_plugins[plugin].component;
+}
+
 /* ---- the fake host ---- */
 
 harness_errors harness_last_errors;
@@ -88,12 +118,28 @@ int harness_param_index(const lamsa_component *c, const char *name)
     return -1;
 }
 
-const lamsa_param *harness_param(const lamsa_component *c, const char *name)
+const lamsa_param *param_of(int plugin, const char *name)
 {
+    const lamsa_component *c = component(plugin);
     int i = harness_param_index(c, name);
     if (i < 0)
         fail_msg("%s has no parameter %s", c->name, name);
     return &c->params[i];
+}
+
+double default_of(int plugin, const char *name)
+{
+    return param_of(plugin, name)->default_value;
+}
+
+uint32_t flags_of(int plugin, const char *name)
+{
+    return param_of(plugin, name)->flags;
+}
+
+const char *unit_of(int plugin, const char *name)
+{
+    return param_of(plugin, name)->unit;
 }
 
 int harness_value_allowed(const lamsa_param *p, double v)
@@ -109,6 +155,21 @@ int harness_value_allowed(const lamsa_param *p, double v)
     if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
         return 0;
     return 1;
+}
+
+void expect_inf_ok_only(int plugin, const char *const *listed,
+                        size_t capacity)
+{
+    const lamsa_component *c = component(plugin);
+    for (uint32_t j = 0; j < c->param_count; j++) {
+        const lamsa_param *p = &c->params[j];
+        int is_listed = 0;
+        for (size_t k = 0; k < capacity && listed[k]; k++)
+            is_listed |= strcmp(p->name, listed[k]) == 0;
+        if (is_listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
+            fail_msg("%s.%s: INF_OK should be %d", c->name, p->name,
+                     is_listed);
+    }
 }
 
 /* Defaults, overridden by `set`; NaN for absent DERIVED parameters.  Fails
@@ -135,8 +196,9 @@ static void fill_values(const lamsa_component *c, const named_value *set,
                      values[i]);
 }
 
-lamsa_instance *harness_make(const lamsa_component *c, const named_value *set)
+lamsa_instance *make(int plugin, const named_value *set)
 {
+    const lamsa_component *c = component(plugin);
     double values[HARNESS_MAX_PARAMS];
     fill_values(c, set, values);
     memset(&harness_last_errors, 0, sizeof harness_last_errors);
@@ -148,9 +210,10 @@ lamsa_instance *harness_make(const lamsa_component *c, const named_value *set)
     return self;
 }
 
-void harness_expect_rejected(const lamsa_component *c, const named_value *set,
-                             const char *parameter)
+void expect_rejected(int plugin, const named_value *set,
+                     const char *parameter)
 {
+    const lamsa_component *c = component(plugin);
     double values[HARNESS_MAX_PARAMS];
     fill_values(c, set, values);
     memset(&harness_last_errors, 0, sizeof harness_last_errors);
@@ -163,6 +226,11 @@ void harness_expect_rejected(const lamsa_component *c, const named_value *set,
     assert_true(harness_last_errors.count >= 1);
     assert_string_equal(harness_last_errors.parameter, parameter);
     assert_true(strlen(harness_last_errors.message) > 0);
+}
+
+void destroy(int plugin, lamsa_instance *self)
+{
+    component(plugin)->destroy(self);
 }
 
 /* ---- descriptors ---- */
@@ -179,15 +247,15 @@ static int is_identifier(const char *s)
     return 1;
 }
 
-void harness_check_descriptor(const harness_plugin *plugin)
+void harness_check_descriptor(int plugin)
 {
-    const lamsa_component *c = plugin->component;
+    const lamsa_component *c = component(plugin);
     assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
     assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
     assert_int_equal(c->struct_size, sizeof(lamsa_component));
     assert_int_equal(c->param_size, sizeof(lamsa_param));
-    assert_int_equal(c->kind, plugin->kind);
-    assert_string_equal(c->name, plugin->name);
+    assert_int_equal(c->kind, set_plugins[plugin].kind);
+    assert_string_equal(c->name, set_plugins[plugin].name);
     assert_non_null(c->version);
     assert_true(c->summary && *c->summary);
     assert_true(c->citation && *c->citation);
@@ -225,4 +293,65 @@ void harness_check_descriptor(const harness_plugin *plugin)
             fail_msg("%s.%s: default %g outside its bounds", c->name, p->name,
                      p->default_value);
     }
+}
+
+/* ---- latches ---- */
+
+lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x,
+                              int expected_status)
+{
+    lamsa_latch_geometry g = {-1.0, -1.0, -1.0};
+    int status = component(plugin)->latch->geometry(l, x, &g);
+    if ((status != 0) != (expected_status != 0))
+        fail_msg("geometry(%.17g) returned %d", x, status);
+    return g;
+}
+
+void expect_geometry(int plugin, const lamsa_instance *l, double x,
+                     lamsa_latch_geometry expected, double rtol)
+{
+    lamsa_latch_geometry g = latch_at(plugin, l, x, 0);
+    expect_close(g.height, expected.height, rtol);
+    expect_close(g.slope, expected.slope, rtol);
+    expect_close(g.curvature, expected.curvature, rtol);
+}
+
+void expect_flat(int plugin, const lamsa_instance *l, double x)
+{
+    lamsa_latch_geometry g = latch_at(plugin, l, x, 0);
+    assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
+}
+
+void expect_off_surface(int plugin, const lamsa_instance *l, double x)
+{
+    lamsa_latch_geometry g = latch_at(plugin, l, x, 1);
+    expect_nan(g.height);
+    expect_nan(g.slope);
+    expect_nan(g.curvature);
+}
+
+double rise_at(int plugin, const lamsa_instance *l, double x)
+{
+    return latch_at(plugin, l, x, 0).height -
+           latch_at(plugin, l, 0.0, 0).height;
+}
+
+lamsa_latch_properties latch_properties(int plugin, const lamsa_instance *l)
+{
+    lamsa_latch_properties p;
+    memset(&p, 0, sizeof p);
+    p.struct_size = sizeof p;
+    component(plugin)->latch->properties(l, &p);
+    return p;
+}
+
+void expect_latch_values(const lamsa_latch_properties *p, double mass,
+                         double mu, double v0, double min_latching_dist,
+                         double max_latching_dist)
+{
+    assert_true(p->mass == mass);
+    assert_true(p->mu == mu);
+    assert_true(p->v0 == v0);
+    assert_true(p->min_latching_dist == min_latching_dist);
+    assert_true(p->max_latching_dist == max_latching_dist);
 }

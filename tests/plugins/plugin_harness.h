@@ -3,8 +3,13 @@
  * them as the host would: load modules by name (dlopen from
  * $LAMSA_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL, the one entry symbol), a fake
  * host table recording errors, parameter values by name checked as the
- * host checks them, create/reject helpers and tolerant comparisons.
- * cmocka-based: failures call fail_msg.
+ * host checks them, create/reject helpers, latch probes and tolerant
+ * comparisons.
+ *
+ * A test program lists its plugins in a harness_plugin array indexed by an
+ * enum of its own, hands it to harness_use, and runs its cmocka group with
+ * harness_setup / harness_teardown; the helpers below then take that index
+ * (`plugin`).  cmocka-based: failures call fail_msg.
  */
 #ifndef LAMSA_TEST_PLUGIN_HARNESS_H
 #define LAMSA_TEST_PLUGIN_HARNESS_H
@@ -33,6 +38,15 @@ typedef struct harness_plugin {
 int harness_load(harness_plugin *plugins, size_t n);
 void harness_unload(harness_plugin *plugins, size_t n);
 
+/* The test program's plugins, loaded by the cmocka group setup
+ * harness_setup and unloaded by harness_teardown. */
+void harness_use(harness_plugin *plugins, size_t n);
+int harness_setup(void **state);
+int harness_teardown(void **state);
+
+/* The descriptor of plugin `plugin` of the set given to harness_use. */
+const lamsa_component *component(int plugin);
+
 /* The errors the fake host received since the last make/reject. */
 typedef struct harness_errors {
     int count;
@@ -50,20 +64,57 @@ typedef struct named_value {
 
 /* Index of parameter `name` of c, or -1. */
 int harness_param_index(const lamsa_component *c, const char *name);
-/* The parameter `name` of c (fails the test if absent). */
-const lamsa_param *harness_param(const lamsa_component *c, const char *name);
 /* Whether v satisfies p's bounds and flags (the host's check). */
 int harness_value_allowed(const lamsa_param *p, double v);
 
+/* The parameter `name` of `plugin` (fails the test if absent), and its
+ * default, flags and unit. */
+const lamsa_param *param_of(int plugin, const char *name);
+double default_of(int plugin, const char *name);
+uint32_t flags_of(int plugin, const char *name);
+const char *unit_of(int plugin, const char *name);
+
+/* Fails unless exactly the parameters named in listed[0 .. capacity-1]
+ * (up to the first NULL) accept +inf (LAMSA_PARAM_INF_OK). */
+void expect_inf_ok_only(int plugin, const char *const *listed,
+                        size_t capacity);
+
 /* create(values from defaults overridden by `set`); fails the test if a
  * value is not one the host would pass, or create fails or reports. */
-lamsa_instance *harness_make(const lamsa_component *c, const named_value *set);
+lamsa_instance *make(int plugin, const named_value *set);
 /* create must refuse `set` with an error naming `parameter`. */
-void harness_expect_rejected(const lamsa_component *c, const named_value *set,
-                             const char *parameter);
+void expect_rejected(int plugin, const named_value *set,
+                     const char *parameter);
+void destroy(int plugin, lamsa_instance *self);
+
 /* The descriptor-level checks every plugin passes: ABI fields, kind,
  * exactly its kind's table, and a well-formed parameter table. */
-void harness_check_descriptor(const harness_plugin *p);
+void harness_check_descriptor(int plugin);
+
+/* ---- latches ---- */
+
+/* geometry(l, x), which must return a status that is zero exactly when
+ * expected_status is (fails the test otherwise). */
+lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x,
+                              int expected_status);
+/* geometry at x on the surface equals `expected` within rtol, field by
+ * field. */
+void expect_geometry(int plugin, const lamsa_instance *l, double x,
+                     lamsa_latch_geometry expected, double rtol);
+/* On the surface at x, and flat there (y_L = y_L' = y_L'' = 0). */
+void expect_flat(int plugin, const lamsa_instance *l, double x);
+/* Off the surface at x: non-zero status, every field NaN. */
+void expect_off_surface(int plugin, const lamsa_instance *l, double x);
+/* y_L(x) - y_L(0). */
+double rise_at(int plugin, const lamsa_instance *l, double x);
+/* properties(l) into a zeroed, full-size struct. */
+lamsa_latch_properties latch_properties(int plugin, const lamsa_instance *l);
+/* *p carries exactly these common latch values (spec §6.3). */
+void expect_latch_values(const lamsa_latch_properties *p, double mass,
+                         double mu, double v0, double min_latching_dist,
+                         double max_latching_dist);
+
+/* ---- comparisons ---- */
 
 #define expect_close(actual, expected, rtol)                                  \
     do {                                                                      \

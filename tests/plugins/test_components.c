@@ -1,238 +1,26 @@
 /*
  * test_components.c — unit tests of the five built-in component plugins.
  *
- * Each plugin is loaded as the host would load it (dlopen from
- * $LAMSA_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL, the one entry symbol), created
- * through a fake host table, and every function is checked against the
- * closed forms of spec §6, written out again here.
+ * Each plugin is loaded as the host would load it and created through a
+ * fake host table (plugin_harness.h), and every function is checked against
+ * the closed forms of spec §6, written out again here.
  */
-#include <lamsa/plugin.h>
+#include "plugin_harness.h"
 
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <setjmp.h>
-#include <cmocka.h>
-
-/* ------------------------------------------------------------------ */
-/* Loading plugins                                                      */
-/* ------------------------------------------------------------------ */
 
 enum { HILL, LINEAR, EXPSPRING, ROUNDED, POINT, N_PLUGINS };
 
-static const char *const plugin_names[N_PLUGINS] = {
-    "hill_muscle", "linear_motor", "exponential_spring", "rounded_latch",
-    "point_mass",
+static harness_plugin plugins[N_PLUGINS] = {
+    [HILL] = {"hill_muscle", LAMSA_KIND_MOTOR, NULL, NULL},
+    [LINEAR] = {"linear_motor", LAMSA_KIND_MOTOR, NULL, NULL},
+    [EXPSPRING] = {"exponential_spring", LAMSA_KIND_SPRING, NULL, NULL},
+    [ROUNDED] = {"rounded_latch", LAMSA_KIND_LATCH, NULL, NULL},
+    [POINT] = {"point_mass", LAMSA_KIND_LOAD, NULL, NULL},
 };
-static const uint32_t plugin_kinds[N_PLUGINS] = {
-    LAMSA_KIND_MOTOR, LAMSA_KIND_MOTOR, LAMSA_KIND_SPRING, LAMSA_KIND_LATCH,
-    LAMSA_KIND_LOAD,
-};
-
-static void *handles[N_PLUGINS];
-static const lamsa_component *components[N_PLUGINS];
-
-static int load_plugins(void **state)
-{
-    (void)state;
-    const char *dir = getenv("LAMSA_PLUGIN_PATH");
-    if (!dir) {
-        fprintf(stderr, "LAMSA_PLUGIN_PATH is not set\n");
-        return -1;
-    }
-    for (int i = 0; i < N_PLUGINS; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s.so", dir, plugin_names[i]);
-        handles[i] = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-        if (!handles[i]) {
-            fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
-            return -1;
-        }
-        void *sym = dlsym(handles[i], LAMSA_PLUGIN_ENTRY_NAME);
-        if (!sym) {
-            fprintf(stderr, "%s: no %s\n", path, LAMSA_PLUGIN_ENTRY_NAME);
-            return -1;
-        }
-        lamsa_plugin_entry_fn entry;
-        memcpy(&entry, &sym, sizeof entry); /* object → function pointer */
-        components[i] = entry(0);
-        if (!components[i] || entry(1) != NULL) {
-            fprintf(stderr, "%s: expected exactly one descriptor\n", path);
-            return -1;
-        }
-    }
-    return 0;
-}
-
-static int unload_plugins(void **state)
-{
-    (void)state;
-    for (int i = 0; i < N_PLUGINS; i++)
-        if (handles[i])
-            dlclose(handles[i]);
-    return 0;
-}
-
-/* ------------------------------------------------------------------ */
-/* A fake host                                                          */
-/* ------------------------------------------------------------------ */
-
-typedef struct fake_context {
-    int errors;
-    char parameter[64]; /* of the last error; "" for NULL */
-    char message[256];
-} fake_context;
-
-static void fake_log(void *context, lamsa_log_level level, const char *format,
-                     ...)
-{
-    (void)context;
-    (void)level;
-    (void)format;
-}
-
-static void fake_error(void *context, const char *parameter,
-                       const char *format, ...)
-{
-    fake_context *c = context;
-    c->errors++;
-    snprintf(c->parameter, sizeof c->parameter, "%s",
-             parameter ? parameter : "");
-    va_list ap;
-    va_start(ap, format);
-    vsnprintf(c->message, sizeof c->message, format, ap);
-    va_end(ap);
-}
-
-static fake_context host_context;
-static const lamsa_host host = {
-    .struct_size = sizeof(lamsa_host),
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .context = &host_context,
-    .log = fake_log,
-    .error = fake_error,
-};
-
-/* ------------------------------------------------------------------ */
-/* Parameter values by name, as the host would assemble them            */
-/* ------------------------------------------------------------------ */
-
-typedef struct named_value {
-    const char *name;
-    double value;
-} named_value;
-#define END_VALUES {NULL, 0.0}
-
-#define MAX_PARAMS 32
-
-static int param_index(const lamsa_component *c, const char *name)
-{
-    for (uint32_t i = 0; i < c->param_count; i++)
-        if (strcmp(c->params[i].name, name) == 0)
-            return (int)i;
-    return -1;
-}
-
-/* Whether v satisfies p's bounds and flags (the host's check). */
-static int value_allowed(const lamsa_param *p, double v)
-{
-    if (isnan(v))
-        return (p->flags & LAMSA_PARAM_DERIVED) != 0;
-    if (isinf(v) && v > 0 && !(p->flags & LAMSA_PARAM_INF_OK))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_BOOLEAN) && v != 0.0 && v != 1.0)
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
-}
-
-/* Defaults, overridden by `set`; NaN for absent DERIVED parameters.  Fails
- * the test on an unknown name, a missing required value or a value the host
- * would refuse: create only ever sees valid single values. */
-static void fill_values(const lamsa_component *c, const named_value *set,
-                        double *values)
-{
-    assert_true(c->param_count <= MAX_PARAMS);
-    for (uint32_t i = 0; i < c->param_count; i++)
-        values[i] = (c->params[i].flags &
-                     (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
-                        ? NAN
-                        : c->params[i].default_value;
-    for (const named_value *s = set; s->name; s++) {
-        int i = param_index(c, s->name);
-        if (i < 0)
-            fail_msg("%s has no parameter %s", c->name, s->name);
-        values[i] = s->value;
-    }
-    for (uint32_t i = 0; i < c->param_count; i++)
-        if (!value_allowed(&c->params[i], values[i]))
-            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
-                     values[i]);
-}
-
-static lamsa_instance *make(int plugin, const named_value *set)
-{
-    double values[MAX_PARAMS];
-    fill_values(components[plugin], set, values);
-    memset(&host_context, 0, sizeof host_context);
-    lamsa_instance *self = components[plugin]->create(&host, values);
-    if (!self)
-        fail_msg("%s: create failed: %s: %s", plugin_names[plugin],
-                 host_context.parameter, host_context.message);
-    assert_int_equal(host_context.errors, 0);
-    return self;
-}
-
-/* create must refuse `set`, naming `parameter`. */
-static void expect_rejected(int plugin, const named_value *set,
-                            const char *parameter)
-{
-    double values[MAX_PARAMS];
-    fill_values(components[plugin], set, values);
-    memset(&host_context, 0, sizeof host_context);
-    lamsa_instance *self = components[plugin]->create(&host, values);
-    if (self) {
-        components[plugin]->destroy(self);
-        fail_msg("%s: create accepted an inconsistent set (%s)",
-                 plugin_names[plugin], parameter);
-    }
-    assert_true(host_context.errors >= 1);
-    assert_string_equal(host_context.parameter, parameter);
-    assert_true(strlen(host_context.message) > 0);
-}
-
-static void destroy(int plugin, lamsa_instance *self)
-{
-    components[plugin]->destroy(self);
-}
-
-/* ------------------------------------------------------------------ */
-/* Comparisons                                                          */
-/* ------------------------------------------------------------------ */
-
-#define expect_close(actual, expected, rtol)                                  \
-    do {                                                                      \
-        double a_ = (actual), e_ = (expected);                                \
-        if (!(fabs(a_ - e_) <= (rtol) * fabs(e_) || a_ == e_))                \
-            fail_msg("%s = %.17g, expected %.17g (rtol %g)", #actual, a_, e_, \
-                     (double)(rtol));                                         \
-    } while (0)
-
-#define expect_nan(actual)                                                    \
-    do {                                                                      \
-        double a_ = (actual);                                                 \
-        if (!isnan(a_))                                                       \
-            fail_msg("%s = %.17g, expected NaN", #actual, a_);                \
-    } while (0)
 
 #define RTOL 1e-13
 
@@ -240,114 +28,47 @@ static void destroy(int plugin, lamsa_instance *self)
 /* Descriptors                                                          */
 /* ------------------------------------------------------------------ */
 
-static int is_identifier(const char *s)
-{
-    if (!s || !(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-                (*s >= 'a' && *s <= 'z')))
-        return 0;
-    for (; *s; s++)
-        if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-              (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9')))
-            return 0;
-    return 1;
-}
-
 static void test_descriptors(void **state)
 {
     (void)state;
     for (int i = 0; i < N_PLUGINS; i++) {
-        const lamsa_component *c = components[i];
-        assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
-        assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
-        assert_int_equal(c->struct_size, sizeof(lamsa_component));
-        assert_int_equal(c->param_size, sizeof(lamsa_param));
-        assert_int_equal(c->kind, plugin_kinds[i]);
-        assert_string_equal(c->name, plugin_names[i]);
-        assert_non_null(c->version);
-        assert_true(c->summary && *c->summary);
-        assert_true(c->citation && *c->citation);
-        assert_non_null(c->create);
-        assert_non_null(c->destroy);
-        /* Exactly the table of its kind. */
-        assert_true((c->motor != NULL) == (c->kind == LAMSA_KIND_MOTOR));
-        assert_true((c->spring != NULL) == (c->kind == LAMSA_KIND_SPRING));
-        assert_true((c->latch != NULL) == (c->kind == LAMSA_KIND_LATCH));
-        assert_true((c->load != NULL) == (c->kind == LAMSA_KIND_LOAD));
+        const lamsa_component *c = component(i);
+        /* ABI fields, kind, exactly the table of its kind, parameters. */
+        harness_check_descriptor(i);
         /* None of the built-ins has internal states or needs prepare. */
         assert_null(c->prepare);
         assert_null(c->state_count);
         assert_null(c->state_initial);
         assert_null(c->state_derivative);
-
-        assert_non_null(c->params);
-        assert_true(c->param_count > 0 && c->param_count <= MAX_PARAMS);
-        for (uint32_t j = 0; j < c->param_count; j++) {
-            const lamsa_param *p = &c->params[j];
-            if (!is_identifier(p->name))
-                fail_msg("%s: parameter %u has a bad name", c->name, j);
-            for (uint32_t k = 0; k < j; k++)
-                assert_string_not_equal(p->name, c->params[k].name);
-            assert_non_null(p->unit);
-            if (!p->doc || strlen(p->doc) < 10)
-                fail_msg("%s.%s has no doc", c->name, p->name);
-            assert_false(isnan(p->min));
-            assert_false(isnan(p->max));
-            assert_true(p->min <= p->max);
-            assert_false((p->flags & LAMSA_PARAM_REQUIRED) &&
-                         (p->flags & LAMSA_PARAM_DERIVED));
-            if (p->flags & LAMSA_PARAM_BOOLEAN) {
-                assert_true(p->min == 0.0 && p->max == 1.0);
-            }
-            if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
-                !value_allowed(p, p->default_value))
-                fail_msg("%s.%s: default %g outside its bounds", c->name,
-                         p->name, p->default_value);
-        }
     }
     /* Kind tables' sizes and the motors' roles. */
     for (int i = HILL; i <= LINEAR; i++) {
-        const lamsa_motor_api *m = components[i]->motor;
+        const lamsa_motor_api *m = component(i)->motor;
         assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
         assert_int_equal(m->roles, LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING);
         assert_int_equal(m->flags, 0);
         assert_non_null(m->force);
         assert_non_null(m->range);
     }
-    const lamsa_spring_api *s = components[EXPSPRING]->spring;
+    const lamsa_spring_api *s = component(EXPSPRING)->spring;
     assert_int_equal(s->struct_size, sizeof(lamsa_spring_api));
     assert_true(s->force && s->mass && s->range);
-    const lamsa_latch_api *l = components[ROUNDED]->latch;
+    const lamsa_latch_api *l = component(ROUNDED)->latch;
     assert_int_equal(l->struct_size, sizeof(lamsa_latch_api));
     assert_true(l->geometry && l->properties && l->position_at_rise);
-    const lamsa_load_api *d = components[POINT]->load;
+    const lamsa_load_api *d = component(POINT)->load;
     assert_int_equal(d->struct_size, sizeof(lamsa_load_api));
     assert_true(d->effective_mass && d->ema);
     assert_null(d->geometric_force);
     assert_null(d->end_kinematics);
     assert_null(d->kinetic_energy);
     /* Only the muscle has a time breakpoint. */
-    assert_non_null(components[HILL]->breakpoints);
+    assert_non_null(component(HILL)->breakpoints);
     for (int i = LINEAR; i < N_PLUGINS; i++)
-        assert_null(components[i]->breakpoints);
+        assert_null(component(i)->breakpoints);
 }
 
 /* The documented defaults of spec §6. */
-static double default_of(int plugin, const char *name)
-{
-    int i = param_index(components[plugin], name);
-    if (i < 0)
-        fail_msg("%s has no parameter %s", plugin_names[plugin], name);
-    return components[plugin]->params[i].default_value;
-}
-
-static uint32_t flags_of(int plugin, const char *name)
-{
-    int i = param_index(components[plugin], name);
-    if (i < 0)
-        fail_msg("%s has no parameter %s", plugin_names[plugin], name);
-    return components[plugin]->params[i].flags;
-}
-
 static void test_spec_defaults(void **state)
 {
     (void)state;
@@ -385,15 +106,7 @@ static void test_spec_defaults(void **state)
         [ROUNDED] = {"max_latching_dist"},
     };
     for (int i = 0; i < N_PLUGINS; i++)
-        for (uint32_t j = 0; j < components[i]->param_count; j++) {
-            const lamsa_param *p = &components[i]->params[j];
-            int listed = 0;
-            for (int k = 0; k < 3 && inf_ok[i][k]; k++)
-                listed |= strcmp(p->name, inf_ok[i][k]) == 0;
-            if (listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
-                fail_msg("%s.%s: INF_OK should be %d", plugin_names[i],
-                         p->name, listed);
-        }
+        expect_inf_ok_only(i, inf_ok[i], 3);
 }
 
 /* ------------------------------------------------------------------ */
@@ -414,7 +127,7 @@ static double hill_isometric(double f_max, double l_i, double l_o, double x)
 
 static double hill(const lamsa_instance *m, double t, double x, double xdot)
 {
-    return components[HILL]->motor->force(m, t, x, xdot, NULL);
+    return component(HILL)->motor->force(m, t, x, xdot, NULL);
 }
 
 static void test_hill_force_length(void **state)
@@ -436,7 +149,7 @@ static void test_hill_force_length(void **state)
     /* Window edges x = L_i - 0.7 L_o (L = 0.7) and x = L_i - 1.3 L_o
      * (L = 1.3): inside inclusive, zero just beyond. */
     double short_edge = 0.010 - 0.7 * 0.010, long_edge = 0.010 - 1.3 * 0.010;
-    expect_close(components[HILL]->motor->range(m), short_edge, RTOL);
+    expect_close(component(HILL)->motor->range(m), short_edge, RTOL);
     expect_close(hill(m, INFINITY, short_edge, 0.0),
                  hill_isometric(20.0, 0.010, 0.010, short_edge), RTOL);
     expect_close(hill(m, INFINITY, short_edge, 0.0),
@@ -460,15 +173,15 @@ static void test_hill_force_length(void **state)
     expect_close(hill(m, INFINITY, 0.002, 0.0), 20.0, 1e-12);
     expect_close(hill(m, INFINITY, 0.0, 0.0),
                  hill_isometric(20.0, 0.012, 0.010, 0.0), RTOL);
-    expect_close(components[HILL]->motor->range(m), 0.012 - 0.007, RTOL);
+    expect_close(component(HILL)->motor->range(m), 0.012 - 0.007, RTOL);
     destroy(HILL, m);
 
     /* L_initial < 0.7 L_opt: range ≤ 0 is returned as is. */
     const named_value too_short[] = {HILL_TABLE_A1, {"L_initial", 0.006},
                                      END_VALUES};
     m = make(HILL, too_short);
-    expect_close(components[HILL]->motor->range(m), 0.006 - 0.007, 1e-12);
-    assert_true(components[HILL]->motor->range(m) < 0.0);
+    expect_close(component(HILL)->motor->range(m), 0.006 - 0.007, 1e-12);
+    assert_true(component(HILL)->motor->range(m) < 0.0);
     assert_true(hill(m, INFINITY, 0.0, 0.0) == 0.0); /* L = 0.6 */
     destroy(HILL, m);
 
@@ -528,10 +241,10 @@ static void test_hill_activation(void **state)
 
     /* The ramp's end is the breakpoint t = 1/r_act. */
     double times[4] = {-1.0, -1.0, -1.0, -1.0};
-    assert_int_equal(components[HILL]->breakpoints(m, times, 4), 1);
+    assert_int_equal(component(HILL)->breakpoints(m, times, 4), 1);
     expect_close(times[0], 1.0 / 200.0, RTOL);
     assert_true(times[1] == -1.0);
-    assert_int_equal(components[HILL]->breakpoints(m, NULL, 0), 1);
+    assert_int_equal(component(HILL)->breakpoints(m, NULL, 0), 1);
     destroy(HILL, m);
 
     /* r_act = ∞: fully active from t = 0, no breakpoint. */
@@ -542,7 +255,7 @@ static void test_hill_activation(void **state)
     expect_close(hill(m, 0.0, 0.0, 0.0), 20.0, RTOL);
     expect_close(hill(m, 1e-6, 0.0, 0.0), 20.0, RTOL);
     expect_close(hill(m, INFINITY, 0.0, 0.0), 20.0, RTOL);
-    assert_int_equal(components[HILL]->breakpoints(m, times, 4), 0);
+    assert_int_equal(component(HILL)->breakpoints(m, times, 4), 0);
     destroy(HILL, m);
 }
 
@@ -571,7 +284,7 @@ static void test_hill_domain_and_create(void **state)
 
 static double linear(const lamsa_instance *m, double t, double x, double xdot)
 {
-    return components[LINEAR]->motor->force(m, t, x, xdot, NULL);
+    return component(LINEAR)->motor->force(m, t, x, xdot, NULL);
 }
 
 static void test_linear_motor(void **state)
@@ -590,7 +303,7 @@ static void test_linear_motor(void **state)
     assert_true(linear(m, 0.0, nextafter(0.005, 1.0), 0.0) == 0.0);
     assert_true(linear(m, 0.0, nextafter(-0.005, -1.0), 0.0) == 0.0);
     assert_true(linear(m, 0.0, 0.01, 0.0) == 0.0);
-    expect_close(components[LINEAR]->motor->range(m), 0.005, 0.0);
+    expect_close(component(LINEAR)->motor->range(m), 0.005, 0.0);
     /* Faster than v_max: clipped at 0 without braking. */
     assert_true(linear(m, 0.0, 0.002, 1.0) == 0.0);
     assert_true(linear(m, 0.0, 0.002, 1.5) == 0.0);
@@ -646,7 +359,7 @@ static void test_linear_motor(void **state)
 
 static double spring(const lamsa_instance *s, double y)
 {
-    return components[EXPSPRING]->spring->force(s, INFINITY, y, 0.0, NULL);
+    return component(EXPSPRING)->spring->force(s, INFINITY, y, 0.0, NULL);
 }
 
 static void test_exponential_spring(void **state)
@@ -654,7 +367,7 @@ static void test_exponential_spring(void **state)
     (void)state;
     const named_value set[] = {SPRING_TABLE_A1, END_VALUES};
     lamsa_instance *s = make(EXPSPRING, set);
-    const lamsa_spring_api *api = components[EXPSPRING]->spring;
+    const lamsa_spring_api *api = component(EXPSPRING)->spring;
     /* l_c k0 (e^(-y/l_c) - 1), with l_c k0 = 20 N. */
     assert_true(spring(s, 0.0) == 0.0);
     expect_close(spring(s, -0.002), 20.0 * (exp(0.2) - 1.0), 1e-12);
@@ -710,51 +423,29 @@ static void test_exponential_spring(void **state)
 
 #define R_A1 2.0e-4
 
-typedef struct circle_point {
-    double height, slope, curvature;
-} circle_point;
-
 /* The circle at u = R - d, 0 < d ≤ R, from R² - u² = d(2R - d):
  * y_L = R - sqrt(R² - u²), y_L' = u/sqrt(R² - u²),
  * y_L'' = R²/(R² - u²)^(3/2). */
-static circle_point circle_at_gap(double r, double d)
+static lamsa_latch_geometry circle_at_gap(double r, double d)
 {
     double u = r - d, w = d * (2.0 * r - d);
-    return (circle_point){r - sqrt(w), u / sqrt(w), r * r / pow(w, 1.5)};
+    return (lamsa_latch_geometry){r - sqrt(w), u / sqrt(w),
+                                  r * r / pow(w, 1.5)};
 }
 
 /* The same at u directly, in the spec's form R(1 - sqrt(1 - u²/R²)). */
-static circle_point circle_at(double r, double u)
+static lamsa_latch_geometry circle_at(double r, double u)
 {
     double c = sqrt(1.0 - u * u / (r * r));
-    return (circle_point){r * (1.0 - c), (u / r) / c, 1.0 / (r * c * c * c)};
+    return (lamsa_latch_geometry){r * (1.0 - c), (u / r) / c,
+                                  1.0 / (r * c * c * c)};
 }
 
-static lamsa_latch_geometry latch_at(const lamsa_instance *l, double x,
-                                     int expected_status)
+/* The latch's geometry at x, on the surface. */
+static void expect_circle(const lamsa_instance *l, double x,
+                          lamsa_latch_geometry c, double rtol)
 {
-    lamsa_latch_geometry g = {-1.0, -1.0, -1.0};
-    int status = components[ROUNDED]->latch->geometry(l, x, &g);
-    if ((status != 0) != (expected_status != 0))
-        fail_msg("geometry(%.17g) returned %d", x, status);
-    return g;
-}
-
-static void expect_circle(const lamsa_instance *l, double x, circle_point c,
-                          double rtol)
-{
-    lamsa_latch_geometry g = latch_at(l, x, 0);
-    expect_close(g.height, c.height, rtol);
-    expect_close(g.slope, c.slope, rtol);
-    expect_close(g.curvature, c.curvature, rtol);
-}
-
-static void expect_off_surface(const lamsa_instance *l, double x)
-{
-    lamsa_latch_geometry g = latch_at(l, x, 1);
-    expect_nan(g.height);
-    expect_nan(g.slope);
-    expect_nan(g.curvature);
+    expect_geometry(ROUNDED, l, x, c, rtol);
 }
 
 static void test_rounded_latch_geometry(void **state)
@@ -763,7 +454,7 @@ static void test_rounded_latch_geometry(void **state)
     const named_value set[] = {{"radius", R_A1}, {"mass", 0.003}, END_VALUES};
     lamsa_instance *l = make(ROUNDED, set);
     /* Start of the curve: flat, curvature 1/R. */
-    expect_circle(l, 0.0, (circle_point){0.0, 0.0, 1.0 / R_A1}, RTOL);
+    expect_circle(l, 0.0, (lamsa_latch_geometry){0.0, 0.0, 1.0 / R_A1}, RTOL);
     /* Interior points. */
     const double fractions[] = {0.1, 0.25, 0.5, 0.8, 0.95};
     for (size_t i = 0; i < sizeof fractions / sizeof fractions[0]; i++)
@@ -771,9 +462,9 @@ static void test_rounded_latch_geometry(void **state)
                       circle_at(R_A1, fractions[i] * R_A1), 1e-12);
     /* At u = R/2: y_L = R(1 - √3/2), y_L' = 1/√3, y_L'' = (2/√3)³/R. */
     expect_circle(l, 0.5 * R_A1,
-                  (circle_point){R_A1 * (1.0 - sqrt(3.0) / 2.0),
-                                 1.0 / sqrt(3.0),
-                                 pow(2.0 / sqrt(3.0), 3.0) / R_A1},
+                  (lamsa_latch_geometry){R_A1 * (1.0 - sqrt(3.0) / 2.0),
+                                         1.0 / sqrt(3.0),
+                                         pow(2.0 / sqrt(3.0), 3.0) / R_A1},
                   1e-12);
     /* Near the vertical edge u → R the slope diverges as sqrt(R/2d). */
     const double gaps[] = {1e-3, 1e-6, 1e-9, 1e-12};
@@ -782,17 +473,17 @@ static void test_rounded_latch_geometry(void **state)
         double d = R_A1 - u; /* exact (Sterbenz) */
         expect_circle(l, u, circle_at_gap(R_A1, d), 1e-12);
     }
-    lamsa_latch_geometry g = latch_at(l, nextafter(R_A1, 0.0), 0);
+    lamsa_latch_geometry g = latch_at(ROUNDED, l, nextafter(R_A1, 0.0), 0);
     assert_true(isfinite(g.slope) && g.slope > 1e7);
     expect_close(g.height, R_A1, 1e-7);
     /* At and beyond the edge, and for non-finite x: off the surface. */
-    expect_off_surface(l, R_A1);
-    expect_off_surface(l, 1.5 * R_A1);
-    expect_off_surface(l, NAN);
-    expect_off_surface(l, INFINITY);
-    expect_off_surface(l, -INFINITY);
+    expect_off_surface(ROUNDED, l, R_A1);
+    expect_off_surface(ROUNDED, l, 1.5 * R_A1);
+    expect_off_surface(ROUNDED, l, NAN);
+    expect_off_surface(ROUNDED, l, INFINITY);
+    expect_off_surface(ROUNDED, l, -INFINITY);
     /* Behind the curve (x < runway = 0): flat. */
-    g = latch_at(l, -1e-3, 0);
+    g = latch_at(ROUNDED, l, -1e-3, 0);
     assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
     destroy(ROUNDED, l);
 }
@@ -805,15 +496,16 @@ static void test_rounded_latch_runway(void **state)
     const named_value flat[] = {{"radius", R_A1}, {"mass", 0.003},
                                 {"runway", runway}, END_VALUES};
     lamsa_instance *l = make(ROUNDED, flat);
-    lamsa_latch_geometry g = latch_at(l, 0.0, 0);
+    lamsa_latch_geometry g = latch_at(ROUNDED, l, 0.0, 0);
     assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
-    g = latch_at(l, 0.3 * R_A1, 0);
+    g = latch_at(ROUNDED, l, 0.3 * R_A1, 0);
     assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
-    expect_circle(l, runway, (circle_point){0.0, 0.0, 1.0 / R_A1}, RTOL);
+    expect_circle(l, runway, (lamsa_latch_geometry){0.0, 0.0, 1.0 / R_A1},
+                  RTOL);
     expect_circle(l, runway + 0.6 * R_A1, circle_at(R_A1, 0.6 * R_A1), 1e-12);
     double u = nextafter(R_A1 + runway, 0.0) - runway;
     expect_circle(l, runway + u, circle_at_gap(R_A1, R_A1 - u), 1e-9);
-    expect_off_surface(l, R_A1 + runway);
+    expect_off_surface(ROUNDED, l, R_A1 + runway);
     destroy(ROUNDED, l);
 
     /* A negative runway starts on the curve: u = x + 0.6 R, a sloped latch
@@ -822,14 +514,14 @@ static void test_rounded_latch_runway(void **state)
                                  {"runway", -0.6 * R_A1}, END_VALUES};
     l = make(ROUNDED, steep);
     expect_circle(l, 0.0, circle_at(R_A1, 0.6 * R_A1), 1e-12);
-    g = latch_at(l, 0.0, 0);
+    g = latch_at(ROUNDED, l, 0.0, 0);
     expect_close(g.slope, 0.75, 1e-12);
     expect_close(g.height, 0.2 * R_A1, 1e-12);
     expect_circle(l, 0.2 * R_A1, circle_at(R_A1, 0.8 * R_A1), 1e-12);
     /* Flat again behind the start of the curve, x < -0.6 R. */
-    g = latch_at(l, -0.7 * R_A1, 0);
+    g = latch_at(ROUNDED, l, -0.7 * R_A1, 0);
     assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
-    expect_off_surface(l, 0.4 * R_A1 + 1e-12);
+    expect_off_surface(ROUNDED, l, 0.4 * R_A1 + 1e-12);
     destroy(ROUNDED, l);
 }
 
@@ -845,16 +537,9 @@ static void test_rounded_latch_properties(void **state)
                                {"runway", -0.25 * R_A1},
                                END_VALUES};
     lamsa_instance *l = make(ROUNDED, set);
-    lamsa_latch_properties p;
-    memset(&p, 0, sizeof p);
-    p.struct_size = sizeof p;
-    components[ROUNDED]->latch->properties(l, &p);
+    lamsa_latch_properties p = latch_properties(ROUNDED, l);
     assert_int_equal(p.struct_size, sizeof p);
-    assert_true(p.mass == 0.003);
-    assert_true(p.mu == 0.2);
-    assert_true(p.v0 == 0.5);
-    assert_true(p.min_latching_dist == 1e-4);
-    assert_true(p.max_latching_dist == 2e-3);
+    expect_latch_values(&p, 0.003, 0.2, 0.5, 1e-4, 2e-3);
     expect_close(p.max_width, 0.75 * R_A1, RTOL); /* R + runway */
 
     /* A host with a shorter struct: only what fits is written. */
@@ -864,7 +549,7 @@ static void test_rounded_latch_properties(void **state)
     q.max_latching_dist = -7.0;
     q.struct_size = (uint32_t)offsetof(lamsa_latch_properties,
                                        max_latching_dist);
-    components[ROUNDED]->latch->properties(l, &q);
+    component(ROUNDED)->latch->properties(l, &q);
     assert_true(q.mass == 0.003 && q.mu == 0.2 && q.v0 == 0.5);
     assert_true(q.min_latching_dist == 1e-4);
     assert_true(q.max_latching_dist == -7.0);
@@ -875,25 +560,18 @@ static void test_rounded_latch_properties(void **state)
     const named_value plain[] = {{"radius", R_A1}, {"mass", 0.003},
                                  END_VALUES};
     l = make(ROUNDED, plain);
-    memset(&p, 0, sizeof p);
-    p.struct_size = sizeof p;
-    components[ROUNDED]->latch->properties(l, &p);
+    p = latch_properties(ROUNDED, l);
     assert_true(p.mu == 0.0 && p.v0 == 0.0 && p.min_latching_dist == 0.0);
     assert_true(p.max_latching_dist == INFINITY);
     expect_close(p.max_width, R_A1, 0.0);
     destroy(ROUNDED, l);
 }
 
-static double rise_at(const lamsa_instance *l, double x)
-{
-    return latch_at(l, x, 0).height - latch_at(l, 0.0, 0).height;
-}
-
 static void test_rounded_latch_position_at_rise(void **state)
 {
     (void)state;
     double (*at_rise)(const lamsa_instance *, double) =
-        components[ROUNDED]->latch->position_at_rise;
+        component(ROUNDED)->latch->position_at_rise;
     const named_value plain[] = {{"radius", R_A1}, {"mass", 0.003},
                                  END_VALUES};
     lamsa_instance *l = make(ROUNDED, plain);
@@ -906,7 +584,8 @@ static void test_rounded_latch_position_at_rise(void **state)
     /* Round trip on the steep part. */
     const double rises[] = {0.5 * R_A1, 0.9 * R_A1, 0.999 * R_A1};
     for (size_t i = 0; i < sizeof rises / sizeof rises[0]; i++)
-        expect_close(rise_at(l, at_rise(l, rises[i])), rises[i], 1e-12);
+        expect_close(rise_at(ROUNDED, l, at_rise(l, rises[i])), rises[i],
+                     1e-12);
     expect_nan(at_rise(l, -1e-9));
     expect_nan(at_rise(l, 1.01 * R_A1));
     expect_nan(at_rise(l, NAN));
@@ -931,7 +610,8 @@ static void test_rounded_latch_position_at_rise(void **state)
     expect_close(at_rise(l, 0.2 * R_A1), 0.2 * R_A1, 1e-11);
     expect_close(at_rise(l, 0.79 * R_A1), R_A1 * (sqrt(0.99 * 1.01) - 0.6),
                  1e-11);
-    expect_close(rise_at(l, at_rise(l, 0.7 * R_A1)), 0.7 * R_A1, 1e-12);
+    expect_close(rise_at(ROUNDED, l, at_rise(l, 0.7 * R_A1)), 0.7 * R_A1,
+                 1e-12);
     expect_nan(at_rise(l, 0.81 * R_A1));
     destroy(ROUNDED, l);
 }
@@ -971,7 +651,7 @@ static void test_rounded_latch_create(void **state)
 static void test_point_mass(void **state)
 {
     (void)state;
-    const lamsa_load_api *api = components[POINT]->load;
+    const lamsa_load_api *api = component(POINT)->load;
     const named_value plain[] = {{"mass", 0.01}, END_VALUES};
     lamsa_instance *p = make(POINT, plain);
     expect_close(api->effective_mass(p, 0.0), 0.01, RTOL);
@@ -1025,6 +705,7 @@ int main(void)
         cmocka_unit_test(test_rounded_latch_create),
         cmocka_unit_test(test_point_mass),
     };
-    return cmocka_run_group_tests_name("plugins", tests, load_plugins,
-                                       unload_plugins);
+    harness_use(plugins, N_PLUGINS);
+    return cmocka_run_group_tests_name("plugins", tests, harness_setup,
+                                       harness_teardown);
 }

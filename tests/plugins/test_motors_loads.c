@@ -3,254 +3,27 @@
  * library (issue 3): two_part_muscle, deactivating_motor, rotating_mass
  * (and point_mass, for the rotating mass's small-angle limit).
  *
- * Each plugin is loaded as the host would load it (dlopen from
- * $LAMSA_PLUGIN_PATH, RTLD_NOW | RTLD_LOCAL, the one entry symbol), created
- * through a fake host table, and every function is checked against closed
- * forms of spec §6.1 / §6.4 and docs/rotating-mass.md written out again
+ * Each plugin is loaded as the host would load it and created through a
+ * fake host table (plugin_harness.h), and every function is checked against
+ * closed forms of spec §6.1 / §6.4 and docs/rotating-mass.md written out again
  * here, and where possible against a second, independent route (finite
  * differences of the kinetic energy and of θ(t), the balance of eq. 2).
  */
-#include <lamsa/plugin.h>
+#include "plugin_harness.h"
 
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <setjmp.h>
-#include <cmocka.h>
-
-/* ------------------------------------------------------------------ */
-/* Loading plugins                                                      */
-/* ------------------------------------------------------------------ */
 
 enum { TWO_PART, DEACT, ROTATING, POINT, N_PLUGINS };
 
-static const char *const plugin_names[N_PLUGINS] = {
-    "two_part_muscle", "deactivating_motor", "rotating_mass", "point_mass",
+static harness_plugin plugins[N_PLUGINS] = {
+    [TWO_PART] = {"two_part_muscle", LAMSA_KIND_MOTOR, NULL, NULL},
+    [DEACT] = {"deactivating_motor", LAMSA_KIND_MOTOR, NULL, NULL},
+    [ROTATING] = {"rotating_mass", LAMSA_KIND_LOAD, NULL, NULL},
+    [POINT] = {"point_mass", LAMSA_KIND_LOAD, NULL, NULL},
 };
-static const uint32_t plugin_kinds[N_PLUGINS] = {
-    LAMSA_KIND_MOTOR, LAMSA_KIND_MOTOR, LAMSA_KIND_LOAD, LAMSA_KIND_LOAD,
-};
-
-static void *handles[N_PLUGINS];
-static const lamsa_component *components[N_PLUGINS];
-
-static int load_plugins(void **state)
-{
-    (void)state;
-    const char *dir = getenv("LAMSA_PLUGIN_PATH");
-    if (!dir) {
-        fprintf(stderr, "LAMSA_PLUGIN_PATH is not set\n");
-        return -1;
-    }
-    for (int i = 0; i < N_PLUGINS; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s.so", dir, plugin_names[i]);
-        handles[i] = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-        if (!handles[i]) {
-            fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
-            return -1;
-        }
-        void *sym = dlsym(handles[i], LAMSA_PLUGIN_ENTRY_NAME);
-        if (!sym) {
-            fprintf(stderr, "%s: no %s\n", path, LAMSA_PLUGIN_ENTRY_NAME);
-            return -1;
-        }
-        lamsa_plugin_entry_fn entry;
-        memcpy(&entry, &sym, sizeof entry); /* object → function pointer */
-        components[i] = entry(0);
-        if (!components[i] || entry(1) != NULL) {
-            fprintf(stderr, "%s: expected exactly one descriptor\n", path);
-            return -1;
-        }
-    }
-    return 0;
-}
-
-static int unload_plugins(void **state)
-{
-    (void)state;
-    for (int i = 0; i < N_PLUGINS; i++)
-        if (handles[i])
-            dlclose(handles[i]);
-    return 0;
-}
-
-/* ------------------------------------------------------------------ */
-/* A fake host                                                          */
-/* ------------------------------------------------------------------ */
-
-typedef struct fake_context {
-    int errors;
-    char parameter[64]; /* of the last error; "" for NULL */
-    char message[256];
-} fake_context;
-
-static void fake_log(void *context, lamsa_log_level level, const char *format,
-                     ...)
-{
-    (void)context;
-    (void)level;
-    (void)format;
-}
-
-static void fake_error(void *context, const char *parameter,
-                       const char *format, ...)
-{
-    fake_context *c = context;
-    c->errors++;
-    snprintf(c->parameter, sizeof c->parameter, "%s",
-             parameter ? parameter : "");
-    va_list ap;
-    va_start(ap, format);
-    vsnprintf(c->message, sizeof c->message, format, ap);
-    va_end(ap);
-}
-
-static fake_context host_context;
-static const lamsa_host host = {
-    .struct_size = sizeof(lamsa_host),
-    .abi_major = LAMSA_ABI_MAJOR,
-    .abi_minor = LAMSA_ABI_MINOR,
-    .context = &host_context,
-    .log = fake_log,
-    .error = fake_error,
-};
-
-/* ------------------------------------------------------------------ */
-/* Parameter values by name, as the host would assemble them            */
-/* ------------------------------------------------------------------ */
-
-typedef struct named_value {
-    const char *name;
-    double value;
-} named_value;
-#define END_VALUES {NULL, 0.0}
-
-#define MAX_PARAMS 32
-
-static int param_index(const lamsa_component *c, const char *name)
-{
-    for (uint32_t i = 0; i < c->param_count; i++)
-        if (strcmp(c->params[i].name, name) == 0)
-            return (int)i;
-    return -1;
-}
-
-static const lamsa_param *param_of(int plugin, const char *name)
-{
-    int i = param_index(components[plugin], name);
-    if (i < 0)
-        fail_msg("%s has no parameter %s", plugin_names[plugin], name);
-    return &components[plugin]->params[i];
-}
-
-/* Whether v satisfies p's bounds and flags (the host's check). */
-static int value_allowed(const lamsa_param *p, double v)
-{
-    if (isnan(v))
-        return (p->flags & LAMSA_PARAM_DERIVED) != 0;
-    if (isinf(v) && v > 0 && !(p->flags & LAMSA_PARAM_INF_OK))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_BOOLEAN) && v != 0.0 && v != 1.0)
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
-}
-
-/* Defaults, overridden by `set`; fails the test on an unknown name, a
- * missing required value or a value the host would refuse. */
-static void fill_values(const lamsa_component *c, const named_value *set,
-                        double *values)
-{
-    assert_true(c->param_count <= MAX_PARAMS);
-    for (uint32_t i = 0; i < c->param_count; i++)
-        values[i] = (c->params[i].flags &
-                     (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
-                        ? NAN
-                        : c->params[i].default_value;
-    for (const named_value *s = set; s->name; s++) {
-        int i = param_index(c, s->name);
-        if (i < 0)
-            fail_msg("%s has no parameter %s", c->name, s->name);
-        values[i] = s->value;
-    }
-    for (uint32_t i = 0; i < c->param_count; i++)
-        if (!value_allowed(&c->params[i], values[i]))
-            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
-                     values[i]);
-}
-
-static lamsa_instance *make(int plugin, const named_value *set)
-{
-    double values[MAX_PARAMS];
-    fill_values(components[plugin], set, values);
-    memset(&host_context, 0, sizeof host_context);
-    lamsa_instance *self = components[plugin]->create(&host, values);
-    if (!self)
-        fail_msg("%s: create failed: %s: %s", plugin_names[plugin],
-                 host_context.parameter, host_context.message);
-    assert_int_equal(host_context.errors, 0);
-    return self;
-}
-
-/* create must refuse `set`, naming `parameter`. */
-static void expect_rejected(int plugin, const named_value *set,
-                            const char *parameter)
-{
-    double values[MAX_PARAMS];
-    fill_values(components[plugin], set, values);
-    memset(&host_context, 0, sizeof host_context);
-    lamsa_instance *self = components[plugin]->create(&host, values);
-    if (self) {
-        components[plugin]->destroy(self);
-        fail_msg("%s: create accepted an inconsistent set (%s)",
-                 plugin_names[plugin], parameter);
-    }
-    assert_true(host_context.errors >= 1);
-    assert_string_equal(host_context.parameter, parameter);
-    assert_true(strlen(host_context.message) > 0);
-}
-
-static void destroy(int plugin, lamsa_instance *self)
-{
-    components[plugin]->destroy(self);
-}
-
-/* ------------------------------------------------------------------ */
-/* Comparisons                                                          */
-/* ------------------------------------------------------------------ */
-
-#define expect_close(actual, expected, rtol)                                  \
-    do {                                                                      \
-        double a_ = (actual), e_ = (expected);                                \
-        if (!(fabs(a_ - e_) <= (rtol) * fabs(e_) || a_ == e_))                \
-            fail_msg("%s = %.17g, expected %.17g (rtol %g)", #actual, a_, e_, \
-                     (double)(rtol));                                         \
-    } while (0)
-
-/* |actual - expected| ≤ tol. */
-#define expect_near(actual, expected, tol)                                    \
-    do {                                                                      \
-        double a_ = (actual), e_ = (expected);                                \
-        if (!(fabs(a_ - e_) <= (tol)))                                        \
-            fail_msg("%s = %.17g, expected %.17g (tol %g)", #actual, a_, e_,  \
-                     (double)(tol));                                          \
-    } while (0)
-
-#define expect_nan(actual)                                                    \
-    do {                                                                      \
-        double a_ = (actual);                                                 \
-        if (!isnan(a_))                                                       \
-            fail_msg("%s = %.17g, expected NaN", #actual, a_);                \
-    } while (0)
 
 #define RTOL 1e-13
 #define HALF_PI 1.5707963267948966
@@ -259,102 +32,41 @@ static void destroy(int plugin, lamsa_instance *self)
 /* Descriptors and parameter tables                                     */
 /* ------------------------------------------------------------------ */
 
-static int is_identifier(const char *s)
-{
-    if (!s || !(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-                (*s >= 'a' && *s <= 'z')))
-        return 0;
-    for (; *s; s++)
-        if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-              (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9')))
-            return 0;
-    return 1;
-}
-
-static void check_param_table(const lamsa_component *c)
-{
-    assert_non_null(c->params);
-    assert_true(c->param_count > 0 && c->param_count <= MAX_PARAMS);
-    assert_int_equal(c->param_size, sizeof(lamsa_param));
-    for (uint32_t j = 0; j < c->param_count; j++) {
-        const lamsa_param *p = &c->params[j];
-        if (!is_identifier(p->name))
-            fail_msg("%s: parameter %u has a bad name", c->name, j);
-        for (uint32_t k = 0; k < j; k++)
-            assert_string_not_equal(p->name, c->params[k].name);
-        assert_non_null(p->unit);
-        if (!p->doc || strlen(p->doc) < 10)
-            fail_msg("%s.%s has no doc", c->name, p->name);
-        assert_false(isnan(p->min));
-        assert_false(isnan(p->max));
-        assert_true(p->min <= p->max);
-        assert_false((p->flags & LAMSA_PARAM_REQUIRED) &&
-                     (p->flags & LAMSA_PARAM_DERIVED));
-        if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
-            !value_allowed(p, p->default_value))
-            fail_msg("%s.%s: default %g outside its bounds", c->name, p->name,
-                     p->default_value);
-    }
-}
-
 static void test_descriptors(void **state)
 {
     (void)state;
     for (int i = 0; i < N_PLUGINS; i++) {
-        const lamsa_component *c = components[i];
-        assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
-        assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
-        assert_int_equal(c->struct_size, sizeof(lamsa_component));
-        assert_int_equal(c->kind, plugin_kinds[i]);
-        assert_string_equal(c->name, plugin_names[i]);
-        assert_non_null(c->version);
-        assert_true(c->summary && *c->summary);
-        assert_true(c->citation && *c->citation);
-        assert_non_null(c->create);
-        assert_non_null(c->destroy);
-        assert_true((c->motor != NULL) == (c->kind == LAMSA_KIND_MOTOR));
-        assert_true((c->spring != NULL) == (c->kind == LAMSA_KIND_SPRING));
-        assert_true((c->latch != NULL) == (c->kind == LAMSA_KIND_LATCH));
-        assert_true((c->load != NULL) == (c->kind == LAMSA_KIND_LOAD));
+        const lamsa_component *c = component(i);
+        /* ABI fields, kind, exactly the table of its kind, parameters. */
+        harness_check_descriptor(i);
         /* No internal ODE states in any of them. */
         assert_null(c->state_count);
         assert_null(c->state_initial);
         assert_null(c->state_derivative);
-        check_param_table(c);
     }
     /* two_part_muscle: loading or unlatching, an activation breakpoint. */
-    const lamsa_motor_api *m = components[TWO_PART]->motor;
+    const lamsa_motor_api *m = component(TWO_PART)->motor;
     assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
     assert_int_equal(m->roles, LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING);
     assert_int_equal(m->flags, 0);
     assert_true(m->force && m->range);
-    assert_null(components[TWO_PART]->prepare);
-    assert_non_null(components[TWO_PART]->breakpoints);
+    assert_null(component(TWO_PART)->prepare);
+    assert_non_null(component(TWO_PART)->breakpoints);
     /* deactivating_motor: unlatching only, holds the latch, prepared. */
-    m = components[DEACT]->motor;
+    m = component(DEACT)->motor;
     assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
     assert_int_equal(m->roles, LAMSA_ROLE_UNLATCHING);
     assert_int_equal(m->flags, LAMSA_MOTOR_HOLDS_LATCH);
     assert_true(m->force && m->range);
-    assert_non_null(components[DEACT]->prepare);
-    assert_null(components[DEACT]->breakpoints);
+    assert_non_null(component(DEACT)->prepare);
+    assert_null(component(DEACT)->breakpoints);
     /* rotating_mass: every optional load function. */
-    const lamsa_load_api *d = components[ROTATING]->load;
+    const lamsa_load_api *d = component(ROTATING)->load;
     assert_int_equal(d->struct_size, sizeof(lamsa_load_api));
     assert_true(d->effective_mass && d->ema && d->geometric_force &&
                 d->end_kinematics && d->kinetic_energy && d->range);
-    assert_null(components[ROTATING]->prepare);
-    assert_null(components[ROTATING]->breakpoints);
-}
-
-static double default_of(int plugin, const char *name)
-{
-    return param_of(plugin, name)->default_value;
-}
-
-static uint32_t flags_of(int plugin, const char *name)
-{
-    return param_of(plugin, name)->flags;
+    assert_null(component(ROTATING)->prepare);
+    assert_null(component(ROTATING)->breakpoints);
 }
 
 static void test_spec_defaults(void **state)
@@ -362,7 +74,7 @@ static void test_spec_defaults(void **state)
     (void)state;
     /* Spec §6.1: F_max, l_CEopt, L_PEE0 (0.9), L_initial (required),
      * r_act (200), dW_des (0.15), dW_asc (0.15). */
-    assert_int_equal(components[TWO_PART]->param_count, 7);
+    assert_int_equal(component(TWO_PART)->param_count, 7);
     assert_true(flags_of(TWO_PART, "F_max") & LAMSA_PARAM_REQUIRED);
     assert_true(flags_of(TWO_PART, "l_CEopt") & LAMSA_PARAM_REQUIRED);
     assert_true(flags_of(TWO_PART, "L_initial") & LAMSA_PARAM_REQUIRED);
@@ -373,11 +85,11 @@ static void test_spec_defaults(void **state)
     assert_string_equal(param_of(TWO_PART, "r_act")->unit, "1/s");
     assert_string_equal(param_of(TWO_PART, "l_CEopt")->unit, "m");
     /* Spec §6.1: r_deact (1/s), no default. */
-    assert_int_equal(components[DEACT]->param_count, 1);
+    assert_int_equal(component(DEACT)->param_count, 1);
     assert_true(flags_of(DEACT, "r_deact") & LAMSA_PARAM_REQUIRED);
     assert_string_equal(param_of(DEACT, "r_deact")->unit, "1/s");
     /* Spec §6.4: mass, lever_mass (0), L1, L2, theta0. */
-    assert_int_equal(components[ROTATING]->param_count, 5);
+    assert_int_equal(component(ROTATING)->param_count, 5);
     assert_true(flags_of(ROTATING, "mass") & LAMSA_PARAM_REQUIRED);
     assert_true(default_of(ROTATING, "lever_mass") == 0.0);
     assert_true(flags_of(ROTATING, "L1") & LAMSA_PARAM_REQUIRED);
@@ -385,27 +97,22 @@ static void test_spec_defaults(void **state)
     assert_true(flags_of(ROTATING, "theta0") & LAMSA_PARAM_REQUIRED);
     assert_string_equal(param_of(ROTATING, "theta0")->unit, "rad");
     /* ∞ only where spec §6 allows it: the muscle's r_act. */
+    static const char *const inf_ok[N_PLUGINS][1] = {[TWO_PART] = {"r_act"}};
     for (int i = TWO_PART; i <= ROTATING; i++)
-        for (uint32_t j = 0; j < components[i]->param_count; j++) {
-            const lamsa_param *p = &components[i]->params[j];
-            int listed = i == TWO_PART && strcmp(p->name, "r_act") == 0;
-            if (listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
-                fail_msg("%s.%s: INF_OK should be %d", plugin_names[i],
-                         p->name, listed);
-        }
+        expect_inf_ok_only(i, inf_ok[i], 1);
     /* The host refuses out-of-table values before create sees them. */
-    assert_false(value_allowed(param_of(ROTATING, "theta0"), HALF_PI));
-    assert_false(value_allowed(param_of(ROTATING, "theta0"), -HALF_PI));
-    assert_false(value_allowed(param_of(ROTATING, "theta0"), 2.0));
-    assert_true(value_allowed(param_of(ROTATING, "theta0"), -1.5));
-    assert_false(value_allowed(param_of(ROTATING, "L1"), 0.0));
-    assert_false(value_allowed(param_of(ROTATING, "L2"), -1.0));
-    assert_false(value_allowed(param_of(ROTATING, "mass"), 0.0));
-    assert_true(value_allowed(param_of(ROTATING, "lever_mass"), 0.0));
-    assert_false(value_allowed(param_of(DEACT, "r_deact"), 0.0));
-    assert_false(value_allowed(param_of(DEACT, "r_deact"), INFINITY));
-    assert_true(value_allowed(param_of(TWO_PART, "r_act"), INFINITY));
-    assert_false(value_allowed(param_of(TWO_PART, "dW_des"), 0.0));
+    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), HALF_PI));
+    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), -HALF_PI));
+    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), 2.0));
+    assert_true(harness_value_allowed(param_of(ROTATING, "theta0"), -1.5));
+    assert_false(harness_value_allowed(param_of(ROTATING, "L1"), 0.0));
+    assert_false(harness_value_allowed(param_of(ROTATING, "L2"), -1.0));
+    assert_false(harness_value_allowed(param_of(ROTATING, "mass"), 0.0));
+    assert_true(harness_value_allowed(param_of(ROTATING, "lever_mass"), 0.0));
+    assert_false(harness_value_allowed(param_of(DEACT, "r_deact"), 0.0));
+    assert_false(harness_value_allowed(param_of(DEACT, "r_deact"), INFINITY));
+    assert_true(harness_value_allowed(param_of(TWO_PART, "r_act"), INFINITY));
+    assert_false(harness_value_allowed(param_of(TWO_PART, "dW_des"), 0.0));
 }
 
 /* ------------------------------------------------------------------ */
@@ -473,7 +180,7 @@ static double ref_muscle(muscle_params p, double t, double x, double xdot)
 
 static double muscle(const lamsa_instance *m, double t, double x, double xdot)
 {
-    return components[TWO_PART]->motor->force(m, t, x, xdot, NULL);
+    return component(TWO_PART)->motor->force(m, t, x, xdot, NULL);
 }
 
 static void test_two_part_isometric(void **state)
@@ -516,7 +223,7 @@ static void test_two_part_isometric(void **state)
     /* No window: far from the optimum the force is small but not cut. */
     assert_true(muscle(m, INFINITY, 0.0045, 0.0) > 0.0);
     /* range = L_initial - 0.7 l_CEopt: the loading search bound only. */
-    expect_close(components[TWO_PART]->motor->range(m), 0.003, 1e-12);
+    expect_close(component(TWO_PART)->motor->range(m), 0.003, 1e-12);
     destroy(TWO_PART, m);
 
     /* l_CE = L_initial - x [fix]: with L_initial = 1.2 l_CEopt the CE is
@@ -531,15 +238,15 @@ static void test_two_part_isometric(void **state)
                  20.0 * exp(-pow(0.2 / 0.15, 1.5)) +
                      2.0 * 20.0 * pow(0.3 / 0.25, 2.5),
                  1e-12);
-    expect_close(components[TWO_PART]->motor->range(m), 0.012 - 0.007, 1e-12);
+    expect_close(component(TWO_PART)->motor->range(m), 0.012 - 0.007, 1e-12);
     destroy(TWO_PART, m);
 
     /* L_initial < 0.7 l_CEopt: range ≤ 0 is returned as is. */
     muscle_params too_short = MUSCLE;
     too_short.l_initial = 0.006;
     m = make_muscle(too_short);
-    assert_true(components[TWO_PART]->motor->range(m) < 0.0);
-    expect_close(components[TWO_PART]->motor->range(m), -0.001, 1e-12);
+    assert_true(component(TWO_PART)->motor->range(m) < 0.0);
+    expect_close(component(TWO_PART)->motor->range(m), -0.001, 1e-12);
     destroy(TWO_PART, m);
 }
 
@@ -717,10 +424,10 @@ static void test_two_part_activation(void **state)
     assert_true(muscle(m, 0.0, x, v) > 0.0);
     /* The ramp ends at t = 1/r_act: one breakpoint. */
     double times[2] = {-1.0, -1.0};
-    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 2), 1);
+    assert_int_equal(component(TWO_PART)->breakpoints(m, times, 2), 1);
     expect_close(times[0], 1.0 / 200.0, RTOL);
     assert_true(times[1] == -1.0);
-    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 0), 1);
+    assert_int_equal(component(TWO_PART)->breakpoints(m, times, 0), 1);
     destroy(TWO_PART, m);
 
     /* r_act = ∞: fully active at once, no breakpoint. */
@@ -730,7 +437,7 @@ static void test_two_part_activation(void **state)
     expect_close(muscle(m, 0.0, x, 0.0), 20.0 * fi, 1e-12);
     expect_close(muscle(m, 1e-9, x, 0.0), 20.0 * fi, 1e-12);
     expect_close(muscle(m, INFINITY, x, 0.0), 20.0 * fi, 1e-12);
-    assert_int_equal(components[TWO_PART]->breakpoints(m, times, 2), 0);
+    assert_int_equal(component(TWO_PART)->breakpoints(m, times, 2), 0);
     destroy(TWO_PART, m);
 }
 
@@ -789,14 +496,14 @@ static lamsa_loaded_state loaded_state(double spring_force, double slope,
 
 static double deact(const lamsa_instance *m, double t)
 {
-    return components[DEACT]->motor->force(m, t, 1e-5, 0.1, NULL);
+    return component(DEACT)->motor->force(m, t, 1e-5, 0.1, NULL);
 }
 
 static lamsa_status prepare(int plugin, lamsa_instance *self,
                             const lamsa_loaded_state *s)
 {
-    memset(&host_context, 0, sizeof host_context);
-    return components[plugin]->prepare(self, s);
+    memset(&harness_last_errors, 0, sizeof harness_last_errors);
+    return component(plugin)->prepare(self, s);
 }
 
 static void test_deactivating_hold(void **state)
@@ -807,7 +514,7 @@ static void test_deactivating_hold(void **state)
     /* Not prepared: the force is undefined. */
     expect_nan(deact(m, 0.0));
     expect_nan(deact(m, 1e-3));
-    assert_true(components[DEACT]->motor->range(m) == INFINITY);
+    assert_true(component(DEACT)->motor->range(m) == INFINITY);
 
     /* A rounded latch entered at u = R/2: y_L'(0) = 1/√3, θ0 = 30°;
      * μ = 0.2 < 1/√3.  F_hold = F (0.2 cos 30° - sin 30°)/(cos 30° +
@@ -815,7 +522,7 @@ static void test_deactivating_hold(void **state)
     double F = 4.45, slope = 1.0 / sqrt(3.0), mu = 0.2;
     lamsa_loaded_state s = loaded_state(F, slope, mu);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
-    assert_int_equal(host_context.errors, 0);
+    assert_int_equal(harness_last_errors.count, 0);
     double c = sqrt(3.0) / 2.0, sn = 0.5;
     double f_hold = F * (mu * c - sn) / (c + mu * sn);
     expect_close(deact(m, 0.0), f_hold, 1e-14);
@@ -834,9 +541,9 @@ static void test_deactivating_hold(void **state)
     assert_true(deact(m, INFINITY) == 0.0); /* fully deactivated */
     expect_close(deact(m, -1e-3), f_hold, 1e-14); /* holds before t = 0 */
     expect_nan(deact(m, NAN));
-    expect_nan(components[DEACT]->motor->force(m, 0.0, NAN, 0.0, NULL));
+    expect_nan(component(DEACT)->motor->force(m, 0.0, NAN, 0.0, NULL));
     /* The force does not depend on the latch's x, ẋ. */
-    expect_close(components[DEACT]->motor->force(m, 1e-3, 1e-4, 2.0, NULL),
+    expect_close(component(DEACT)->motor->force(m, 1e-3, 1e-4, 2.0, NULL),
                  f_hold * exp(-0.5), 1e-14);
 
     /* Re-preparing replaces F_hold: frictionless 3-4-5 latch, slope 0.75,
@@ -871,7 +578,7 @@ static void test_deactivating_stuck(void **state)
      * release it (spec §6.1, the reference's inverted test [fix]). */
     lamsa_loaded_state s = loaded_state(4.45, 0.1, 0.2);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
-    assert_int_equal(host_context.errors, 0);
+    assert_int_equal(harness_last_errors.count, 0);
     s = loaded_state(4.45, 0.2, 0.2); /* exactly at the friction limit */
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
     s = loaded_state(4.45, 0.0, 0.0); /* a flat latch, frictionless */
@@ -885,7 +592,8 @@ static void test_deactivating_stuck(void **state)
     /* A non-finite loaded state is an error, reported. */
     s = loaded_state(NAN, 0.5, 0.2);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_ERROR);
-    assert_true(host_context.errors >= 1 && strlen(host_context.message) > 0);
+    assert_true(harness_last_errors.count >= 1 &&
+                strlen(harness_last_errors.message) > 0);
     expect_nan(deact(m, 0.0));
     destroy(DEACT, m);
 }
@@ -932,7 +640,7 @@ static double ref_mass(lever_params p, double y)
 
 static const lamsa_load_api *lever_api(void)
 {
-    return components[ROTATING]->load;
+    return component(ROTATING)->load;
 }
 
 static lamsa_end_kinematics end_at(const lamsa_instance *l, double y,
@@ -1139,8 +847,8 @@ static void test_rotating_small_angle_limit(void **state)
                                   {"EMA", ema}, END_VALUES};
         lamsa_instance *point = make(POINT, pm);
         lamsa_instance *l = make_lever(p);
-        double m_point = components[POINT]->load->effective_mass(point, 0.0);
-        expect_close(lever_api()->ema(l), components[POINT]->load->ema(point),
+        double m_point = component(POINT)->load->effective_mass(point, 0.0);
+        expect_close(lever_api()->ema(l), component(POINT)->load->ema(point),
                      1e-15);
         const double eps[] = {1e-8, 1e-6, 1e-4};
         for (size_t k = 0; k < sizeof eps / sizeof eps[0]; k++) {
@@ -1252,6 +960,7 @@ int main(void)
         cmocka_unit_test(test_rotating_outside_geometry),
         cmocka_unit_test(test_rotating_range_and_create),
     };
-    return cmocka_run_group_tests_name("motors_loads", tests, load_plugins,
-                                       unload_plugins);
+    harness_use(plugins, N_PLUGINS);
+    return cmocka_run_group_tests_name("motors_loads", tests, harness_setup,
+                                       harness_teardown);
 }

@@ -25,40 +25,6 @@ static harness_plugin plugins[N_PLUGINS] = {
     [PARABOLIC] = {"parabolic_latch", LAMSA_KIND_LATCH, NULL, NULL},
 };
 
-static int load_plugins(void **state)
-{
-    (void)state;
-    return harness_load(plugins, N_PLUGINS);
-}
-
-static int unload_plugins(void **state)
-{
-    (void)state;
-    harness_unload(plugins, N_PLUGINS);
-    return 0;
-}
-
-static const lamsa_component *component(int plugin)
-{
-    return plugins[plugin].component;
-}
-
-static lamsa_instance *make(int plugin, const named_value *set)
-{
-    return harness_make(component(plugin), set);
-}
-
-static void expect_rejected(int plugin, const named_value *set,
-                            const char *parameter)
-{
-    harness_expect_rejected(component(plugin), set, parameter);
-}
-
-static void destroy(int plugin, lamsa_instance *self)
-{
-    component(plugin)->destroy(self);
-}
-
 #define RTOL 1e-13
 
 /* ------------------------------------------------------------------ */
@@ -70,7 +36,7 @@ static void test_descriptors(void **state)
     (void)state;
     for (int i = 0; i < N_PLUGINS; i++) {
         const lamsa_component *c = component(i);
-        harness_check_descriptor(&plugins[i]);
+        harness_check_descriptor(i);
         assert_null(c->prepare);
         assert_null(c->breakpoints);
         /* Only the standard linear solid has (one) internal state. */
@@ -84,21 +50,6 @@ static void test_descriptors(void **state)
     const lamsa_latch_api *l = component(PARABOLIC)->latch;
     assert_int_equal(l->struct_size, sizeof(lamsa_latch_api));
     assert_true(l->geometry && l->properties && l->position_at_rise);
-}
-
-static double default_of(int plugin, const char *name)
-{
-    return harness_param(component(plugin), name)->default_value;
-}
-
-static uint32_t flags_of(int plugin, const char *name)
-{
-    return harness_param(component(plugin), name)->flags;
-}
-
-static const char *unit_of(int plugin, const char *name)
-{
-    return harness_param(component(plugin), name)->unit;
 }
 
 static void test_spec_defaults(void **state)
@@ -128,7 +79,7 @@ static void test_spec_defaults(void **state)
     assert_true(flags_of(SLS, "k_inf") & LAMSA_PARAM_REQUIRED);
     assert_true(flags_of(SLS, "eta") & LAMSA_PARAM_REQUIRED);
     assert_true(flags_of(SLS, "eta") & LAMSA_PARAM_MIN_EXCLUSIVE);
-    assert_true(harness_param(component(SLS), "eta")->max == INFINITY);
+    assert_true(param_of(SLS, "eta")->max == INFINITY);
     assert_string_equal(unit_of(SLS, "eta"), "N s/m");
     assert_true(default_of(SLS, "mass") == 0.0);
     assert_true(default_of(SLS, "rest_length") == 0.01);
@@ -151,15 +102,7 @@ static void test_spec_defaults(void **state)
         [PARABOLIC] = {"max_latching_dist"},
     };
     for (int i = 0; i < N_PLUGINS; i++)
-        for (uint32_t j = 0; j < component(i)->param_count; j++) {
-            const lamsa_param *p = &component(i)->params[j];
-            int listed = 0;
-            for (int k = 0; k < 2 && inf_ok[i][k]; k++)
-                listed |= strcmp(p->name, inf_ok[i][k]) == 0;
-            if (listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
-                fail_msg("%s.%s: INF_OK should be %d", plugins[i].name,
-                         p->name, listed);
-        }
+        expect_inf_ok_only(i, inf_ok[i], 2);
 }
 
 /* ------------------------------------------------------------------ */
@@ -647,56 +590,22 @@ static void test_sls_create(void **state)
 #define PAR_RUNWAY 0.0001220703125
 #define PAR_VALUES {"coefficient", PAR_C}, {"width", PAR_W}, {"mass", 0.003}
 
-typedef struct parabola_point {
-    double height, slope, curvature;
-} parabola_point;
-
 /* y_L = c u², y_L' = 2 c u, y_L'' = 2 c (spec §6.3). */
-static parabola_point parabola_at(double c, double u)
+static lamsa_latch_geometry parabola_at(double c, double u)
 {
-    return (parabola_point){c * u * u, 2.0 * c * u, 2.0 * c};
+    return (lamsa_latch_geometry){c * u * u, 2.0 * c * u, 2.0 * c};
 }
 
-static lamsa_latch_geometry latch_at(const lamsa_instance *l, double x,
-                                     int expected_status)
-{
-    lamsa_latch_geometry g = {-1.0, -1.0, -1.0};
-    int status = component(PARABOLIC)->latch->geometry(l, x, &g);
-    if ((status != 0) != (expected_status != 0))
-        fail_msg("geometry(%.17g) returned %d", x, status);
-    return g;
-}
-
+/* The latch's geometry at x, on the surface. */
 static void expect_parabola(const lamsa_instance *l, double x,
-                            parabola_point p, double rtol)
+                            lamsa_latch_geometry p, double rtol)
 {
-    lamsa_latch_geometry g = latch_at(l, x, 0);
-    expect_close(g.height, p.height, rtol);
-    expect_close(g.slope, p.slope, rtol);
-    expect_close(g.curvature, p.curvature, rtol);
-}
-
-static void expect_flat(const lamsa_instance *l, double x)
-{
-    lamsa_latch_geometry g = latch_at(l, x, 0);
-    assert_true(g.height == 0.0 && g.slope == 0.0 && g.curvature == 0.0);
-}
-
-static void expect_off_surface(const lamsa_instance *l, double x)
-{
-    lamsa_latch_geometry g = latch_at(l, x, 1);
-    expect_nan(g.height);
-    expect_nan(g.slope);
-    expect_nan(g.curvature);
+    expect_geometry(PARABOLIC, l, x, p, rtol);
 }
 
 static double max_width_of(const lamsa_instance *l)
 {
-    lamsa_latch_properties p;
-    memset(&p, 0, sizeof p);
-    p.struct_size = sizeof p;
-    component(PARABOLIC)->latch->properties(l, &p);
-    return p.max_width;
+    return latch_properties(PARABOLIC, l).max_width;
 }
 
 static void test_parabolic_latch_geometry(void **state)
@@ -705,45 +614,46 @@ static void test_parabolic_latch_geometry(void **state)
     const named_value set[] = {PAR_VALUES, END_VALUES};
     lamsa_instance *l = make(PARABOLIC, set);
     /* The start: flat, curvature 2c. */
-    expect_parabola(l, 0.0, (parabola_point){0.0, 0.0, 2.0 * PAR_C}, 0.0);
+    expect_parabola(l, 0.0, (lamsa_latch_geometry){0.0, 0.0, 2.0 * PAR_C}, 0.0);
     const double fractions[] = {1e-6, 0.1, 0.25, 0.5, 0.8, 0.95};
     for (size_t i = 0; i < sizeof fractions / sizeof fractions[0]; i++)
         expect_parabola(l, fractions[i] * PAR_W,
                         parabola_at(PAR_C, fractions[i] * PAR_W), RTOL);
     /* Spot values at u = w/2 = 2^-13: y_L = 2500·2^-26, slope 2500·2^-12. */
     expect_parabola(l, 0.5 * PAR_W,
-                    (parabola_point){2500.0 / 67108864.0, 2500.0 / 4096.0,
-                                     5000.0},
+                    (lamsa_latch_geometry){2500.0 / 67108864.0, 2500.0 / 4096.0,
+                                           5000.0},
                     RTOL);
     /* The edge u = w is on the surface (finite slope 2 c w), the width's
      * end is max_width; just beyond it, off. */
     expect_close(max_width_of(l), PAR_W, 0.0);
     expect_parabola(l, PAR_W, parabola_at(PAR_C, PAR_W), RTOL);
     expect_parabola(l, PAR_W,
-                    (parabola_point){2500.0 / 16777216.0, 5000.0 / 4096.0,
-                                     5000.0},
+                    (lamsa_latch_geometry){2500.0 / 16777216.0, 5000.0 / 4096.0,
+                                           5000.0},
                     RTOL);
     expect_parabola(l, nextafter(PAR_W, 0.0),
                     parabola_at(PAR_C, nextafter(PAR_W, 0.0)), RTOL);
-    expect_off_surface(l, nextafter(PAR_W, 1.0));
-    expect_off_surface(l, 1.5 * PAR_W);
-    expect_off_surface(l, 1.0);
-    expect_off_surface(l, NAN);
-    expect_off_surface(l, INFINITY);
-    expect_off_surface(l, -INFINITY);
+    expect_off_surface(PARABOLIC, l, nextafter(PAR_W, 1.0));
+    expect_off_surface(PARABOLIC, l, 1.5 * PAR_W);
+    expect_off_surface(PARABOLIC, l, 1.0);
+    expect_off_surface(PARABOLIC, l, NAN);
+    expect_off_surface(PARABOLIC, l, INFINITY);
+    expect_off_surface(PARABOLIC, l, -INFINITY);
     /* Behind the curve (x < runway = 0): flat. */
-    expect_flat(l, -1e-3);
-    expect_flat(l, nextafter(0.0, -1.0));
+    expect_flat(PARABOLIC, l, -1e-3);
+    expect_flat(PARABOLIC, l, nextafter(0.0, -1.0));
     destroy(PARABOLIC, l);
 
     /* Another coefficient, a non-dyadic width. */
     const named_value other[] = {{"coefficient", 12.5}, {"width", 0.03},
                                  {"mass", 0.02}, END_VALUES};
     l = make(PARABOLIC, other);
-    expect_parabola(l, 0.01, (parabola_point){12.5e-4, 0.25, 25.0}, 1e-12);
-    expect_parabola(l, 0.03, (parabola_point){12.5 * 9e-4, 0.75, 25.0},
+    expect_parabola(l, 0.01, (lamsa_latch_geometry){12.5e-4, 0.25, 25.0},
                     1e-12);
-    expect_off_surface(l, 0.0300001);
+    expect_parabola(l, 0.03, (lamsa_latch_geometry){12.5 * 9e-4, 0.75, 25.0},
+                    1e-12);
+    expect_off_surface(PARABOLIC, l, 0.0300001);
     expect_close(max_width_of(l), 0.03, 0.0);
     destroy(PARABOLIC, l);
 }
@@ -755,16 +665,16 @@ static void test_parabolic_latch_runway(void **state)
     const named_value flat[] = {PAR_VALUES, {"runway", PAR_RUNWAY},
                                 END_VALUES};
     lamsa_instance *l = make(PARABOLIC, flat);
-    expect_flat(l, 0.0);
-    expect_flat(l, 0.5 * PAR_RUNWAY);
-    expect_flat(l, nextafter(PAR_RUNWAY, 0.0));
-    expect_parabola(l, PAR_RUNWAY, (parabola_point){0.0, 0.0, 2.0 * PAR_C},
-                    0.0);
+    expect_flat(PARABOLIC, l, 0.0);
+    expect_flat(PARABOLIC, l, 0.5 * PAR_RUNWAY);
+    expect_flat(PARABOLIC, l, nextafter(PAR_RUNWAY, 0.0));
+    expect_parabola(l, PAR_RUNWAY,
+                    (lamsa_latch_geometry){0.0, 0.0, 2.0 * PAR_C}, 0.0);
     expect_parabola(l, PAR_RUNWAY + 0.5 * PAR_W,
                     parabola_at(PAR_C, 0.5 * PAR_W), RTOL);
     expect_close(max_width_of(l), PAR_W + PAR_RUNWAY, 0.0);
     expect_parabola(l, PAR_W + PAR_RUNWAY, parabola_at(PAR_C, PAR_W), RTOL);
-    expect_off_surface(l, nextafter(PAR_W + PAR_RUNWAY, 1.0));
+    expect_off_surface(PARABOLIC, l, nextafter(PAR_W + PAR_RUNWAY, 1.0));
     destroy(PARABOLIC, l);
 
     /* A negative runway starts on the curve: u = x + w/2, so y_L(0) =
@@ -773,16 +683,16 @@ static void test_parabolic_latch_runway(void **state)
                                  END_VALUES};
     l = make(PARABOLIC, steep);
     expect_parabola(l, 0.0, parabola_at(PAR_C, 0.5 * PAR_W), RTOL);
-    lamsa_latch_geometry g = latch_at(l, 0.0, 0);
+    lamsa_latch_geometry g = latch_at(PARABOLIC, l, 0.0, 0);
     expect_close(g.slope, PAR_C * PAR_W, RTOL);
     expect_close(g.height, PAR_C * PAR_W * PAR_W / 4.0, RTOL);
     expect_parabola(l, 0.25 * PAR_W, parabola_at(PAR_C, 0.75 * PAR_W), RTOL);
     expect_parabola(l, -0.25 * PAR_W, parabola_at(PAR_C, 0.25 * PAR_W), RTOL);
     /* Flat behind the start of the curve, x < -w/2. */
-    expect_flat(l, -0.6 * PAR_W);
+    expect_flat(PARABOLIC, l, -0.6 * PAR_W);
     expect_close(max_width_of(l), 0.5 * PAR_W, 0.0);
     expect_parabola(l, 0.5 * PAR_W, parabola_at(PAR_C, PAR_W), RTOL);
-    expect_off_surface(l, 0.5 * PAR_W * (1.0 + 1e-12));
+    expect_off_surface(PARABOLIC, l, 0.5 * PAR_W * (1.0 + 1e-12));
     destroy(PARABOLIC, l);
 }
 
@@ -797,16 +707,9 @@ static void test_parabolic_latch_properties(void **state)
                                {"runway", -0.25 * PAR_W},
                                END_VALUES};
     lamsa_instance *l = make(PARABOLIC, set);
-    lamsa_latch_properties p;
-    memset(&p, 0, sizeof p);
-    p.struct_size = sizeof p;
-    component(PARABOLIC)->latch->properties(l, &p);
+    lamsa_latch_properties p = latch_properties(PARABOLIC, l);
     assert_int_equal(p.struct_size, sizeof p);
-    assert_true(p.mass == 0.003);
-    assert_true(p.mu == 0.2);
-    assert_true(p.v0 == 0.5);
-    assert_true(p.min_latching_dist == 1e-4);
-    assert_true(p.max_latching_dist == 2e-3);
+    expect_latch_values(&p, 0.003, 0.2, 0.5, 1e-4, 2e-3);
     expect_close(p.max_width, 0.75 * PAR_W, RTOL); /* w + runway */
 
     /* A host with a shorter struct: only what fits is written. */
@@ -823,18 +726,11 @@ static void test_parabolic_latch_properties(void **state)
     /* Defaults: frictionless, at rest, latching anywhere, max_width = w. */
     const named_value plain[] = {PAR_VALUES, END_VALUES};
     l = make(PARABOLIC, plain);
-    memset(&p, 0, sizeof p);
-    p.struct_size = sizeof p;
-    component(PARABOLIC)->latch->properties(l, &p);
+    p = latch_properties(PARABOLIC, l);
     assert_true(p.mu == 0.0 && p.v0 == 0.0 && p.min_latching_dist == 0.0);
     assert_true(p.max_latching_dist == INFINITY);
     expect_close(p.max_width, PAR_W, 0.0);
     destroy(PARABOLIC, l);
-}
-
-static double rise_at(const lamsa_instance *l, double x)
-{
-    return latch_at(l, x, 0).height - latch_at(l, 0.0, 0).height;
 }
 
 static void test_parabolic_latch_position_at_rise(void **state)
@@ -854,10 +750,12 @@ static void test_parabolic_latch_position_at_rise(void **state)
     /* Round trips, both ways. */
     const double rises[] = {1e-9 * edge, 0.1 * edge, 0.5 * edge, 0.999 * edge};
     for (size_t i = 0; i < sizeof rises / sizeof rises[0]; i++)
-        expect_close(rise_at(l, at_rise(l, rises[i])), rises[i], 1e-12);
+        expect_close(rise_at(PARABOLIC, l, at_rise(l, rises[i])), rises[i],
+                     1e-12);
     const double xs[] = {1e-3 * PAR_W, 0.3 * PAR_W, 0.7 * PAR_W, PAR_W};
     for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++)
-        expect_close(at_rise(l, rise_at(l, xs[i])), xs[i], 1e-12);
+        expect_close(at_rise(l, rise_at(PARABOLIC, l, xs[i])), xs[i],
+                     1e-12);
     expect_nan(at_rise(l, -1e-12));
     expect_nan(at_rise(l, 1.01 * edge));
     expect_nan(at_rise(l, NAN));
@@ -871,7 +769,8 @@ static void test_parabolic_latch_position_at_rise(void **state)
     expect_close(at_rise(l, 0.0), PAR_RUNWAY, 0.0);
     expect_close(at_rise(l, edge / 4.0), PAR_RUNWAY + 0.5 * PAR_W, RTOL);
     expect_close(at_rise(l, edge), PAR_RUNWAY + PAR_W, RTOL);
-    expect_close(rise_at(l, at_rise(l, 0.3 * edge)), 0.3 * edge, 1e-12);
+    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.3 * edge)), 0.3 * edge,
+                 1e-12);
     expect_nan(at_rise(l, 1.01 * edge));
     destroy(PARABOLIC, l);
 
@@ -886,7 +785,8 @@ static void test_parabolic_latch_position_at_rise(void **state)
                      0.5 * PAR_W,
                  1e-12);
     expect_close(at_rise(l, 0.75 * edge), 0.5 * PAR_W, 1e-12);
-    expect_close(rise_at(l, at_rise(l, 0.5 * edge)), 0.5 * edge, 1e-12);
+    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.5 * edge)), 0.5 * edge,
+                 1e-12);
     expect_nan(at_rise(l, 0.76 * edge));
     destroy(PARABOLIC, l);
 }
@@ -935,6 +835,7 @@ int main(void)
         cmocka_unit_test(test_parabolic_latch_position_at_rise),
         cmocka_unit_test(test_parabolic_latch_create),
     };
-    return cmocka_run_group_tests_name("springs_latches", tests, load_plugins,
-                                       unload_plugins);
+    harness_use(plugins, N_PLUGINS);
+    return cmocka_run_group_tests_name("springs_latches", tests, harness_setup,
+                                       harness_teardown);
 }
