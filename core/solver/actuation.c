@@ -23,6 +23,7 @@ void lsa_direct_actuation_init(lsa_free_motion *c, const lsa_system *sys)
     c->sys = sys;
     c->element = lsa_loading_motor(sys);
     c->direct = 1; /* spec §5: m_load, no spring; the motor moves the load by y = x_m */
+    c->range = lsa_motor_range(c->element);
 }
 
 static const double *element_states(const lsa_free_motion *c, const double *u)
@@ -30,11 +31,18 @@ static const double *element_states(const lsa_free_motion *c, const double *u)
     return c->element->nstates ? u + LSA_U_FREE_STATES : NULL;
 }
 
+/* The force at (t, u).  In direct actuation the motor is evaluated at
+ * min(y, range): past its range a motor's force drops to 0 (spec §5), and
+ * integrator stages that overshoot the range event would otherwise see
+ * that jump and pollute the step that locates it; the continuation is
+ * never part of a result (the phase ends at the range). */
 double lsa_free_force(const lsa_free_motion *c, double t, const double *u)
 {
     const lsa_part *e = c->element;
-    lamsa_force_fn force = c->direct ? e->desc->motor->force : e->desc->spring->force;
-    return force(e->self, t, u[LSA_U_Y], u[LSA_U_YDOT], element_states(c, u));
+    if (c->direct)
+        return e->desc->motor->force(e->self, t, fmin(u[LSA_U_Y], c->range), u[LSA_U_YDOT],
+                                     element_states(c, u));
+    return e->desc->spring->force(e->self, t, u[LSA_U_Y], u[LSA_U_YDOT], element_states(c, u));
 }
 
 /* ÿ of eq. (5) / eq. (6); NaN outside the domain. */
@@ -86,7 +94,9 @@ static int free_observe(void *ctx, double t, const double *u, lsa_observation *o
 {
     lsa_free_motion *c = ctx;
     double F, a = load_acceleration(c, t, u, &F);
-    o->event[0] = isfinite(F) ? F : 1.0; /* take-off: the force reaches 0 */
+    /* take-off: the spring's force reaches 0; the motor reaches its range */
+    if (c->direct) o->event[0] = c->range - u[LSA_U_Y];
+    else o->event[0] = isfinite(F) ? F : 1.0;
     if (!isfinite(a)) return 1;
     if (dudt) free_rates(c, t, u, a, dudt);
     double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
@@ -111,9 +121,10 @@ void lsa_free_motion_phase(lsa_free_motion *c, lsa_phase *ph, double t0, const d
     ph->dim = LSA_U_FREE_STATES + c->element->nstates;
     ph->rhs = free_rhs;
     /* Spring: take-off is a sign change of F_sp, located by root finding.
-     * Motor: its force may drop to 0 without changing sign (range end,
-     * window edge, clipping), so the end is found by ended() (spec §5). */
-    ph->nterminal = c->direct ? 0 : 1;
+     * Motor: the end of its range, located by root finding; before it, its
+     * force may drop to 0 without changing sign (a window edge, clipping),
+     * which ended() finds (spec §5). */
+    ph->nterminal = c->direct && !isfinite(c->range) ? 0 : 1;
     ph->directions[0] = -1;
     ph->observe = free_observe;
     ph->ended = c->direct ? force_ended : NULL;

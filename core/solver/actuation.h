@@ -13,6 +13,7 @@ typedef struct lsa_free_motion {
     const lsa_part *element;  /* the spring (phase 3) or loading motor (direct) */
     int direct;               /* 1: motor drives the load (eq. 6)              */
     double added_mass;        /* m_spring/3 in phase 3, 0 in direct actuation   */
+    double range;             /* direct: the motor's range (+inf: none)         */
     double latch_x, latch_xdot; /* latch state at t_L (phase 3 rows)            */
     const char *nan_source;
 } lsa_free_motion;

@@ -45,13 +45,7 @@ static int rhs_adapter(sunrealtype t, N_Vector u, N_Vector dudt, void *data)
 static int event_adapter(sunrealtype t, N_Vector u, sunrealtype *g, void *data)
 {
     lsa_integrator *it = data;
-    if (it->problem.events(t, N_VGetArrayPointer(u), g, it->problem.ctx) < 0) return -1;
-    /* ARKODE rejects a function that is exactly 0 at a root and just after
-     * it (a force clipped at 0, a difference lost in round-off): count an
-     * exact 0 as already past the crossing in the event's direction. */
-    for (size_t k = 0; k < it->problem.nevents; k++)
-        if (g[k] == 0.0) g[k] = it->events[k] < 0 ? -DBL_MIN : DBL_MIN;
-    return 0;
+    return it->problem.events(t, N_VGetArrayPointer(u), g, it->problem.ctx) < 0 ? -1 : 0;
 }
 
 lsa_integrator *lsa_integrator_new(void)

@@ -91,8 +91,13 @@ static int driver_events(double t, const double *u, double *g, void *ctx)
         h = -h;
         inside = observe_shifted(ph, t, u, f, h, &shifted) == 0;
     }
-    for (size_t k = 0; k < d->ntracked; k++)
+    /* A difference lost in round-off is exactly 0, and ARKODE refuses a
+     * function that is 0 at a root and just after it: count it as positive
+     * (such a function only yields candidates, never a phase end). */
+    for (size_t k = 0; k < d->ntracked; k++) {
         dM[k] = inside ? (shifted.track[k] - centre.track[k]) / h : 0.0;
+        if (dM[k] == 0.0) dM[k] = DBL_MIN;
+    }
     return 0;
 }
 
