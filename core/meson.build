@@ -19,6 +19,22 @@ liblamsa_sources = files(
   'output/table.c',
   'output/csv.c',
   'output/describe.c',
+  'plot/csv_table.c',
+  'plot/metric_names.c',
+  'plot/gp_text.c',
+  'plot/run_plot.c',
+  'plot/sweep_layout.c',
+  'plot/line_script.c',
+  'plot/map_script.c',
+  'plot/contour.c',
+  'plot/gnuplot.c',
+  'sensitivity/sensitivity.c',
+  'sensitivity/report.c',
+  'sweep/sweep_csv.c',
+  'sweep/sweep_point.c',
+  'sweep/sweep_loop.c',
+  'sweep/progress.c',
+  'sweep/resume.c',
 ) + model_sources
 
 core_args = [
@@ -27,7 +43,8 @@ core_args = [
   '-DLAMSA_BUILD_CORE_DIR="' + meson.current_build_dir() + '"',
   '-DLAMSA_VERSION="' + meson.project_version() + '"',
 ]
-core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep]
+openmp_dep = dependency('openmp')
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, openmp_dep] + model_deps
 
 # The core as a static library: the CLI, tests and benchmark use its
 # internal interfaces; the installed shared liblamsa exports only the
@@ -56,8 +73,8 @@ liblamsa_dep = declare_dependency(link_with : lamsa_core,
 liblamsa_public_dep = declare_dependency(link_with : liblamsa,
   include_directories : inc)
 
-lamsa_exe = executable('lamsa', 'cli/main.c', 'cli/cmd_sweep.c', 'cli/cmd_sensitivity.c',
-  'cli/cmd_plot.c',
+lamsa_exe = executable('lamsa', 'cli/main.c', 'cli/cli_common.c', 'cli/cmd_sweep.c',
+  'cli/cmd_sensitivity.c', 'cli/cmd_plot.c',
   dependencies : liblamsa_dep,
   c_args : ['-DLAMSA_VERSION="' + meson.project_version() + '"'],
   install : true)

@@ -1,12 +1,136 @@
-/* cmd_sweep.c — `lamsa sweep` (issue 4; being written). */
+/* cmd_sweep.c — `lamsa sweep MODEL.yaml`: every point of the model's
+ * sweep: section, LaMSA and direct actuation, as CSV rows in grid order
+ * (docs/sweeps.md), in parallel, resumable. */
+#define _DEFAULT_SOURCE
+#include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "sweep/sweep_run.h"
+
+static const char usage[] =
+    "usage: lamsa sweep MODEL.yaml [options]\n"
+    "  -o, --output FILE      write the CSV to FILE (default: standard output)\n"
+    "  --resume               continue FILE where a killed sweep stopped\n"
+    "  --force                overwrite FILE if it exists\n"
+    "  --threads N            threads (default: all cores)\n"
+    "  --quiet                no progress line on a terminal\n"
+    "  --set ROLE.PARAM=VALUE override a parameter (repeatable)\n"
+    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n";
+
+typedef struct sweep_cli {
+    const char *model, *output, *plugin_path;
+    const char **sets;
+    size_t nsets;
+    int resume, force, quiet, threads;
+} sweep_cli;
+
+static int parse(int argc, char **argv, sweep_cli *c)
+{
+    static const struct option options[] = {
+        {"output", required_argument, 0, 'o'}, {"resume", no_argument, 0, 'r'},
+        {"force", no_argument, 0, 'f'},        {"threads", required_argument, 0, 't'},
+        {"quiet", no_argument, 0, 'q'},        {"set", required_argument, 0, 's'},
+        {"plugin-path", required_argument, 0, 'p'}, {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
+        char *end;
+        switch (opt) {
+        case 'o': c->output = optarg; break;
+        case 'r': c->resume = 1; break;
+        case 'f': c->force = 1; break;
+        case 'q': c->quiet = 1; break;
+        case 's': c->sets[c->nsets++] = optarg; break;
+        case 'p': c->plugin_path = optarg; break;
+        case 't':
+            c->threads = (int)strtol(optarg, &end, 10);
+            if (*end || c->threads < 1 || c->threads > 4096) {
+                fprintf(stderr, "lamsa: --threads expects a whole number from 1 to 4096, got '%s'\n", optarg);
+                return -1;
+            }
+            break;
+        case 'h': fputs(usage, stdout); exit(LSA_EXIT_RESULT);
+        default: fputs(usage, stderr); return -1;
+        }
+    }
+    if (optind != argc - 1) {
+        fputs(optind < argc ? "lamsa: sweep takes one model file\n" : usage, stderr);
+        return -1;
+    }
+    c->model = argv[optind];
+    if (c->resume && !c->output) {
+        fputs("lamsa: --resume needs --output FILE\n", stderr);
+        return -1;
+    }
+    return 0;
+}
+
+/* The output stream: stdout, a new file, or the resumed file at its end;
+ * *first is the point to start from. */
+static FILE *open_output(const sweep_cli *c, const lsa_model *m, size_t *first, lsa_diag *d)
+{
+    *first = 0;
+    if (!c->output) return stdout;
+    char *header = lsa_sweep_header(m);
+    if (!header) return NULL;
+    FILE *f = NULL;
+    if (c->resume && access(c->output, F_OK) == 0) {
+        if (lsa_sweep_resume_point(c->output, header, first, d) == 0) f = fopen(c->output, "a");
+    } else if (access(c->output, F_OK) == 0 && !c->force) {
+        lsa_diag_error(d, (lsa_pos){c->output, 0, 0},
+                       "exists: --resume continues it, --force overwrites it");
+    } else if ((f = fopen(c->output, "w"))) {
+        fputs(header, f);
+    }
+    if (!f && !d->errors) lsa_diag_error(d, (lsa_pos){c->output, 0, 0}, "cannot be written");
+    free(header);
+    return f;
+}
+
+static int sweep_model(const sweep_cli *c, const lsa_model *m, lsa_diag *d)
+{
+    if (m->sweep.naxes == 0) {
+        lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
+        return LSA_EXIT_BAD_INPUT;
+    }
+    size_t first;
+    FILE *out = open_output(c, m, &first, d);
+    if (!out) return LSA_EXIT_BAD_INPUT;
+    if (out == stdout) {
+        char *header = lsa_sweep_header(m);
+        if (header) fputs(header, stdout);
+        free(header);
+    }
+    lsa_sweep_options o = {c->threads, 0, !c->quiet && isatty(STDERR_FILENO)};
+    lsa_sweep_totals totals = {0, 0};
+    int rc = lsa_sweep_run(m, first, out, &o, &totals, d);
+    if ((out != stdout && fclose(out) != 0) || (out == stdout && fflush(stdout) != 0)) rc = -1;
+    return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_INTERNAL;
+}
 
 int lsa_cmd_sweep(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fputs("lamsa: 'sweep' is not available in this build yet\n", stderr);
-    return 2;
+    sweep_cli c = {0};
+    c.sets = calloc((size_t)argc, sizeof *c.sets);
+    if (!c.sets) return LSA_EXIT_INTERNAL;
+    int rc = LSA_EXIT_BAD_INPUT;
+    if (parse(argc, argv, &c) == 0) {
+        lsa_diag d;
+        lsa_diag_init(&d);
+        lsa_registry *reg = lsa_cli_registry(c.plugin_path, &d);
+        lsa_model model;
+        if (reg && d.errors == 0 && lsa_model_load(c.model, reg, c.sets, c.nsets, &model, &d) == 0) {
+            rc = sweep_model(&c, &model, &d);
+            lsa_model_free(&model);
+        }
+        lsa_cli_print_diag(&d);
+        lsa_diag_free(&d);
+        lsa_registry_close(reg);
+    }
+    free(c.sets);
+    return rc;
 }

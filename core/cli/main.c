@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "diag.h"
 #include "host/registry.h"
@@ -14,13 +15,17 @@
 #include "solver/simulate.h"
 #include "system/system.h"
 
-enum { EXIT_RESULT = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2 };
+enum { EXIT_RESULT = LSA_EXIT_RESULT, EXIT_INTERNAL = LSA_EXIT_INTERNAL,
+       EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT };
 
 static const char usage[] =
     "usage: lamsa run MODEL.yaml [options]   simulate a model (LaMSA and direct actuation)\n"
     "       lamsa list [--plugin-path DIRS]   list the available components\n"
     "       lamsa describe NAME               a component's parameters, kind, version, citation\n"
     "       lamsa describe --markdown         every component, as docs/components.md\n"
+    "       lamsa sweep MODEL.yaml [-o OUT.csv]  run the model's sweep: section (see --help there)\n"
+    "       lamsa sensitivity MODEL.yaml      elasticities of every metric (see --help there)\n"
+    "       lamsa plot DIR | SWEEP.csv        figures through gnuplot (see --help there)\n"
     "       lamsa --help | --version\n"
     "\n"
     "options of run:\n"
@@ -39,10 +44,7 @@ typedef struct cli {
     size_t nsets;
 } cli;
 
-static void print_diag(const lsa_diag *d)
-{
-    for (size_t i = 0; i < d->count; i++) fprintf(stderr, "lamsa: %s\n", d->messages[i]);
-}
+static void print_diag(const lsa_diag *d) { lsa_cli_print_diag(d); }
 
 static int parse_args(int argc, char **argv, cli *c)
 {
@@ -82,9 +84,7 @@ static int parse_args(int argc, char **argv, cli *c)
 
 static lsa_registry *open_registry(const cli *c, lsa_diag *d)
 {
-    const char *dirs[3];
-    size_t n = lsa_plugin_search_path(c->plugin_path, dirs);
-    return lsa_registry_open(dirs, n, d);
+    return lsa_cli_registry(c->plugin_path, d);
 }
 
 static int list_components(const cli *c)

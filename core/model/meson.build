@@ -1,13 +1,26 @@
 # The YAML model-file loader (docs/model-format.md); built into liblamsa.
+# Expression parameters are evaluated with libmatheval (Debian package
+# libmatheval-dev); model_deps is part of core_deps (core/meson.build).
+model_deps = [dependency('libmatheval'), dependency('threads')]
+
 model_sources = files(
+  'evaluator.c',
+  'expr_order.c',
+  'expr_prepare.c',
+  'expr_syntax.c',
+  'expression.c',
   'model.c',
   'number.c',
   'plugin_choice.c',
+  'point.c',
+  'ref.c',
   'role_section.c',
   'set_option.c',
   'solver_section.c',
   'source.c',
   'suggest.c',
+  'sweep_resolve.c',
+  'sweep_section.c',
   'text.c',
   'toplevel.c',
   'value.c',

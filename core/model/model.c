@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "evaluator.h"
 #include "loader.h"
 #include "source.h"
 
@@ -13,6 +14,31 @@ int lsa_param_index(const lamsa_component *c, const char *name)
         if (strcmp(lsa_param_at(c, i)->name, name) == 0)
             return (int)i;
     return -1;
+}
+
+static void free_strings(char **strings, size_t n)
+{
+    for (size_t i = 0; strings && i < n; i++)
+        free(strings[i]);
+    free(strings);
+}
+
+static void sweep_free(lsa_sweep *s)
+{
+    for (size_t k = 0; k < s->naxes; k++) {
+        free(s->axes[k].name);
+        free(s->axes[k].values);
+    }
+    free(s->axes);
+    for (size_t i = 0; i < s->nexpressions; i++) {
+        lsa_expression *e = &s->expressions[i];
+        free(e->text);
+        lsa_evaluator_destroy(e->evaluator);
+        free_strings(e->names, e->nnames);
+        free_strings(e->symbols, e->nnames);
+        free(e->inputs);
+    }
+    free(s->expressions);
 }
 
 void lsa_model_free(lsa_model *model)
@@ -26,6 +52,7 @@ void lsa_model_free(lsa_model *model)
     for (size_t i = 0; i < model->set_label_count; i++)
         free(model->set_labels[i]);
     free(model->set_labels);
+    sweep_free(&model->sweep);
     memset(model, 0, sizeof *model);
 }
 
@@ -60,8 +87,20 @@ static void finish(lsa_loader *ld)
             lsa_diag_error(ld->diag, (lsa_pos){m->file, 0, 0},
                            "out of memory");
     }
+    lsa_sweep_resolve(ld);
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         lsa_role_finish(ld, (lsa_role)r);
+    lsa_sweep_values_read(ld);
+    lsa_expressions_prepare(ld);
+    lsa_expressions_order(ld);
+    lsa_expressions_evaluate(ld);
+    if (m->sweep.points == 0)
+        m->sweep.points = 1;
+}
+
+int lsa_loader_clean(const lsa_loader *ld)
+{
+    return ld->diag->errors == ld->errors_before;
 }
 
 static void load_document(lsa_loader *ld, const char *text, size_t len,
@@ -70,12 +109,12 @@ static void load_document(lsa_loader *ld, const char *text, size_t len,
     lsa_ydoc ydoc;
     if (lsa_ydoc_parse(&ydoc, ld->model->file, text, len, ld->diag) != 0)
         return;
-    ld->ydoc = &ydoc;
+    ld->ydoc = &ydoc; /* the sweep's values are read from it in finish */
     lsa_toplevel_read(ld);
-    lsa_ydoc_free(&ydoc);
-    ld->ydoc = NULL;
     lsa_sets_apply(ld, sets, nsets);
     finish(ld);
+    lsa_ydoc_free(&ydoc);
+    ld->ydoc = NULL;
 }
 
 int lsa_model_load_text(const char *file, const char *text, size_t len,
@@ -86,11 +125,13 @@ int lsa_model_load_text(const char *file, const char *text, size_t len,
     memset(model, 0, sizeof *model);
     lsa_solver_settings_default(&model->solver);
     model->file = lsa_copy_string(file);
-    if (!model->file)
+    if (!model->file) {
         lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");
-    else
-        load_document(&(lsa_loader){diag, registry, NULL, model}, text, len,
-                      sets, nsets);
+    } else {
+        lsa_loader ld = {diag, registry, NULL, model, errors, 0, NULL, 0, 0};
+        load_document(&ld, text, len, sets, nsets);
+        free(ld.axis_lists);
+    }
     if (diag->errors == errors)
         return 0;
     lsa_model_free(model);

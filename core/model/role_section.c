@@ -66,13 +66,19 @@ void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index,
                            const lsa_value_src *src)
 {
     lsa_model_component *mc = component(ld, role);
+    mc->value_pos[index] = src->pos;
+    if (lsa_expression_given(src)) {
+        lsa_expression_record(ld, role, index, src);
+        mc->values[index] = NAN; /* until evaluated */
+        return;
+    }
+    lsa_expression_forget(ld, role, index);
     lsa_param_rule rule = {lsa_param_at(mc->desc, (uint32_t)index), 0};
     lsa_text where;
     lsa_text_init(&where);
     lsa_role_where(&where, ld, role);
     lsa_value_read(ld->diag, src, lsa_text_str(&where), rule,
                    &mc->values[index]);
-    mc->value_pos[index] = src->pos;
 }
 
 static void read_param(void *context, const char *name, yaml_node_t *key,

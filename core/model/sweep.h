@@ -17,6 +17,13 @@
 
 #include "diag.h"
 
+/* How an axis's values were given (added by the loader's author). */
+typedef enum lsa_axis_spacing {
+    LSA_AXIS_LIST,     /* an explicit list                  */
+    LSA_AXIS_LINSPACE, /* {linspace: [a, b, n]}             */
+    LSA_AXIS_LOGSPACE  /* {logspace: [a, b, n]}             */
+} lsa_axis_spacing;
+
 typedef struct lsa_sweep_axis {
     char *name;      /* as written: "load.mass" or a free variable "s"       */
     int role;        /* lsa_role of the parameter, or -1 for a free variable */
@@ -24,15 +31,28 @@ typedef struct lsa_sweep_axis {
     double *values;  /* count values, in the order written / generated       */
     size_t count;
     lsa_pos pos;
+    lsa_axis_spacing spacing;
 } lsa_sweep_axis;
+
+/* Where one name of an expression takes its value from (added by the
+ * loader's author): a component parameter, or a free variable's axis. */
+typedef struct lsa_expression_input {
+    int role, param; /* the parameter, or -1, -1 for a free variable         */
+    int axis;        /* the free variable's axis, or -1                      */
+} lsa_expression_input;
 
 typedef struct lsa_expression {
     int role, param; /* the parameter whose value it gives                   */
-    char *text;      /* as written, without the leading "="                   */
+    char *text;      /* as written, without the leading "=" (and without
+                        surrounding white space)                          */
     void *evaluator; /* libmatheval's, over the rewritten names              */
     char **names;    /* the names it uses, as written ("load.mass", "s")     */
     size_t nnames;
     lsa_pos pos;
+    /* Added by the loader's author: */
+    char **symbols;                /* names[] as libmatheval sees them
+                                      ("load__mass", "s")                   */
+    lsa_expression_input *inputs;  /* where each name's value comes from    */
 } lsa_expression;
 
 typedef struct lsa_sweep {

@@ -2,7 +2,7 @@
  *
  * Each top-level key has an entry in `keys` below: its name, whether the
  * file must have it, and the function reading its value.  A new section
- * (e.g. "sweep:") is one more entry. */
+ * is one more entry. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +30,7 @@ static const top_key keys[] = {
     {"latch", 1, lsa_role_section_read, LSA_ROLE_LATCH},
     {"load", 1, lsa_role_section_read, LSA_ROLE_LOAD},
     {"solver", 0, lsa_solver_section_read, 0},
+    {"sweep", 0, lsa_sweep_section_read, 0},
 };
 
 #define KEY_COUNT (sizeof keys / sizeof keys[0])

@@ -2,6 +2,8 @@
 #include "value.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "number.h"
@@ -214,4 +216,54 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
     default:
         return wrong_type(diag, src, where, rule, out);
     }
+}
+
+void lsa_text_number(lsa_text *t, double v)
+{
+    if (isnan(v)) {
+        lsa_text_addf(t, "nan"); /* not "-nan" */
+        return;
+    }
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.15g", v);
+    if (isfinite(v) && strtod(buf, NULL) != v)
+        snprintf(buf, sizeof buf, "%.17g", v);
+    lsa_text_addf(t, "%s", buf);
+}
+
+static int check_failed(lsa_text *why, const char *format, const char *arg)
+{
+    lsa_text_addf(why, format, arg);
+    return -1;
+}
+
+static int check_boolean(double v, lsa_text *why)
+{
+    if (v == 0.0 || v == 1.0)
+        return 0;
+    return check_failed(why, "%s", "is neither 0 nor 1 (this parameter is "
+                                   "false or true)");
+}
+
+int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why)
+{
+    const lamsa_param *p = rule.param;
+    if (isnan(v))
+        return check_failed(why, "%s", "is not a number (NaN)");
+    if (p->flags & LAMSA_PARAM_BOOLEAN)
+        return check_boolean(v, why);
+    if (isinf(v) && (v < 0 || !(p->flags & LAMSA_PARAM_INF_OK)))
+        return check_failed(why, "is not allowed%s",
+                            (p->flags & LAMSA_PARAM_INF_OK) ? " (only +inf is)"
+                                                            : MUST_BE_FINITE);
+    if (isinf(v))
+        return 0;
+    if (below_min(p, v) || above_max(p, v)) {
+        lsa_text_addf(why, "is out of range; expected a value ");
+        lsa_text_range(why, p);
+        return -1;
+    }
+    if (rule.integer && floor(v) != v)
+        return check_failed(why, "%s", "is not an integer");
+    return 0;
 }

@@ -30,6 +30,17 @@ typedef struct lsa_param_rule {
 int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
                    lsa_param_rule rule, double *out);
 
+/* Checks a computed value (a sweep value, an expression's result) against
+ * `rule` like lsa_value_read checks a written one.  Returns 0, or -1 after
+ * appending what is wrong with it, to follow the value in a sentence:
+ * "is out of range; expected a value > 0 m", "is not a number (NaN)",
+ * "is not allowed (this parameter must be finite)", ... */
+int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why);
+
+/* Appends v in the shortest of %.15g / %.17g that reads back as v
+ * ("0.001", "inf", "nan"). */
+void lsa_text_number(lsa_text *t, double v);
+
 /* "a number in SI units (N)", "true or false", "an integer", ... */
 void lsa_text_expected(lsa_text *t, lsa_param_rule rule);
 

@@ -20,13 +20,14 @@ model_tests = {
   'model_good' : 'test_model_good.c',
   'model_bad_corpus' : 'test_model_bad.c',
   'model_robust' : 'test_model_robust.c',
+  'model_sweep' : 'test_model_sweep.c',
 }
 
 foreach name, src : model_tests
   exe = executable('test_' + name, src,
     c_args : model_test_args,
     link_with : model_test_support,
-    dependencies : [liblamsa_dep, cmocka_dep])
+    dependencies : [liblamsa_dep, cmocka_dep, dependency('threads')])
   test(name, exe,
     suite : 'model',
     env : test_env,

@@ -1,7 +1,9 @@
 /* test_model_robust.c — the loader never crashes (and, run under valgrind,
  * never leaks) on damaged input: every prefix of a good model file, and
- * the file with each byte replaced by characters that matter to YAML.
- * Every failure must be reported with a position. */
+ * the file with each byte replaced by characters that matter to YAML (and
+ * to expressions).  Every failure must be reported with a position.  Two
+ * files: table-a1.yaml, and sweep-flow.yaml with a sweep: section and
+ * chained expressions. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -41,15 +43,25 @@ static char *slurp(const char *path, size_t *len)
     return buf;
 }
 
-static int group_setup(void **state)
+static int setup_with(void **state, const char *path)
 {
     fixture *f = calloc(1, sizeof *f);
     if (!f)
         return -1;
     f->registry = test_registry_open();
-    f->text = slurp(GOOD_MODEL_DIR "/table-a1.yaml", &f->len);
+    f->text = slurp(path, &f->len);
     *state = f;
     return f->text ? 0 : -1;
+}
+
+static int group_setup(void **state)
+{
+    return setup_with(state, GOOD_MODEL_DIR "/table-a1.yaml");
+}
+
+static int group_setup_sweep(void **state)
+{
+    return setup_with(state, GOOD_MODEL_DIR "/sweep-flow.yaml");
 }
 
 static int group_teardown(void **state)
@@ -97,7 +109,7 @@ static void test_prefixes(void **state)
 static void test_byte_replacements(void **state)
 {
     const fixture *f = *state;
-    static const char bytes[] = "{}[]:,-?&*!|>'\"#%@`\t\n \x01\xff";
+    static const char bytes[] = "{}[]:,-?&*!|>'\"#%@`\t\n \x01\xff=(.0";
     char *copy = malloc(f->len + 1);
     assert_non_null(copy);
     for (size_t i = 0; i < f->len; i++) {
@@ -120,7 +132,13 @@ static void test_damaged_sets(void **state)
         "", "=", ".", ".=", "=.", "a.b.c=1", "latch..mu=1", "latch.mu==1",
         "latch.mu=1=2", "solver.=1", "solver.samples=1e300",
         "solver.max_steps=-1", "latch.mu=\"0.1\"", "latch.mu=[0.1]",
-        "spring.F_max=+.inf", "\xff.\xff=\xff",
+        "spring.F_max=+.inf", "\xff.\xff=\xff", "latch.radius==",
+        "latch.radius== (", "latch.radius==)", "latch.radius== load.mass",
+        "load.mass== latch.radius", "latch.radius== latch.radius",
+        "latch.radius== 1e400", "latch.radius== sqrt(-1)",
+        "latch.radius== \xff", "latch.radius== s", "latch.radius== a.b.c",
+        "latch.radius== loading_motor.plugin", "latch.radius== solver.rtol",
+        "latch.radius===", "latch.radius== 2 $ 3",
     };
     for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++)
         load_damaged(f, f->text, f->len, &sets[i], 1);
@@ -134,5 +152,9 @@ int main(void)
         cmocka_unit_test(test_byte_replacements),
         cmocka_unit_test(test_damaged_sets),
     };
-    return cmocka_run_group_tests(tests, group_setup, group_teardown);
+    int failed = cmocka_run_group_tests_name("table-a1.yaml", tests,
+                                             group_setup, group_teardown);
+    return failed + cmocka_run_group_tests_name("sweep-flow.yaml", tests,
+                                                group_setup_sweep,
+                                                group_teardown);
 }

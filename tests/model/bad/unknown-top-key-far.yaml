@@ -1,4 +1,4 @@
-# expect: :27:1: error: unknown top-level key 'output'; valid top-level keys: name, loading_motor, unlatching_motor, spring, latch, load, solver
+# expect: :27:1: error: unknown top-level key 'output'; valid top-level keys: name, loading_motor, unlatching_motor, spring, latch, load, solver, sweep
 name: bad model
 loading_motor:
   plugin: hill_muscle

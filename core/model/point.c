@@ -1,0 +1,178 @@
+/* point.c — the parameter values of one sweep point: the axes' values at
+ * the point, then the expressions evaluated in order (model.h). */
+#include "point.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "evaluator.h"
+#include "loader.h"
+#include "value.h"
+
+/* Index into axis k's values of point `index` (the last axis fastest). */
+static size_t axis_index(const lsa_sweep *s, size_t index, size_t k)
+{
+    for (size_t j = s->naxes; j-- > k + 1;)
+        index /= s->axes[j].count;
+    return index % s->axes[k].count;
+}
+
+void lsa_sweep_coordinates(const lsa_sweep *s, size_t index, double *coord)
+{
+    for (size_t k = s->naxes; k-- > 0;) {
+        const lsa_sweep_axis *a = &s->axes[k];
+        coord[k] = a->values[index % a->count];
+        index /= a->count;
+    }
+}
+
+static lsa_param_rule rule_of(const lsa_model *m, int role, int param)
+{
+    const lamsa_component *c = m->component[role].desc;
+    return (lsa_param_rule){lsa_param_at(c, (uint32_t)param), 0};
+}
+
+static double input_value(const lsa_model *m, const lsa_expression *e,
+                          size_t j, size_t index, const lsa_point_values *v)
+{
+    const lsa_expression_input *in = &e->inputs[j];
+    if (in->axis >= 0) {
+        const lsa_sweep_axis *a = &m->sweep.axes[in->axis];
+        return a->values[axis_index(&m->sweep, index, (size_t)in->axis)];
+    }
+    return v->values[in->role][in->param];
+}
+
+static double evaluate(const lsa_model *m, const lsa_expression *e,
+                       size_t index, const lsa_point_values *v)
+{
+    double inputs[LSA_EXPR_MAX_NAMES];
+    size_t n = e->nnames < LSA_EXPR_MAX_NAMES ? e->nnames : LSA_EXPR_MAX_NAMES;
+    for (size_t j = 0; j < n; j++)
+        inputs[j] = input_value(m, e, j, index, v);
+    return lsa_evaluator_evaluate(e->evaluator, (int)n, e->symbols, inputs);
+}
+
+int lsa_point_expressions(const lsa_model *m, size_t index,
+                          lsa_point_values *v, size_t *failed, lsa_text *why)
+{
+    for (size_t i = 0; i < m->sweep.nexpressions; i++) {
+        const lsa_expression *e = &m->sweep.expressions[i];
+        double *slot = &v->values[e->role][e->param];
+        if (!e->evaluator) {
+            *slot = NAN;
+            *failed = i;
+            lsa_text_addf(why, "has no usable expression");
+            return -1;
+        }
+        *slot = evaluate(m, e, index, v);
+        if (lsa_value_check(*slot, rule_of(m, e->role, e->param), why) != 0) {
+            *failed = i;
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* "latch.radius = -0.001 is out of range; expected a value > 0 m" */
+static int bad_value(const lsa_model *m, int role, int param, double v,
+                     const lsa_text *problem, char *why, size_t why_size)
+{
+    lsa_text t;
+    lsa_text_init(&t);
+    lsa_text_ref(&t, m, role, param);
+    lsa_text_addf(&t, " = ");
+    lsa_text_number(&t, v);
+    lsa_text_addf(&t, " %s", lsa_text_str(problem));
+    if (why && why_size)
+        snprintf(why, why_size, "%s", lsa_text_str(&t));
+    return -1;
+}
+
+static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
+                      char *why, size_t why_size)
+{
+    const lsa_sweep *s = &m->sweep;
+    for (size_t k = 0; k < s->naxes; k++) {
+        const lsa_sweep_axis *a = &s->axes[k];
+        if (a->role < 0)
+            continue;
+        double x = a->values[axis_index(s, index, k)];
+        v->values[a->role][a->param] = x;
+        lsa_text problem;
+        lsa_text_init(&problem);
+        if (lsa_value_check(x, rule_of(m, a->role, a->param), &problem) != 0)
+            return bad_value(m, a->role, a->param, x, &problem, why, why_size);
+    }
+    return 0;
+}
+
+static int expressions_at(const lsa_model *m, size_t index,
+                          lsa_point_values *v, char *why, size_t why_size)
+{
+    size_t failed = 0;
+    lsa_text problem;
+    lsa_text_init(&problem);
+    if (lsa_point_expressions(m, index, v, &failed, &problem) == 0)
+        return 0;
+    const lsa_expression *e = &m->sweep.expressions[failed];
+    return bad_value(m, e->role, e->param, v->values[e->role][e->param],
+                     &problem, why, why_size);
+}
+
+static void copy_values(const lsa_model *m, lsa_point_values *out)
+{
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
+        const lsa_model_component *mc = &m->component[r];
+        if (mc->desc && mc->desc->param_count)
+            memcpy(out->values[r], mc->values,
+                   mc->desc->param_count * sizeof *mc->values);
+    }
+}
+
+int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
+                    char *why, size_t why_size)
+{
+    size_t points = model->sweep.points ? model->sweep.points : 1;
+    if (index >= points) {
+        if (why && why_size)
+            snprintf(why, why_size, "point %zu is beyond the sweep's %zu "
+                                    "points", index, points);
+        return -1;
+    }
+    copy_values(model, out);
+    if (apply_axes(model, index, out, why, why_size) != 0)
+        return -1;
+    return expressions_at(model, index, out, why, why_size);
+}
+
+int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
+                                char *why, size_t why_size)
+{
+    return expressions_at(model, 0, values, why, why_size);
+}
+
+int lsa_point_values_alloc(const lsa_model *model, lsa_point_values *out)
+{
+    memset(out, 0, sizeof *out);
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
+        const lamsa_component *c = model->component[r].desc;
+        size_t n = c && c->param_count ? c->param_count : 1;
+        out->values[r] = calloc(n, sizeof *out->values[r]);
+        if (!c || !out->values[r]) {
+            lsa_point_values_free(out);
+            return -1;
+        }
+    }
+    copy_values(model, out);
+    return 0;
+}
+
+void lsa_point_values_free(lsa_point_values *v)
+{
+    for (int r = 0; r < LSA_ROLE_COUNT; r++)
+        free(v->values[r]);
+    memset(v, 0, sizeof *v);
+}

@@ -1,0 +1,160 @@
+/* ref.c — "role.param": the name of a component parameter in the sweep
+ * section and in expressions, resolved against the model's components,
+ * with a suggestion when it names none. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "loader.h"
+
+#define SECTION_MAX 64
+
+void lsa_text_ref(lsa_text *t, const lsa_model *m, int role, int param)
+{
+    const lamsa_component *c = m->component[role].desc;
+    lsa_text_addf(t, "%s.%s", lsa_role_name((lsa_role)role),
+                  lsa_param_at(c, (uint32_t)param)->name);
+}
+
+/* Every "role.param" of the model's components, in one buffer. */
+typedef struct ref_pool {
+    char *buf;
+    lsa_names names;
+} ref_pool;
+
+static size_t pool_size(const lsa_model *m)
+{
+    size_t n = 0;
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
+        const lamsa_component *c = m->component[r].desc;
+        for (uint32_t i = 0; c && i < c->param_count; i++)
+            n += strlen(lsa_role_name((lsa_role)r)) + 2
+                 + strlen(lsa_param_at(c, i)->name);
+    }
+    return n;
+}
+
+static void pool_fill(ref_pool *p, const lsa_model *m)
+{
+    char *dst = p->buf;
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
+        const lamsa_component *c = m->component[r].desc;
+        for (uint32_t i = 0; c && i < c->param_count; i++) {
+            const char *role = lsa_role_name((lsa_role)r);
+            const char *param = lsa_param_at(c, i)->name;
+            size_t lr = strlen(role), lp = strlen(param);
+            memcpy(dst, role, lr);
+            dst[lr] = '.';
+            memcpy(dst + lr + 1, param, lp + 1);
+            lsa_names_add(&p->names, dst);
+            dst += lr + lp + 2;
+        }
+    }
+}
+
+/* The candidates; without memory, none (no suggestion). */
+static void pool_init(ref_pool *p, const lsa_model *m, const lsa_names *extra)
+{
+    lsa_names_init(&p->names);
+    p->buf = malloc(pool_size(m) + 1);
+    if (p->buf)
+        pool_fill(p, m);
+    for (size_t i = 0; extra && i < extra->count; i++)
+        lsa_names_add(&p->names, extra->items[i]);
+}
+
+static void pool_free(ref_pool *p)
+{
+    lsa_names_free(&p->names);
+    free(p->buf);
+}
+
+/* "; did you mean 'load.mass'?" for a near miss of the whole name. */
+static int suggest_whole(const lsa_loader *ld, const char *name,
+                         const lsa_names *extra, lsa_text *why)
+{
+    ref_pool pool;
+    pool_init(&pool, ld->model, extra);
+    const char *near = lsa_suggest(name, &pool.names);
+    if (near)
+        lsa_text_addf(why, "; did you mean '%s'?", near);
+    pool_free(&pool);
+    return near != NULL;
+}
+
+static void unknown_section(const char *section, lsa_text *why)
+{
+    lsa_names names;
+    lsa_names_init(&names);
+    for (int r = 0; r < LSA_ROLE_COUNT; r++)
+        lsa_names_add(&names, lsa_role_name((lsa_role)r));
+    lsa_text_addf(why, "; there is no section ");
+    lsa_text_quote(why, section, strlen(section));
+    lsa_text_suggestion(why, section, &names, "sections");
+    lsa_names_free(&names);
+}
+
+static void list_params(const lsa_loader *ld, int role, lsa_text *why)
+{
+    const lamsa_component *c = ld->model->component[role].desc;
+    lsa_text_addf(why, "; valid parameters of ");
+    lsa_role_where(why, ld, (lsa_role)role);
+    lsa_text_addf(why, ": ");
+    for (uint32_t i = 0; i < c->param_count; i++)
+        lsa_text_addf(why, "%s%s", i ? ", " : "", lsa_param_at(c, i)->name);
+}
+
+static int find_role(const char *name)
+{
+    for (int r = 0; r < LSA_ROLE_COUNT; r++)
+        if (strcmp(lsa_role_name((lsa_role)r), name) == 0)
+            return r;
+    return -1;
+}
+
+static lsa_ref_status unknown(const lsa_loader *ld, const char *name,
+                              const char *section, int role,
+                              const lsa_names *extra, lsa_text *why)
+{
+    if (strcmp(section, "solver") == 0) {
+        lsa_text_addf(why, "; solver settings cannot be swept or computed, "
+                           "only component parameters");
+        return LSA_REF_UNKNOWN;
+    }
+    if (suggest_whole(ld, name, extra, why))
+        return LSA_REF_UNKNOWN;
+    if (role < 0)
+        unknown_section(section, why);
+    else
+        list_params(ld, role, why);
+    return LSA_REF_UNKNOWN;
+}
+
+lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
+                            const lsa_names *extra, int *role, int *param,
+                            lsa_text *why)
+{
+    const char *dot = strchr(name, '.');
+    size_t n = dot ? (size_t)(dot - name) : strlen(name);
+    char section[SECTION_MAX];
+    if (n >= SECTION_MAX)
+        n = SECTION_MAX - 1; /* too long for any section: unknown anyway */
+    memcpy(section, name, n);
+    section[n] = '\0';
+    int r = find_role(section);
+    if (r < 0 || !dot)
+        return unknown(ld, name, section, r, extra, why);
+    const lsa_model_component *mc = &ld->model->component[r];
+    if (!mc->desc || !mc->values)
+        return LSA_REF_SKIP;
+    if (strcmp(dot + 1, "plugin") == 0) {
+        lsa_text_addf(why, "; a component's plugin cannot be swept or "
+                           "computed");
+        return LSA_REF_UNKNOWN;
+    }
+    int p = lsa_param_index(mc->desc, dot + 1);
+    if (p < 0)
+        return unknown(ld, name, section, r, extra, why);
+    *role = r;
+    *param = p;
+    return LSA_REF_FOUND;
+}

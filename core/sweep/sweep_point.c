@@ -1,0 +1,72 @@
+/* sweep_point.c — one sweep point on one thread: its parameter values,
+ * its plugin instances, both simulations. */
+#include <stdio.h>
+#include <string.h>
+
+#include "sweep/sweep_point.h"
+#include "system/system.h"
+
+int lsa_sweep_worker_init(lsa_sweep_worker *w, const lsa_model *model)
+{
+    memset(w, 0, sizeof *w);
+    w->model = model;
+    lsa_diag_init(&w->diag);
+    w->workspace = lsa_workspace_new();
+    if (!w->workspace || lsa_point_values_alloc(model, &w->values) != 0) {
+        lsa_sweep_worker_free(w);
+        return -1;
+    }
+    return 0;
+}
+
+void lsa_sweep_worker_free(lsa_sweep_worker *w)
+{
+    lsa_workspace_free(w->workspace);
+    lsa_point_values_free(&w->values);
+    lsa_diag_free(&w->diag);
+    memset(w, 0, sizeof *w);
+}
+
+static void reject(lsa_point_result *r, const char *why)
+{
+    r->valid = 0;
+    snprintf(r->why, sizeof r->why, "%s", why);
+}
+
+/* The first message a plugin's create reported, for the point's reason. */
+static void reject_from_diag(lsa_point_result *r, lsa_diag *d)
+{
+    reject(r, d->count ? d->messages[0] : "a component could not be created");
+    lsa_diag_free(d);
+    lsa_diag_init(d);
+}
+
+static void record_coupled(const lsa_sweep_worker *w, lsa_point_result *r)
+{
+    const lsa_sweep *s = &w->model->sweep;
+    for (size_t k = 0; k < s->nexpressions; k++)
+        r->coupled[k] = w->values.values[s->expressions[k].role][s->expressions[k].param];
+}
+
+void lsa_sweep_point(lsa_sweep_worker *w, size_t index, lsa_point_result *r)
+{
+    const lsa_model *m = w->model;
+    r->index = index;
+    r->valid = 1;
+    r->why[0] = '\0';
+    lsa_sweep_coordinates(&m->sweep, index, r->coord);
+    if (lsa_model_point(m, index, &w->values, r->why, sizeof r->why) != 0) {
+        r->valid = 0;
+        return;
+    }
+    record_coupled(w, r);
+    lsa_system sys;
+    if (lsa_system_create_with(&sys, m, &w->values, &w->diag) != 0) {
+        reject_from_diag(r, &w->diag);
+        return;
+    }
+    if (lsa_simulate_lamsa(&sys, &m->solver, w->workspace, &r->lamsa, NULL) != 0 ||
+        lsa_simulate_direct(&sys, &m->solver, w->workspace, &r->direct, NULL) != 0)
+        reject_from_diag(r, &w->diag); /* a component's prepare reported an error */
+    lsa_system_destroy(&sys);
+}

@@ -1,0 +1,52 @@
+/* sweep_run.h — running a model's sweep (issue 4): every grid point's
+ * LaMSA and direct-actuation simulation, in parallel (OpenMP), streamed
+ * to a CSV in grid order whatever the thread count, resumable.
+ * Format of the CSV: docs/sweeps.md. */
+#ifndef LSA_SWEEP_RUN_H
+#define LSA_SWEEP_RUN_H
+
+#include <stdio.h>
+
+#include "diag.h"
+#include "model/model.h"
+#include "solver/simulate.h"
+
+typedef struct lsa_sweep_options {
+    int threads;        /* 0: all cores                                 */
+    size_t block;       /* points simulated between writes; 0: default  */
+    int progress;       /* print a progress line on stderr             */
+} lsa_sweep_options;
+
+/* One point's outcome. */
+typedef struct lsa_point_result {
+    size_t index;
+    double *coord;             /* naxes axis values (owned by the block) */
+    double *coupled;           /* nexpressions coupled values (ditto)    */
+    int valid;                 /* 0: its parameter values were rejected */
+    char why[192];             /* the reason when !valid                */
+    lsa_result lamsa, direct;
+} lsa_point_result;
+
+typedef struct lsa_sweep_totals {
+    size_t done, failures;     /* failures: points not ok in a system   */
+} lsa_sweep_totals;
+
+/* The CSV header line (with '\n') for the model's sweep; malloc'd. */
+char *lsa_sweep_header(const lsa_model *model);
+/* One row (with '\n') into f. */
+int lsa_sweep_write_row(FILE *f, const lsa_model *model, const lsa_point_result *r);
+
+/* Simulates points [first, model->sweep.points) and appends their rows to
+ * `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
+int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out,
+                  const lsa_sweep_options *options, lsa_sweep_totals *totals,
+                  lsa_diag *diag);
+
+/* Resuming: checks that `path` holds this sweep's header and complete
+ * rows 0..n-1 (a partial last line, from a killed run, is cut off) and
+ * sets *n.  Returns 0, or -1 with a message (not this sweep, rows out of
+ * order). */
+int lsa_sweep_resume_point(const char *path, const char *header, size_t *n,
+                           lsa_diag *diag);
+
+#endif

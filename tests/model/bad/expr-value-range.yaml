@@ -1,0 +1,7 @@
+# expect: :6:40: error: radius in latch (rounded_latch): the expression '2e-4 - loading_motor.L_opt' gives -0.0098, which is out of range; expected a value > 0 m
+name: an expression whose value is out of range
+loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010, r_act: 200}
+unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}
+spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20, mass: 2.0e-5}
+latch: {plugin: rounded_latch, radius: "= 2e-4 - loading_motor.L_opt", mass: 0.003}
+load: {plugin: point_mass, mass: 0.01}

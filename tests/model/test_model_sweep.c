@@ -1,0 +1,752 @@
+/* test_model_sweep.c — the sweep: section and expression parameters
+ * (docs/model-format.md, section 9): axes and their values against the
+ * closed forms, point coordinates, expressions at points against values
+ * worked out by hand, lsa_model_point / lsa_model_apply_expressions,
+ * --set expressions, and lsa_model_point from several threads at once. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/expr_syntax.h"
+#include "support.h"
+
+#ifndef GOOD_MODEL_DIR
+#error "GOOD_MODEL_DIR must name the directory of good model files"
+#endif
+
+#define SWEEP GOOD_MODEL_DIR "/sweep.yaml"
+#define COUPLED GOOD_MODEL_DIR "/coupled.yaml"
+#define TABLE_A1 GOOD_MODEL_DIR "/table-a1.yaml"
+
+/* sweep.yaml: load.mass {logspace: [1e-5, 1, 25]}, spring.k0 {linspace:
+ * [1000, 4000, 7]}, loading_motor.r_act [200, .inf], s {linspace: [0.5, 2,
+ * 4]}; latch.radius = 2e-4 * (load.mass / 0.01)^(1/3), latch.mass = 0.003
+ * * s. */
+enum { N_MASS = 25, N_K0 = 7, N_RACT = 2, N_S = 4 };
+#define POINTS (N_MASS * N_K0 * N_RACT * N_S)
+
+typedef struct fixture {
+    lsa_registry *registry;
+    lsa_diag diag;
+    lsa_model model;
+} fixture;
+
+static int group_setup(void **state)
+{
+    fixture *f = calloc(1, sizeof *f);
+    if (!f)
+        return -1;
+    f->registry = test_registry_open();
+    *state = f;
+    return 0;
+}
+
+static int group_teardown(void **state)
+{
+    fixture *f = *state;
+    lsa_registry_close(f->registry);
+    free(f);
+    return 0;
+}
+
+static int setup(void **state)
+{
+    fixture *f = *state;
+    lsa_diag_init(&f->diag);
+    memset(&f->model, 0, sizeof f->model);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+    lsa_model_free(&f->model);
+    lsa_diag_free(&f->diag);
+    return 0;
+}
+
+static void assert_loads(fixture *f, const char *path, const char *const *sets,
+                         size_t nsets)
+{
+    int status = lsa_model_load(path, f->registry, sets, nsets, &f->model,
+                                &f->diag);
+    if (status != 0 || f->diag.errors != 0)
+        test_diag_print(&f->diag);
+    assert_int_equal(status, 0);
+    assert_int_equal(f->diag.errors, 0);
+}
+
+static void assert_loads_text(fixture *f, const char *text,
+                              const char *const *sets, size_t nsets)
+{
+    int status = test_load_text(f->registry, "text.yaml", text, sets, nsets,
+                                &f->model, &f->diag);
+    if (status != 0 || f->diag.errors != 0)
+        test_diag_print(&f->diag);
+    assert_int_equal(status, 0);
+}
+
+static int index_of(const fixture *f, lsa_role role, const char *name)
+{
+    const lamsa_component *c = f->model.component[role].desc;
+    int i = lsa_param_index(c, name);
+    if (i < 0)
+        fail_msg("%s has no parameter '%s'", c->name, name);
+    return i;
+}
+
+static double model_value(const fixture *f, lsa_role role, const char *name)
+{
+    return f->model.component[role].values[index_of(f, role, name)];
+}
+
+static double point_value(const fixture *f, const lsa_point_values *v,
+                          lsa_role role, const char *name)
+{
+    return v->values[role][index_of(f, role, name)];
+}
+
+/* |a - b| within a few ulps of b. */
+static void assert_close(double a, double b)
+{
+    if (!(fabs(a - b) <= 1e-15 * fabs(b)))
+        fail_msg("%.17g is not %.17g", a, b);
+}
+
+/* ---- the closed forms ---- */
+
+static double logspace_value(size_t k)
+{
+    return 1.0e-5 * pow(1.0 / 1.0e-5, (double)k / (N_MASS - 1));
+}
+
+static double linspace_value(double a, double b, size_t n, size_t k)
+{
+    return a + (double)k * (b - a) / (double)(n - 1);
+}
+
+/* Point p's index on each axis: row-major, the last axis fastest. */
+static void indices(size_t p, size_t i[4])
+{
+    i[3] = p % N_S;
+    i[2] = (p / N_S) % N_RACT;
+    i[1] = (p / (N_S * N_RACT)) % N_K0;
+    i[0] = p / (N_S * N_RACT * N_K0);
+}
+
+static double radius_of(double mass) { return 2e-4 * cbrt(mass / 0.01); }
+
+/* ---- the section ---- */
+
+static void test_axes(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, SWEEP, NULL, 0);
+    const lsa_sweep *s = &f->model.sweep;
+    assert_int_equal(s->naxes, 4);
+    assert_int_equal(s->points, POINTS);
+    static const char *const names[] = {"load.mass", "spring.k0",
+                                        "loading_motor.r_act", "s"};
+    static const int roles[] = {LSA_ROLE_LOAD, LSA_ROLE_SPRING,
+                                LSA_ROLE_LOADING_MOTOR, -1};
+    static const size_t counts[] = {N_MASS, N_K0, N_RACT, N_S};
+    static const lsa_axis_spacing spacing[] = {
+        LSA_AXIS_LOGSPACE, LSA_AXIS_LINSPACE, LSA_AXIS_LIST, LSA_AXIS_LINSPACE};
+    for (size_t k = 0; k < 4; k++) {
+        assert_string_equal(s->axes[k].name, names[k]);
+        assert_int_equal(s->axes[k].role, roles[k]);
+        assert_int_equal(s->axes[k].count, counts[k]);
+        assert_int_equal(s->axes[k].spacing, spacing[k]);
+        assert_string_equal(s->axes[k].pos.file, SWEEP);
+        assert_int_equal(s->axes[k].pos.line, 5 + (int)k);
+        assert_int_equal(s->axes[k].pos.column, 3);
+    }
+    assert_int_equal(s->axes[0].param, index_of(f, LSA_ROLE_LOAD, "mass"));
+    assert_int_equal(s->axes[3].param, -1);
+    for (size_t k = 0; k < N_MASS; k++)
+        assert_close(s->axes[0].values[k], logspace_value(k));
+    assert_true(s->axes[0].values[0] == 1.0e-5); /* the ends exactly */
+    assert_true(s->axes[0].values[N_MASS - 1] == 1.0);
+    for (size_t k = 0; k < N_K0; k++)
+        assert_close(s->axes[1].values[k], linspace_value(1000, 4000, N_K0, k));
+    assert_true(s->axes[2].values[0] == 200);
+    assert_true(isinf(s->axes[2].values[1]));
+    for (size_t k = 0; k < N_S; k++)
+        assert_close(s->axes[3].values[k], linspace_value(0.5, 2, N_S, k));
+}
+
+static void test_coordinates(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, SWEEP, NULL, 0);
+    static const size_t points[] = {0, 1, 3, 4, 7, 8, 55, 56, 57, 700,
+                                    1001, POINTS - 1};
+    for (size_t n = 0; n < sizeof points / sizeof points[0]; n++) {
+        double coord[4];
+        size_t i[4];
+        lsa_sweep_coordinates(&f->model.sweep, points[n], coord);
+        indices(points[n], i);
+        assert_close(coord[0], logspace_value(i[0]));
+        assert_close(coord[1], linspace_value(1000, 4000, N_K0, i[1]));
+        assert_true(coord[2] == (i[2] ? INFINITY : 200));
+        assert_close(coord[3], linspace_value(0.5, 2, N_S, i[3]));
+    }
+}
+
+/* The model's values are point 0's, expressions evaluated. */
+static void test_model_values_are_point_0(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, SWEEP, NULL, 0);
+    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
+    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 1000);
+    assert_true(model_value(f, LSA_ROLE_LOADING_MOTOR, "r_act") == 200);
+    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), radius_of(1.0e-5));
+    assert_close(model_value(f, LSA_ROLE_LATCH, "mass"), 0.003 * 0.5);
+    assert_true(model_value(f, LSA_ROLE_LOADING_MOTOR, "F_max") == 20);
+    /* A swept value's position is its axis's; a computed one's, its
+     * expression's. */
+    const lsa_model_component *load = &f->model.component[LSA_ROLE_LOAD];
+    assert_int_equal(load->value_pos[index_of(f, LSA_ROLE_LOAD, "mass")].line,
+                     5);
+    assert_int_equal(f->model.sweep.nexpressions, 2);
+    const lsa_expression *e = &f->model.sweep.expressions[0];
+    assert_int_equal(e->role, LSA_ROLE_LATCH);
+    assert_string_equal(e->text, "2e-4 * (load.mass / 0.01)^(1/3)");
+    assert_int_equal(e->nnames, 1);
+    assert_string_equal(e->names[0], "load.mass");
+    assert_string_equal(e->symbols[0], "load__mass");
+    assert_int_equal(e->pos.line, 12);
+    assert_int_equal(e->pos.column, 40);
+    assert_string_equal(f->model.sweep.expressions[1].names[0], "s");
+}
+
+static void test_points(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, SWEEP, NULL, 0);
+    lsa_point_values v;
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    static const size_t points[] = {0, 5, 57, 333, 1000, POINTS - 1};
+    for (size_t n = 0; n < sizeof points / sizeof points[0]; n++) {
+        char why[256] = "";
+        size_t i[4];
+        indices(points[n], i);
+        assert_int_equal(lsa_model_point(&f->model, points[n], &v, why,
+                                         sizeof why),
+                         0);
+        double mass = point_value(f, &v, LSA_ROLE_LOAD, "mass");
+        assert_close(mass, logspace_value(i[0]));
+        assert_close(point_value(f, &v, LSA_ROLE_SPRING, "k0"),
+                     linspace_value(1000, 4000, N_K0, i[1]));
+        assert_true(point_value(f, &v, LSA_ROLE_LOADING_MOTOR, "r_act")
+                    == (i[2] ? INFINITY : 200));
+        /* isometric scaling: R = 2e-4 m (m / 10 g)^(1/3) */
+        assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
+                     radius_of(mass));
+        assert_close(point_value(f, &v, LSA_ROLE_LATCH, "mass"),
+                     0.003 * linspace_value(0.5, 2, N_S, i[3]));
+        assert_true(point_value(f, &v, LSA_ROLE_SPRING, "l_c") == 0.010);
+    }
+    char why[128];
+    assert_int_equal(lsa_model_point(&f->model, POINTS, &v, why, sizeof why),
+                     -1);
+    assert_string_equal(why, "point 1400 is beyond the sweep's 1400 points");
+    lsa_point_values_free(&v);
+    lsa_point_values_free(&v); /* freeing twice is safe */
+}
+
+/* Chained expressions, written in the reverse of their order. */
+static void test_chain(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, COUPLED, NULL, 0);
+    const lsa_sweep *s = &f->model.sweep;
+    assert_int_equal(s->naxes, 0);
+    assert_int_equal(s->points, 1);
+    assert_int_equal(s->nexpressions, 3);
+    assert_int_equal(s->expressions[0].role, LSA_ROLE_SPRING);
+    assert_int_equal(s->expressions[1].role, LSA_ROLE_LOAD);
+    assert_int_equal(s->expressions[2].role, LSA_ROLE_LATCH);
+    /* k0 = 100 F_max = 2000; m = k0 / 2e5 = 0.01; R = 2e-4 (m/0.01)^(1/3) */
+    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2000);
+    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 0.01);
+    assert_true(model_value(f, LSA_ROLE_LATCH, "radius") == 2e-4);
+    lsa_point_values v;
+    char why[256];
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
+    assert_true(point_value(f, &v, LSA_ROLE_LATCH, "radius") == 2e-4);
+    lsa_point_values_free(&v);
+}
+
+/* After a caller changes an input, the chain follows it. */
+static void test_apply_expressions(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, COUPLED, NULL, 0);
+    lsa_point_values v;
+    char why[256] = "";
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
+                                              "F_max")] = 40;
+    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, why,
+                                                 sizeof why),
+                     0);
+    assert_true(point_value(f, &v, LSA_ROLE_SPRING, "k0") == 4000);
+    assert_true(point_value(f, &v, LSA_ROLE_LOAD, "mass") == 0.02);
+    assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
+                 2e-4 * cbrt(2.0));
+    /* the model itself is unchanged */
+    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2000);
+    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
+                                              "F_max")] = -1;
+    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, why,
+                                                 sizeof why),
+                     -1);
+    assert_non_null(strstr(why, "spring.k0 = -100 is out of range; expected "
+                                "a value > 0"));
+    lsa_point_values_free(&v);
+}
+
+static const char s_model[] =
+    "sweep: {s: [1, -1, 2]}\n"
+    "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.01, "
+    "r_act: 200}\n"
+    "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+    "range: 0.005}\n"
+    "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+    "latch: {plugin: rounded_latch, radius: \"= 2e-4 * s\", mass: 0.003}\n"
+    "load: {plugin: point_mass, mass: 0.01}\n";
+
+/* A point whose expression's value is out of range is refused. */
+static void test_point_out_of_range(void **state)
+{
+    fixture *f = *state;
+    assert_loads_text(f, s_model, NULL, 0);
+    assert_int_equal(f->diag.count, 0); /* point 0 is fine: no warning */
+    lsa_point_values v;
+    char why[256] = "";
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, why, sizeof why), -1);
+    assert_string_equal(why, "latch.radius = -0.0002 is out of range; "
+                             "expected a value > 0 m");
+    assert_int_equal(lsa_model_point(&f->model, 2, &v, why, sizeof why), 0);
+    assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"), 4e-4);
+    char tiny[8];
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, tiny, sizeof tiny),
+                     -1);
+    assert_string_equal(tiny, "latch.r"); /* truncated, terminated */
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, NULL, 0), -1);
+    lsa_point_values_free(&v);
+}
+
+/* With a sweep, a bad point 0 is a warning: the sweep records the point. */
+static void test_bad_point_0_warns(void **state)
+{
+    fixture *f = *state;
+    const char *sets[] = {"latch.radius== -2e-4 * s"};
+    assert_loads_text(f, s_model, sets, 1);
+    assert_int_equal(f->diag.errors, 0);
+    assert_int_equal(f->diag.count, 1);
+    assert_true(lsa_diag_contains(&f->diag, "warning: radius in latch "
+                                            "(rounded_latch): the expression "
+                                            "'-2e-4 * s' gives -0.0002 at the "
+                                            "sweep's first point"));
+    lsa_point_values v;
+    char why[256];
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), -1);
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, why, sizeof why), 0);
+    lsa_point_values_free(&v);
+}
+
+/* --set may give an expression, replace one, or replace one by a value. */
+static void test_set_expressions(void **state)
+{
+    fixture *f = *state;
+    const char *sets[] = {"latch.radius== 2e-4 * (load.mass / 0.01)^(1/3)",
+                          "load.mass=0.02"};
+    assert_loads(f, TABLE_A1, sets, 2);
+    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
+    const lsa_expression *e = &f->model.sweep.expressions[0];
+    assert_string_equal(e->pos.file, "--set 'latch.radius== 2e-4 * (load.mass "
+                                     "/ 0.01)^(1/3)'");
+    assert_int_equal(e->pos.line, 0);
+    teardown(state);
+    setup(state);
+
+    const char *replace[] = {"load.mass=0.02", "spring.k0== 2e5 * 0.03"};
+    assert_loads(f, COUPLED, replace, 2);
+    assert_int_equal(f->model.sweep.nexpressions, 2);
+    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 0.02);
+    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2e5 * 0.03);
+    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
+}
+
+typedef struct set_error {
+    const char *set;
+    const char *expect;
+} set_error;
+
+static const set_error set_errors[] = {
+    {"latch.radius== 2e-4 * s",
+     "--set 'latch.radius== 2e-4 * s': error: radius in latch "
+     "(rounded_latch): unknown name 's' in the expression"},
+    {"latch.radius== latch.radius * 2",
+     "--set 'latch.radius== latch.radius * 2': error: radius in latch "
+     "(rounded_latch): the expression uses latch.radius itself"},
+    {"latch.radius== 2e-4 *", "error: radius in latch (rounded_latch): "
+                              "invalid expression '2e-4 *': expected a "
+                              "number, a name or '(' at the end"},
+    {"latch.radius==", "error: radius in latch (rounded_latch): invalid "
+                       "expression '': the expression is empty"},
+    {"latch.radius== loading_motor.F_max - 30",
+     "error: radius in latch (rounded_latch): the expression "
+     "'loading_motor.F_max - 30' gives -10, which is out of range"},
+    {"latch.radius== sqrt(-1)", "gives nan, which is not a number (NaN)"},
+    {"load.mass== 1e400", "gives inf, which is not allowed (this parameter "
+                          "must be finite)"},
+    {"unlatching_motor.braking== 0.5", "gives 0.5, which is neither 0 nor 1"},
+};
+
+static void test_set_expression_errors(void **state)
+{
+    fixture *f = *state;
+    for (size_t i = 0; i < sizeof set_errors / sizeof set_errors[0]; i++) {
+        const char *sets[] = {set_errors[i].set};
+        int status = lsa_model_load(TABLE_A1, f->registry, sets, 1, &f->model,
+                                    &f->diag);
+        if (status != -1 || f->diag.errors != 1
+            || !lsa_diag_contains(&f->diag, set_errors[i].expect)) {
+            fprintf(stderr, "--set %s: expected \"%s\", got:\n",
+                    set_errors[i].set, set_errors[i].expect);
+            test_diag_print(&f->diag);
+        }
+        assert_int_equal(status, -1);
+        assert_int_equal(f->diag.errors, 1);
+        assert_true(lsa_diag_contains(&f->diag, set_errors[i].expect));
+        assert_true(test_model_is_empty(&f->model));
+        teardown(state);
+        setup(state);
+    }
+}
+
+/* Problems of several axes and expressions are all reported at once. */
+static void test_all_problems_reported(void **state)
+{
+    fixture *f = *state;
+    static const char text[] =
+        "sweep:\n"
+        "  load.mas: [1, 2]\n"
+        "  spring.k0: {linspace: [1, 2, 0]}\n"
+        "  s: [1, 2]\n"
+        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+        "0.01, r_act: \"= 2 *\"}\n"
+        "unlatching_motor: {plugin: linear_motor, F_max: \"= t\", v_max: 1, "
+        "range: 0.005}\n"
+        "spring: {plugin: exponential_spring, k0: 2000, l_c: \"= load.mass\"}\n"
+        "latch: {plugin: rounded_latch, radius: \"= spring.l_c\", mass: "
+        "0.003}\n"
+        "load: {plugin: point_mass, mass: \"= latch.radius * s\"}\n";
+    int status = test_load_text(f->registry, "many.yaml", text, NULL, 0,
+                                &f->model, &f->diag);
+    static const char *const expect[] = {
+        "many.yaml:2:3: error: unknown parameter 'load.mas' in sweep; did "
+        "you mean 'load.mass'?",
+        "many.yaml:3:32: error: sweep axis 'spring.k0': linspace",
+        "many.yaml:5:79: error: r_act in loading_motor (hill_muscle): invalid "
+        "expression",
+        "many.yaml:6:49: error: F_max in unlatching_motor (linear_motor): "
+        "unknown name 't' in the expression",
+        "many.yaml:7:53: error: l_c in spring (exponential_spring): the "
+        "expressions depend on each other in a cycle: spring.l_c -> "
+        "load.mass -> latch.radius -> spring.l_c",
+    };
+    size_t n = sizeof expect / sizeof expect[0];
+    if (f->diag.errors != n)
+        test_diag_print(&f->diag);
+    assert_int_equal(status, -1);
+    assert_int_equal(f->diag.errors, n);
+    for (size_t i = 0; i < n; i++)
+        if (!lsa_diag_contains(&f->diag, expect[i]))
+            fail_msg("no message containing \"%s\"", expect[i]);
+    assert_true(test_model_is_empty(&f->model));
+}
+
+/* A required parameter may be given by an axis or an expression alone. */
+static void test_required_from_sweep(void **state)
+{
+    fixture *f = *state;
+    static const char text[] =
+        "sweep: {latch.radius: [1e-4, 2e-4]}\n"
+        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+        "0.01, r_act: 200}\n"
+        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+        "range: 0.005}\n"
+        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+        "latch: {plugin: rounded_latch, mass: 0.003}\n"
+        "load: {plugin: point_mass, mass: \"= latch.radius * 50\"}\n";
+    assert_loads_text(f, text, NULL, 0);
+    assert_true(model_value(f, LSA_ROLE_LATCH, "radius") == 1e-4);
+    assert_close(model_value(f, LSA_ROLE_LOAD, "mass"), 5e-3);
+}
+
+static void test_empty_sweep(void **state)
+{
+    fixture *f = *state;
+    static const char text[] =
+        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+        "0.01, r_act: 200}\n"
+        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+        "range: 0.005}\n"
+        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+        "latch: {plugin: rounded_latch, radius: 2e-4, mass: 0.003}\n"
+        "load: {plugin: point_mass, mass: 0.01}\n"
+        "sweep:\n";
+    assert_loads_text(f, text, NULL, 0);
+    assert_int_equal(f->model.sweep.naxes, 0);
+    assert_int_equal(f->model.sweep.nexpressions, 0);
+    assert_int_equal(f->model.sweep.points, 1);
+    lsa_point_values v;
+    char why[64];
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
+    assert_true(point_value(f, &v, LSA_ROLE_LOAD, "mass") == 0.01);
+    lsa_point_values_free(&v);
+}
+
+/* An unused free variable only repeats points: a warning. */
+static void test_unused_free_variable(void **state)
+{
+    fixture *f = *state;
+    const char *sets[] = {"latch.radius=2e-4"};
+    assert_loads_text(f, s_model, sets, 1);
+    assert_int_equal(f->diag.count, 1);
+    assert_true(lsa_diag_contains(&f->diag, "text.yaml:1:9: warning: sweep: "
+                                            "the free variable 's' is used by "
+                                            "no expression"));
+}
+
+/* The axis gives a swept parameter's values: a --set of it is not used. */
+static void test_set_of_swept_parameter(void **state)
+{
+    fixture *f = *state;
+    const char *sets[] = {"load.mass=0.5"};
+    assert_loads(f, SWEEP, sets, 1);
+    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
+    assert_int_equal(f->diag.count, 1);
+    assert_true(lsa_diag_contains(&f->diag, "--set 'load.mass=0.5': warning: "
+                                            "load.mass is swept (the sweep "
+                                            "axis at line 5, column 3 gives "
+                                            "its values); this --set is not "
+                                            "used"));
+}
+
+/* ---- the expression syntax ---- */
+
+typedef struct syntax_case {
+    const char *text;
+    const char *result; /* the rewritten text, or the error */
+    size_t nnames;
+} syntax_case;
+
+static const syntax_case syntax_cases[] = {
+    {"2e-4 * (load.mass / 0.01)^(1/3)",
+     "2e-4 * ( load__mass / 0.01 ) ^ ( 1 / 3 ) ", 1},
+    {"-x^-2 + --y", "- x ^ - 2 + - - y ", 2},
+    {"sqrt2 * 1_pi + 2_sqrtpi - pi_2 + e + sinx", "sqrt2 * 1_pi + 2_sqrtpi - "
+                                                  "pi_2 + e + sinx ", 1},
+    {"sin(x) + exp(log(x))\n\t* abs(x.y)", "sin ( x ) + exp ( log ( x ) ) * "
+                                           "abs ( x__y ) ", 2},
+    {".5 + 5. + 1E+3 + 2.e-1", ".5 + 5. + 1E+3 + 2.e-1 ", 0},
+    {"", "the expression is empty", 0},
+    {"   ", "the expression is empty", 0},
+    {"x +", "expected a number, a name or '(' at the end", 0},
+    {"x * * y", "expected a number, a name or '(' at '* y'", 0},
+    {"+x", "expected a number, a name or '(' at '+x'", 0},
+    {"(x", "expected ')' at the end", 0},
+    {"x)", "unmatched ')' at ')'", 0},
+    {"()", "expected a number, a name or '(' at ')'", 0},
+    {"2 x", "expected an operator (+ - * / ^) at 'x'", 0},
+    {"1_pix", "expected an operator (+ - * / ^) at 'x'", 0},
+    {"sin x", "expected '(' after the function 'sin' (write sin(x))", 0},
+    {"sqr(x)", "unknown function 'sqr'; did you mean 'sqrt'?", 0},
+    {"x $ y", "unexpected character '$'", 0},
+    {"x.y.z", "unexpected character '.'", 0},
+    {"x == y", "unexpected character '='", 0},
+    {"x, y", "unexpected character ','", 0},
+    {"\xc3\xa9", "unexpected character '\xc3\xa9'", 0},
+};
+
+static void test_syntax(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof syntax_cases / sizeof syntax_cases[0]; i++) {
+        const syntax_case *c = &syntax_cases[i];
+        lsa_text why;
+        lsa_text_init(&why);
+        lsa_expr_parse p;
+        int status = lsa_expr_parse_text(c->text, &p, &why);
+        const char *got = status == 0 ? p.rewritten : lsa_text_str(&why);
+        if (strcmp(got, c->result) != 0)
+            fail_msg("'%s': got \"%s\", expected \"%s\"", c->text, got,
+                     c->result);
+        assert_int_equal(p.nnames, c->nnames);
+        lsa_expr_parse_free(&p);
+    }
+}
+
+/* "((...(x)...))" with `depth` "(" and `closing` ")". */
+static char *nested(size_t depth, size_t closing)
+{
+    char *text = malloc(depth + closing + 2);
+    if (!text)
+        return NULL;
+    memset(text, '(', depth);
+    text[depth] = 'x';
+    memset(text + depth + 1, ')', closing);
+    text[depth + 1 + closing] = '\0';
+    return text;
+}
+
+static void test_syntax_limits(void **state)
+{
+    (void)state;
+    size_t depth = (LSA_EXPR_MAX_LEN - 1) / 2;
+    lsa_text why;
+    lsa_text_init(&why);
+    lsa_expr_parse p;
+    char *text = nested(depth, depth); /* as deep as the length allows */
+    assert_non_null(text);
+    assert_int_equal(lsa_expr_parse_text(text, &p, &why), 0);
+    lsa_expr_parse_free(&p);
+    free(text);
+    text = nested(depth, depth - 1);
+    assert_non_null(text);
+    assert_int_equal(lsa_expr_parse_text(text, &p, &why), -1);
+    assert_string_equal(lsa_text_str(&why), "expected ')' at the end");
+    free(text);
+    text = nested(depth + 1, depth + 1);
+    assert_non_null(text);
+    lsa_text_init(&why);
+    assert_int_equal(lsa_expr_parse_text(text, &p, &why), -1);
+    assert_string_equal(lsa_text_str(&why),
+                        "the expression is longer than 2000 characters");
+    free(text);
+    assert_true(lsa_expr_is_keyword("pi"));
+    assert_true(lsa_expr_is_keyword("nandelta"));
+    assert_false(lsa_expr_is_keyword("pix"));
+    assert_true(lsa_expr_is_identifier("_a1"));
+    assert_false(lsa_expr_is_identifier("1a"));
+    assert_false(lsa_expr_is_identifier("a.b"));
+}
+
+/* ---- threads ---- */
+
+#define THREADS 8
+#define ROUNDS 25
+
+typedef struct worker {
+    const fixture *f;
+    const double *reference; /* radius and latch mass of every point */
+    int mismatches;
+} worker;
+
+static void *work(void *arg)
+{
+    worker *w = arg;
+    lsa_point_values v;
+    if (lsa_point_values_alloc(&w->f->model, &v) != 0) {
+        w->mismatches = -1;
+        return NULL;
+    }
+    int radius = index_of(w->f, LSA_ROLE_LATCH, "radius");
+    int mass = index_of(w->f, LSA_ROLE_LATCH, "mass");
+    for (int round = 0; round < ROUNDS; round++) {
+        for (size_t p = 0; p < POINTS; p++) {
+            char why[128];
+            if (lsa_model_point(&w->f->model, p, &v, why, sizeof why) != 0
+                || v.values[LSA_ROLE_LATCH][radius] != w->reference[2 * p]
+                || v.values[LSA_ROLE_LATCH][mass] != w->reference[2 * p + 1])
+                w->mismatches++;
+        }
+    }
+    lsa_point_values_free(&v);
+    return NULL;
+}
+
+/* Threads sharing one model get exactly the values one thread gets. */
+static void test_threads(void **state)
+{
+    fixture *f = *state;
+    assert_loads(f, SWEEP, NULL, 0);
+    double *reference = malloc(2 * POINTS * sizeof *reference);
+    assert_non_null(reference);
+    lsa_point_values v;
+    assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
+    for (size_t p = 0; p < POINTS; p++) {
+        assert_int_equal(lsa_model_point(&f->model, p, &v, NULL, 0), 0);
+        reference[2 * p] = point_value(f, &v, LSA_ROLE_LATCH, "radius");
+        reference[2 * p + 1] = point_value(f, &v, LSA_ROLE_LATCH, "mass");
+    }
+    lsa_point_values_free(&v);
+    pthread_t threads[THREADS];
+    worker workers[THREADS];
+    for (int i = 0; i < THREADS; i++) {
+        workers[i] = (worker){f, reference, 0};
+        assert_int_equal(pthread_create(&threads[i], NULL, work, &workers[i]),
+                         0);
+    }
+    int mismatches = 0;
+    for (int i = 0; i < THREADS; i++) {
+        pthread_join(threads[i], NULL);
+        mismatches += workers[i].mismatches;
+    }
+    free(reference);
+    assert_int_equal(mismatches, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_axes, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_coordinates, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_model_values_are_point_0, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_points, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_chain, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_apply_expressions, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_point_out_of_range, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_bad_point_0_warns, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_set_expressions, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_set_expression_errors, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_all_problems_reported, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_required_from_sweep, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_empty_sweep, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_unused_free_variable, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_set_of_swept_parameter, setup,
+                                        teardown),
+        cmocka_unit_test(test_syntax),
+        cmocka_unit_test(test_syntax_limits),
+        cmocka_unit_test_setup_teardown(test_threads, setup, teardown),
+    };
+    return cmocka_run_group_tests(tests, group_setup, group_teardown);
+}

@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""Tests of `lamsa sweep` (issue 4): the grid in order, numbers against
+../shared/reference (fig3.csv, fig3-crossovers.csv), thread-count
+independence, resuming after a kill, failures as rows.
+
+Usage: test_sweep.py LAMSA_EXE SOURCE_ROOT
+"""
+import csv
+import io
+import math
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+LAMSA, ROOT = sys.argv[1:3]
+SHARED = os.environ.get("LAMSA_SHARED", os.path.join(ROOT, "..", "shared"))
+FIG3 = os.path.join(ROOT, "models", "cook2022-fig3.yaml")
+
+
+def run(*args, **kw):
+    return subprocess.run([LAMSA, *args], capture_output=True, text=True, timeout=600, **kw)
+
+
+def rows(text):
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def column(row, prefix):
+    for key, value in row.items():
+        if key == prefix or key.startswith(prefix + " "):
+            return value
+    raise KeyError(prefix)
+
+
+def small_model(tmp, extra=""):
+    path = os.path.join(tmp, "small.yaml")
+    with open(os.path.join(ROOT, "models", "cook2022-table-a1.yaml")) as f:
+        base = f.read()
+    with open(path, "w") as f:
+        f.write(base + "sweep:\n  latch.mu: [0, 0.02, 0.2]\n"
+                "  load.mass: {logspace: [1.0e-4, 1.0e-1, 7]}\n" + extra)
+    return path
+
+
+class Fig3(unittest.TestCase):
+    """models/cook2022-fig3.yaml against ../shared/reference/."""
+
+    @classmethod
+    def setUpClass(cls):
+        r = run("sweep", FIG3, "--quiet")
+        assert r.returncode == 0, r.stderr
+        cls.rows = rows(r.stdout)
+
+    def curve(self, vmax, ract):
+        out = []
+        for row in self.rows:
+            if float(column(row, "loading_motor.v_max")) == vmax and \
+                    float(column(row, "loading_motor.r_act")) == ract:
+                out.append((float(column(row, "load.mass")), float(column(row, "lamsa.P_max")),
+                            float(column(row, "direct.P_max"))))
+        return out
+
+    def test_grid_order_and_size(self):
+        self.assertEqual(len(self.rows), 2 * 2 * 41)
+        self.assertEqual([int(r["point"]) for r in self.rows], list(range(164)))
+        masses = [float(column(r, "load.mass")) for r in self.rows[:41]]
+        for k, m in enumerate(masses):  # logspace: 1e-5 * 1e5^(k/40)
+            self.assertAlmostEqual(math.log10(m), -5 + 5 * k / 40, places=12)
+
+    def test_reference_power_curves(self):
+        ref = list(csv.DictReader(open(os.path.join(SHARED, "reference", "fig3.csv"))))
+        conditions = {"fv+act": (5.0, 200.0), "act_only": (math.inf, 200.0),
+                      "fv_only": (5.0, math.inf)}
+        for name, (vmax, ract) in conditions.items():
+            curve = {round(math.log10(m) * 8): (p_l, p_d) for m, p_l, p_d in self.curve(vmax, ract)}
+            for row in ref:
+                k = round(math.log10(float(row["load_mass"])) * 8)
+                self.assertIn(k, curve)  # the reference's quarter decades are on the grid
+                p_l, p_d = curve[k]
+                self.assertLess(abs(p_l / float(row["lamsa_P_max"]) - 1), 1e-6)
+                self.assertLess(abs(p_d / float(row["direct_" + name + "_P_max"]) - 1), 1e-6)
+
+    def test_crossovers_within_one_percent(self):
+        ref = {r["motor"]: float(r["crossover_load_mass"]) for r in
+               csv.DictReader(open(os.path.join(SHARED, "reference", "fig3-crossovers.csv")))}
+        conditions = {"fv+act": (5.0, 200.0), "act_only": (math.inf, 200.0),
+                      "fv_only": (5.0, math.inf)}
+        for name, (vmax, ract) in conditions.items():
+            curve = self.curve(vmax, ract)
+            found = None
+            for (m0, l0, d0), (m1, l1, d1) in zip(curve, curve[1:]):
+                g0, g1 = math.log(l0 / d0), math.log(l1 / d1)
+                if g0 > 0 >= g1 or g0 < 0 <= g1:  # log-log linear interpolation
+                    x = math.log(m0) + (math.log(m1) - math.log(m0)) * g0 / (g0 - g1)
+                    found = math.exp(x)
+                    break
+            self.assertIsNotNone(found, name)
+            self.assertLess(abs(found / ref[name] - 1), 0.01, f"{name}: {found} vs {ref[name]}")
+
+
+class Behaviour(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def test_threads_give_identical_files(self):
+        model = small_model(self.tmp)
+        one, two = os.path.join(self.tmp, "1.csv"), os.path.join(self.tmp, "2.csv")
+        self.assertEqual(run("sweep", model, "-o", one, "--threads", "1").returncode, 0)
+        self.assertEqual(run("sweep", model, "-o", two, "--threads", "2").returncode, 0)
+        self.assertEqual(open(one).read(), open(two).read())
+        data = rows(open(one).read())
+        self.assertEqual(len(data), 21)
+        # friction 0.2 > F_um/F_sp: the latch never starts (spec §3), a row with its status
+        stuck = [r for r in data if float(column(r, "latch.mu")) == 0.2]
+        self.assertTrue(all(r["lamsa.status"] == "latch_stuck" for r in stuck))
+        self.assertTrue(all(column(r, "lamsa.t_to") == "" for r in stuck))
+        self.assertTrue(all(r["direct.status"] == "ok" for r in stuck))
+        ok = [r for r in data if r["lamsa.status"] == "ok"]
+        for r in ok:  # ratio columns: LaMSA/direct, direct/LaMSA for t_to
+            self.assertAlmostEqual(float(r["ratio.P_max"]),
+                                   float(column(r, "lamsa.P_max")) / float(column(r, "direct.P_max")))
+            self.assertAlmostEqual(float(r["ratio.t_to"]),
+                                   float(column(r, "direct.t_to")) / float(column(r, "lamsa.t_to")))
+
+    def test_resume_after_partial_row(self):
+        model = small_model(self.tmp)
+        full, part = os.path.join(self.tmp, "full.csv"), os.path.join(self.tmp, "part.csv")
+        self.assertEqual(run("sweep", model, "-o", full).returncode, 0)
+        text = open(full).read()
+        cut = text.index("\n", len(text) // 2) + 17  # mid-row, as a kill would leave it
+        with open(part, "w") as f:
+            f.write(text[:cut])
+        r = run("sweep", model, "-o", part, "--resume")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(open(part).read(), text)
+
+    def test_resume_after_kill(self):
+        model = os.path.join(self.tmp, "big.yaml")
+        with open(os.path.join(ROOT, "models", "cook2022-table-a1.yaml")) as f:
+            base = f.read()
+        with open(model, "w") as f:
+            f.write(base.replace("rtol: 1.0e-10", "rtol: 1.0e-8").replace("atol: 1.0e-14", "atol: 1.0e-12")
+                    + "sweep:\n  load.mass: {logspace: [1.0e-4, 1.0e-1, 12000]}\n")
+        out = os.path.join(self.tmp, "killed.csv")
+        p = subprocess.Popen([LAMSA, "sweep", model, "-o", out, "--threads", "2"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(0.5)
+        p.send_signal(signal.SIGKILL)
+        p.wait()
+        r = run("sweep", model, "-o", out, "--resume")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        data = rows(open(out).read())
+        self.assertEqual([int(x["point"]) for x in data], list(range(12000)))
+        ref = os.path.join(self.tmp, "ref.csv")
+        self.assertEqual(run("sweep", model, "-o", ref).returncode, 0)
+        self.assertEqual(open(out).read(), open(ref).read())
+
+    def test_refuses_to_overwrite_and_wrong_resume(self):
+        model = small_model(self.tmp)
+        out = os.path.join(self.tmp, "o.csv")
+        self.assertEqual(run("sweep", model, "-o", out).returncode, 0)
+        r = run("sweep", model, "-o", out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--resume", r.stderr)
+        other = small_model(self.tmp, "  spring.k0: [1000, 2000]\n")
+        r = run("sweep", other, "-o", out, "--resume")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("header", r.stderr)
+
+    def test_no_sweep_section_and_bad_threads(self):
+        r = run("sweep", os.path.join(ROOT, "models", "cook2022-table-a1.yaml"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no sweep", r.stderr)
+        self.assertEqual(run("sweep", FIG3, "--threads", "0").returncode, 2)
+
+    def test_no_progress_when_not_a_terminal(self):
+        model = small_model(self.tmp)
+        r = run("sweep", model)
+        self.assertEqual(r.returncode, 0)
+        self.assertEqual(r.stderr, "")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
