@@ -14,3 +14,21 @@ void lsa_cli_print_diag(const lsa_diag *d)
 {
     for (size_t i = 0; i < d->count; i++) fprintf(stderr, "lamsa: %s\n", d->messages[i]);
 }
+
+int lsa_cli_with_model(const char *plugin_path, const char *path, const char *const *sets,
+                       size_t nsets, lsa_model_command fn, void *ctx)
+{
+    lsa_diag d;
+    lsa_diag_init(&d);
+    lsa_registry *reg = lsa_cli_registry(plugin_path, &d);
+    lsa_model model;
+    int rc = LSA_EXIT_BAD_INPUT;
+    if (reg && d.errors == 0 && lsa_model_load(path, reg, sets, nsets, &model, &d) == 0) {
+        rc = fn(&model, ctx, &d);
+        lsa_model_free(&model);
+    }
+    lsa_cli_print_diag(&d);
+    lsa_diag_free(&d);
+    lsa_registry_close(reg);
+    return rc;
+}

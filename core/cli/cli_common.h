@@ -15,4 +15,11 @@ lsa_registry *lsa_cli_registry(const char *plugin_path, lsa_diag *d);
 /* Every message on stderr, "lamsa: " first. */
 void lsa_cli_print_diag(const lsa_diag *d);
 
+/* Opens the registry, loads `path` with `sets` and calls fn on the model;
+ * prints every message at the end.  Returns fn's exit status, or
+ * LSA_EXIT_BAD_INPUT when the plugins or the model do not load. */
+typedef int (*lsa_model_command)(const lsa_model *model, void *ctx, lsa_diag *d);
+int lsa_cli_with_model(const char *plugin_path, const char *path, const char *const *sets,
+                       size_t nsets, lsa_model_command fn, void *ctx);
+
 #endif

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "diag.h"
 #include "host/registry.h"
@@ -14,7 +15,8 @@
 #include "sensitivity/report.h"
 #include "sensitivity/sensitivity.h"
 
-enum { EXIT_RESULT = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2 };
+enum { EXIT_RESULT = LSA_EXIT_RESULT, EXIT_INTERNAL = LSA_EXIT_INTERNAL,
+       EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT };
 
 static const char usage[] =
     "usage: lamsa sensitivity MODEL.yaml [options]\n"
@@ -42,11 +44,6 @@ typedef struct options {
     const char **sets, **params;
     size_t nsets, nparams;
 } options;
-
-static void print_diag(const lsa_diag *d)
-{
-    for (size_t i = 0; i < d->count; i++) fprintf(stderr, "lamsa: %s\n", d->messages[i]);
-}
 
 /* -1 to go on, else the exit status. */
 static int parse(int argc, char **argv, options *o)
@@ -133,8 +130,9 @@ static int resolve_params(const lsa_model *model, const options *o, lsa_param_re
     return rc;
 }
 
-static int analyse(const options *o, const lsa_model *model, lsa_diag *d)
+static int analyse(const lsa_model *model, void *ctx, lsa_diag *d)
 {
+    const options *o = ctx;
     double step = lsa_sensitivity_default_step(model->solver.rtol);
     if (o->step_text && parse_step(o->step_text, &step, d) != 0) return EXIT_BAD_INPUT;
     if (lsa_sensitivity_check_step(step, model->solver.rtol, d) != 0) return EXIT_BAD_INPUT;
@@ -168,23 +166,8 @@ int lsa_cmd_sensitivity(int argc, char **argv)
 {
     options o = {0};
     int rc = parse(argc, argv, &o);
-    if (rc < 0) {
-        lsa_diag d;
-        lsa_diag_init(&d);
-        const char *dirs[3];
-        size_t n = lsa_plugin_search_path(o.plugin_path, dirs);
-        lsa_registry *reg = lsa_registry_open(dirs, n, &d);
-        lsa_model model;
-        rc = EXIT_BAD_INPUT;
-        if (reg && d.errors == 0 &&
-            lsa_model_load(o.model_path, reg, o.sets, o.nsets, &model, &d) == 0) {
-            rc = analyse(&o, &model, &d);
-            lsa_model_free(&model);
-        }
-        print_diag(&d);
-        lsa_diag_free(&d);
-        lsa_registry_close(reg);
-    }
+    if (rc < 0)
+        rc = lsa_cli_with_model(o.plugin_path, o.model_path, o.sets, o.nsets, analyse, &o);
     free(o.sets);
     free(o.params);
     return rc;

@@ -91,8 +91,9 @@ static FILE *open_output(const sweep_cli *c, const lsa_model *m, size_t *first, 
     return f;
 }
 
-static int sweep_model(const sweep_cli *c, const lsa_model *m, lsa_diag *d)
+static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
 {
+    const sweep_cli *c = ctx;
     if (m->sweep.naxes == 0) {
         lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
         return LSA_EXIT_BAD_INPUT;
@@ -118,19 +119,8 @@ int lsa_cmd_sweep(int argc, char **argv)
     c.sets = calloc((size_t)argc, sizeof *c.sets);
     if (!c.sets) return LSA_EXIT_INTERNAL;
     int rc = LSA_EXIT_BAD_INPUT;
-    if (parse(argc, argv, &c) == 0) {
-        lsa_diag d;
-        lsa_diag_init(&d);
-        lsa_registry *reg = lsa_cli_registry(c.plugin_path, &d);
-        lsa_model model;
-        if (reg && d.errors == 0 && lsa_model_load(c.model, reg, c.sets, c.nsets, &model, &d) == 0) {
-            rc = sweep_model(&c, &model, &d);
-            lsa_model_free(&model);
-        }
-        lsa_cli_print_diag(&d);
-        lsa_diag_free(&d);
-        lsa_registry_close(reg);
-    }
+    if (parse(argc, argv, &c) == 0)
+        rc = lsa_cli_with_model(c.plugin_path, c.model, c.sets, c.nsets, sweep_model, &c);
     free(c.sets);
     return rc;
 }

@@ -19,7 +19,7 @@ void lsa_json_string(FILE *f, const char *s)
 
 /* {"status": S, "metrics": {...}[, "message": M]} — only metrics that
  * exist for the status, and only finite numbers (JSON has no NaN/∞). */
-static void write_system(FILE *f, const lsa_result *r)
+void lsa_json_result(FILE *f, const lsa_result *r)
 {
     fputs("{\"status\": ", f);
     lsa_json_string(f, lsa_status_name(r->status));
@@ -44,8 +44,8 @@ void lsa_write_json(FILE *f, const char *model, const lsa_result *lamsa,
     fputs("{\"model\": ", f);
     lsa_json_string(f, model);
     fputs(", \"lamsa\": ", f);
-    write_system(f, lamsa);
+    lsa_json_result(f, lamsa);
     fputs(", \"direct\": ", f);
-    write_system(f, direct);
+    lsa_json_result(f, direct);
     fputs("}\n", f);
 }

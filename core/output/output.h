@@ -10,6 +10,9 @@
 
 /* A JSON string literal of s. */
 void lsa_json_string(FILE *f, const char *s);
+/* {"status": S, "metrics": {...}[, "message": M]}: the metrics that exist
+ * for the status, finite numbers only. */
+void lsa_json_result(FILE *f, const lsa_result *r);
 /* {"model": ..., "lamsa": {...}, "direct": {...}} and a newline. */
 void lsa_write_json(FILE *f, const char *model, const lsa_result *lamsa,
                     const lsa_result *direct);

@@ -137,27 +137,6 @@ static void json_number(FILE *f, double v)
     fputs(buf, f);
 }
 
-static void json_base(FILE *f, const lsa_sensitivity *s, int sys)
-{
-    const lsa_result *r = &s->base[sys];
-    fputs("{\"status\": ", f);
-    lsa_json_string(f, lsa_status_name(r->status));
-    fputs(", \"metrics\": {", f);
-    const char *sep = "";
-    for (int m = 0; m < LSA_METRIC_COUNT; m++) {
-        if (!lsa_sensitivity_has_metric(s, sys, (lsa_metric)m)) continue;
-        fprintf(f, "%s\"%s\": ", sep, lsa_metric_table[m].name);
-        json_number(f, r->value[m]);
-        sep = ", ";
-    }
-    fputc('}', f);
-    if (r->status != LAMSA_STATUS_OK) {
-        fputs(", \"message\": ", f);
-        lsa_json_string(f, r->reason);
-    }
-    fputc('}', f);
-}
-
 static void json_metric(FILE *f, const lsa_sensitivity *s, size_t *order, int sys,
                         lsa_metric m)
 {
@@ -195,7 +174,7 @@ void lsa_sensitivity_write_json(FILE *f, const lsa_model *model, const lsa_sensi
     fputs(",\n \"base\": {", f);
     for (int sys = 0; sys < LSA_SENS_SYSTEMS; sys++) {
         fprintf(f, "%s\"%s\": ", sys ? ", " : "", system_key[sys]);
-        json_base(f, s, sys);
+        lsa_json_result(f, &s->base[sys]);
     }
     fputs("},\n \"parameters\": [", f);
     for (size_t i = 0; i < s->nparams; i++) {
