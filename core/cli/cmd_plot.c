@@ -23,8 +23,9 @@ static const char usage[] =
     "  positions, velocities and forces against time (after Fig. 2 of Cook et al. 2022)\n"
     "  with the end of unlatching t_L marked and direct actuation for comparison.\n"
     "SWEEP.csv, the result of `lamsa sweep`: SWEEP-METRIC[-zone].gp and .png beside it.\n"
-    "  One axis: METRIC of LaMSA and direct actuation against it, log-log (after Fig. 3);\n"
-    "  a second axis with at most 5 values gives one curve per value.  Two axes: a heatmap.\n"
+    "  Curves of METRIC of LaMSA and direct actuation against the axis, log-log (after\n"
+    "  Fig. 3), one per combination of the other axes' values (at most 5 each); or, with\n"
+    "  one more axis of more values, a heatmap.\n"
     "\n"
     "options:\n"
     "  --metric NAME          the metric (default P_max)\n"
@@ -115,9 +116,7 @@ static int parse(int argc, char **argv, plot_options *o)
     return -1;
 }
 
-/* The script text from a writer into memory. */
-typedef int (*sweep_writer)(FILE *, const lsa_sweep_plot *, lsa_text *);
-
+/* Renders a script written into memory (`text` is freed). */
 static int render(const char *dir, const char *stem, char *text, size_t len, int rc,
                   const plot_options *o, lsa_text *err)
 {
@@ -178,6 +177,21 @@ static int check_metric(const plot_options *o, const lsa_table *t, const char *m
     return LSA_PLOT_OK;
 }
 
+/* "<csv base>-<metric>[-<system>][-zone]": the system when --system is not
+ * the default of the figure's kind. */
+static char *sweep_stem(const char *name, const char *metric, const plot_options *o, int map)
+{
+    size_t base = strlen(name);
+    if (base > 4 && strcmp(name + base - 4, ".csv") == 0) base -= 4;
+    int suffix = o->system && strcmp(o->system, map ? "lamsa" : "both") != 0;
+    size_t n = base + strlen(metric) + (suffix ? strlen(o->system) : 0) + 16;
+    char *stem = malloc(n);
+    if (stem)
+        snprintf(stem, n, "%.*s-%s%s%s%s", (int)base, name, metric, suffix ? "-" : "",
+                 suffix ? o->system : "", o->zone ? "-zone" : "");
+    return stem;
+}
+
 static int plot_sweep(const plot_options *o, lsa_text *err)
 {
     const char *metric = o->metric ? o->metric : "P_max";
@@ -187,47 +201,36 @@ static int plot_sweep(const plot_options *o, lsa_text *err)
     lsa_sweep_layout layout;
     lsa_layout_request req = {o->x, o->y, o->by, o->linear};
     int has_direct = 0;
-    rc = lsa_sweep_layout_make(&layout, &t, &req, err);
-    if (rc == LSA_PLOT_OK) rc = check_metric(o, &t, metric, &has_direct, err);
-    else {
+    rc = check_metric(o, &t, metric, &has_direct, err);
+    if (rc == LSA_PLOT_OK) rc = lsa_sweep_layout_make(&layout, &t, &req, err);
+    if (rc != LSA_PLOT_OK) {
         lsa_table_free(&t);
         return rc;
     }
     int map = layout.kind == LSA_LAYOUT_MAP;
     const char *system = o->system ? o->system : map ? "lamsa" : "both";
-    if (rc == LSA_PLOT_OK && map && !o->zone && strcmp(system, "both") == 0) {
+    if (map && !o->zone && strcmp(system, "both") == 0) {
         lsa_text_addf(err, "%s: a heatmap shows one system: --system lamsa or direct", t.path);
         rc = LSA_PLOT_BAD_INPUT;
     }
-    char *dir = NULL, *stem = NULL;
+    char *dir = NULL, *stem = NULL, *text = NULL;
     const char *name;
-    split_path(o->input, &dir, &name);
-    size_t base = strlen(name);
-    if (base > 4 && strcmp(name + base - 4, ".csv") == 0) base -= 4;
-    size_t n = base + strlen(metric) + strlen(system) + 16;
-    stem = malloc(n);
-    if (rc == LSA_PLOT_OK && (!dir || !stem)) rc = LSA_PLOT_INTERNAL;
-    char *text = NULL;
     size_t len = 0;
-    if (rc == LSA_PLOT_OK) {
-        /* "-S" when --system differs from the kind's default */
-        int suffix = o->system && strcmp(o->system, map ? "lamsa" : "both") != 0;
-        snprintf(stem, n, "%.*s-%s%s%s%s", (int)base, name, metric, suffix ? "-" : "",
-                 suffix ? system : "", o->zone ? "-zone" : "");
+    split_path(o->input, &dir, &name);
+    stem = sweep_stem(name, metric, o, map);
+    FILE *mem = NULL;
+    if (rc == LSA_PLOT_OK && (!dir || !stem || !(mem = open_memstream(&text, &len))))
+        rc = LSA_PLOT_INTERNAL;
+    if (mem) {
         lsa_sweep_plot p = {
             .table = &t, .layout = &layout, .csv_name = name, .metric = metric,
             .lamsa = strcmp(system, "direct") != 0,
             .direct = strcmp(system, "lamsa") != 0 && has_direct,
             .zone = o->zone, .linear = o->linear, .stem = stem};
-        FILE *mem = open_memstream(&text, &len);
-        if (!mem) rc = LSA_PLOT_INTERNAL;
-        else {
-            rc = map ? lsa_plot_map_script(mem, &p, err) : lsa_plot_lines_script(mem, &p, err);
-            if (fclose(mem) != 0 && rc == LSA_PLOT_OK) rc = LSA_PLOT_INTERNAL;
-        }
+        rc = map ? lsa_plot_map_script(mem, &p, err) : lsa_plot_lines_script(mem, &p, err);
+        if (fclose(mem) != 0 && rc == LSA_PLOT_OK) rc = LSA_PLOT_INTERNAL;
     }
-    if (rc == LSA_PLOT_OK) rc = render(dir, stem, text, len, rc, o, err);
-    else free(text);
+    rc = render(dir, stem, text, len, rc, o, err);
     free(dir);
     free(stem);
     lsa_sweep_layout_free(&layout);

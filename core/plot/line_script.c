@@ -233,7 +233,7 @@ int lsa_plot_lines_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
     lsa_gp_string_var(f, "X", xname, "the axis");
     for (size_t i = 0; i < ns; i++) lsa_gp_string_var(f, s[i].var, t->header[s[i].col], s[i].label);
     for (size_t k = 0; k < l->nfamily; k++) {
-        char name[16];
+        char name[32];
         snprintf(name, sizeof name, "F%zu", k + 1);
         lsa_gp_string_var(f, name, t->header[l->family[k]], "a curve per value");
     }

@@ -34,6 +34,12 @@ static void write_edges(FILE *f, const char *name, const lsa_axis *a, double *fi
     const double *v = a->values;
     size_t n = a->count;
     double step;
+    if (n < 2) { /* not an axis (the layout needs two values): a unit cell */
+        fprintf(f, "%slo(v) = v - 0.5; %shi(v) = v + 0.5\n", name, name);
+        *first = n ? v[0] - 0.5 : 0;
+        *last = n ? v[0] + 0.5 : 1;
+        return;
+    }
     if (uniform(v, n, a->log, &step)) {
         if (a->log) {
             double s = exp(step / 2);
