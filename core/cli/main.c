@@ -1,6 +1,7 @@
 /* main.c — the `lamsa` command line (docs/cli.md). */
 #define _DEFAULT_SOURCE
 #include <getopt.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -203,36 +204,45 @@ static int simulate_both(const lsa_model *model, lsa_diag *d, run_outputs *out,
     return rc;
 }
 
+/* With coupled parameters, the values `run` simulates (the sweep's point 0)
+ * are checked against their ranges like any value in the file. */
+static int point_zero_invalid(const lsa_model *model, lsa_diag *d)
+{
+    if (!model->sweep.nexpressions) return 0;
+    lsa_point_values v;
+    char why[256];
+    if (lsa_point_values_alloc(model, &v) != 0) return 1;
+    int bad = lsa_model_point(model, 0, &v, why, sizeof why) != 0;
+    if (bad) lsa_diag_error(d, (lsa_pos){model->file, 0, 0}, "%s", why);
+    lsa_point_values_free(&v);
+    return bad;
+}
+
+static int run_loaded(const lsa_model *model, void *ctx, lsa_diag *d)
+{
+    const cli *c = ctx;
+    if (point_zero_invalid(model, d)) return EXIT_BAD_INPUT;
+    lsa_result lamsa = {0}, direct = {0};
+    run_outputs out = {0};
+    int rc = open_outputs(c->output_dir, &out) == 0
+                 ? simulate_both(model, d, &out, &lamsa, &direct)
+                 : EXIT_INTERNAL;
+    close_outputs(&out, rc == EXIT_RESULT, c->output_dir, model->name, &lamsa, &direct, &rc);
+    if (rc == EXIT_RESULT) {
+        if (c->json) lsa_write_json(stdout, model->name, &lamsa, &direct);
+        else lsa_write_table(stdout, model->name, &lamsa, &direct);
+    }
+    return rc;
+}
+
 static int run_model(const cli *c)
 {
     if (!c->model_path) {
         fputs("lamsa: run needs a model file\n", stderr);
         return EXIT_BAD_INPUT;
     }
-    lsa_diag d;
-    lsa_diag_init(&d);
-    lsa_registry *reg = open_registry(c, &d);
-    lsa_model model;
-    int rc = EXIT_BAD_INPUT;
-    lsa_result lamsa = {0}, direct = {0};
-    run_outputs out = {0};
-    if (reg && d.errors == 0 &&
-        lsa_model_load(c->model_path, reg, c->sets, c->nsets, &model, &d) == 0) {
-        if (open_outputs(c->output_dir, &out) == 0)
-            rc = simulate_both(&model, &d, &out, &lamsa, &direct);
-        else
-            rc = EXIT_INTERNAL;
-        close_outputs(&out, rc == EXIT_RESULT, c->output_dir, model.name, &lamsa, &direct, &rc);
-        if (rc == EXIT_RESULT) {
-            if (c->json) lsa_write_json(stdout, model.name, &lamsa, &direct);
-            else lsa_write_table(stdout, model.name, &lamsa, &direct);
-        }
-        lsa_model_free(&model);
-    }
-    print_diag(&d);
-    lsa_diag_free(&d);
-    lsa_registry_close(reg);
-    return rc;
+    return lsa_cli_with_model(c->plugin_path, c->model_path, c->sets, c->nsets, run_loaded,
+                              (void *)(uintptr_t)c);
 }
 
 /* Subcommands with options of their own (commands.h). */
