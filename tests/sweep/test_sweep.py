@@ -177,6 +177,33 @@ class Behaviour(unittest.TestCase):
         self.assertIn("no sweep", r.stderr)
         self.assertEqual(run("sweep", FIG3, "--threads", "0").returncode, 2)
 
+    def test_progress_line_on_a_terminal(self):
+        import pty
+        model = small_model(self.tmp)
+        master, slave = pty.openpty()
+        p = subprocess.Popen([LAMSA, "sweep", model, "-o", os.path.join(self.tmp, "p.csv")],
+                             stdout=subprocess.DEVNULL, stderr=slave)
+        os.close(slave)
+        seen = b""
+        while True:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:
+                break
+            if not chunk:
+                break
+            seen += chunk
+        p.wait()
+        os.close(master)
+        self.assertEqual(p.returncode, 0)
+        text = seen.decode(errors="replace")
+        self.assertIn("sweep: 21/21 (100.0%)", text)  # done/total
+        self.assertIn("points/s", text)                 # rate
+        self.assertIn("ETA", text)
+        self.assertIn("7 failed", text)                 # the latch_stuck row of mu = 0.2
+        r = run("sweep", model, "-o", os.path.join(self.tmp, "q.csv"), "--quiet")
+        self.assertEqual(r.stderr, "")
+
     def test_no_progress_when_not_a_terminal(self):
         model = small_model(self.tmp)
         r = run("sweep", model)
