@@ -8,7 +8,7 @@ bad_model_dir = meson.current_source_dir() / 'bad'
 good_model_dir = meson.current_source_dir() / 'good'
 
 model_test_support = static_library('model_test_support', 'support.c',
-  dependencies : liblamsa_dep)
+  dependencies : [liblamsa_dep, cmocka_dep])
 
 model_test_args = [
   '-DBAD_MODEL_DIR="' + bad_model_dir + '"',

@@ -30,82 +30,6 @@ typedef struct literal {
     double value;
 } literal;
 
-typedef struct fixture {
-    lsa_registry *registry;
-    lsa_diag diag;
-    lsa_model model;
-} fixture;
-
-static int group_setup(void **state)
-{
-    fixture *f = calloc(1, sizeof *f);
-    if (!f)
-        return -1;
-    f->registry = test_registry_open();
-    *state = f;
-    return 0;
-}
-
-static int group_teardown(void **state)
-{
-    fixture *f = *state;
-    lsa_registry_close(f->registry);
-    free(f);
-    return 0;
-}
-
-static int setup(void **state)
-{
-    fixture *f = *state;
-    lsa_diag_init(&f->diag);
-    memset(&f->model, 0, sizeof f->model);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    fixture *f = *state;
-    lsa_model_free(&f->model);
-    lsa_diag_free(&f->diag);
-    return 0;
-}
-
-static int load(fixture *f, const char *path, const char *const *sets,
-                size_t nsets)
-{
-    return lsa_model_load(path, f->registry, sets, nsets, &f->model, &f->diag);
-}
-
-static void assert_loads(fixture *f, const char *path, const char *const *sets,
-                         size_t nsets)
-{
-    int status = load(f, path, sets, nsets);
-    if (status != 0)
-        test_diag_print(&f->diag);
-    assert_int_equal(status, 0);
-    assert_int_equal(f->diag.errors, 0);
-}
-
-static int param_index(const lamsa_component *c, const char *name)
-{
-    int i = lsa_param_index(c, name);
-    if (i < 0)
-        fail_msg("%s has no parameter '%s'", c->name, name);
-    return i;
-}
-
-static double value(const fixture *f, lsa_role role, const char *name)
-{
-    const lsa_model_component *mc = &f->model.component[role];
-    return mc->values[param_index(mc->desc, name)];
-}
-
-static lsa_pos value_pos(const fixture *f, lsa_role role, const char *name)
-{
-    const lsa_model_component *mc = &f->model.component[role];
-    return mc->value_pos[param_index(mc->desc, name)];
-}
-
 static const literal *find_literal(const literal *given, size_t n,
                                    const char *name)
 {
@@ -117,7 +41,7 @@ static const literal *find_literal(const literal *given, size_t n,
 
 /* The role's plugin is `plugin`, the `given` values are as written, and
  * every other parameter has its table default (NaN if DERIVED). */
-static void check_component(const fixture *f, lsa_role role,
+static void check_component(const test_fixture *f, lsa_role role,
                             const char *plugin, const literal *given, size_t n)
 {
     const lsa_model_component *mc = &f->model.component[role];
@@ -125,7 +49,7 @@ static void check_component(const fixture *f, lsa_role role,
     assert_string_equal(mc->desc->name, plugin);
     assert_non_null(mc->plugin_path);
     for (size_t i = 0; i < n; i++)
-        (void)param_index(mc->desc, given[i].param);
+        (void)test_param_index_of(mc->desc, given[i].param);
     for (uint32_t i = 0; i < mc->desc->param_count; i++) {
         const lamsa_param *p = lsa_param_at(mc->desc, i);
         const literal *lit = find_literal(given, n, p->name);
@@ -154,8 +78,8 @@ static void check_component(const fixture *f, lsa_role role,
 
 static void test_table_a1(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, TABLE_A1, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, TABLE_A1, NULL, 0);
     assert_string_equal(f->model.name, "Cook et al. 2022, Table A1");
     assert_string_equal(f->model.file, TABLE_A1);
     CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
@@ -177,13 +101,13 @@ static void test_table_a1(void **state)
 /* Positions: line 2 is "loading_motor: {plugin: hill_muscle, F_max: 20, ...". */
 static void test_table_a1_positions(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, TABLE_A1, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, TABLE_A1, NULL, 0);
     lsa_pos sec = f->model.component[LSA_ROLE_LOADING_MOTOR].pos;
     assert_string_equal(sec.file, TABLE_A1);
     assert_int_equal(sec.line, 2);
     assert_int_equal(sec.column, 1);
-    lsa_pos fmax = value_pos(f, LSA_ROLE_LOADING_MOTOR, "F_max");
+    lsa_pos fmax = test_value_pos(f, LSA_ROLE_LOADING_MOTOR, "F_max");
     assert_int_equal(fmax.line, 2);
     assert_int_equal(fmax.column, 45);
     assert_int_equal(f->model.component[LSA_ROLE_LOAD].pos.line, 6);
@@ -191,8 +115,8 @@ static void test_table_a1_positions(void **state)
 
 static void test_block_style_defaults(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, BLOCK_STYLE, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, BLOCK_STYLE, NULL, 0);
     assert_string_equal(f->model.name, "block-style");
     CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
           {"v_max", 5}, {"L_opt", 0.010}, {"r_act", 200});
@@ -223,8 +147,8 @@ static void test_solver_settings_default(void **state)
 
 static void test_infinities(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, INFINITIES, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, INFINITIES, NULL, 0);
     CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
           {"v_max", INFINITY}, {"L_opt", 0.010}, {"r_act", INFINITY});
     CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25},
@@ -244,37 +168,38 @@ static const char *const booleans[][2] = {
 
 static void test_booleans(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     for (size_t i = 0; i < sizeof booleans / sizeof booleans[0]; i++) {
         char set[64];
         snprintf(set, sizeof set, "unlatching_motor.braking=%s",
                  booleans[i][0]);
         const char *sets[] = {set};
-        assert_loads(f, TABLE_A1, sets, 1);
+        test_assert_loads(f, TABLE_A1, sets, 1);
         double expected = strtod(booleans[i][1], NULL);
-        assert_true(value(f, LSA_ROLE_UNLATCHING_MOTOR, "braking") == expected);
-        teardown(state);
-        setup(state);
+        assert_true(test_value(f, LSA_ROLE_UNLATCHING_MOTOR, "braking")
+                    == expected);
+        test_fixture_teardown(state);
+        test_fixture_setup(state);
     }
 }
 
 static void test_set_overrides(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const char *sets[] = {
         "latch.mu=0.1",       "solver.rtol=1e-6",
         "loading_motor.F_max=30", " solver.samples = 50 ",
         "spring.F_max=.inf",  "latch.mu=0.2", /* the last one wins */
     };
-    assert_loads(f, TABLE_A1, sets, sizeof sets / sizeof sets[0]);
-    assert_true(value(f, LSA_ROLE_LATCH, "mu") == 0.2);
-    assert_true(value(f, LSA_ROLE_LOADING_MOTOR, "F_max") == 30);
-    assert_true(isinf(value(f, LSA_ROLE_SPRING, "F_max")));
-    assert_true(value(f, LSA_ROLE_LOADING_MOTOR, "v_max") == 5);
+    test_assert_loads(f, TABLE_A1, sets, sizeof sets / sizeof sets[0]);
+    assert_true(test_value(f, LSA_ROLE_LATCH, "mu") == 0.2);
+    assert_true(test_value(f, LSA_ROLE_LOADING_MOTOR, "F_max") == 30);
+    assert_true(isinf(test_value(f, LSA_ROLE_SPRING, "F_max")));
+    assert_true(test_value(f, LSA_ROLE_LOADING_MOTOR, "v_max") == 5);
     assert_true(f->model.solver.rtol == 1e-6);
     assert_true(f->model.solver.atol == 1.0e-14);
     assert_int_equal(f->model.solver.samples, 50);
-    lsa_pos mu = value_pos(f, LSA_ROLE_LATCH, "mu");
+    lsa_pos mu = test_value_pos(f, LSA_ROLE_LATCH, "mu");
     assert_string_equal(mu.file, "--set 'latch.mu=0.2'");
     assert_int_equal(mu.line, 0);
 }
@@ -282,7 +207,7 @@ static void test_set_overrides(void **state)
 /* --set may supply a required parameter the file leaves out. */
 static void test_set_supplies_required(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
         "0.01, r_act: 200}\n"
@@ -295,16 +220,11 @@ static void test_set_supplies_required(void **state)
     assert_int_equal(test_load_text(f->registry, "text.yaml", text, sets, 1,
                                     &f->model, &f->diag),
                      0);
-    assert_true(value(f, LSA_ROLE_LATCH, "radius") == 3e-4);
+    assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 3e-4);
     assert_string_equal(f->model.name, "text");
 }
 
-typedef struct set_error {
-    const char *set;
-    const char *expect;
-} set_error;
-
-static const set_error set_errors[] = {
+static const test_set_error set_errors[] = {
     {"latch.mu=-0.1", "--set 'latch.mu=-0.1': error: mu in latch "
                       "(rounded_latch): -0.1 is out of range; expected a "
                       "value >= 0"},
@@ -346,29 +266,14 @@ static const set_error set_errors[] = {
 
 static void test_set_errors(void **state)
 {
-    fixture *f = *state;
-    for (size_t i = 0; i < sizeof set_errors / sizeof set_errors[0]; i++) {
-        const char *sets[] = {set_errors[i].set};
-        int status = load(f, TABLE_A1, sets, 1);
-        if (status != -1 || f->diag.errors != 1
-            || !lsa_diag_contains(&f->diag, set_errors[i].expect)) {
-            fprintf(stderr, "--set %s: expected \"%s\", got:\n",
-                    set_errors[i].set, set_errors[i].expect);
-            test_diag_print(&f->diag);
-        }
-        assert_int_equal(status, -1);
-        assert_int_equal(f->diag.errors, 1);
-        assert_true(lsa_diag_contains(&f->diag, set_errors[i].expect));
-        assert_true(test_model_is_empty(&f->model));
-        teardown(state);
-        setup(state);
-    }
+    test_assert_set_errors(state, TABLE_A1, set_errors,
+                           sizeof set_errors / sizeof set_errors[0]);
 }
 
 /* All problems of one file (and its --set options) are reported at once. */
 static void test_all_problems_reported(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "loading_motor: {plugin: hill_muscle, F_max: -20, v_max: 5, L_opt: "
         "0.01, r_act: 200}\n"
@@ -393,21 +298,13 @@ static void test_all_problems_reported(void **state)
         "many.yaml:4:1: error: missing required parameter 'radius' in latch "
         "(rounded_latch)",
     };
-    size_t n = sizeof expect / sizeof expect[0];
-    if (f->diag.errors != n)
-        test_diag_print(&f->diag);
-    assert_int_equal(status, -1);
-    assert_int_equal(f->diag.errors, n);
-    for (size_t i = 0; i < n; i++) {
-        if (!lsa_diag_contains(&f->diag, expect[i]))
-            fail_msg("no message containing \"%s\"", expect[i]);
-    }
+    test_assert_errors(f, status, expect, sizeof expect / sizeof expect[0]);
 }
 
 /* The message names the parameter, its unit and its doc (from the table). */
 static void test_missing_required_describes_param(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "loading_motor: {plugin: hill_muscle, v_max: 5, L_opt: 0.01, "
         "r_act: 200}\n"
@@ -422,7 +319,8 @@ static void test_missing_required_describes_param(void **state)
     const lamsa_component *c = lsa_registry_find(f->registry, "hill_muscle",
                                                  NULL);
     assert_non_null(c);
-    const lamsa_param *p = lsa_param_at(c, (uint32_t)param_index(c, "F_max"));
+    const lamsa_param *p =
+        lsa_param_at(c, (uint32_t)test_param_index_of(c, "F_max"));
     char doc[256];
     snprintf(doc, sizeof doc, "%s", p->doc);
     size_t n = strlen(doc);
@@ -445,10 +343,11 @@ static void test_missing_required_describes_param(void **state)
  * and none that does not. */
 static void test_unknown_plugin_lists_available(void **state)
 {
-    fixture *f = *state;
-    assert_int_equal(load(f, GOOD_MODEL_DIR "/../bad/unknown-plugin-near.yaml",
-                          NULL, 0),
-                     -1);
+    test_fixture *f = *state;
+    assert_int_equal(
+        test_load(f, GOOD_MODEL_DIR "/../bad/unknown-plugin-near.yaml", NULL,
+                  0),
+        -1);
     assert_int_equal(f->diag.count, 1);
     const char *msg = f->diag.messages[0];
     const char *list = strstr(msg, "available: ");
@@ -465,8 +364,9 @@ static void test_unknown_plugin_lists_available(void **state)
 
 static void test_cannot_read(void **state)
 {
-    fixture *f = *state;
-    assert_int_equal(load(f, GOOD_MODEL_DIR "/no-such-file.yaml", NULL, 0),
+    test_fixture *f = *state;
+    assert_int_equal(test_load(f, GOOD_MODEL_DIR "/no-such-file.yaml", NULL,
+                               0),
                      -1);
     assert_true(lsa_diag_contains(&f->diag, "no-such-file.yaml: error: cannot "
                                             "read model file: "));
@@ -476,7 +376,7 @@ static void test_cannot_read(void **state)
 
 static void test_param_index(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const lamsa_component *c = lsa_registry_find(f->registry, "rounded_latch",
                                                  NULL);
     assert_non_null(c);
@@ -490,7 +390,7 @@ static void test_param_index(void **state)
 /* Anchors, aliases, quoted keys and comments are plain YAML. */
 static void test_yaml_features(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "# comment\n"
         "name: 'quoted: name'\n"
@@ -513,33 +413,28 @@ static void test_yaml_features(void **state)
     assert_string_equal(f->model.name, "quoted: name");
     assert_string_equal(f->model.component[LSA_ROLE_UNLATCHING_MOTOR].desc->name,
                         "linear_motor");
-    assert_true(value(f, LSA_ROLE_LOAD, "lever_mass") == 0.01);
+    assert_true(test_value(f, LSA_ROLE_LOAD, "lever_mass") == 0.01);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_table_a1, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_table_a1_positions, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_block_style_defaults, setup,
-                                        teardown),
+        TEST_FIXTURE_TEST(test_table_a1),
+        TEST_FIXTURE_TEST(test_table_a1_positions),
+        TEST_FIXTURE_TEST(test_block_style_defaults),
         cmocka_unit_test(test_solver_settings_default),
-        cmocka_unit_test_setup_teardown(test_infinities, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_booleans, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_set_overrides, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_set_supplies_required, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_set_errors, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_all_problems_reported, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_missing_required_describes_param,
-                                        setup, teardown),
-        cmocka_unit_test_setup_teardown(test_unknown_plugin_lists_available,
-                                        setup, teardown),
-        cmocka_unit_test_setup_teardown(test_cannot_read, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_param_index, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_yaml_features, setup, teardown),
+        TEST_FIXTURE_TEST(test_infinities),
+        TEST_FIXTURE_TEST(test_booleans),
+        TEST_FIXTURE_TEST(test_set_overrides),
+        TEST_FIXTURE_TEST(test_set_supplies_required),
+        TEST_FIXTURE_TEST(test_set_errors),
+        TEST_FIXTURE_TEST(test_all_problems_reported),
+        TEST_FIXTURE_TEST(test_missing_required_describes_param),
+        TEST_FIXTURE_TEST(test_unknown_plugin_lists_available),
+        TEST_FIXTURE_TEST(test_cannot_read),
+        TEST_FIXTURE_TEST(test_param_index),
+        TEST_FIXTURE_TEST(test_yaml_features),
     };
-    return cmocka_run_group_tests(tests, group_setup, group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup,
+                                  test_fixture_group_teardown);
 }

@@ -34,58 +34,7 @@
 enum { N_MASS = 25, N_K0 = 7, N_RACT = 2, N_S = 4 };
 #define POINTS (N_MASS * N_K0 * N_RACT * N_S)
 
-typedef struct fixture {
-    lsa_registry *registry;
-    lsa_diag diag;
-    lsa_model model;
-} fixture;
-
-static int group_setup(void **state)
-{
-    fixture *f = calloc(1, sizeof *f);
-    if (!f)
-        return -1;
-    f->registry = test_registry_open();
-    *state = f;
-    return 0;
-}
-
-static int group_teardown(void **state)
-{
-    fixture *f = *state;
-    lsa_registry_close(f->registry);
-    free(f);
-    return 0;
-}
-
-static int setup(void **state)
-{
-    fixture *f = *state;
-    lsa_diag_init(&f->diag);
-    memset(&f->model, 0, sizeof f->model);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    fixture *f = *state;
-    lsa_model_free(&f->model);
-    lsa_diag_free(&f->diag);
-    return 0;
-}
-
-static void assert_loads(fixture *f, const char *path, const char *const *sets,
-                         size_t nsets)
-{
-    int status = lsa_model_load(path, f->registry, sets, nsets, &f->model,
-                                &f->diag);
-    if (status != 0 || f->diag.errors != 0)
-        test_diag_print(&f->diag);
-    assert_int_equal(status, 0);
-    assert_int_equal(f->diag.errors, 0);
-}
-
-static void assert_loads_text(fixture *f, const char *text,
+static void assert_loads_text(test_fixture *f, const char *text,
                               const char *const *sets, size_t nsets)
 {
     int status = test_load_text(f->registry, "text.yaml", text, sets, nsets,
@@ -95,21 +44,12 @@ static void assert_loads_text(fixture *f, const char *text,
     assert_int_equal(status, 0);
 }
 
-static int index_of(const fixture *f, lsa_role role, const char *name)
+static int index_of(const test_fixture *f, lsa_role role, const char *name)
 {
-    const lamsa_component *c = f->model.component[role].desc;
-    int i = lsa_param_index(c, name);
-    if (i < 0)
-        fail_msg("%s has no parameter '%s'", c->name, name);
-    return i;
+    return test_param_index_of(f->model.component[role].desc, name);
 }
 
-static double model_value(const fixture *f, lsa_role role, const char *name)
-{
-    return f->model.component[role].values[index_of(f, role, name)];
-}
-
-static double point_value(const fixture *f, const lsa_point_values *v,
+static double point_value(const test_fixture *f, const lsa_point_values *v,
                           lsa_role role, const char *name)
 {
     return v->values[role][index_of(f, role, name)];
@@ -149,8 +89,8 @@ static double radius_of(double mass) { return 2e-4 * cbrt(mass / 0.01); }
 
 static void test_axes(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, SWEEP, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, SWEEP, NULL, 0);
     const lsa_sweep *s = &f->model.sweep;
     assert_int_equal(s->naxes, 4);
     assert_int_equal(s->points, POINTS);
@@ -186,8 +126,8 @@ static void test_axes(void **state)
 
 static void test_coordinates(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, SWEEP, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, SWEEP, NULL, 0);
     static const size_t points[] = {0, 1, 3, 4, 7, 8, 55, 56, 57, 700,
                                     1001, POINTS - 1};
     for (size_t n = 0; n < sizeof points / sizeof points[0]; n++) {
@@ -205,14 +145,14 @@ static void test_coordinates(void **state)
 /* The model's values are point 0's, expressions evaluated. */
 static void test_model_values_are_point_0(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, SWEEP, NULL, 0);
-    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
-    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 1000);
-    assert_true(model_value(f, LSA_ROLE_LOADING_MOTOR, "r_act") == 200);
-    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), radius_of(1.0e-5));
-    assert_close(model_value(f, LSA_ROLE_LATCH, "mass"), 0.003 * 0.5);
-    assert_true(model_value(f, LSA_ROLE_LOADING_MOTOR, "F_max") == 20);
+    test_fixture *f = *state;
+    test_assert_loads(f, SWEEP, NULL, 0);
+    assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
+    assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 1000);
+    assert_true(test_value(f, LSA_ROLE_LOADING_MOTOR, "r_act") == 200);
+    assert_close(test_value(f, LSA_ROLE_LATCH, "radius"), radius_of(1.0e-5));
+    assert_close(test_value(f, LSA_ROLE_LATCH, "mass"), 0.003 * 0.5);
+    assert_true(test_value(f, LSA_ROLE_LOADING_MOTOR, "F_max") == 20);
     /* A swept value's position is its axis's; a computed one's, its
      * expression's. */
     const lsa_model_component *load = &f->model.component[LSA_ROLE_LOAD];
@@ -232,8 +172,8 @@ static void test_model_values_are_point_0(void **state)
 
 static void test_points(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, SWEEP, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, SWEEP, NULL, 0);
     lsa_point_values v;
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
     static const size_t points[] = {0, 5, 57, 333, 1000, POINTS - 1};
@@ -268,8 +208,8 @@ static void test_points(void **state)
 /* Chained expressions, written in the reverse of their order. */
 static void test_chain(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, COUPLED, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, COUPLED, NULL, 0);
     const lsa_sweep *s = &f->model.sweep;
     assert_int_equal(s->naxes, 0);
     assert_int_equal(s->points, 1);
@@ -278,9 +218,9 @@ static void test_chain(void **state)
     assert_int_equal(s->expressions[1].role, LSA_ROLE_LOAD);
     assert_int_equal(s->expressions[2].role, LSA_ROLE_LATCH);
     /* k0 = 100 F_max = 2000; m = k0 / 2e5 = 0.01; R = 2e-4 (m/0.01)^(1/3) */
-    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2000);
-    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 0.01);
-    assert_true(model_value(f, LSA_ROLE_LATCH, "radius") == 2e-4);
+    assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 2000);
+    assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 0.01);
+    assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 2e-4);
     lsa_point_values v;
     char why[256];
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
@@ -292,8 +232,8 @@ static void test_chain(void **state)
 /* After a caller changes an input, the chain follows it. */
 static void test_apply_expressions(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, COUPLED, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, COUPLED, NULL, 0);
     lsa_point_values v;
     char why[256] = "";
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
@@ -307,7 +247,7 @@ static void test_apply_expressions(void **state)
     assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
                  2e-4 * cbrt(2.0));
     /* the model itself is unchanged */
-    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2000);
+    assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 2000);
     v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
                                               "F_max")] = -1;
     assert_int_equal(lsa_model_apply_expressions(&f->model, &v, why,
@@ -331,7 +271,7 @@ static const char s_model[] =
 /* A point whose expression's value is out of range is refused. */
 static void test_point_out_of_range(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     assert_loads_text(f, s_model, NULL, 0);
     assert_int_equal(f->diag.count, 0); /* point 0 is fine: no warning */
     lsa_point_values v;
@@ -354,7 +294,7 @@ static void test_point_out_of_range(void **state)
 /* With a sweep, a bad point 0 is a warning: the sweep records the point. */
 static void test_bad_point_0_warns(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const char *sets[] = {"latch.radius== -2e-4 * s"};
     assert_loads_text(f, s_model, sets, 1);
     assert_int_equal(f->diag.errors, 0);
@@ -374,32 +314,27 @@ static void test_bad_point_0_warns(void **state)
 /* --set may give an expression, replace one, or replace one by a value. */
 static void test_set_expressions(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const char *sets[] = {"latch.radius== 2e-4 * (load.mass / 0.01)^(1/3)",
                           "load.mass=0.02"};
-    assert_loads(f, TABLE_A1, sets, 2);
-    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
+    test_assert_loads(f, TABLE_A1, sets, 2);
+    assert_close(test_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
     const lsa_expression *e = &f->model.sweep.expressions[0];
     assert_string_equal(e->pos.file, "--set 'latch.radius== 2e-4 * (load.mass "
                                      "/ 0.01)^(1/3)'");
     assert_int_equal(e->pos.line, 0);
-    teardown(state);
-    setup(state);
+    test_fixture_teardown(state);
+    test_fixture_setup(state);
 
     const char *replace[] = {"load.mass=0.02", "spring.k0== 2e5 * 0.03"};
-    assert_loads(f, COUPLED, replace, 2);
+    test_assert_loads(f, COUPLED, replace, 2);
     assert_int_equal(f->model.sweep.nexpressions, 2);
-    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 0.02);
-    assert_true(model_value(f, LSA_ROLE_SPRING, "k0") == 2e5 * 0.03);
-    assert_close(model_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
+    assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 0.02);
+    assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 2e5 * 0.03);
+    assert_close(test_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
 }
 
-typedef struct set_error {
-    const char *set;
-    const char *expect;
-} set_error;
-
-static const set_error set_errors[] = {
+static const test_set_error set_errors[] = {
     {"latch.radius== 2e-4 * s",
      "--set 'latch.radius== 2e-4 * s': error: radius in latch "
      "(rounded_latch): unknown name 's' in the expression"},
@@ -422,30 +357,14 @@ static const set_error set_errors[] = {
 
 static void test_set_expression_errors(void **state)
 {
-    fixture *f = *state;
-    for (size_t i = 0; i < sizeof set_errors / sizeof set_errors[0]; i++) {
-        const char *sets[] = {set_errors[i].set};
-        int status = lsa_model_load(TABLE_A1, f->registry, sets, 1, &f->model,
-                                    &f->diag);
-        if (status != -1 || f->diag.errors != 1
-            || !lsa_diag_contains(&f->diag, set_errors[i].expect)) {
-            fprintf(stderr, "--set %s: expected \"%s\", got:\n",
-                    set_errors[i].set, set_errors[i].expect);
-            test_diag_print(&f->diag);
-        }
-        assert_int_equal(status, -1);
-        assert_int_equal(f->diag.errors, 1);
-        assert_true(lsa_diag_contains(&f->diag, set_errors[i].expect));
-        assert_true(test_model_is_empty(&f->model));
-        teardown(state);
-        setup(state);
-    }
+    test_assert_set_errors(state, TABLE_A1, set_errors,
+                           sizeof set_errors / sizeof set_errors[0]);
 }
 
 /* Problems of several axes and expressions are all reported at once. */
 static void test_all_problems_reported(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "sweep:\n"
         "  load.mas: [1, 2]\n"
@@ -473,21 +392,14 @@ static void test_all_problems_reported(void **state)
         "expressions depend on each other in a cycle: spring.l_c -> "
         "load.mass -> latch.radius -> spring.l_c",
     };
-    size_t n = sizeof expect / sizeof expect[0];
-    if (f->diag.errors != n)
-        test_diag_print(&f->diag);
-    assert_int_equal(status, -1);
-    assert_int_equal(f->diag.errors, n);
-    for (size_t i = 0; i < n; i++)
-        if (!lsa_diag_contains(&f->diag, expect[i]))
-            fail_msg("no message containing \"%s\"", expect[i]);
+    test_assert_errors(f, status, expect, sizeof expect / sizeof expect[0]);
     assert_true(test_model_is_empty(&f->model));
 }
 
 /* A required parameter may be given by an axis or an expression alone. */
 static void test_required_from_sweep(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "sweep: {latch.radius: [1e-4, 2e-4]}\n"
         "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
@@ -498,13 +410,13 @@ static void test_required_from_sweep(void **state)
         "latch: {plugin: rounded_latch, mass: 0.003}\n"
         "load: {plugin: point_mass, mass: \"= latch.radius * 50\"}\n";
     assert_loads_text(f, text, NULL, 0);
-    assert_true(model_value(f, LSA_ROLE_LATCH, "radius") == 1e-4);
-    assert_close(model_value(f, LSA_ROLE_LOAD, "mass"), 5e-3);
+    assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 1e-4);
+    assert_close(test_value(f, LSA_ROLE_LOAD, "mass"), 5e-3);
 }
 
 static void test_empty_sweep(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     static const char text[] =
         "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
         "0.01, r_act: 200}\n"
@@ -529,7 +441,7 @@ static void test_empty_sweep(void **state)
 /* An unused free variable only repeats points: a warning. */
 static void test_unused_free_variable(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const char *sets[] = {"latch.radius=2e-4"};
     assert_loads_text(f, s_model, sets, 1);
     assert_int_equal(f->diag.count, 1);
@@ -541,10 +453,10 @@ static void test_unused_free_variable(void **state)
 /* The axis gives a swept parameter's values: a --set of it is not used. */
 static void test_set_of_swept_parameter(void **state)
 {
-    fixture *f = *state;
+    test_fixture *f = *state;
     const char *sets[] = {"load.mass=0.5"};
-    assert_loads(f, SWEEP, sets, 1);
-    assert_true(model_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
+    test_assert_loads(f, SWEEP, sets, 1);
+    assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 1.0e-5);
     assert_int_equal(f->diag.count, 1);
     assert_true(lsa_diag_contains(&f->diag, "--set 'load.mass=0.5': warning: "
                                             "load.mass is swept (the sweep "
@@ -658,7 +570,7 @@ static void test_syntax_limits(void **state)
 #define ROUNDS 25
 
 typedef struct worker {
-    const fixture *f;
+    const test_fixture *f;
     const double *reference; /* radius and latch mass of every point */
     int mismatches;
 } worker;
@@ -689,8 +601,8 @@ static void *work(void *arg)
 /* Threads sharing one model get exactly the values one thread gets. */
 static void test_threads(void **state)
 {
-    fixture *f = *state;
-    assert_loads(f, SWEEP, NULL, 0);
+    test_fixture *f = *state;
+    test_assert_loads(f, SWEEP, NULL, 0);
     double *reference = malloc(2 * POINTS * sizeof *reference);
     assert_non_null(reference);
     lsa_point_values v;
@@ -720,33 +632,25 @@ static void test_threads(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_axes, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_coordinates, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_model_values_are_point_0, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_points, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_chain, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_apply_expressions, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_point_out_of_range, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_bad_point_0_warns, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_set_expressions, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_set_expression_errors, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_all_problems_reported, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_required_from_sweep, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_empty_sweep, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_unused_free_variable, setup,
-                                        teardown),
-        cmocka_unit_test_setup_teardown(test_set_of_swept_parameter, setup,
-                                        teardown),
+        TEST_FIXTURE_TEST(test_axes),
+        TEST_FIXTURE_TEST(test_coordinates),
+        TEST_FIXTURE_TEST(test_model_values_are_point_0),
+        TEST_FIXTURE_TEST(test_points),
+        TEST_FIXTURE_TEST(test_chain),
+        TEST_FIXTURE_TEST(test_apply_expressions),
+        TEST_FIXTURE_TEST(test_point_out_of_range),
+        TEST_FIXTURE_TEST(test_bad_point_0_warns),
+        TEST_FIXTURE_TEST(test_set_expressions),
+        TEST_FIXTURE_TEST(test_set_expression_errors),
+        TEST_FIXTURE_TEST(test_all_problems_reported),
+        TEST_FIXTURE_TEST(test_required_from_sweep),
+        TEST_FIXTURE_TEST(test_empty_sweep),
+        TEST_FIXTURE_TEST(test_unused_free_variable),
+        TEST_FIXTURE_TEST(test_set_of_swept_parameter),
         cmocka_unit_test(test_syntax),
         cmocka_unit_test(test_syntax_limits),
-        cmocka_unit_test_setup_teardown(test_threads, setup, teardown),
+        TEST_FIXTURE_TEST(test_threads),
     };
-    return cmocka_run_group_tests(tests, group_setup, group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup,
+                                  test_fixture_group_teardown);
 }
