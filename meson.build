@@ -65,3 +65,17 @@ add_test_setup('valgrind',
                  '--errors-for-leak-kinds=definite', '--quiet'],
   exclude_suites : ['script'],
   timeout_multiplier : 20)
+
+# `meson test --setup asan`, in a build configured with
+#   meson setup build-asan -Db_sanitize=address,undefined -Db_lundef=false
+# (b_lundef=false: plugins are shared modules whose sanitizer symbols come
+# from the executable that dlopens them).  Every compiled test, with leaks
+# and undefined behaviour as errors; suite 'script' is left out as above.
+# The executables are themselves sanitized, so no LD_PRELOAD is needed.
+add_test_setup('asan',
+  env : {
+    'ASAN_OPTIONS' : 'detect_leaks=1:abort_on_error=1',
+    'UBSAN_OPTIONS' : 'print_stacktrace=1:halt_on_error=1',
+  },
+  exclude_suites : ['script'],
+  timeout_multiplier : 3)

@@ -56,9 +56,12 @@ lamsa_core = static_library('lamsa_core', liblamsa_sources,
   pic : true,
   gnu_symbol_visibility : 'hidden')
 
+liblamsa_map = meson.current_source_dir() / 'liblamsa.map'
 liblamsa = shared_library('lamsa', 'api.c',
   include_directories : core_inc,
   link_whole : lamsa_core,
+  link_args : ['-Wl,--version-script=' + liblamsa_map],
+  link_depends : files('liblamsa.map'),
   dependencies : core_deps,
   c_args : core_args,
   gnu_symbol_visibility : 'hidden',
@@ -74,7 +77,7 @@ liblamsa_public_dep = declare_dependency(link_with : liblamsa,
   include_directories : inc)
 
 lamsa_exe = executable('lamsa', 'cli/main.c', 'cli/cli_common.c', 'cli/cmd_sweep.c',
-  'cli/cmd_sensitivity.c', 'cli/cmd_plot.c',
+  'cli/cmd_sensitivity.c', 'cli/cmd_plot.c', 'cli/cmd_plugins.c',
   dependencies : liblamsa_dep,
   c_args : ['-DLAMSA_VERSION="' + meson.project_version() + '"'],
   install : true)

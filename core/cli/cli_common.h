@@ -10,8 +10,10 @@
 enum { LSA_EXIT_RESULT = 0, LSA_EXIT_INTERNAL = 1, LSA_EXIT_BAD_INPUT = 2 };
 
 /* --plugin-path DIRS (may be NULL), then $LAMSA_PLUGIN_PATH, then the
- * built-in directory. */
-lsa_registry *lsa_cli_registry(const char *plugin_path, lsa_diag *d);
+ * built-in directory.  Files and directories writable by other users, and
+ * the current directory unless in DIRS, are refused with a warning unless
+ * allow_insecure (--allow-insecure-plugins; docs/plugin-abi.md §17). */
+lsa_registry *lsa_cli_registry(const char *plugin_path, int allow_insecure, lsa_diag *d);
 /* Every message on stderr, "lamsa: " first. */
 void lsa_cli_print_diag(const lsa_diag *d);
 
@@ -19,7 +21,12 @@ void lsa_cli_print_diag(const lsa_diag *d);
  * prints every message at the end.  Returns fn's exit status, or
  * LSA_EXIT_BAD_INPUT when the plugins or the model do not load. */
 typedef int (*lsa_model_command)(const lsa_model *model, void *ctx, lsa_diag *d);
-int lsa_cli_with_model(const char *plugin_path, const char *path, const char *const *sets,
-                       size_t nsets, lsa_model_command fn, void *ctx);
+int lsa_cli_with_model(const char *plugin_path, int allow_insecure, const char *path,
+                       const char *const *sets, size_t nsets, lsa_model_command fn, void *ctx);
+
+/* The --help line of --allow-insecure-plugins. */
+#define LSA_CLI_INSECURE_HELP                                                         \
+    "  --allow-insecure-plugins  also load plugins writable by other users, and from\n" \
+    "                         the current directory (docs/plugin-abi.md, section 17)\n"
 
 #endif

@@ -34,13 +34,14 @@ static const char usage[] =
     "  --json                 print one JSON object instead of the table\n"
     "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), also solver.rtol\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
+    LSA_CLI_INSECURE_HELP
     "  -h, --help             this text\n"
     "\n"
     "exit status: 0 a result, 2 bad input, 1 internal error\n";
 
 typedef struct options {
     const char *model_path, *plugin_path, *step_text;
-    int json;
+    int json, allow_insecure;
     const char **sets, **params;
     size_t nsets, nparams;
 } options;
@@ -52,6 +53,7 @@ static int parse(int argc, char **argv, options *o)
         {"help", no_argument, 0, 'h'},           {"json", no_argument, 0, 'j'},
         {"param", required_argument, 0, 'P'},    {"step", required_argument, 0, 'H'},
         {"set", required_argument, 0, 's'},      {"plugin-path", required_argument, 0, 'p'},
+        {"allow-insecure-plugins", no_argument, 0, 'I'},
         {0, 0, 0, 0}};
     o->sets = calloc((size_t)argc + 1, sizeof *o->sets);
     o->params = calloc((size_t)argc + 1, sizeof *o->params);
@@ -65,6 +67,7 @@ static int parse(int argc, char **argv, options *o)
         case 'H': o->step_text = optarg; break;
         case 's': o->sets[o->nsets++] = optarg; break;
         case 'p': o->plugin_path = optarg; break;
+        case 'I': o->allow_insecure = 1; break;
         default: fputs(usage, stderr); return EXIT_BAD_INPUT;
         }
     }
@@ -167,7 +170,8 @@ int lsa_cmd_sensitivity(int argc, char **argv)
     options o = {0};
     int rc = parse(argc, argv, &o);
     if (rc < 0)
-        rc = lsa_cli_with_model(o.plugin_path, o.model_path, o.sets, o.nsets, analyse, &o);
+        rc = lsa_cli_with_model(o.plugin_path, o.allow_insecure, o.model_path, o.sets, o.nsets,
+                                analyse, &o);
     free(o.sets);
     free(o.params);
     return rc;

@@ -20,13 +20,14 @@ static const char usage[] =
     "  --threads N            threads (default: all cores)\n"
     "  --quiet                no progress line on a terminal\n"
     "  --set ROLE.PARAM=VALUE override a parameter (repeatable)\n"
-    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n";
+    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
+    LSA_CLI_INSECURE_HELP;
 
 typedef struct sweep_cli {
     const char *model, *output, *plugin_path;
     const char **sets;
     size_t nsets;
-    int resume, force, quiet, threads;
+    int resume, force, quiet, threads, allow_insecure;
 } sweep_cli;
 
 static int parse(int argc, char **argv, sweep_cli *c)
@@ -36,6 +37,7 @@ static int parse(int argc, char **argv, sweep_cli *c)
         {"force", no_argument, 0, 'f'},        {"threads", required_argument, 0, 't'},
         {"quiet", no_argument, 0, 'q'},        {"set", required_argument, 0, 's'},
         {"plugin-path", required_argument, 0, 'p'}, {"help", no_argument, 0, 'h'},
+        {"allow-insecure-plugins", no_argument, 0, 'I'},
         {0, 0, 0, 0}};
     for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
         char *end;
@@ -46,6 +48,7 @@ static int parse(int argc, char **argv, sweep_cli *c)
         case 'q': c->quiet = 1; break;
         case 's': c->sets[c->nsets++] = optarg; break;
         case 'p': c->plugin_path = optarg; break;
+        case 'I': c->allow_insecure = 1; break;
         case 't':
             c->threads = (int)strtol(optarg, &end, 10);
             if (*end || c->threads < 1 || c->threads > 4096) {
@@ -120,7 +123,8 @@ int lsa_cmd_sweep(int argc, char **argv)
     if (!c.sets) return LSA_EXIT_INTERNAL;
     int rc = LSA_EXIT_BAD_INPUT;
     if (parse(argc, argv, &c) == 0)
-        rc = lsa_cli_with_model(c.plugin_path, c.model, c.sets, c.nsets, sweep_model, &c);
+        rc = lsa_cli_with_model(c.plugin_path, c.allow_insecure, c.model, c.sets, c.nsets,
+                                sweep_model, &c);
     free(c.sets);
     return rc;
 }

@@ -8,5 +8,6 @@
 int lsa_cmd_sweep(int argc, char **argv);       /* cmd_sweep.c       */
 int lsa_cmd_sensitivity(int argc, char **argv); /* cmd_sensitivity.c */
 int lsa_cmd_plot(int argc, char **argv);        /* cmd_plot.c        */
+int lsa_cmd_plugins(int argc, char **argv);     /* cmd_plugins.c     */
 
 #endif

@@ -22,6 +22,7 @@ enum { EXIT_RESULT = LSA_EXIT_RESULT, EXIT_INTERNAL = LSA_EXIT_INTERNAL,
 static const char usage[] =
     "usage: lamsa run MODEL.yaml [options]   simulate a model (LaMSA and direct actuation)\n"
     "       lamsa list [--plugin-path DIRS]   list the available components\n"
+    "       lamsa plugins [--json]            every component's file and ABI, and rejected files\n"
     "       lamsa describe NAME               a component's parameters, kind, version, citation\n"
     "       lamsa describe --markdown         every component, as docs/components.md\n"
     "       lamsa sweep MODEL.yaml [-o OUT.csv]  run the model's sweep: section (see --help there)\n"
@@ -35,12 +36,13 @@ static const char usage[] =
     "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), e.g. --set latch.mu=0.1\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
     "                         (then $LAMSA_PLUGIN_PATH, then the built-in directory)\n"
+    LSA_CLI_INSECURE_HELP
     "\n"
     "exit status: 0 a result (any physical status), 2 bad input, 1 internal error\n";
 
 typedef struct cli {
     const char *command, *model_path, *plugin_path, *output_dir;
-    int json, markdown;
+    int json, markdown, allow_insecure;
     const char **sets;
     size_t nsets;
 } cli;
@@ -54,6 +56,7 @@ static int parse_args(int argc, char **argv, cli *c)
         {"json", no_argument, 0, 'j'},       {"output", required_argument, 0, 'o'},
         {"set", required_argument, 0, 's'},  {"plugin-path", required_argument, 0, 'p'},
         {"markdown", no_argument, 0, 'm'},
+        {"allow-insecure-plugins", no_argument, 0, 'I'},
         {0, 0, 0, 0}};
     c->sets = calloc((size_t)argc, sizeof *c->sets);
     if (!c->sets) return EXIT_INTERNAL;
@@ -67,6 +70,7 @@ static int parse_args(int argc, char **argv, cli *c)
         case 's': c->sets[c->nsets++] = optarg; break;
         case 'p': c->plugin_path = optarg; break;
         case 'm': c->markdown = 1; break;
+        case 'I': c->allow_insecure = 1; break;
         default: fputs(usage, stderr); return EXIT_BAD_INPUT;
         }
     }
@@ -85,7 +89,7 @@ static int parse_args(int argc, char **argv, cli *c)
 
 static lsa_registry *open_registry(const cli *c, lsa_diag *d)
 {
-    return lsa_cli_registry(c->plugin_path, d);
+    return lsa_cli_registry(c->plugin_path, c->allow_insecure, d);
 }
 
 static int list_components(const cli *c)
@@ -241,8 +245,8 @@ static int run_model(const cli *c)
         fputs("lamsa: run needs a model file\n", stderr);
         return EXIT_BAD_INPUT;
     }
-    return lsa_cli_with_model(c->plugin_path, c->model_path, c->sets, c->nsets, run_loaded,
-                              (void *)(uintptr_t)c);
+    return lsa_cli_with_model(c->plugin_path, c->allow_insecure, c->model_path, c->sets,
+                              c->nsets, run_loaded, (void *)(uintptr_t)c);
 }
 
 /* Subcommands with options of their own (commands.h). */
@@ -253,6 +257,7 @@ static const struct {
     {"sweep", lsa_cmd_sweep},
     {"sensitivity", lsa_cmd_sensitivity},
     {"plot", lsa_cmd_plot},
+    {"plugins", lsa_cmd_plugins},
 };
 
 int main(int argc, char **argv)

@@ -7,10 +7,13 @@
 #include <errno.h>
 #include <dlfcn.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 typedef struct lsa_entry {
     const lamsa_component *desc;
@@ -25,7 +28,41 @@ struct lsa_registry {
     size_t capacity;
     char **dirs; /* canonical directories searched so far */
     size_t ndirs;
+    lsa_entry *rejected; /* desc unused; path + reason (rejected_reasons) */
+    char **rejected_reasons;
+    size_t nrejected;
+    lsa_registry_options options;
 };
+
+/* Records a rejected file with its reason, and reports it to `diag` as a
+ * warning (or an error) naming the file. */
+static void reject(lsa_registry *r, lsa_diag *diag, int is_error, const char *path,
+                   const char *format, ...) LAMSA_PRINTF(5, 6);
+static void reject(lsa_registry *r, lsa_diag *diag, int is_error, const char *path,
+                   const char *format, ...)
+{
+    char reason[1024];
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(reason, sizeof reason, format, ap);
+    va_end(ap);
+    if (is_error) lsa_diag_error(diag, (lsa_pos){path, 0, 0}, "%s", reason);
+    else lsa_diag_warning(diag, (lsa_pos){path, 0, 0}, "%s", reason);
+    lsa_entry *grown = realloc(r->rejected, (r->nrejected + 1) * sizeof *grown);
+    if (grown) r->rejected = grown;
+    char **grown_reasons =
+        realloc(r->rejected_reasons, (r->nrejected + 1) * sizeof *grown_reasons);
+    if (grown_reasons) r->rejected_reasons = grown_reasons;
+    if (!grown || !grown_reasons) return;
+    char *p = strdup(path), *why = strdup(reason);
+    if (!p || !why) {
+        free(p);
+        free(why);
+        return;
+    }
+    r->rejected[r->nrejected] = (lsa_entry){NULL, p};
+    r->rejected_reasons[r->nrejected++] = why;
+}
 
 /* The 1.0 descriptor ends after the `load` pointer: a plugin built against
  * 1.0 declares at least this size. */
@@ -190,9 +227,8 @@ static int add_entry(lsa_registry *r, const lamsa_component *c, const char *path
 {
     for (size_t i = 0; i < r->count; i++)
         if (strcmp(r->entries[i].desc->name, c->name) == 0) {
-            lsa_diag_error(diag, (lsa_pos){path, 0, 0},
-                           "component '%s' is defined twice: in %s and in %s",
-                           c->name, r->entries[i].path, path);
+            reject(r, diag, 1, path, "component '%s' is defined twice: in %s and in %s",
+                   c->name, r->entries[i].path, path);
             return -1;
         }
     if (r->count == r->capacity) {
@@ -229,19 +265,19 @@ static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
         const lamsa_component *c = entry(i);
         if (!c) break;
         if (c == first) { /* an entry point that ignores its index */
-            lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
-                             "plugin's entry point returns its first descriptor again for "
-                             "index %u: it must return NULL past the last", i);
+            reject(r, diag, 0, path,
+                   "plugin's entry point returns its first descriptor again for "
+                   "index %u: it must return NULL past the last", i);
             break;
         }
         if (!first) first = c;
         const char *problem = descriptor_problem(c);
         if (problem) {
-            lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
-                           "plugin rejected: component %u ('%s', ABI %u.%u, "
-                           "struct_size %u): %s (host ABI %u.%u)",
-                           i, name_if_present(c), c->abi_major, c->abi_minor, c->struct_size,
-                           problem, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+            reject(r, diag, 0, path,
+                   "plugin rejected: component %u ('%s', ABI %u.%u, "
+                   "struct_size %u): %s (host ABI %u.%u)",
+                   i, name_if_present(c), c->abi_major, c->abi_minor, c->struct_size,
+                   problem, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
             continue;
         }
         if (add_entry(r, c, path, diag) == 0) added++;
@@ -268,14 +304,13 @@ static void load_file(lsa_registry *r, const char *path, lsa_diag *diag)
 {
     void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
-        lsa_diag_warning(diag, (lsa_pos){path, 0, 0}, "cannot load plugin: %s", dlerror());
+        reject(r, diag, 0, path, "cannot load plugin: %s", dlerror());
         return;
     }
     void *sym = dlsym(handle, LAMSA_PLUGIN_ENTRY_NAME);
     if (!sym) {
-        lsa_diag_warning(diag, (lsa_pos){path, 0, 0},
-                       "not a lamsa plugin: no exported symbol '%s'",
-                       LAMSA_PLUGIN_ENTRY_NAME);
+        reject(r, diag, 0, path, "not a lamsa plugin: no exported symbol '%s'",
+               LAMSA_PLUGIN_ENTRY_NAME);
         dlclose(handle);
         return;
     }
@@ -302,15 +337,50 @@ static int compare_names(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
+#define WRITABLE_BY_OTHERS (S_IWGRP | S_IWOTH)
+
+/* Is a plugin file safe to load (docs/plugin-abi.md, section 17)?  Loading
+ * runs its code with the user's rights, so neither the file nor the
+ * directory holding it may be writable by other users: a group- or
+ * world-writable directory only if sticky, and then only files owned by
+ * the user or root (anyone may add files to it).  Returns 0, or writes
+ * why into `why` and returns -1. */
+static int insecure(const char *path, const struct stat *dir_st, char *why, size_t size)
+{
+    struct stat st, link;
+    if (stat(path, &st) != 0 || lstat(path, &link) != 0) return 0; /* dlopen reports it */
+    if (st.st_mode & WRITABLE_BY_OTHERS) {
+        snprintf(why, size, "the file is writable by other users (mode %04o)",
+                 (unsigned)(st.st_mode & 07777));
+        return -1;
+    }
+    if (!(dir_st->st_mode & WRITABLE_BY_OTHERS)) return 0;
+    if (!(dir_st->st_mode & S_ISVTX)) {
+        snprintf(why, size, "its directory is writable by other users (mode %04o) and not sticky",
+                 (unsigned)(dir_st->st_mode & 07777));
+        return -1;
+    }
+    uid_t me = geteuid();
+    if ((link.st_uid != me && link.st_uid != 0) || (st.st_uid != me && st.st_uid != 0)) {
+        snprintf(why, size, "it lies in a directory writable by other users (mode %04o) and "
+                 "belongs to another user (uid %u)", (unsigned)(dir_st->st_mode & 07777),
+                 (unsigned)(link.st_uid != me && link.st_uid != 0 ? link.st_uid : st.st_uid));
+        return -1;
+    }
+    return 0;
+}
+
 /* Loads the plugins of one directory in name order (deterministic). */
 static void load_dir(lsa_registry *r, const char *dir, lsa_diag *diag)
 {
+    struct stat dir_st;
+    if (stat(dir, &dir_st) != 0) memset(&dir_st, 0, sizeof dir_st);
     DIR *d = opendir(dir);
     if (!d) { /* a search path entry that does not exist is not a problem */
         if (errno != ENOENT)
-            lsa_diag_warning(diag, (lsa_pos){dir, 0, 0},
-                             "plugin search path entry skipped: %s (a directory is expected)",
-                             strerror(errno));
+            reject(r, diag, 0, dir,
+                   "plugin search path entry skipped: %s (a directory is expected)",
+                   strerror(errno));
         return;
     }
     char **names = NULL;
@@ -330,7 +400,12 @@ static void load_dir(lsa_registry *r, const char *dir, lsa_diag *diag)
         char *path = malloc(len);
         if (path) {
             snprintf(path, len, "%s/%s", dir, names[i]);
-            load_file(r, path, diag);
+            char why[256];
+            if (!r->options.allow_insecure && insecure(path, &dir_st, why, sizeof why) != 0)
+                reject(r, diag, 0, path,
+                       "plugin refused: %s (--allow-insecure-plugins loads it anyway)", why);
+            else
+                load_file(r, path, diag);
             free(path);
         }
         free(names[i]);
@@ -360,14 +435,35 @@ static int seen_dir(lsa_registry *r, const char *dir)
     return 0;
 }
 
+/* Is the directory just added to r->dirs the current directory?  Then it
+ * is searched only when named explicitly (docs/plugin-abi.md, section 17):
+ * a "." in $LAMSA_PLUGIN_PATH would otherwise load whatever *.so lies in
+ * the directory the user happens to be in. */
+static int is_current_dir(const lsa_registry *r)
+{
+    char *cwd = realpath(".", NULL);
+    int same = cwd && strcmp(cwd, r->dirs[r->ndirs - 1]) == 0;
+    free(cwd);
+    return same;
+}
+
 /* `spec` is a ':'-separated list of directories. */
-static void load_path_list(lsa_registry *r, const char *spec, lsa_diag *diag)
+static void load_path_list(lsa_registry *r, const char *spec, int is_explicit, lsa_diag *diag)
 {
     char *copy = strdup(spec);
     if (!copy) return;
     char *save = NULL;
-    for (char *dir = strtok_r(copy, ":", &save); dir; dir = strtok_r(NULL, ":", &save))
-        if (!seen_dir(r, dir)) load_dir(r, dir, diag);
+    for (char *dir = strtok_r(copy, ":", &save); dir; dir = strtok_r(NULL, ":", &save)) {
+        if (seen_dir(r, dir)) continue;
+        if (!is_explicit && !r->options.allow_insecure && is_current_dir(r)) {
+            free(r->dirs[--r->ndirs]); /* not searched: a later explicit entry may be */
+            reject(r, diag, 0, dir,
+                   "plugin directory skipped: it is the current directory, searched only "
+                   "when named in --plugin-path (or with --allow-insecure-plugins)");
+            continue;
+        }
+        load_dir(r, dir, diag);
+    }
     free(copy);
 }
 
@@ -376,14 +472,22 @@ lsa_registry *lsa_registry_new(void)
     return calloc(1, sizeof(lsa_registry));
 }
 
-lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs, lsa_diag *diag)
+lsa_registry *lsa_registry_open_with(const char *const *dirs, size_t ndirs,
+                                     const lsa_registry_options *options, lsa_diag *diag)
 {
     lsa_registry *r = lsa_registry_new();
     if (!r) return NULL;
+    if (options) r->options = *options;
+    else r->options.nexplicit = ndirs;
     for (size_t i = 0; i < ndirs; i++)
         if (dirs[i] && *dirs[i])
-            load_path_list(r, dirs[i], diag);
+            load_path_list(r, dirs[i], i < r->options.nexplicit, diag);
     return r;
+}
+
+lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs, lsa_diag *diag)
+{
+    return lsa_registry_open_with(dirs, ndirs, NULL, diag);
 }
 
 void lsa_registry_close(lsa_registry *r)
@@ -398,6 +502,12 @@ void lsa_registry_close(lsa_registry *r)
     for (size_t i = 0; i < r->ndirs; i++)
         free(r->dirs[i]);
     free(r->dirs);
+    for (size_t i = 0; i < r->nrejected; i++) {
+        free(r->rejected[i].path);
+        free(r->rejected_reasons[i]);
+    }
+    free(r->rejected);
+    free(r->rejected_reasons);
     free(r);
 }
 
@@ -420,4 +530,13 @@ const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i,
     if (i >= r->count) return NULL;
     if (path) *path = r->entries[i].path;
     return r->entries[i].desc;
+}
+
+size_t lsa_registry_rejected_count(const lsa_registry *r) { return r->nrejected; }
+
+const char *lsa_registry_rejected_at(const lsa_registry *r, size_t i, const char **reason)
+{
+    if (i >= r->nrejected) return NULL;
+    if (reason) *reason = r->rejected_reasons[i];
+    return r->rejected[i].path;
 }

@@ -24,6 +24,28 @@ lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs,
                                 lsa_diag *diag);
 void lsa_registry_close(lsa_registry *r);
 
+/* How lsa_registry_open_with loads (docs/plugin-abi.md, section 17).  By
+ * default a plugin file writable by other users, or lying in a directory
+ * writable by them (unless sticky, and then only files of the user or
+ * root are loaded), is refused with a warning; so is the current
+ * directory unless it is one of the first `nexplicit` entries of dirs
+ * (those named explicitly, i.e. --plugin-path).  allow_insecure lifts
+ * both.  lsa_registry_open is lsa_registry_open_with(NULL options): all
+ * of its dirs explicit, the checks on. */
+typedef struct lsa_registry_options {
+    int allow_insecure;
+    size_t nexplicit;
+} lsa_registry_options;
+lsa_registry *lsa_registry_open_with(const char *const *dirs, size_t ndirs,
+                                     const lsa_registry_options *options, lsa_diag *diag);
+
+/* Every file (or search-path entry) rejected while loading, in order,
+ * with its reason: the text of the warning or error reported for it,
+ * without the "FILE: warning: " prefix.  A file rejected for several
+ * components appears once per component.  NULL past the end. */
+size_t lsa_registry_rejected_count(const lsa_registry *r);
+const char *lsa_registry_rejected_at(const lsa_registry *r, size_t i, const char **reason);
+
 /* An empty registry, and adding the components of an entry function
  * linked into the program (benchmarks, embedding); `label` stands for the
  * file name in messages.  Returns 0 if at least one component was added. */

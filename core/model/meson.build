@@ -25,4 +25,5 @@ model_sources = files(
   'toplevel.c',
   'value.c',
   'ydoc.c',
+  'ylimits.c',
 )

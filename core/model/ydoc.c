@@ -5,6 +5,7 @@
 
 #include "number.h"
 #include "text.h"
+#include "ylimits.h"
 
 /* libyaml marks are 0-based. */
 static lsa_pos mark_pos(const char *file, yaml_mark_t mark)
@@ -88,6 +89,8 @@ int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
 {
     memset(y, 0, sizeof *y);
     y->file = file;
+    if (lsa_ylimits_check(file, text, len, diag) != 0)
+        return -1;
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser)) {
         lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");

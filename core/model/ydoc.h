@@ -2,8 +2,10 @@
  *
  * Wraps libyaml's document API: syntax errors become diagnostics at
  * libyaml's mark (1-based line:column), a stream with more than one
- * document is an error, and mappings are walked pair by pair with
- * non-scalar and duplicate keys reported. */
+ * document is an error, a document over the limits of ylimits.h (size,
+ * depth, nodes with aliases expanded) is refused before it is built, and
+ * mappings are walked pair by pair with non-scalar and duplicate keys
+ * reported. */
 #ifndef LSA_MODEL_YDOC_H
 #define LSA_MODEL_YDOC_H
 
@@ -20,7 +22,7 @@ typedef struct lsa_ydoc {
 } lsa_ydoc;
 
 /* Parses `text` (len bytes) as YAML.  Returns 0, or -1 after reporting the
- * syntax error (the ydoc is then empty, still safe to free). */
+ * syntax error or the limit exceeded (the ydoc is then empty, still safe to free). */
 int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
                    lsa_diag *diag);
 void lsa_ydoc_free(lsa_ydoc *y);

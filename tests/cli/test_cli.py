@@ -16,13 +16,14 @@ import tempfile
 import unittest
 
 LAMSA, ROOT, BAD_DIR, BROKEN_DIR = sys.argv[1:5]
+LAMSA = os.path.abspath(LAMSA)  # some tests run it in another directory
 MODEL = os.path.join(ROOT, "models", "cook2022-table-a1.yaml")
 SHARED = os.environ.get("LAMSA_SHARED", os.path.join(ROOT, "..", "shared"))
 
 
-def run(*args, cwd=None):
+def run(*args, cwd=None, env=None):
     return subprocess.run([LAMSA, *args], capture_output=True, text=True, cwd=cwd,
-                          timeout=120)
+                          timeout=120, env=env)
 
 
 def reference_row(load_mass, motor):
@@ -176,6 +177,160 @@ class Plugins(unittest.TestCase):
         for name in ("hill_muscle", "linear_motor", "exponential_spring", "rounded_latch",
                      "point_mass"):
             self.assertIn(name, r.stdout)
+
+
+BUILTINS = {"hill_muscle": "motor", "linear_motor": "motor", "exponential_spring": "spring",
+            "rounded_latch": "latch", "point_mass": "load"}
+# each broken module of tests/plugins/broken and the reason it is rejected
+BROKEN_REASONS = {
+    "no_entry.so": "not a lamsa plugin: no exported symbol 'lamsa_plugin_descriptor'",
+    "wrong_major.so": "ABI major version mismatch",
+    "newer_minor.so": "built against a newer ABI minor version",
+    "short_struct.so": "descriptor struct_size too small",
+    "null_create.so": "create or destroy is NULL",
+    "wrong_kind_table.so": "kind spring but no spring table",
+}
+
+
+def plugins_json(*args, **kw):
+    r = run("plugins", "--json", *args, **kw)
+    if r.returncode != 0:
+        raise AssertionError(f"exit {r.returncode}: {r.stderr}")
+    doc = json.loads(r.stdout)  # exactly one JSON document
+    return doc, r
+
+
+class PluginsCommand(unittest.TestCase):
+    """`lamsa plugins [--json]`: components with kind, version, ABI, file;
+    rejected files with why (issue 5)."""
+
+    def test_json_builtins_and_broken(self):
+        doc, r = plugins_json("--plugin-path", BROKEN_DIR)
+        self.assertEqual(set(doc), {"components", "rejected"})
+        by_name = {c["name"]: c for c in doc["components"]}
+        for c in doc["components"]:
+            self.assertEqual(set(c), {"name", "kind", "version", "abi", "file"})
+            self.assertRegex(c["abi"], r"^1\.\d+$")
+            self.assertRegex(c["version"], r"^\d+\.\d+")
+            self.assertTrue(os.path.isabs(c["file"]) and os.path.exists(c["file"]), c)
+        for name, kind in BUILTINS.items():
+            self.assertIn(name, by_name)
+            self.assertEqual(by_name[name]["kind"], kind)
+            self.assertEqual(os.path.basename(by_name[name]["file"]), name + ".so")
+        self.assertEqual(by_name["test_extra_spring"]["file"],
+                         os.path.join(BROKEN_DIR, "good_extra.so"))
+        rejected = {os.path.basename(x["file"]): x["reason"] for x in doc["rejected"]}
+        for x in doc["rejected"]:
+            self.assertEqual(set(x), {"file", "reason"})
+            self.assertEqual(os.path.dirname(x["file"]), BROKEN_DIR)
+        self.assertEqual(set(rejected), set(BROKEN_REASONS))
+        for name, why in BROKEN_REASONS.items():
+            self.assertIn(why, rejected[name])
+        self.assertIn("'?', ABI 99.", rejected["wrong_major.so"])
+
+    def test_json_without_rejected(self):
+        doc, _ = plugins_json()
+        self.assertEqual(doc["rejected"], [])
+        self.assertTrue(set(BUILTINS) <= {c["name"] for c in doc["components"]})
+        self.assertNotIn("test_extra_spring", {c["name"] for c in doc["components"]})
+
+    def test_text(self):
+        r = run("plugins", "--plugin-path", BROKEN_DIR)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name, kind in BUILTINS.items():
+            line = next(l for l in r.stdout.splitlines() if f" {name} " in l)
+            self.assertEqual(line.split()[0], kind)
+            self.assertRegex(line, r" 1\.\d+ +/\S+/" + name + r"\.so$")
+        self.assertIn("6 rejected:", r.stdout)
+        for name, why in BROKEN_REASONS.items():
+            self.assertIn(os.path.join(BROKEN_DIR, name) + ": ", r.stdout)
+            self.assertIn(why, r.stdout)
+
+    def test_bad_options(self):
+        self.assertEqual(run("plugins", "--frobnicate").returncode, 2)
+        self.assertEqual(run("plugins", "extra").returncode, 2)
+        self.assertEqual(run("plugins", "--plugin-path").returncode, 2)
+        r = run("plugins", "--help")
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("--allow-insecure-plugins", r.stdout)
+
+
+class InsecurePlugins(unittest.TestCase):
+    """Plugins other users could have written, and the current directory
+    unless named in --plugin-path, are refused; --allow-insecure-plugins
+    loads them (docs/plugin-abi.md, section 17)."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()  # 0700
+        shutil.copy(os.path.join(BROKEN_DIR, "good_extra.so"),
+                    os.path.join(self.tmp, "extra.so"))
+        os.chmod(os.path.join(self.tmp, "extra.so"), 0o755)
+        self.file = os.path.join(self.tmp, "extra.so")
+
+    def tearDown(self):
+        os.chmod(self.tmp, 0o700)
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def names(self, doc):
+        return {c["name"] for c in doc["components"]}
+
+    def test_world_writable_directory(self):
+        doc, _ = plugins_json("--plugin-path", self.tmp)
+        self.assertIn("test_extra_spring", self.names(doc))
+        os.chmod(self.tmp, 0o777)
+        doc, _ = plugins_json("--plugin-path", self.tmp)
+        self.assertNotIn("test_extra_spring", self.names(doc))
+        self.assertEqual(len(doc["rejected"]), 1)
+        self.assertEqual(doc["rejected"][0]["file"], self.file)
+        self.assertIn("its directory is writable by other users (mode 0777) and not sticky",
+                      doc["rejected"][0]["reason"])
+        doc, _ = plugins_json("--plugin-path", self.tmp, "--allow-insecure-plugins")
+        self.assertIn("test_extra_spring", self.names(doc))
+        self.assertEqual(doc["rejected"], [])
+
+    def test_group_writable_file_on_every_command(self):
+        os.chmod(self.file, 0o775)
+        r = run("list", "--plugin-path", self.tmp)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("test_extra_spring", r.stdout)
+        self.assertIn(self.file + ": warning: plugin refused: the file is writable by other "
+                      "users (mode 0775)", r.stderr)
+        r = run("list", "--plugin-path", self.tmp, "--allow-insecure-plugins")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("test_extra_spring", r.stdout)
+        self.assertEqual(r.stderr, "")
+        r = run("describe", "test_extra_spring", "--plugin-path", self.tmp)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("plugin refused", r.stderr)
+        r = run("describe", "test_extra_spring", "--plugin-path", self.tmp,
+                "--allow-insecure-plugins")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", MODEL, "--json", "--plugin-path", self.tmp)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("plugin refused", r.stderr)
+        r = run("run", MODEL, "--json", "--plugin-path", self.tmp, "--allow-insecure-plugins")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("plugin refused", r.stderr)
+        for cmd in ("sweep", "sensitivity"):
+            r = run(cmd, "--help")
+            self.assertEqual(r.returncode, 0, cmd)
+            self.assertIn("--allow-insecure-plugins", r.stdout, cmd)
+        r = run("sensitivity", MODEL, "--param", "load.mass", "--json",
+                "--plugin-path", self.tmp, "--allow-insecure-plugins")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("plugin refused", r.stderr)
+
+    def test_current_directory_only_when_named(self):
+        env = dict(os.environ, LAMSA_PLUGIN_PATH=os.environ.get("LAMSA_PLUGIN_PATH", "") + ":.")
+        doc, _ = plugins_json(cwd=self.tmp, env=env)
+        self.assertNotIn("test_extra_spring", self.names(doc))
+        self.assertEqual([x["file"] for x in doc["rejected"]], ["."])
+        self.assertIn("it is the current directory", doc["rejected"][0]["reason"])
+        doc, _ = plugins_json("--plugin-path", ".", cwd=self.tmp, env=env)
+        self.assertIn("test_extra_spring", self.names(doc))
+        self.assertEqual(doc["rejected"], [])
+        doc, _ = plugins_json("--allow-insecure-plugins", cwd=self.tmp, env=env)
+        self.assertIn("test_extra_spring", self.names(doc))
 
 
 class Describe(unittest.TestCase):

@@ -2,7 +2,9 @@
  * (core/host/registry.c): a broken plugin is a warning naming its file and
  * problem and is skipped, a duplicate name is an error naming both files, the built-ins load
  * with their kinds, a directory reached twice is searched once, and the
- * descriptor-size rule of the versioning scheme.
+ * descriptor-size rule of the versioning scheme, and the refusal of
+ * plugins other users could have written (and of the current directory
+ * unless named explicitly) with its override.
  *
  * Directories (absolute, from tests/host/meson.build):
  *   BROKEN_PLUGIN_DIR   tests/plugins/broken: six broken modules and one
@@ -13,12 +15,14 @@
  *   CXX_PLUGIN_DIR      a plugin written in C++ (defined only when a C++
  *                       compiler was found)
  *   SCRATCH_PARENT      where this test makes scratch directories */
-#define _DEFAULT_SOURCE /* symlink, setenv, unsetenv */
+#define _DEFAULT_SOURCE /* symlink, setenv, unsetenv, fchmod */
 #include "host_test.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static lsa_diag diag;
@@ -305,6 +309,161 @@ static void cxx_plugin_loads(void **state)
 }
 #endif
 
+/* ---- who may have written a plugin (docs/plugin-abi.md, section 17) ---- */
+
+/* A copy (not a link) of a built plugin, mode `mode`, at dir/name. */
+static void copy_plugin(const char *from, const char *dir, const char *name, mode_t mode)
+{
+    FILE *in = fopen(from, "rb");
+    assert_non_null(in);
+    FILE *out = fopen(join(dir, name), "wb");
+    assert_non_null(out);
+    char buf[8192];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, in)) > 0;)
+        assert_int_equal(fwrite(buf, 1, n, out), n);
+    fclose(in);
+    assert_int_equal(fclose(out), 0);
+    assert_int_equal(chmod(join(dir, name), mode), 0); /* whatever the umask */
+}
+
+static lsa_registry *open_with(const char *dir, int allow_insecure, size_t nexplicit)
+{
+    const char *dirs[1] = {dir};
+    lsa_registry_options options = {allow_insecure, nexplicit};
+    lsa_registry *r = lsa_registry_open_with(dirs, 1, &options, &diag);
+    assert_non_null(r);
+    return r;
+}
+
+/* Exactly one rejected file, `file`, its reason containing `why`. */
+static void expect_one_rejected(const lsa_registry *r, const char *file, const char *why)
+{
+    assert_int_equal(lsa_registry_rejected_count(r), 1);
+    const char *reason = NULL;
+    assert_string_equal(lsa_registry_rejected_at(r, 0, &reason), file);
+    assert_non_null(strstr(reason, why));
+    assert_null(lsa_registry_rejected_at(r, 1, NULL));
+}
+
+/* A world-writable directory (not sticky): its plugin is refused with a
+ * warning naming the file and why; --allow-insecure-plugins loads it. */
+static void world_writable_directory_is_refused(void **state)
+{
+    (void)state;
+    char *dir = scratch_dir(SCRATCH_PARENT, "world-writable");
+    copy_plugin(join(BROKEN_PLUGIN_DIR, "good_extra.so"), dir, "copy.so", 0755);
+    assert_int_equal(chmod(dir, 0777), 0);
+    const char *file = join(dir, "copy.so");
+    lsa_registry *r = open_one(dir, &diag);
+    expect_warning(&diag, file, "plugin refused: its directory is writable by other users "
+                   "(mode 0777) and not sticky", "--allow-insecure-plugins");
+    expect_counts(&diag, 1, 0);
+    assert_int_equal(lsa_registry_count(r), 0);
+    expect_one_rejected(r, file, "its directory is writable by other users");
+    lsa_registry_close(r);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+
+    r = open_with(dir, 1, 1);
+    expect_clean(&diag);
+    const char *path = NULL;
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", &path));
+    assert_string_equal(path, file);
+    assert_int_equal(lsa_registry_rejected_count(r), 0);
+    lsa_registry_close(r);
+
+    /* group-writable is refused the same way */
+    assert_int_equal(chmod(dir, 0770), 0);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    r = open_one(dir, &diag);
+    expect_warning(&diag, file, "plugin refused: its directory is writable by other users "
+                   "(mode 0770) and not sticky");
+    assert_int_equal(lsa_registry_count(r), 0);
+    lsa_registry_close(r);
+
+    /* sticky (like /tmp), the file the user's own: loaded */
+    assert_int_equal(chmod(dir, 01777), 0);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    r = open_one(dir, &diag);
+    expect_clean(&diag);
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", NULL));
+    lsa_registry_close(r);
+    assert_int_equal(chmod(dir, 0700), 0);
+    remove_scratch_dir(dir);
+}
+
+/* A plugin file writable by its group or by everyone is refused, in a
+ * private directory too; the override loads it. */
+static void writable_file_is_refused(void **state)
+{
+    (void)state;
+    char *dir = scratch_dir(SCRATCH_PARENT, "writable-file");
+    copy_plugin(join(BROKEN_PLUGIN_DIR, "good_extra.so"), dir, "a_group.so", 0775);
+    copy_plugin(join(PLUGIN_BUILD_DIR, "linear_spring.so"), dir, "b_world.so", 0666);
+    copy_plugin(join(PLUGIN_BUILD_DIR, "point_mass.so"), dir, "c_private.so", 0700);
+    lsa_registry *r = open_one(dir, &diag);
+    expect_warning(&diag, join(dir, "a_group.so"),
+                   "plugin refused: the file is writable by other users (mode 0775)");
+    expect_warning(&diag, join(dir, "b_world.so"),
+                   "plugin refused: the file is writable by other users (mode 0666)");
+    expect_counts(&diag, 2, 0);
+    assert_int_equal(lsa_registry_count(r), 1);
+    assert_non_null(lsa_registry_find(r, "point_mass", NULL));
+    assert_int_equal(lsa_registry_rejected_count(r), 2);
+    lsa_registry_close(r);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    r = open_with(dir, 1, 0);
+    expect_clean(&diag);
+    assert_int_equal(lsa_registry_count(r), 3);
+    lsa_registry_close(r);
+    remove_scratch_dir(dir);
+}
+
+/* The current directory is searched only when named explicitly (one of
+ * the first nexplicit entries, or with the override); lsa_registry_open
+ * treats all its entries as explicit. */
+static void current_directory_only_when_explicit(void **state)
+{
+    (void)state;
+    char cwd[PATH_MAX];
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    char *dir = scratch_dir(SCRATCH_PARENT, "cwd");
+    copy_plugin(join(BROKEN_PLUGIN_DIR, "good_extra.so"), dir, "copy.so", 0755);
+    assert_int_equal(chdir(dir), 0);
+    lsa_registry *r = open_with(".", 0, 0);
+    expect_warning(&diag, ".", "plugin directory skipped: it is the current directory");
+    expect_counts(&diag, 1, 0);
+    assert_int_equal(lsa_registry_count(r), 0);
+    expect_one_rejected(r, ".", "it is the current directory");
+    lsa_registry_close(r);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    /* by its absolute name too: it is still the current directory */
+    r = open_with(dir, 0, 0);
+    expect_counts(&diag, 1, 0);
+    assert_int_equal(lsa_registry_count(r), 0);
+    lsa_registry_close(r);
+    lsa_diag_free(&diag);
+    lsa_diag_init(&diag);
+    r = open_with(".", 0, 1);
+    expect_clean(&diag);
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", NULL));
+    lsa_registry_close(r);
+    r = open_with(".", 1, 0);
+    expect_clean(&diag);
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", NULL));
+    lsa_registry_close(r);
+    r = open_one(".", &diag);
+    expect_clean(&diag);
+    assert_non_null(lsa_registry_find(r, "test_extra_spring", NULL));
+    lsa_registry_close(r);
+    assert_int_equal(chdir(cwd), 0);
+    remove_scratch_dir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -317,6 +476,9 @@ int main(void)
         cmocka_unit_test_setup_teardown(same_directory_twice_is_searched_once, setup, teardown),
         cmocka_unit_test_setup_teardown(search_path_naming_builtin_dir_twice, setup, teardown),
         cmocka_unit_test_setup_teardown(descriptor_size_rule, setup, teardown),
+        cmocka_unit_test_setup_teardown(world_writable_directory_is_refused, setup, teardown),
+        cmocka_unit_test_setup_teardown(writable_file_is_refused, setup, teardown),
+        cmocka_unit_test_setup_teardown(current_directory_only_when_explicit, setup, teardown),
 #ifdef CXX_PLUGIN_DIR
         cmocka_unit_test_setup_teardown(cxx_plugin_loads, setup, teardown),
 #endif

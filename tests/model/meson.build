@@ -21,6 +21,7 @@ model_tests = {
   'model_bad_corpus' : 'test_model_bad.c',
   'model_robust' : 'test_model_robust.c',
   'model_sweep' : 'test_model_sweep.c',
+  'model_limits' : 'test_model_limits.c',
 }
 
 foreach name, src : model_tests
