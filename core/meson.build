@@ -14,6 +14,7 @@ liblamsa_sources = files(
   'solver/lamsa.c',
   'solver/direct.c',
   'solver/report.c',
+  'solver/properties.c',
   'solver/metrics.c',
   'output/json.c',
   'output/table.c',

@@ -19,6 +19,7 @@ static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
                       lsa_integrator *it, lsa_result *r, const lsa_series *series,
                       double *t_to)
 {
+    if (lsa_check_load_properties(sys, r) != 0) return 0;
     const lsa_part *motor = lsa_loading_motor(sys);
     double F0 = lsa_motor_force(motor, INFINITY, 0.0, 0.0, NULL);
     if (!(F0 > 0)) {

@@ -297,6 +297,7 @@ static int simulate(lsa_run *run)
 {
     lsa_result *r = run->result;
     lsa_result_reset(r);
+    if (lsa_check_properties(run->sys, r) != 0) return 0;
     lsa_load_spring(run->sys, &run->loaded);
     if (run->loaded.status != LAMSA_STATUS_OK) {
         lsa_result_status(r, run->loaded.status, "%s", run->loaded.reason);

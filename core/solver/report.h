@@ -18,6 +18,11 @@ void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_en
 void lsa_result_phase_failure(lsa_result *r, const lsa_system *sys, const lsa_integrator *it,
                               const lsa_phase_end *end, const char *phase,
                               const char *nan_source);
+/* The properties components report once, checked (properties.c): 0, or
+ * -1 with r's status solver_failed naming the component and value. */
+int lsa_check_properties(const lsa_system *sys, lsa_result *r);
+int lsa_check_load_properties(const lsa_system *sys, lsa_result *r);
+
 /* End-mass displacement of spring coordinate y. */
 double lsa_end_displacement(const lsa_system *sys, double y);
 

@@ -361,6 +361,22 @@ static void plugin_of_older_minor_runs(void **state)
     fixture_close(&base);
 }
 
+/* A component reporting a negative mass: a status naming it and the value
+ * (issue 5), not a simulation with nonsense. */
+static void invalid_property_is_a_status(void **state)
+{
+    (void)state;
+    const char *sets[] = {"spring.reported_mass=-1"};
+    fixture f;
+    fixture_open(&f, "tests/solver/models/faulty-spring.yaml", sets, 1);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_SOLVER_FAILED);
+    assert_non_null(strstr(f.lamsa.reason, "spring (faulty_spring) reports mass = -1"));
+    assert_int_equal(f.lamsa.present, 0);
+    assert_int_equal(f.direct.status, LAMSA_STATUS_OK);
+    fixture_close(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -379,6 +395,7 @@ int main(void)
         cmocka_unit_test(workspace_reuse_is_exact),
         cmocka_unit_test(series_do_not_change_results),
         cmocka_unit_test(faulty_component_is_a_status),
+        cmocka_unit_test(invalid_property_is_a_status),
         cmocka_unit_test(latch_waits_for_ramping_motor),
         cmocka_unit_test(sliding_latch_comes_to_rest),
         cmocka_unit_test(no_jam_from_trial_stages),

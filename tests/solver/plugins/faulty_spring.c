@@ -14,11 +14,13 @@ struct lamsa_instance {
 static const lamsa_param params[] = {
     {"k", "N/m", 2000.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "stiffness"},
     {"fail_above", "m", -0.001, -INFINITY, 0.0, 0, "NaN for y above this"},
+    {"reported_mass", "kg", 0.0, -INFINITY, INFINITY, 0, "what mass() reports"},
 };
 
 typedef struct faulty {
     struct lamsa_instance base;
     double fail_above;
+    double reported_mass;
 } faulty;
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
@@ -28,6 +30,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     if (!f) return NULL;
     f->base.k = values[0];
     f->fail_above = values[1];
+    f->reported_mass = values[2];
     return &f->base;
 }
 
@@ -41,7 +44,10 @@ static double force(const lamsa_instance *self, double t, double y, double ydot,
     return isfinite(t) && y > f->fail_above ? NAN : -self->k * y;
 }
 
-static double mass(const lamsa_instance *self) { (void)self; return 0.0; }
+static double mass(const lamsa_instance *self)
+{
+    return ((const faulty *)(const void *)self)->reported_mass; /* may be nonsense */
+}
 static double range(const lamsa_instance *self) { (void)self; return INFINITY; }
 
 static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), force, mass, range};
@@ -51,7 +57,7 @@ static const lamsa_component descriptor = {
     .struct_size = sizeof(lamsa_component), .kind = LAMSA_KIND_SPRING,
     .name = "faulty_spring", .version = "1.0.0", .summary = "test: NaN mid-stroke",
     .citation = "lamsa test suite",
-    .params = params, .param_count = 2, .param_size = sizeof(lamsa_param),
+    .params = params, .param_count = 3, .param_size = sizeof(lamsa_param),
     .create = create, .destroy = destroy, .spring = &spring,
 };
 
