@@ -36,6 +36,17 @@ static double now(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
+/* Loads generated YAML (freeing it) and asserts it took < QUICK_SECONDS. */
+static int quick_load_text(test_fixture *f, const char *name, char *text)
+{
+    double t0 = now();
+    int status = test_load_text(f->registry, name, text, NULL, 0, &f->model, &f->diag);
+    double elapsed = now() - t0;
+    free(text);
+    assert_true(elapsed < QUICK_SECONDS);
+    return status;
+}
+
 /* Asserts the load gave exactly one error, containing `expect`. */
 static void assert_one_error(const test_fixture *f, int status,
                              const char *expect)
@@ -110,14 +121,8 @@ static void test_big_file(void **state)
 static void test_big_text(void **state)
 {
     test_fixture *f = *state;
-    char *text = padded_model(4 * MIB + 1);
-    double t0 = now();
-    int status = test_load_text(f->registry, "big.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
-    double elapsed = now() - t0;
-    free(text);
+    int status = quick_load_text(f, "big.yaml", padded_model(4 * MIB + 1));
     assert_one_error(f, status, "model file too large (");
-    assert_true(elapsed < QUICK_SECONDS);
 }
 
 /* Just under 4 MiB is not too large (the comments cost nothing). */
@@ -164,15 +169,9 @@ static char *nested(size_t levels)
 static void test_million_levels(void **state)
 {
     test_fixture *f = *state;
-    char *text = nested(1000000);
-    double t0 = now();
-    int status = test_load_text(f->registry, "deep.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
-    double elapsed = now() - t0;
-    free(text);
+    int status = quick_load_text(f, "deep.yaml", nested(1000000));
     /* level 1 is the top mapping: the 32nd '[' (column 38) is level 33 */
     assert_one_error(f, status, "deep.yaml:1:38: error: YAML nested too deep");
-    assert_true(elapsed < QUICK_SECONDS);
 }
 
 static void test_32_levels(void **state)
