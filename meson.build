@@ -45,7 +45,7 @@ endif
 install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', subdir : 'lamsa')
 # The plugin SDK's header-only helpers (not part of the binary ABI).
 install_headers('include/lamsa/sdk/instance.h', 'include/lamsa/sdk/activation.h',
-  'include/lamsa/sdk/hill.h', subdir : 'lamsa/sdk')
+  'include/lamsa/sdk/hill.h', 'include/lamsa/sdk/friction.h', subdir : 'lamsa/sdk')
 
 # For third-party plugins: `pkg-config --cflags lamsa-plugin` and
 # `pkg-config --variable=plugindir lamsa-plugin` (header-only: a plugin
@@ -54,7 +54,7 @@ pkg = import('pkgconfig')
 pkg.generate(
   name : 'lamsa-plugin',
   filebase : 'lamsa-plugin',
-  description : 'Build lamsa component plugins (ABI 1.1)',
+  description : 'Build lamsa component plugins (ABI 1.2)',
   subdirs : [],
   variables : ['plugindir=${libdir}/' + plugin_subdir])
 # For programs embedding the simulator: `pkg-config --cflags --libs lamsa`

@@ -90,7 +90,12 @@ static void read_properties(lsa_system *sys)
     memset(&sys->latch, 0, sizeof sys->latch);
     sys->latch.struct_size = sizeof sys->latch;
     sys->latch.max_latching_dist = 1.0 / 0.0;
-    latch->desc->latch->properties(latch->self, &sys->latch);
+    const lamsa_latch_api *api = latch->desc->latch;
+    api->properties(latch->self, &sys->latch);
+    sys->friction_law = api->struct_size >= offsetof(lamsa_latch_api, friction) +
+                                                 sizeof api->friction
+                            ? api->friction
+                            : NULL;
     const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
     sys->spring_mass = spring->desc->spring->mass(spring->self);
     const lsa_part *load = &sys->part[LSA_ROLE_LOAD];

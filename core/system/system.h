@@ -42,6 +42,10 @@ typedef struct lsa_system {
     lamsa_latch_properties latch;  /* m_L, μ, v0, latching distances, width */
     double spring_mass;            /* kg                                    */
     double ema;                    /* load's effective mechanical advantage */
+    /* The latch's friction law (ABI 1.2), or NULL: Coulomb with latch.mu
+     * (model.md §9). */
+    int (*friction_law)(const lamsa_instance *self, uint32_t which, double normal_force,
+                        lamsa_friction *f);
 } lsa_system;
 
 /* What a system is made of: per role a component and its parameter values
@@ -93,6 +97,15 @@ static inline int lsa_latch_geometry(const lsa_system *s, double x,
 {
     const lsa_part *p = &s->part[LSA_ROLE_LATCH];
     return p->desc->latch->geometry(p->self, x, g);
+}
+
+/* φ_s or φ_k (LAMSA_FRICTION_*) of the latch's law at F_N (model.md §9);
+ * only for a system with a friction_law. */
+static inline int lsa_latch_friction(const lsa_system *s, uint32_t which, double normal_force,
+                                     lamsa_friction *f)
+{
+    const lsa_part *p = &s->part[LSA_ROLE_LATCH];
+    return s->friction_law(p->self, which, normal_force, f);
 }
 
 /* m_load(y), the load's effective mass (model.md §6.4). */

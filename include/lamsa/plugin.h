@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * lamsa/plugin.h — the lamsa component plugin ABI, version 1.1.
+ * lamsa/plugin.h — the lamsa component plugin ABI, version 1.2.
  *
  * A lamsa plugin is a shared module (.so) exporting exactly one symbol,
  * LAMSA_PLUGIN_ENTRY (`lamsa_plugin_descriptor`).  The host calls it with
@@ -56,9 +56,11 @@ extern "C" {
 /* ABI version this header describes.
  *   1.0  the first ABI
  *   1.1  lamsa_load_api.range appended (a lever's geometric limit bounds
- *        the loading search, like a spring's or motor's range) */
+ *        the loading search, like a spring's or motor's range)
+ *   1.2  lamsa_latch_api.friction appended (a latch's friction law,
+ *        model.md §9) */
 #define LAMSA_ABI_MAJOR 1u
-#define LAMSA_ABI_MINOR 1u
+#define LAMSA_ABI_MINOR 2u
 
 /* Name of the one exported entry symbol, and how to export it.  Build
  * plugins with -fvisibility=hidden so this is the only exported symbol. */
@@ -224,6 +226,16 @@ typedef struct lamsa_latch_properties {
     double max_width;         /* x at which the load slides off the edge, m */
 } lamsa_latch_properties;
 
+/* Since 1.2: which branch of a friction law (model.md §9). */
+#define LAMSA_FRICTION_STATIC 0u  /* φ_s: the most the contact holds at rest */
+#define LAMSA_FRICTION_KINETIC 1u /* φ_k: the friction while the latch slides */
+
+/* Since 1.2: a friction law's value at one normal force (model.md §9). */
+typedef struct lamsa_friction {
+    double force; /* φ(F_N), N: ≥ 0, φ(0) = 0                            */
+    double slope; /* dφ/dF_N: ≥ 0; may be +INFINITY, only at F_N = 0      */
+} lamsa_friction;
+
 typedef struct lamsa_latch_api {
     uint32_t struct_size;
     /* Fill *g at x; return 0, or non-zero if x is outside the surface. */
@@ -235,6 +247,14 @@ typedef struct lamsa_latch_api {
      * the rising part of the surface; lets the host integrate in the load's
      * coordinate where the surface is steep (near a vertical edge). */
     double (*position_at_rise)(const lamsa_instance *self, double rise);
+    /* Since 1.2, optional (NULL or absent: Coulomb, φ_s = φ_k = mu F_N with
+     * the properties' mu): the friction law at the contact (model.md §9).
+     * Fill *f with φ and dφ/dF_N of branch `which` (LAMSA_FRICTION_*) at
+     * normal force F_N ≥ 0; return 0, or non-zero where the law is
+     * undefined.  Each branch continuous and non-decreasing, φ(0) = 0,
+     * 0 ≤ φ_k ≤ φ_s.  A latch with a law ignores its mu. */
+    int (*friction)(const lamsa_instance *self, uint32_t which, double normal_force,
+                    lamsa_friction *f);
 } lamsa_latch_api;
 
 /* End-mass kinematics of a load (model.md §6.4, §7). */

@@ -167,7 +167,7 @@ class Provenance(unittest.TestCase):
                          {"loading_motor", "unlatching_motor", "spring", "latch", "load"})
         motor = prov["components"]["loading_motor"]
         self.assertEqual(motor["plugin"], "hill_muscle")
-        self.assertEqual(motor["abi"], "1.1")
+        self.assertEqual(motor["abi"], "1.2")
         self.assertTrue(os.path.isfile(motor["file"]))
         self.assertEqual(motor["parameters"]["F_max"], 20)         # from the file
         self.assertEqual(motor["parameters"]["a_L"], 2.08)         # default, Table A1

@@ -59,7 +59,7 @@ static const lamsa_motor_api good_motor = {sizeof(lamsa_motor_api), LAMSA_ROLE_L
 static const lamsa_spring_api good_spring = {sizeof(lamsa_spring_api), fake_force, fake_scalar,
                                              fake_scalar};
 static const lamsa_latch_api good_latch = {sizeof(lamsa_latch_api), fake_geometry,
-                                           fake_properties, NULL};
+                                           fake_properties, NULL, NULL};
 static const lamsa_load_api good_load = {sizeof(lamsa_load_api), fake_of_y, fake_scalar, NULL,
                                          NULL, NULL, NULL};
 
@@ -212,10 +212,10 @@ DEFECT(load_ema_null, load.ema = NULL)
 #define BOUNDS_PROBLEM "a parameter has min > max or NaN bounds"
 
 static const defect defects[] = {
-    {"abi_major 0", LAMSA_KIND_SPRING, major_0, "ABI major version mismatch", "('?', ABI 0.1"},
-    {"abi_major 2", LAMSA_KIND_SPRING, major_2, "ABI major version mismatch", "('?', ABI 2.1"},
+    {"abi_major 0", LAMSA_KIND_SPRING, major_0, "ABI major version mismatch", "('?', ABI 0.2"},
+    {"abi_major 2", LAMSA_KIND_SPRING, major_2, "ABI major version mismatch", "('?', ABI 2.2"},
     {"newer minor", LAMSA_KIND_SPRING, minor_newer, "built against a newer ABI minor version",
-     "('tested', ABI 1.2"}, /* LAMSA_ABI_MINOR + 1 */
+     "('tested', ABI 1.3"}, /* LAMSA_ABI_MINOR + 1 */
     {"struct_size 0", LAMSA_KIND_SPRING, size_0, "descriptor struct_size too small",
      "struct_size 0)"},
     {"struct_size - 1", LAMSA_KIND_SPRING, size_one_less, "descriptor struct_size too small",

@@ -341,7 +341,7 @@ static void friction_monotonic(void **state)
 }
 
 /* A plugin built against ABI 1.0 (shorter load table, abi_minor 0) loads
- * in this 1.1 host and gives the same physics as the built-in point mass. */
+ * in a newer host and gives the same physics as the built-in point mass. */
 static void plugin_of_older_minor_runs(void **state)
 {
     (void)state;
