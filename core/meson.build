@@ -21,6 +21,7 @@ system_sources = files(
 solver_sources = files(
   'solver/integrator_arkode.c',
   'solver/roots.c',
+  'solver/contact_law.c',
   'solver/phase.c',
   'solver/budget.c',
   'solver/loading.c',

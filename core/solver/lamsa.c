@@ -100,12 +100,11 @@ typedef struct start_probe {
     const double *u;
 } start_probe;
 
-/* ẍ(t; x = 0, ẋ = 0) of eq. (2), s = +1: the latch's net outward push. */
+/* The latch's net outward push at rest (unlatching.h). */
 static double rest_acceleration(double t, void *ctx)
 {
     start_probe *p = ctx;
-    lsa_contact q;
-    return lsa_contact_eval(p->contact, t, p->u, &q) == 0 ? q.xddot : NAN;
+    return lsa_contact_rest_push(p->contact, t, p->u);
 }
 
 static int pushes(start_probe *p, double t) { return rest_acceleration(t, p) > 0; }
@@ -220,12 +219,15 @@ static int spring_actuation(lsa_run *run, double t_L, const lsa_sample *at_unlat
     return 0;
 }
 
-static void record_unlatch(lsa_run *run, double t_L, const lsa_sample *row, double work)
+/* W_um and W_friction from the contact state u at t_L (NULL: none). */
+static void record_unlatch(lsa_run *run, double t_L, const lsa_sample *row, const double *u)
 {
     lsa_result *r = run->result;
+    size_t friction = run->contact.friction_work;
     lsa_result_set(r, LSA_T_L, t_L);
     lsa_result_set(r, LSA_Y_UNLATCH, lsa_end_displacement(run->sys, row->y));
-    lsa_result_set(r, LSA_W_UM, work);
+    lsa_result_set(r, LSA_W_UM, u ? u[LSA_U_WORK] : 0.0);
+    lsa_result_set(r, LSA_W_FRICTION, u && friction ? u[friction] : 0.0);
     r->xdot_unlatch = row->xdot;
     run->spans->t_L = t_L;
 }
@@ -253,6 +255,26 @@ static int integrate_contact(lsa_run *run, double t0, lsa_phase_end *end)
     }
 }
 
+/* A friction law that gave no unique contact force (friction_jam, model.md
+ * §9.2) or an unusable value (a status naming the latch); 0 if neither. */
+static int contact_failure(lsa_run *run, const char *when)
+{
+    const lsa_unlatching *c = &run->contact;
+    if (!isnan(c->jam_t)) {
+        lsa_result_status(run->result, LAMSA_STATUS_FRICTION_JAM,
+                          "latch (%s): the friction law gives no unique contact force %s "
+                          "(t = %.9g s, model.md §9.2)",
+                          run->sys->part[LSA_ROLE_LATCH].desc->name, when, c->jam_t);
+        return 1;
+    }
+    if (c->law_error.set) {
+        lsa_result_status(run->result, LAMSA_STATUS_SOLVER_FAILED, "%s %s", c->law_error.text,
+                          when);
+        return 1;
+    }
+    return 0;
+}
+
 /* Unlatching by integration, then actuation (or take-off in contact). */
 static int unlatch_and_actuate(lsa_run *run, double t_start)
 {
@@ -264,10 +286,10 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
     switch (end.reason) {
     case LSA_EV_CONTACT_LOST:
     case LSA_EV_EDGE:
-        record_unlatch(run, end.t, &end.at_end.row, end.u[LSA_U_WORK]);
+        record_unlatch(run, end.t, &end.at_end.row, end.u);
         return spring_actuation(run, end.t, &end.at_end.row, end.u);
     case LSA_EV_SPRING_SLACK: /* take-off in contact, model.md §3 */
-        record_unlatch(run, end.t, &end.at_end.row, end.u[LSA_U_WORK]);
+        record_unlatch(run, end.t, &end.at_end.row, end.u);
         lsa_result_takeoff(run->result, run->sys, &end);
         run->spans->t_to = end.t;
         return 0;
@@ -277,6 +299,7 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
                           end.t, end.at_end.row.x);
         return 0;
     default:
+        if (contact_failure(run, "during unlatching")) return 0;
         lsa_result_phase_failure(run->result, run->sys, run->it, &run->budget, &end,
                                  "unlatching", run->contact.nan_source);
         return 0;
@@ -289,6 +312,7 @@ static int unlatching(lsa_run *run)
     initial_contact_state(run);
     lsa_contact q;
     if (lsa_contact_eval(&run->contact, 0.0, run->u, &q) != 0) {
+        if (contact_failure(run, "at the start of unlatching")) return 0;
         if (isfinite(q.denominator) && q.denominator <= 0)
             lsa_result_status(run->result, LAMSA_STATUS_FRICTION_JAM,
                               "denominator of eq. (2) is %.6g kg <= 0 at the start of "
@@ -300,18 +324,21 @@ static int unlatching(lsa_run *run)
         return 0;
     }
     double t_start;
-    if (latch_start_time(run, &t_start) != 0) {
+    int stuck = latch_start_time(run, &t_start);
+    if (contact_failure(run, "while the latch waits to slide")) return 0;
+    if (stuck) {
         lsa_result_status(run->result, LAMSA_STATUS_LATCH_STUCK,
                           "the unlatching motor never overcomes friction and the spring at x = 0");
         return 0;
     }
     run->result->t_release = t_start;
-    if (lsa_contact_eval(&run->contact, t_start, run->u, &q) == 0 && q.normal_y <= 0) {
+    if (lsa_contact_eval(&run->contact, t_start, run->u, &q) == 0 &&
+        lsa_contact_released(&run->contact, &q)) {
         lsa_observation o; /* instantaneous unlatching, model.md §3 */
         o.row = (lsa_sample){.y = q.y, .ydot = q.ydot, .x = 0.0, .xdot = run->u[LSA_U_QDOT]};
         o.track[LSA_TRACK_F_UM] = q.motor_force;
         run->tracker.value[LSA_TRACK_F_UM] = q.motor_force;
-        record_unlatch(run, t_start, &o.row, 0.0);
+        record_unlatch(run, t_start, &o.row, NULL);
         return spring_actuation(run, t_start, &o.row, run->u);
     }
     return unlatch_and_actuate(run, t_start);

@@ -19,6 +19,7 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_F_UM_MIN] = {"F_um_min", "N", "smallest unlatching-motor force", 0},
     [LSA_W_UM] = {"W_um", "J", "work of the unlatching motor", 0},
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
+    [LSA_W_FRICTION] = {"W_friction", "J", "work dissipated by sliding friction", 0},
 };
 
 const char *lsa_status_name(lamsa_status s)

@@ -16,8 +16,8 @@
 enum { LSA_TRACK_V, LSA_TRACK_A, LSA_TRACK_KE, LSA_TRACK_P, LSA_TRACK_F_UM,
        LSA_TRACK_COUNT };
 
-#define LSA_MAX_DIM 16 /* 3 + LSA_MAX_COMPONENT_STATES (system.h) */
-_Static_assert(3 + LSA_MAX_COMPONENT_STATES <= LSA_MAX_DIM, "state vector too small");
+#define LSA_MAX_DIM 17 /* 4 + LSA_MAX_COMPONENT_STATES (system.h): q, q̇, W_um, W_friction */
+_Static_assert(4 + LSA_MAX_COMPONENT_STATES <= LSA_MAX_DIM, "state vector too small");
 #define LSA_MAX_TERMINAL 6
 
 typedef struct lsa_observation {

@@ -34,6 +34,7 @@ typedef enum lsa_metric {
     LSA_F_UM_MIN,
     LSA_W_UM,
     LSA_E_SPRING,
+    LSA_W_FRICTION,
     LSA_METRIC_COUNT
 } lsa_metric;
 

@@ -21,14 +21,18 @@ static int edge_surface(const lsa_system *sys, lamsa_latch_geometry *g)
     return -1;
 }
 
-/* Positions and velocities share atol; the work W_um, in J, gets atol
- * times the loaded spring force, so that its absolute tolerance scales
- * with the model's energies (model.md §9.5), not with metres. */
+/* Positions and velocities share atol; the works W_um and W_friction, in
+ * J, get atol times the loaded spring force, so that their absolute
+ * tolerance scales with the model's energies (model.md §9.5), not with
+ * metres. */
 static void set_tolerances(lsa_unlatching *c)
 {
     for (int i = 0; i < LSA_MAX_DIM; i++) c->atol_factor[i] = 1.0;
-    double F = fabs(lsa_spring_force(c->sys, INFINITY, c->y0, 0.0, NULL));
-    if (isfinite(F) && F > 0) c->atol_factor[LSA_U_WORK] = F;
+    double F = fabs(c->force_scale);
+    if (isfinite(F) && F > 0) {
+        c->atol_factor[LSA_U_WORK] = F;
+        if (c->friction_work) c->atol_factor[c->friction_work] = F;
+    }
 }
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
@@ -47,6 +51,10 @@ void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
                     api->position_at_rise != NULL;
     c->edge_known = edge_surface(sys, &c->edge) == 0;
     c->rise_edge = c->edge_known ? c->edge.height - c->height0 : INFINITY;
+    c->has_law = sys->friction_law != NULL;
+    c->friction_work = c->has_law || sys->latch.mu > 0 ? LSA_U_CONTACT_STATES + c->ns + c->nm : 0;
+    c->force_scale = lsa_spring_force(sys, INFINITY, y0, 0.0, NULL);
+    c->jam_t = NAN;
     set_tolerances(c);
 }
 
@@ -112,10 +120,45 @@ static int shallow_kinematics(const lsa_unlatching *c, const double *u, lsa_cont
     return 0;
 }
 
+/* F_N, φ_k and the contact-loss margin from h = 0 (model.md §9.2); a jam
+ * is remembered with its time. */
+static int law_contact(lsa_unlatching *c, double t, const lsa_law_problem *p, lsa_contact *q)
+{
+    lsa_law_contact root;
+    int rc = lsa_law_contact_solve(c->sys, p, &root, &c->law_error);
+    q->normal_force = root.normal;
+    q->friction = root.friction;
+    q->margin = root.margin;
+    q->jam = root.jam;
+    if (root.jam && !(t >= c->jam_t)) c->jam_t = t;
+    return rc;
+}
+
+/* Shallow form under a friction law (model.md §9.2), h scaled by m_L:
+ *   A = m_L + m y_L'²,  B = y_L' (m_L - m),
+ *   R = (m_L (F - m y_L'' ẋ²) - m y_L' F_um) / cos θ;
+ * then ẍ from the latch's equation, m_L ẍ = F_um + F_N sin θ - φ_k cos θ,
+ * and ÿ from eq. (3). */
+static int shallow_law_eval(lsa_unlatching *c, double t, const lamsa_latch_geometry *g,
+                            lsa_contact *q)
+{
+    const double m_L = c->sys->latch.mass, m = q->mass, s1 = g->slope, k = g->curvature;
+    const double F = q->drive_force, F_um = q->motor_force;
+    lsa_law_problem p = {m_L + m * s1 * s1, s1 * (m_L - m),
+                         (m_L * (F - m * k * q->xdot * q->xdot) - m * s1 * F_um) / q->cos_theta,
+                         c->force_scale};
+    if (law_contact(c, t, &p, q) != 0) return 1;
+    q->xddot = (F_um + q->normal_force * q->sin_theta - q->friction * q->cos_theta) / m_L;
+    q->yddot = k * q->xdot * q->xdot + s1 * q->xddot; /* eq. (3) */
+    q->normal_y = F - m * q->yddot;                  /* eq. (4) */
+    return isfinite(q->xddot) ? 0 : 1;
+}
+
 static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
 {
     lamsa_latch_geometry g;
     if (shallow_kinematics(c, u, q, &g) != 0 || contact_forces_at(c, t, u, q) != 0) return 1;
+    if (c->has_law) return shallow_law_eval(c, t, &g, q);
     const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
     const double s1 = g.slope, k = g.curvature, F = q->drive_force, F_um = q->motor_force;
     double numerator = F_um + s1 * F + mu * (F_um * s1 - F) -
@@ -170,11 +213,33 @@ static int steep_kinematics(const lsa_unlatching *c, const double *u, lsa_contac
     return 0;
 }
 
+/* Steep form under a friction law (model.md §9.2): the two equations of
+ * motion with ẋ = p ẏ, ẍ = p ÿ - κ ẏ², solved for F_N and scaled by
+ * m/sin θ:
+ *   A = m + m_L p²,  B = p (m_L - m),
+ *   R = (m_L p F - m m_L κ ẏ² - m F_um) / sin θ;
+ * then ÿ from the load's equation, m ÿ = F - F_N cos θ - φ_k sin θ. */
+static int steep_law_eval(lsa_unlatching *c, double t, double p, double kappa, lsa_contact *q)
+{
+    const double m_L = c->sys->latch.mass, m = q->mass;
+    const double F = q->drive_force, F_um = q->motor_force;
+    lsa_law_problem h = {m + m_L * p * p, p * (m_L - m),
+                         (m_L * p * F - m * m_L * kappa * q->ydot * q->ydot - m * F_um) /
+                             q->sin_theta,
+                         c->force_scale};
+    if (law_contact(c, t, &h, q) != 0) return 1;
+    q->yddot = (F - q->normal_force * q->cos_theta - q->friction * q->sin_theta) / m;
+    q->xddot = p * q->yddot - kappa * q->ydot * q->ydot;
+    q->normal_y = F - m * q->yddot; /* eq. (4) */
+    return isfinite(q->yddot) ? 0 : 1;
+}
+
 static int steep_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
 {
     double p, kappa;
     if (steep_kinematics(c, u, q, &p, &kappa) != 0 || contact_forces_at(c, t, u, q) != 0)
         return 1;
+    if (c->has_law) return steep_law_eval(c, t, p, kappa, q);
     const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
     const double F = q->drive_force, F_um = q->motor_force;
     double D = m + m_L * p * p + mu * p * (m_L - m);
@@ -189,7 +254,30 @@ static int steep_eval(lsa_unlatching *c, double t, const double *u, lsa_contact 
 int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
 {
     q->denominator = NAN;
+    q->jam = 0;
     return c->steep ? steep_eval(c, t, u, q) : shallow_eval(c, t, u, q);
+}
+
+int lsa_contact_released(const lsa_unlatching *c, const lsa_contact *q)
+{
+    return c->has_law ? q->margin <= 0 : q->normal_y <= 0;
+}
+
+/* Balance within this fraction of the loaded spring force is no push
+ * (model.md §9.3): never the sign of a rounding residual. */
+#define REST_BALANCE 1e-12
+
+double lsa_contact_rest_push(lsa_unlatching *c, double t, const double *u)
+{
+    lsa_contact q;
+    if (!c->has_law) return lsa_contact_eval(c, t, u, &q) == 0 ? q.xddot : NAN;
+    lamsa_latch_geometry g;
+    if (shallow_kinematics(c, u, &q, &g) != 0 || contact_forces_at(c, t, u, &q) != 0) return NAN;
+    const double F = q.drive_force, F_um = q.motor_force; /* model.md §9.3, at rest */
+    double normal = F * q.cos_theta - F_um * q.sin_theta;
+    double needed = F_um * q.cos_theta + F * q.sin_theta;
+    return lsa_law_static_excess(c->sys, normal, needed, &c->law_error) -
+           REST_BALANCE * fabs(c->force_scale);
 }
 
 int lsa_latch_is_steep(const lsa_unlatching *c, double x)
@@ -208,6 +296,21 @@ void lsa_contact_to_steep(lsa_unlatching *c, double t, double *u)
     c->steep = 1;
 }
 
+/* The normal force F_N and the kinetic friction at q: the law's root, or
+ * Coulomb's, from N_y = F_N (cos θ + μ sin θ) (eq. 4). */
+static void normal_and_friction(const lsa_unlatching *c, const lsa_contact *q, double *F_N,
+                                double *friction)
+{
+    if (c->has_law) {
+        *F_N = q->normal_force;
+        *friction = q->friction;
+        return;
+    }
+    const double mu = c->sys->latch.mu;
+    *F_N = q->normal_y / (q->cos_theta + mu * q->sin_theta);
+    *friction = mu * *F_N;
+}
+
 /* du/dt from the contact quantities q at (t, u). */
 static void contact_rates(const lsa_unlatching *c, double t, const double *u,
                           const lsa_contact *q, double *dudt)
@@ -215,6 +318,13 @@ static void contact_rates(const lsa_unlatching *c, double t, const double *u,
     dudt[LSA_U_Q] = u[LSA_U_QDOT];
     dudt[LSA_U_QDOT] = c->steep ? q->yddot : q->xddot;
     dudt[LSA_U_WORK] = q->motor_force * q->xdot; /* W_um = ∫ F_um dx, model.md §7 */
+    if (c->friction_work) {
+        double F_N, friction;
+        normal_and_friction(c, q, &F_N, &friction);
+        /* W_friction = ∫ φ_k ẋ / cos θ dt, the sliding speed ẋ √(1 + y_L'²)
+         * = √(ẋ² + ẏ²) (model.md §9.5) */
+        dudt[c->friction_work] = friction * hypot(q->xdot, q->ydot);
+    }
     const lsa_part *spring = &c->sys->part[LSA_ROLE_SPRING];
     if (c->ns)
         spring->desc->state_derivative(spring->self, t, q->y, q->ydot, spring_states(c, u),
@@ -269,7 +379,7 @@ static void contact_events(const lsa_unlatching *c, const double *u, const lsa_c
                            int outside, double *g)
 {
     double width = c->sys->latch.max_width;
-    g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : q->normal_y;
+    g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : c->has_law ? q->margin : q->normal_y;
     if (c->steep) g[LSA_EV_EDGE] = c->edge_known ? (u[LSA_U_Q] - c->y0) - c->rise_edge : -1.0;
     else g[LSA_EV_EDGE] = isfinite(width) ? u[LSA_U_Q] - width : -1.0;
     g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q->spring_force;
@@ -278,15 +388,15 @@ static void contact_events(const lsa_unlatching *c, const double *u, const lsa_c
     g[LSA_EV_STEEP] = c->steep || !c->can_switch || outside ? -1.0 : fabs(q->slope) - 1.0;
 }
 
-/* Contact forces (model.md §7, eqs. B.6–B.7) from N_y = F_N (cos θ + μ sin θ). */
+/* Contact forces (model.md §7, eqs. B.6–B.7; §9.5 under a law). */
 static void contact_forces(const lsa_unlatching *c, const lsa_contact *q, lsa_sample *row)
 {
-    const double mu = c->sys->latch.mu;
-    double F_N = q->normal_y / (q->cos_theta + mu * q->sin_theta);
+    double F_N, friction;
+    normal_and_friction(c, q, &F_N, &friction);
     row->latch_normal = F_N * q->sin_theta;
-    row->latch_friction = -mu * F_N * q->cos_theta;
+    row->latch_friction = -friction * q->cos_theta;
     row->load_normal = -F_N * q->cos_theta;
-    row->load_friction = -mu * F_N * q->sin_theta;
+    row->load_friction = -friction * q->sin_theta;
 }
 
 static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o,
@@ -337,7 +447,7 @@ static void contact_at_event(void *ctx, int k, double t, const double *u, lsa_ob
 void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0, const double *u0)
 {
     memset(ph, 0, sizeof *ph);
-    ph->dim = LSA_U_CONTACT_STATES + c->ns + c->nm;
+    ph->dim = LSA_U_CONTACT_STATES + c->ns + c->nm + (c->friction_work ? 1 : 0);
     ph->rhs = contact_rhs;
     ph->nterminal = LSA_EV_UNLATCH_COUNT;
     ph->directions[LSA_EV_CONTACT_LOST] = -1;

@@ -10,10 +10,12 @@
 #ifndef LSA_UNLATCHING_H
 #define LSA_UNLATCHING_H
 
+#include "solver/contact_law.h"
 #include "solver/phase.h"
 
-/* State layout: u = [q, q̇, W_um, spring states..., motor states...] with
- * q = x (shallow form) or q = y (steep form). */
+/* State layout: u = [q, q̇, W_um, spring states..., motor states...,
+ * W_friction] with q = x (shallow form) or q = y (steep form); W_friction
+ * only where the latch has friction (mu > 0 or a law, model.md §9.5). */
 enum { LSA_U_Q = 0, LSA_U_QDOT = 1, LSA_U_WORK = 2, LSA_U_CONTACT_STATES = 3 };
 
 /* Terminal events of the phase, in priority order. */
@@ -31,6 +33,12 @@ typedef struct lsa_unlatching {
     uint32_t ns, nm;    /* spring and motor state counts           */
     int steep;          /* 1: the state is (y, ẏ)                   */
     int can_switch;     /* the latch has position_at_rise          */
+    int has_law;        /* the latch declares a friction law (§9)  */
+    size_t friction_work; /* index of W_friction in u, or 0: none  */
+    double force_scale; /* relaxed F_sp(y0), N                     */
+    lsa_law_error law_error; /* a hostile friction law's first value */
+    double jam_t;       /* first time no contact force was found
+                           (friction_jam, §9.2), or NaN             */
     const char *nan_source; /* first component that returned NaN   */
     double fastest;     /* largest sliding speed so far, m/s (at the
                            accepted states)                         */
@@ -46,13 +54,24 @@ typedef struct lsa_contact {
     double cos_theta, sin_theta; /* contact normal from the y axis     */
     double spring_force, drive_force, motor_force;
     double mass;               /* m_eff = m_load(y) + m_spring/3       */
-    double denominator;        /* of eq. (2), shallow form             */
+    double denominator;        /* of eq. (2), shallow form (Coulomb)   */
     double normal_y;           /* N_y = F - m ÿ, eq. (4)               */
+    /* Under a friction law (model.md §9.2): */
+    double normal_force;       /* F_N, N                               */
+    double friction;           /* φ_k(F_N), N                          */
+    double margin;             /* R - R_f: its zero is contact loss    */
+    int jam;                   /* no contact force continues the branch */
 } lsa_contact;
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0);
 /* 0, or non-zero where (t, u) is outside the model's domain. */
 int lsa_contact_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q);
+/* Contact at q has already ended (§3's N_y ≤ 0; §9.2 under a law). */
+int lsa_contact_released(const lsa_unlatching *c, const lsa_contact *q);
+/* The latch at rest at x = 0 at time t: positive where it starts to slide
+ * (model.md §3: ẍ of eq. 2 with ẋ = 0; §9.3 under a law: f - φ_s(F_N)
+ * beyond the balance tolerance); NaN outside the domain. */
+double lsa_contact_rest_push(lsa_unlatching *c, double t, const double *u);
 /* Is the surface steep (|y_L'| > 1) at latch position x? */
 int lsa_latch_is_steep(const lsa_unlatching *c, double x);
 /* Rewrite a shallow-form state u in the steep form, in place. */

@@ -15,7 +15,7 @@ LAMSA, ROOT = sys.argv[1:3]
 CONSTANT_FORCE = os.path.join(ROOT, "tests", "solver", "models", "constant-force.yaml")
 RELEASE = os.path.join(ROOT, "tests", "sensitivity", "models", "linear-release.yaml")
 METRICS = {"y0", "t_L", "y_unlatch", "t_to", "v_to", "v_max", "a_max", "KE_max", "P_max",
-           "F_um_min", "W_um", "E_spring"}
+           "F_um_min", "W_um", "E_spring", "W_friction"}
 
 
 def run(*args):
