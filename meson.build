@@ -45,7 +45,8 @@ endif
 install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', subdir : 'lamsa')
 # The plugin SDK's header-only helpers (not part of the binary ABI).
 install_headers('include/lamsa/sdk/instance.h', 'include/lamsa/sdk/activation.h',
-  'include/lamsa/sdk/hill.h', 'include/lamsa/sdk/friction.h', subdir : 'lamsa/sdk')
+  'include/lamsa/sdk/hill.h', 'include/lamsa/sdk/friction.h',
+  'include/lamsa/sdk/latch_shape.h', subdir : 'lamsa/sdk')
 
 # For third-party plugins: `pkg-config --cflags lamsa-plugin` and
 # `pkg-config --variable=plugindir lamsa-plugin` (header-only: a plugin

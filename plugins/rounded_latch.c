@@ -7,6 +7,7 @@
  * tangent is vertical and the surface ends (max_width = R + runway).
  */
 #include <lamsa/sdk/instance.h>
+#include <lamsa/sdk/latch_shape.h>
 #include "latch_common.h"
 
 #include <lamsa/plugin.h>
@@ -26,32 +27,6 @@ static const lamsa_param params[P_COUNT] = {
      "Radius R of the latch's rounded edge."},
 };
 
-/* Height, slope and curvature of the circle at u (model.md §6.3), written with
- * R² - u² = (R - u)(R + u) and y_L = u²/(R + sqrt(R² - u²)) — the same
- * functions, without cancellation near u = 0 or u = R. */
-static int circle_shape(const void *shape, double u, lamsa_latch_geometry *g)
-{
-    double r = *(const double *)shape;
-    if (!(u >= 0.0 && u < r))
-        return 1; /* beyond the edge (or NaN) */
-    double d2 = (r - u) * (r + u); /* R² - u² */
-    double d = sqrt(d2);
-    g->height = u * u / (r + d);            /* R(1 - sqrt(1 - u²/R²)) */
-    g->slope = u / d;                       /* u / sqrt(R² - u²)      */
-    g->curvature = r * r / (d2 * d);        /* R² / (R² - u²)^(3/2)   */
-    return 0;
-}
-
-/* Inverse of the circle: y_L(u) = h ⇔ sqrt(R² - u²) = R - h
- * ⇔ u = sqrt(h (2R - h)), for 0 ≤ h ≤ R. */
-static double circle_u_at_height(const void *shape, double h)
-{
-    double r = *(const double *)shape;
-    if (!(h >= 0.0 && h <= r))
-        return NAN;
-    return sqrt(h * (2.0 * r - h));
-}
-
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance latch = {.radius = values[P_RADIUS]};
@@ -63,7 +38,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 static int latch_geometry(const lamsa_instance *self, double x,
                           lamsa_latch_geometry *g)
 {
-    return latch_common_geometry(&self->common, &self->radius, circle_shape,
+    return latch_common_geometry(&self->common, &self->radius, lamsa_circle_shape,
                                  x, g);
 }
 
@@ -77,7 +52,7 @@ static void latch_properties(const lamsa_instance *self,
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
 {
     return latch_common_position_at_rise(&self->common, &self->radius,
-                                         circle_shape, circle_u_at_height,
+                                         lamsa_circle_shape, lamsa_circle_u_at_height,
                                          rise);
 }
 

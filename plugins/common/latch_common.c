@@ -5,6 +5,7 @@
 #include "latch_common.h"
 
 #include <lamsa/sdk/instance.h>
+#include <lamsa/sdk/latch_shape.h>
 
 enum { P_MASS, P_MU, P_V0, P_MIN_DIST, P_MAX_DIST, P_RUNWAY };
 
@@ -59,26 +60,12 @@ int latch_common_geometry(const latch_common *c, const void *shape,
                           latch_shape_fn shape_at, double x,
                           lamsa_latch_geometry *g)
 {
-    double u = x - c->runway; /* surface coordinate, model.md §6.3 */
-    if (isfinite(x) && u < 0.0) { /* the flat runway: y_L = 0 */
-        g->height = g->slope = g->curvature = 0.0;
-        return 0;
-    }
-    if (isfinite(x) && shape_at(shape, u, g) == 0)
-        return 0;
-    g->height = g->slope = g->curvature = NAN;
-    return 1;
+    return lamsa_runway_geometry(c->runway, shape, shape_at, x, g);
 }
 
 double latch_common_position_at_rise(const latch_common *c, const void *shape,
                                      latch_shape_fn shape_at,
                                      latch_inverse_fn u_at_height, double rise)
 {
-    /* x = 0 sits at u0 = -runway on the curve, or on the runway (u0 = 0). */
-    double u0 = fmax(0.0, -c->runway);
-    lamsa_latch_geometry g0;
-    if (!(rise >= 0.0) || !isfinite(rise) || shape_at(shape, u0, &g0) != 0)
-        return NAN;
-    /* Solve y_L(u) = y_L(u0) + rise on the curve, then x = u + runway. */
-    return u_at_height(shape, g0.height + rise) + c->runway;
+    return lamsa_runway_position_at_rise(c->runway, shape, shape_at, u_at_height, rise);
 }

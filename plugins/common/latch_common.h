@@ -12,6 +12,7 @@
 #define LAMSA_LATCH_COMMON_H
 
 #include <lamsa/plugin.h>
+#include <lamsa/sdk/latch_shape.h>
 #include <math.h>
 
 #define LATCH_COMMON_PARAM_COUNT 6u
@@ -44,10 +45,8 @@ typedef struct latch_common {
     double curve_length;      /* extent of the curved part along u, m */
 } latch_common;
 
-/* Shape of the curved part at surface coordinate u ≥ 0: fill *g, return 0,
- * or non-zero if u is beyond the surface. */
-typedef int (*latch_shape_fn)(const void *shape, double u,
-                              lamsa_latch_geometry *g);
+/* Shape of the curved part at surface coordinate u ≥ 0 (<lamsa/sdk/latch_shape.h>). */
+typedef lamsa_shape_fn latch_shape_fn;
 
 /* Copy the common values (values[0 .. LATCH_COMMON_PARAM_COUNT-1]) and
  * `curve_length`, the extent of the curved part along u, and check them
@@ -62,21 +61,15 @@ int latch_common_read(const lamsa_host *host, const double *values,
 void latch_common_properties(const latch_common *c,
                              lamsa_latch_properties *p);
 
-/* Geometry at latch coordinate x: flat (y_L = 0) for u = x - runway < 0,
- * else the shape at u (model.md §6.3).  Non-finite x, or a shape that reports
- * u beyond the surface: *g is NaN and the return non-zero. */
+/* Geometry at latch coordinate x (lamsa_runway_geometry, model.md §6.3). */
 int latch_common_geometry(const latch_common *c, const void *shape,
                           latch_shape_fn shape_at, double x,
                           lamsa_latch_geometry *g);
 
-/* Inverse of the curved part: the u ≥ 0 at which its height is `height`,
- * or NaN if no point of the surface has that height. */
-typedef double (*latch_inverse_fn)(const void *shape, double height);
+/* Inverse of the curved part (<lamsa/sdk/latch_shape.h>). */
+typedef lamsa_shape_inverse_fn latch_inverse_fn;
 
-/* The x ≥ 0 at which y_L(x) - y_L(0) = rise (lamsa_latch_api's
- * position_at_rise), from the shape's height and inverse.  Rise 0 on a
- * runway gives the runway's end, where the surface starts to rise.  NaN for
- * a negative or non-finite rise, or one above the surface's edge. */
+/* lamsa_latch_api's position_at_rise (lamsa_runway_position_at_rise). */
 double latch_common_position_at_rise(const latch_common *c, const void *shape,
                                      latch_shape_fn shape_at,
                                      latch_inverse_fn u_at_height, double rise);

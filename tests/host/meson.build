@@ -71,7 +71,7 @@ foreach std : ['c99', 'c17']
 endforeach
 
 # The SDK's header-only helpers likewise, each on its own.
-foreach header : ['instance', 'activation', 'hill', 'friction']
+foreach header : ['instance', 'activation', 'hill', 'friction', 'latch_shape']
   foreach std : ['c99', 'c17']
     static_library('sdk_' + header + '_h_' + std, 'sdk_header_selfcontained.c',
       include_directories : inc,

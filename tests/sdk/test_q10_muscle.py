@@ -196,7 +196,7 @@ class Installation(unittest.TestCase):
         self.assertEqual(inst.pkg_config("--cflags"), "-I" + inst.includedir)
         self.assertEqual(inst.pkg_config("--libs"), "")  # header-only
         for h in ("plugin.h", "lamsa.h", "sdk/instance.h", "sdk/activation.h",
-                  "sdk/hill.h", "sdk/friction.h"):
+                  "sdk/hill.h", "sdk/friction.h", "sdk/latch_shape.h"):
             self.assertTrue(os.path.isfile(os.path.join(inst.includedir, "lamsa", h)), h)
 
     def test_builtins_found_without_plugin_path(self):
