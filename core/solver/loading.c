@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "solver/contact_law.h"
 #include "solver/roots.h"
 
 #define GRID_POINTS 120       /* log grid over GRID_DECADES below the bound */
@@ -40,19 +41,20 @@ static double loading_bound(const lsa_system *sys)
     return fmin(b, lsa_motor_range(lsa_loading_motor(sys)));
 }
 
-/* Scans |y| on a log grid up to `bound`; returns 1 with a bracket on the
- * first sign change, 0 if none, -1 if the motor cannot load at all, -2 if a
- * component returned NaN (at *y_hi). */
-static int bracket_root(const lsa_system *sys, double bound, double *y_lo, double *y_hi)
+/* Scans |y| on a log grid up to `bound` for the first y where f(y) stops
+ * being positive; returns 1 with a bracket on it, 0 if none, -1 if f is
+ * not positive at the grid's first point, -2 if f is NaN (at *y_hi). */
+static int first_sign_change(double (*f_of)(double, void *), void *ctx, double bound,
+                             double *y_lo, double *y_hi)
 {
     double prev_y = -bound * pow(10.0, -GRID_DECADES);
-    double prev_f = load_balance(prev_y, (void *)(uintptr_t)sys);
+    double prev_f = f_of(prev_y, ctx);
     *y_hi = prev_y;
     if (isnan(prev_f)) return -2;
     if (!(prev_f > 0)) return -1;
     for (int i = 1; i <= GRID_POINTS; i++) {
         double y = -bound * pow(10.0, -GRID_DECADES * (1.0 - (double)i / GRID_POINTS));
-        double f = load_balance(y, (void *)(uintptr_t)sys);
+        double f = f_of(y, ctx);
         *y_hi = y;
         if (isnan(f)) return -2;
         if (!(f > 0)) {
@@ -89,14 +91,67 @@ static void fail(lsa_loaded *out, const char *why)
     snprintf(out->reason, sizeof out->reason, "%s", why);
 }
 
-/* model.md §2 check 2: with a motor that pulls the latch out, μ ≥ y_L'(0). */
+/* model.md §2 check 2: with a motor that pulls the latch out, μ ≥ y_L'(0);
+ * a latch with a friction law holds what §9.4 says (friction_limit). */
 static int latch_holds(const lsa_system *sys)
 {
     const lsa_part *um = lsa_unlatching_motor(sys);
-    if (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH) return 1;
+    if (sys->friction_law || (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH)) return 1;
     lamsa_latch_geometry g;
     if (lsa_latch_geometry(sys, 0.0, &g) != 0) return 0;
     return sys->latch.mu >= g.slope;
+}
+
+/* ---- the latch's holding force under a friction law (model.md §9.4) ---- */
+
+typedef struct hold_probe {
+    const lsa_system *sys;
+    double slope0;       /* y_L'(0) */
+    lsa_law_error error;
+} hold_probe;
+
+/* φ_s(F_sp cos θ0) - F_sp sin θ0 at y: positive while the latch holds. */
+static double hold_margin(double y, void *ctx)
+{
+    hold_probe *p = ctx;
+    return lsa_law_hold_margin(p->sys, relaxed_spring_force(p->sys, y), p->slope0, &p->error);
+}
+
+#define LIMIT_TIE 1e-12 /* relative: on a tie the motor wins (model.md §9.4) */
+
+/* y0 is the first y where F_sp reaches min(F_lm, F_hold): the latch slips
+ * before the motor stalls where the hold margin turns negative inside
+ * (y0, 0).  0, or -1 with out's status set. */
+static int friction_limit(const lsa_system *sys, lsa_loaded *out)
+{
+    const lsa_part *um = lsa_unlatching_motor(sys);
+    lamsa_latch_geometry g;
+    if (!sys->friction_law || (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH) ||
+        lsa_latch_geometry(sys, 0.0, &g) != 0 || !(g.slope > 0))
+        return 0; /* θ0 = 0 holds everything (F_hold = ∞) */
+    hold_probe p = {sys, g.slope, {{0}, 0}};
+    double y_lo, y_hi, y_f;
+    int found = first_sign_change(hold_margin, &p, fabs(out->y0), &y_lo, &y_hi);
+    if (p.error.set || found == -2) {
+        out->status = LAMSA_STATUS_SOLVER_FAILED;
+        snprintf(out->reason, sizeof out->reason, "loading: %s",
+                 p.error.set ? p.error.text : "the friction law's hold margin is NaN");
+        return -1;
+    }
+    if (found < 0) {
+        fail(out, "the latch's static friction holds no load (F_hold = 0, model.md §9.4)");
+        return -1;
+    }
+    if (found == 0) return 0;
+    if (lsa_find_root(hold_margin, &p, y_hi, y_lo, &y_f) != 0 || p.error.set) {
+        fail(out, "the root finder for the latch's holding force did not converge");
+        return -1;
+    }
+    if (fabs(y_f - out->y0) > LIMIT_TIE * fabs(out->y0)) {
+        out->y0 = y_f;
+        out->limit = LSA_LIMIT_FRICTION;
+    }
+    return 0;
 }
 
 static int find_y0(const lsa_system *sys, lsa_loaded *out)
@@ -108,7 +163,7 @@ static int find_y0(const lsa_system *sys, lsa_loaded *out)
     }
     double search = isfinite(bound) ? bound : UNBOUNDED_SEARCH;
     double y_lo, y_hi;
-    int found = bracket_root(sys, search, &y_lo, &y_hi);
+    int found = first_sign_change(load_balance, (void *)(uintptr_t)sys, search, &y_lo, &y_hi);
     if (found == -2) {
         out->status = LAMSA_STATUS_SOLVER_FAILED;
         snprintf(out->reason, sizeof out->reason,
@@ -134,6 +189,9 @@ static int find_y0(const lsa_system *sys, lsa_loaded *out)
                  sys->part[LSA_ROLE_LOAD].desc->name, bound);
         return -1;
     }
+    out->limit = found ? LSA_LIMIT_MOTOR
+                 : bound == sys->latch.max_latching_dist ? LSA_LIMIT_MAX_LATCHING_DIST
+                                                          : LSA_LIMIT_RANGE;
     if (found == 0) out->y0 = -bound;
     else if (lsa_find_root(load_balance, (void *)(uintptr_t)sys, y_hi, y_lo, &out->y0) != 0) {
         fail(out, "loading root finder did not converge");
@@ -147,7 +205,7 @@ void lsa_load_spring(const lsa_system *sys, lsa_loaded *out)
     out->status = LAMSA_STATUS_OK;
     out->reason[0] = '\0';
     out->y0 = out->spring_force = out->E_spring = NAN;
-    if (find_y0(sys, out) != 0) return;
+    if (find_y0(sys, out) != 0 || friction_limit(sys, out) != 0) return;
     const char *problem = NULL;
     if (!isfinite(out->y0) || out->y0 == 0.0) problem = "y0 = 0: nothing loaded";
     else if (fabs(out->y0) < sys->latch.min_latching_dist)
@@ -158,7 +216,10 @@ void lsa_load_spring(const lsa_system *sys, lsa_loaded *out)
         fail(out, problem);
         return;
     }
-    out->y0 = fmax(out->y0, -sys->latch.max_latching_dist); /* check 3 */
+    if (out->y0 < -sys->latch.max_latching_dist) { /* check 3 */
+        out->y0 = -sys->latch.max_latching_dist;
+        out->limit = LSA_LIMIT_MAX_LATCHING_DIST;
+    }
     out->spring_force = relaxed_spring_force(sys, out->y0);
     out->E_spring = stored_energy(sys, out->y0);
     if (!isfinite(out->spring_force) || !isfinite(out->E_spring))

@@ -4,8 +4,17 @@
 
 #include "solver/simulate.h"
 
+/* What set y0 (model.md §9.4). */
+typedef enum lsa_loading_limit {
+    LSA_LIMIT_MOTOR = 0,        /* the loading motor stalled            */
+    LSA_LIMIT_RANGE,            /* the spring's or a motor's range      */
+    LSA_LIMIT_MAX_LATCHING_DIST,/* the latch caught the spring          */
+    LSA_LIMIT_FRICTION          /* the latch's holding force F_hold     */
+} lsa_loading_limit;
+
 typedef struct lsa_loaded {
     lamsa_status status;
+    lsa_loading_limit limit;
     char reason[256];
     double y0;            /* loaded displacement, m (< 0)      */
     double spring_force;  /* relaxed F_sp(y0), N               */

@@ -11,6 +11,13 @@ foreach name : ['faulty_spring', 'point_mass_v1_0', 'declaring']
     name_prefix : '', include_directories : inc, dependencies : m_dep,
     gnu_symbol_visibility : 'hidden')
 endforeach
+# The out-of-tree example latch (examples/soft-friction-latch), built here
+# too so that the solver's tests can run it (tests/sdk builds it as a
+# third party would).
+solver_test_plugins += shared_module('soft_friction_latch',
+  meson.project_source_root() / 'examples' / 'soft-friction-latch' / 'soft_friction_latch.c',
+  name_prefix : '', include_directories : inc, dependencies : m_dep,
+  gnu_symbol_visibility : 'hidden')
 solver_test_env = environment(test_env_vars +
   {'LAMSA_PLUGIN_PATH' : plugin_build_dir + ':' + meson.current_build_dir()})
 
