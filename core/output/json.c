@@ -17,6 +17,11 @@ void lsa_json_result(FILE *f, const lsa_result *r)
         sep = ", ";
     }
     fputc('}', f);
+    const char *limit = lsa_loading_limit_name(r->loading_limit);
+    if (limit) {
+        fputs(", \"loading_limit\": ", f);
+        lsa_json_string(f, limit);
+    }
     if (r->status != LAMSA_STATUS_OK) {
         fputs(", \"message\": ", f);
         lsa_json_string(f, r->reason);

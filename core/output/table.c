@@ -16,6 +16,8 @@ void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
     fprintf(f, "%-10s %-6s  %16s  %16s\n", "metric", "unit", "LaMSA", "direct");
     fprintf(f, "%-10s %-6s  %16s  %16s\n", "status", "", lsa_status_name(lamsa->status),
             lsa_status_name(direct->status));
+    const char *limit = lsa_loading_limit_name(lamsa->loading_limit);
+    fprintf(f, "%-17s  %16s  %16s\n", "loading_limit", limit ? limit : "-", "-");
     for (int m = 0; m < LSA_METRIC_COUNT; m++) {
         fprintf(f, "%-10s %-6s", lsa_metric_table[m].name, lsa_metric_table[m].unit);
         write_cell(f, lamsa, (lsa_metric)m);

@@ -353,6 +353,7 @@ static int simulate_once(lsa_run *run)
         lsa_result_status(r, run->loaded.status, "%s", run->loaded.reason);
         return 0;
     }
+    r->loading_limit = run->loaded.limit;
     lsa_result_set(r, LSA_Y0, lsa_end_displacement(run->sys, run->loaded.y0));
     lsa_result_set(r, LSA_E_SPRING, run->loaded.E_spring);
     int prepared = prepare_components(run);

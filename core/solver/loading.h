@@ -4,14 +4,6 @@
 
 #include "solver/simulate.h"
 
-/* What set y0 (model.md §9.4). */
-typedef enum lsa_loading_limit {
-    LSA_LIMIT_MOTOR = 0,        /* the loading motor stalled            */
-    LSA_LIMIT_RANGE,            /* the spring's or a motor's range      */
-    LSA_LIMIT_MAX_LATCHING_DIST,/* the latch caught the spring          */
-    LSA_LIMIT_FRICTION          /* the latch's holding force F_hold     */
-} lsa_loading_limit;
-
 typedef struct lsa_loaded {
     lamsa_status status;
     lsa_loading_limit limit;

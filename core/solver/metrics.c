@@ -36,6 +36,17 @@ const char *lsa_status_name(lamsa_status s)
     }
 }
 
+const char *lsa_loading_limit_name(lsa_loading_limit limit)
+{
+    switch (limit) {
+    case LSA_LIMIT_MOTOR: return "motor";
+    case LSA_LIMIT_RANGE: return "range";
+    case LSA_LIMIT_MAX_LATCHING_DIST: return "max_latching_dist";
+    case LSA_LIMIT_FRICTION: return "friction";
+    default: return NULL;
+    }
+}
+
 const char *lsa_phase_name(lsa_phase_kind phase)
 {
     switch (phase) {

@@ -11,6 +11,7 @@ void lsa_result_reset(lsa_result *r)
     for (int m = 0; m < LSA_METRIC_COUNT; m++) r->value[m] = NAN;
     r->t_release = r->xdot_unlatch = r->ydot_takeoff = r->effective_mass = NAN;
     r->kinetic_takeoff = NAN;
+    r->loading_limit = LSA_LIMIT_NONE;
 }
 
 void lsa_result_set(lsa_result *r, lsa_metric m, double value)

@@ -47,6 +47,18 @@ typedef struct lsa_metric_info {
 
 extern const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT];
 
+/* What set y0 (model.md §7 loading_limit, §9.4). */
+typedef enum lsa_loading_limit {
+    LSA_LIMIT_NONE = -1,         /* loading failed (or direct actuation) */
+    LSA_LIMIT_MOTOR = 0,         /* the loading motor stalled            */
+    LSA_LIMIT_RANGE,             /* the spring's or a motor's range      */
+    LSA_LIMIT_MAX_LATCHING_DIST, /* the latch caught the spring          */
+    LSA_LIMIT_FRICTION           /* the latch's holding force F_hold     */
+} lsa_loading_limit;
+
+/* "motor", "range", "max_latching_dist", "friction"; NULL for NONE. */
+const char *lsa_loading_limit_name(lsa_loading_limit limit);
+
 /* Name of a status as model.md §7 writes it ("ok", "latch_stuck", ...). */
 const char *lsa_status_name(lamsa_status s);
 
@@ -65,6 +77,7 @@ typedef struct lsa_result {
                               take-off, J (model.md §8's left side, less the
                               latch's)                                  */
     double effective_mass; /* m_eff, kg                                   */
+    lsa_loading_limit loading_limit; /* what set y0 (LaMSA, once loaded)   */
     long rhs_evals;        /* evaluations of the equations of motion in
                               this run: integrator stages, event and
                               extremum functions (3 per call)          */
