@@ -7,7 +7,9 @@
 
 #include "solver/roots.h"
 
-#define GROW_STEPS 2100 /* doublings (or halvings) that span every double */
+#define SHRINK_STEPS 2100 /* halvings that reach 0 from any double       */
+#define GROW_STEPS 200    /* doublings: a bracket's upper end up to 2^200
+                             times the force scale, beyond any contact   */
 
 static const char *branch_name(uint32_t which)
 {
@@ -104,7 +106,7 @@ static int fold(law_eval *e, double *F_m)
     double hi = fmax(e->p->force_scale, 1e-300), lo = 0.0;
     if (h_slope(hi, e) > 0) { /* shrink towards 0 for a point below the fold */
         lo = 0.5 * hi;
-        for (int i = 0; i < GROW_STEPS && !e->failed && h_slope(lo, e) > 0; i++) {
+        for (int i = 0; i < SHRINK_STEPS && !e->failed && h_slope(lo, e) > 0; i++) {
             hi = lo;
             lo *= 0.5;
         }

@@ -6,7 +6,7 @@ fixture_dep = declare_dependency(link_with : fixture_lib,
 
 # Test-only plugins, in a directory of their own added to the plugin path.
 solver_test_plugins = []
-foreach name : ['faulty_spring', 'point_mass_v1_0', 'declaring']
+foreach name : ['faulty_spring', 'point_mass_v1_0', 'declaring', 'hostile_latch']
   solver_test_plugins += shared_module(name, 'plugins/' + name + '.c',
     name_prefix : '', include_directories : inc, dependencies : m_dep,
     gnu_symbol_visibility : 'hidden')
@@ -21,7 +21,7 @@ solver_test_plugins += shared_module('soft_friction_latch',
 solver_test_env = environment(test_env_vars +
   {'LAMSA_PLUGIN_PATH' : plugin_build_dir + ':' + meson.current_build_dir()})
 
-foreach t : ['reference', 'invariants', 'components', 'random_models', 'regressions',
+foreach t : ['reference', 'invariants', 'components', 'random_models', 'regressions', 'friction',
            'component_limits']
   test(t, executable('test_' + t, 'test_' + t + '.c', dependencies : fixture_dep),
     env : solver_test_env, depends : [plugin_modules, solver_test_plugins],

@@ -1,0 +1,302 @@
+/* test_friction.c — friction laws (model.md §9) against closed forms and
+ * invariants: a law equal to Coulomb gives rounded_latch's numbers, the
+ * energy balance of §9.5, the holding force of §9.4, the finger snap of
+ * §9.6, friction_jam and hostile laws.  (tests/reference/friction.json is
+ * compared by test_friction_reference.py.) */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "fixture.h"
+#include "lamsa/sdk/friction.h"
+
+#define TABLE_A1 "models/cook2022-table-a1.yaml"
+#define DEGREE (3.14159265358979323846 / 180.0)
+#define TABLE_A1_SOFT "models/cook2022-table-a1-soft-latch.yaml"
+
+/* The finger snap of model.md §9.6 (runway = -R sin 1°), without a sweep. */
+static const char finger_snap[] =
+    "name: finger snap\n"
+    "loading_motor: {plugin: linear_motor, F_max: 70, v_max: .inf, range: 1}\n"
+    "unlatching_motor: {plugin: linear_motor, F_max: 100, v_max: 0.05, range: 0.1}\n"
+    "spring: {plugin: linear_spring, k: 2000, mass: 0}\n"
+    "latch: {plugin: soft_friction_latch, radius: 0.1, mass: 1, mu_s: MU, n: -0.35, N0: 1,\n"
+    "        runway: -0.0017452406437283513}\n"
+    "load: {plugin: point_mass, mass: 1}\n"
+    "solver: {rtol: 1.0e-10, atol: 1.0e-14}\n";
+
+static void open_finger_snap(fixture *f, double mu)
+{
+    char text[sizeof finger_snap + 32], value[32];
+    snprintf(value, sizeof value, "%.17g", mu);
+    const char *at = strstr(finger_snap, "MU");
+    snprintf(text, sizeof text, "%.*s%s%s", (int)(at - finger_snap), finger_snap, value, at + 2);
+    fixture_open_text(f, "finger-snap", text);
+}
+
+/* ---- n = 0, mu_s = mu_k = μ is rounded_latch with mu = μ (§9.6) ---- */
+
+/* The two paths round differently, so their adaptive step sequences part
+ * at the integrator's tolerance; at rtol 1e-14 that is below 1e-12. */
+static void compare_with_rounded(const char *mass, const char *mu, const char *runway)
+{
+    char m[64], mu_c[64], mu_s[64], rw[64];
+    snprintf(m, sizeof m, "load.mass=%s", mass);
+    snprintf(mu_c, sizeof mu_c, "latch.mu=%s", mu);
+    snprintf(mu_s, sizeof mu_s, "latch.mu_s=%s", mu);
+    snprintf(rw, sizeof rw, "latch.runway=%s", runway);
+    const char *coulomb[] = {m, mu_c, rw, "solver.rtol=1e-14"};
+    const char *law[] = {m, mu_s, rw, "solver.rtol=1e-14", "latch.n=0"};
+    fixture a, b;
+    fixture_open(&a, TABLE_A1, coulomb, 4);
+    fixture_open(&b, TABLE_A1_SOFT, law, 5);
+    fixture_run(&a);
+    fixture_run(&b);
+    assert_int_equal(a.lamsa.status, LAMSA_STATUS_OK);
+    assert_int_equal(b.lamsa.status, LAMSA_STATUS_OK);
+    assert_int_equal(a.lamsa.loading_limit, b.lamsa.loading_limit);
+    for (int k = 0; k < LSA_METRIC_COUNT; k++)
+        assert_close(b.lamsa.value[k], a.lamsa.value[k], 1e-12, lsa_metric_table[k].name);
+    fixture_close(&b);
+    fixture_close(&a);
+}
+
+static void coulomb_law_is_rounded_latch_shallow(void **state)
+{
+    (void)state;
+    compare_with_rounded("0.01", "0.05", "0"); /* |y_L'| < 0.7 throughout */
+    compare_with_rounded("0.01", "0.1", "-1e-5");
+}
+
+static void coulomb_law_is_rounded_latch_steep(void **state)
+{
+    (void)state;
+    compare_with_rounded("0.001", "0.05", "0"); /* past |y_L'| = 1: the steep form */
+    compare_with_rounded("0.0001", "0.05", "0");
+}
+
+/* ---- the energy balance of §9.5 ---- */
+
+/* ½ m_eff ẏ_to² + ½ m_L ẋ(t_L)² + W_friction = E_spring + W_um + ½ m_L v0². */
+static void check_friction_energy(const char *model, const char *const *sets, size_t n)
+{
+    fixture f;
+    fixture_open(&f, model, sets, n);
+    fixture_run(&f);
+    const lsa_result *r = &f.lamsa;
+    assert_int_equal(r->status, LAMSA_STATUS_OK);
+    double m_L = f.system.latch.mass, v0 = f.system.latch.v0;
+    assert_true(r->value[LSA_W_FRICTION] > 0);
+    double lhs = 0.5 * r->effective_mass * r->ydot_takeoff * r->ydot_takeoff +
+                 0.5 * m_L * r->xdot_unlatch * r->xdot_unlatch + r->value[LSA_W_FRICTION];
+    double rhs = r->value[LSA_E_SPRING] + r->value[LSA_W_UM] + 0.5 * m_L * v0 * v0;
+    assert_close(lhs, rhs, 1e-9, "energy balance with friction");
+    fixture_close(&f);
+}
+
+static void energy_balance_coulomb(void **state)
+{
+    (void)state;
+    const char *heavy[] = {"latch.mu=0.05"};                 /* 10 g on 3 g: B < 0 */
+    const char *light[] = {"latch.mu=0.05", "load.mass=0.002"}; /* B > 0 */
+    const char *edge[] = {"latch.mu=0.05", "load.mass=0.0001"}; /* steep form */
+    check_friction_energy(TABLE_A1, heavy, 1);
+    check_friction_energy(TABLE_A1, light, 2);
+    check_friction_energy(TABLE_A1, edge, 2);
+}
+
+static void energy_balance_soft_law(void **state)
+{
+    (void)state;
+    const char *heavy[] = {"latch.n=-0.35"};                       /* the fold rule */
+    const char *light[] = {"latch.n=-0.7", "load.mass=0.002"};
+    const char *kinetic[] = {"latch.mu_s=0.08", "latch.mu_k=0.05", "latch.runway=-1e-5"};
+    const char *edge[] = {"load.mass=0.0001"};
+    check_friction_energy(TABLE_A1_SOFT, heavy, 1);
+    check_friction_energy(TABLE_A1_SOFT, light, 2);
+    check_friction_energy(TABLE_A1_SOFT, kinetic, 3);
+    check_friction_energy(TABLE_A1_SOFT, edge, 1);
+}
+
+/* ---- the holding force of §9.4 ---- */
+
+/* A latch that slips before the muscle stalls: F_sp(y0) = F_hold, the
+ * closed form N0 (tan θ0/μ_s)^(1/n) / cos θ0, with the spring's own
+ * closed form l_c k0 (e^(-y0/l_c) - 1) (model.md §6.2). */
+static void holding_force_limits_loading(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu_s=0.08", "latch.runway=-1e-5"};
+    fixture f;
+    fixture_open(&f, TABLE_A1_SOFT, sets, 2);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
+    assert_int_equal(f.lamsa.loading_limit, LSA_LIMIT_FRICTION);
+    double R = 2.0e-4, u = 1e-5, slope0 = u / sqrt(R * R - u * u); /* model.md §6.3 */
+    double F_hold = lamsa_power_law_holding_force(0.08, -0.35, 1.0, slope0);
+    double expected = 1.0 * pow(slope0 / 0.08, 1.0 / -0.35) * sqrt(1.0 + slope0 * slope0);
+    assert_close(F_hold, expected, 1e-15, "F_hold closed form");
+    double y0 = f.lamsa.value[LSA_Y0];
+    double F_sp = 0.010 * 2000.0 * expm1(-y0 / 0.010);
+    assert_close(F_sp, F_hold, 1e-12, "F_sp(y0) = F_hold");
+    fixture_close(&f);
+}
+
+static void flat_latch_holds_everything(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu_s=0"}; /* θ0 = 0: F_hold = ∞ */
+    fixture f;
+    fixture_open(&f, TABLE_A1_SOFT, sets, 1);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.loading_limit, LSA_LIMIT_MOTOR);
+    fixture_close(&f);
+}
+
+/* ---- the finger snap, model.md §9.6 ---- */
+
+static void finger_snap_without_friction_fails_to_load(void **state)
+{
+    (void)state;
+    fixture f;
+    open_finger_snap(&f, 0.0);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_LOADING_FAILED);
+    fixture_close(&f);
+}
+
+/* Below μ_inst the latch releases at once: harmonic motion from F_hold,
+ * v_to = F_hold / sqrt(k m) (model.md §8, §9.6). */
+static void finger_snap_releases_instantly_below_mu_inst(void **state)
+{
+    (void)state;
+    double slope0 = tan(DEGREE);
+    double mus[] = {0.005, 0.02, 0.0212};
+    for (size_t i = 0; i < sizeof mus / sizeof *mus; i++) {
+        fixture f;
+        open_finger_snap(&f, mus[i]);
+        fixture_run(&f);
+        assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
+        assert_int_equal(f.lamsa.loading_limit, LSA_LIMIT_FRICTION);
+        assert_true(f.lamsa.value[LSA_T_L] == 0.0);
+        double F_hold = lamsa_power_law_holding_force(mus[i], -0.35, 1.0, slope0);
+        assert_close(f.lamsa.value[LSA_V_TO], F_hold / sqrt(2000.0 * 1.0), 1e-9, "v_to");
+        fixture_close(&f);
+    }
+}
+
+/* Just above μ_inst = tan 1° (100 sin 1°)^0.35 (the spring force at which
+ * R = F_sp - tan θ0 F_um is 0 at t = 0) contact holds: v_to drops. */
+static void finger_snap_holds_contact_above_mu_inst(void **state)
+{
+    (void)state;
+    double slope0 = tan(DEGREE);
+    double mu_inst = slope0 * pow(100.0 * sin(DEGREE), 0.35);
+    fixture below, above;
+    open_finger_snap(&below, mu_inst * (1 - 1e-6));
+    open_finger_snap(&above, mu_inst * (1 + 1e-6));
+    fixture_run(&below);
+    fixture_run(&above);
+    assert_true(below.lamsa.value[LSA_T_L] == 0.0);
+    assert_true(above.lamsa.value[LSA_T_L] > 0.1);
+    assert_true(below.lamsa.value[LSA_V_TO] > 0.039);
+    assert_true(above.lamsa.value[LSA_V_TO] < 0.008);
+    fixture_close(&above);
+    fixture_close(&below);
+}
+
+/* The corner maximum at μ* = tan 1° (70 cos 1°)^0.35, where the motor takes
+ * over from the latch: v_to = 1.059280 m/s (model.md §9.6, to its digits). */
+static void finger_snap_corner_maximum(void **state)
+{
+    (void)state;
+    double mu_star = tan(DEGREE) * pow(70.0 * cos(DEGREE), 0.35);
+    fixture at, below, above;
+    open_finger_snap(&at, mu_star);
+    open_finger_snap(&below, mu_star * 0.99);
+    open_finger_snap(&above, mu_star * 1.01);
+    fixture_run(&at);
+    fixture_run(&below);
+    fixture_run(&above);
+    assert_int_equal(at.lamsa.status, LAMSA_STATUS_OK);
+    assert_true(fabs(at.lamsa.value[LSA_V_TO] - 1.059280) <= 5e-7);
+    assert_int_equal(below.lamsa.loading_limit, LSA_LIMIT_FRICTION);
+    assert_int_equal(above.lamsa.loading_limit, LSA_LIMIT_MOTOR);
+    assert_true(below.lamsa.value[LSA_V_TO] < at.lamsa.value[LSA_V_TO]);
+    assert_true(above.lamsa.value[LSA_V_TO] < at.lamsa.value[LSA_V_TO]);
+    fixture_close(&above);
+    fixture_close(&below);
+    fixture_close(&at);
+}
+
+/* ---- no unique contact force; hostile laws ---- */
+
+/* A heavy load on a sloped light latch with friction μ > A/|B| at the
+ * start: h decreases (model.md §9.2), Coulomb or law alike. */
+static void friction_jam_coulomb_and_law(void **state)
+{
+    (void)state;
+    const char *coulomb[] = {"latch.mu=20", "latch.runway=-1e-5", "load.mass=0.1"};
+    const char *law[] = {"latch.mu_s=20", "latch.n=0", "latch.runway=-1e-5", "load.mass=0.1"};
+    fixture a, b;
+    fixture_open(&a, TABLE_A1, coulomb, 3);
+    fixture_open(&b, TABLE_A1_SOFT, law, 4);
+    fixture_run(&a);
+    fixture_run(&b);
+    assert_int_equal(a.lamsa.status, LAMSA_STATUS_FRICTION_JAM);
+    assert_int_equal(b.lamsa.status, LAMSA_STATUS_FRICTION_JAM);
+    assert_non_null(strstr(b.lamsa.reason, "latch (soft_friction_latch)"));
+    fixture_close(&b);
+    fixture_close(&a);
+}
+
+static void hostile_law_is_a_status(void **state)
+{
+    (void)state;
+    const char *why[] = {"is not a finite force >= 0: nan", "is not a finite force >= 0: -",
+                         "has a slope that is not finite and >= 0", "is undefined"};
+    for (int mode = 0; mode < 4; mode++) {
+        char text[512];
+        snprintf(text, sizeof text,
+                 "name: hostile\n"
+                 "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010,"
+                 " L_initial: 0.010, r_act: 200}\n"
+                 "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}\n"
+                 "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20}\n"
+                 "latch: {plugin: hostile_latch, mode: %d}\n"
+                 "load: {plugin: point_mass, mass: 0.01}\n",
+                 mode);
+        fixture f;
+        fixture_open_text(&f, "hostile", text);
+        fixture_run(&f);
+        assert_int_equal(f.lamsa.status, LAMSA_STATUS_SOLVER_FAILED);
+        assert_non_null(strstr(f.lamsa.reason, "latch (hostile_latch): friction law"));
+        if (!strstr(f.lamsa.reason, why[mode])) fail_msg("mode %d: %s", mode, f.lamsa.reason);
+        assert_int_equal(f.lamsa.present & ~(1u << LSA_Y0 | 1u << LSA_E_SPRING), 0);
+        fixture_close(&f);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(coulomb_law_is_rounded_latch_shallow),
+        cmocka_unit_test(coulomb_law_is_rounded_latch_steep),
+        cmocka_unit_test(energy_balance_coulomb),
+        cmocka_unit_test(energy_balance_soft_law),
+        cmocka_unit_test(holding_force_limits_loading),
+        cmocka_unit_test(flat_latch_holds_everything),
+        cmocka_unit_test(finger_snap_without_friction_fails_to_load),
+        cmocka_unit_test(finger_snap_releases_instantly_below_mu_inst),
+        cmocka_unit_test(finger_snap_holds_contact_above_mu_inst),
+        cmocka_unit_test(finger_snap_corner_maximum),
+        cmocka_unit_test(friction_jam_coulomb_and_law),
+        cmocka_unit_test(hostile_law_is_a_status),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
