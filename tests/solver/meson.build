@@ -27,3 +27,9 @@ foreach t : ['reference', 'invariants', 'components', 'random_models', 'regressi
     env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
     suite : 'solver', timeout : 300)
 endforeach
+
+# tests/reference/friction.json through the command line (model.md §9).
+test('friction_reference', find_program('python3'),
+  args : [files('test_friction_reference.py'), lamsa_exe, meson.project_source_root()],
+  env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
+  suite : ['solver', 'script'], timeout : 300)
