@@ -36,6 +36,17 @@ inc = include_directories('include')
 core_inc = include_directories('include', 'core')
 
 subdir('plugins')
+# The example plugins (examples/*, each also a standalone project built
+# against an installed lamsa), installed beside the built-ins for users of
+# an installed lamsa who build nothing themselves.
+if get_option('examples')
+  foreach name, src : {'q10_muscle' : 'examples/q10-muscle/q10_muscle.c',
+                       'soft_friction_latch' : 'examples/soft-friction-latch/soft_friction_latch.c'}
+    shared_module(name, src, name_prefix : '', include_directories : inc,
+      dependencies : m_dep, gnu_symbol_visibility : 'hidden',
+      install : true, install_dir : plugin_install_dir)
+  endforeach
+endif
 subdir('core')
 if get_option('tests')
   subdir('tests')

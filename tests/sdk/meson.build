@@ -25,3 +25,11 @@ test('sdk_new_plugin', sdk_python,
   env : sdk_env,
   suite : ['sdk', 'script'],
   timeout : 300)
+
+# examples/soft-friction-latch, a latch with a friction law (ABI 1.2),
+# built against that prefix, and lamsa installed with -Dexamples=true.
+test('sdk_soft_friction_latch', sdk_python,
+  args : [files('test_soft_friction_latch.py'), meson.project_source_root()],
+  env : sdk_env,
+  suite : ['sdk', 'script'],
+  timeout : 600)
