@@ -80,6 +80,37 @@ static void coulomb_law_is_rounded_latch_steep(void **state)
     compare_with_rounded("0.0001", "0.05", "0");
 }
 
+/* A latch built against ABI 1.1 (no friction field, abi_minor 1) is
+ * Coulomb with its mu: the built-in rounded latch's numbers, bit for bit. */
+static void latch_of_abi_1_1_is_coulomb(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.mu=0.05"};
+    fixture base, old;
+    fixture_open(&base, TABLE_A1, sets, 1);
+    fixture_open_text(&old, "v1.1 latch",
+                      "name: v1.1 latch\n"
+                      "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010,"
+                      " L_initial: 0.010, r_act: 200}\n"
+                      "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1,"
+                      " range: 0.005}\n"
+                      "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20,"
+                      " mass: 2.0e-5}\n"
+                      "latch: {plugin: rounded_latch_v1_1, radius: 2.0e-4, mass: 0.003,"
+                      " mu: 0.05}\n"
+                      "load: {plugin: point_mass, mass: 0.01}\n"
+                      "solver: {rtol: 1.0e-10, atol: 1.0e-14}\n");
+    assert_int_equal(old.system.part[LSA_ROLE_LATCH].desc->abi_minor, 1);
+    assert_null(old.system.friction_law);
+    fixture_run(&base);
+    fixture_run(&old);
+    assert_int_equal(old.lamsa.status, LAMSA_STATUS_OK);
+    for (int m = 0; m < LSA_METRIC_COUNT; m++)
+        assert_true(old.lamsa.value[m] == base.lamsa.value[m]);
+    fixture_close(&old);
+    fixture_close(&base);
+}
+
 /* ---- the energy balance of §9.5 ---- */
 
 /* ½ m_eff ẏ_to² + ½ m_L ẋ(t_L)² + W_friction = E_spring + W_um + ½ m_L v0². */
@@ -287,6 +318,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(coulomb_law_is_rounded_latch_shallow),
         cmocka_unit_test(coulomb_law_is_rounded_latch_steep),
+        cmocka_unit_test(latch_of_abi_1_1_is_coulomb),
         cmocka_unit_test(energy_balance_coulomb),
         cmocka_unit_test(energy_balance_soft_law),
         cmocka_unit_test(holding_force_limits_loading),
