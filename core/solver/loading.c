@@ -126,8 +126,18 @@ static int friction_limit(const lsa_system *sys, lsa_loaded *out)
 {
     const lsa_part *um = lsa_unlatching_motor(sys);
     lamsa_latch_geometry g;
-    if (!sys->friction_law || (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH) ||
-        lsa_latch_geometry(sys, 0.0, &g) != 0 || !(g.slope > 0))
+    if (!sys->friction_law) return 0;
+    if (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH) {
+        /* Its holding force F_deact would solve §9.4's balance with φ_s;
+         * the motor computes a Coulomb one from the loaded state's mu. */
+        out->status = LAMSA_STATUS_SOLVER_FAILED;
+        snprintf(out->reason, sizeof out->reason,
+                 "unlatching_motor (%s) holds the latch with a force for Coulomb friction; "
+                 "with a latch that has a friction law (%s) this is not supported",
+                 um->desc->name, sys->part[LSA_ROLE_LATCH].desc->name);
+        return -1;
+    }
+    if (lsa_latch_geometry(sys, 0.0, &g) != 0 || !(g.slope > 0))
         return 0; /* θ0 = 0 holds everything (F_hold = ∞) */
     hold_probe p = {sys, g.slope, {{0}, 0}};
     double y_lo, y_hi, y_f;

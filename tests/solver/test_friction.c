@@ -313,6 +313,28 @@ static void hostile_law_is_a_status(void **state)
     }
 }
 
+/* A deactivating motor computes its holding force for Coulomb friction:
+ * with a law it is refused, naming both, not simulated wrongly. */
+static void deactivating_motor_with_a_law_is_refused(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open_text(&f, "deactivating",
+                      "name: deactivating\n"
+                      "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010,"
+                      " L_initial: 0.010, r_act: 200}\n"
+                      "unlatching_motor: {plugin: deactivating_motor, r_deact: 500}\n"
+                      "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20}\n"
+                      "latch: {plugin: soft_friction_latch, radius: 2.0e-4, runway: -1.0e-4,"
+                      " mu_s: 0.2, mass: 0.003}\n"
+                      "load: {plugin: point_mass, mass: 0.01}\n");
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_SOLVER_FAILED);
+    assert_non_null(strstr(f.lamsa.reason, "deactivating_motor"));
+    assert_non_null(strstr(f.lamsa.reason, "soft_friction_latch"));
+    fixture_close(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -329,6 +351,7 @@ int main(void)
         cmocka_unit_test(finger_snap_corner_maximum),
         cmocka_unit_test(friction_jam_coulomb_and_law),
         cmocka_unit_test(hostile_law_is_a_status),
+        cmocka_unit_test(deactivating_motor_with_a_law_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
