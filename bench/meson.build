@@ -38,3 +38,16 @@ benchmark('simulate', bench_simulate,
   depends : plugin_modules,
   timeout : 600,
   verbose : true)
+
+# The contact solve per evaluation, Coulomb against friction laws
+# (bench_contact.c); needs soft_friction_latch (built for the solver tests).
+bench_contact = executable('bench_contact', 'bench_contact.c',
+  dependencies : liblamsa_dep,
+  c_args : ['-DLAMSA_BENCH_SOURCE_ROOT="' + meson.project_source_root() + '"'],
+  install : false)
+benchmark('contact', bench_contact,
+  env : {'LAMSA_PLUGIN_PATH' : plugin_build_dir + ':' + meson.project_build_root() / 'tests' / 'solver',
+         'LAMSA_BUILTIN_PLUGIN_DIR' : ''},
+  depends : [plugin_modules, solver_test_plugins],
+  timeout : 600,
+  verbose : true)

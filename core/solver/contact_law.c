@@ -98,6 +98,11 @@ static int root_above(law_eval *e, double target, double lo, double hi, double *
     return 0;
 }
 
+/* h is stationary at the fold, so R_f = h(F_m) + R is exact to rounding
+ * with F_m to this relative precision (its error enters squared). */
+#define FOLD_TOLERANCE 1e-9
+#define FOLD_STEP 256.0 /* the fold's bracket is searched in steps of this factor */
+
 /* The fold (model.md §9.2): F_m > 0 where h'(F_m) = 0, given h'(0) < 0
  * (the slope of friction at 0 exceeds A/|B|).  0, or 1 if h' never turns
  * positive (no branch: a jam wherever R > 0), -1 on a law error. */
@@ -105,21 +110,22 @@ static int fold(law_eval *e, double *F_m)
 {
     double hi = fmax(e->p->force_scale, 1e-300), lo = 0.0;
     if (h_slope(hi, e) > 0) { /* shrink towards 0 for a point below the fold */
-        lo = 0.5 * hi;
-        for (int i = 0; i < SHRINK_STEPS && !e->failed && h_slope(lo, e) > 0; i++) {
+        lo = hi / FOLD_STEP;
+        for (int i = 0; i < SHRINK_STEPS && lo > 0 && !e->failed && h_slope(lo, e) > 0; i++) {
             hi = lo;
-            lo *= 0.5;
+            lo /= FOLD_STEP;
         }
     } else {
         for (int i = 0; i < GROW_STEPS && !e->failed && !(h_slope(hi, e) > 0); i++) {
             lo = hi;
-            hi *= 2.0;
+            hi *= FOLD_STEP;
             if (!isfinite(hi)) return 1;
         }
     }
     if (e->failed) return -1;
     if (!(h_slope(hi, e) > 0)) return 1;
-    if (lsa_find_root(h_slope, e, lo, hi, F_m) != 0 || e->failed) return -1;
+    if (lsa_find_root_within(h_slope, e, lo, hi, FOLD_TOLERANCE, F_m) != 0 || e->failed)
+        return -1;
     return 0;
 }
 

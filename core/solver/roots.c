@@ -18,6 +18,12 @@ void lsa_gsl_errors_off(void)
 int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
                   double *root)
 {
+    return lsa_find_root_within(f, ctx, lo, hi, 4 * GSL_DBL_EPSILON, root);
+}
+
+int lsa_find_root_within(double (*f)(double, void *), void *ctx, double lo, double hi,
+                         double rel_tol, double *root)
+{
     if (lo > hi) {
         double swap = lo;
         lo = hi;
@@ -38,7 +44,7 @@ int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
         status = gsl_root_fsolver_iterate(s);
         converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
                                            gsl_root_fsolver_x_upper(s), 0.0,
-                                           4 * GSL_DBL_EPSILON) == GSL_SUCCESS;
+                                           rel_tol) == GSL_SUCCESS;
     }
     *root = gsl_root_fsolver_root(s);
     gsl_root_fsolver_free(s);

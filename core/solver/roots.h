@@ -6,6 +6,9 @@
  * full double precision.  Returns 0, or -1 if GSL does not converge. */
 int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
                   double *root);
+/* The same, to within rel_tol relative instead of full precision. */
+int lsa_find_root_within(double (*f)(double, void *), void *ctx, double lo, double hi,
+                         double rel_tol, double *root);
 
 /* Turns GSL's error handler (abort) off, once for the process: lamsa
  * checks every GSL status itself.  Saving and restoring it around each
