@@ -14,7 +14,7 @@
 #include "base/text.h"
 #include "sweep/sweep_run.h"
 
-#define STATUS_FIELDS 2 /* lamsa.status, direct.status */
+#define STATUS_FIELDS 2 /* lamsa.status, direct.status; then lamsa.loading_limit */
 
 typedef struct reader {
     FILE *f;
@@ -68,6 +68,15 @@ static int is_status(const char *s, size_t len)
     return 0;
 }
 
+static int is_loading_limit(const char *s, size_t len)
+{
+    for (int k = LSA_LIMIT_MOTOR; k <= LSA_LIMIT_FRICTION; k++) {
+        const char *name = lsa_loading_limit_name((lsa_loading_limit)k);
+        if (len == strlen(name) && strncmp(s, name, len) == 0) return 1;
+    }
+    return 0;
+}
+
 /* What is wrong with field k (s, len) of point `index`'s row, or NULL. */
 static const char *field_problem(const reader *r, size_t k, const char *s, size_t len,
                                  size_t index)
@@ -89,6 +98,8 @@ static const char *field_problem(const reader *r, size_t k, const char *s, size_
                    ? NULL : "the coordinate is not this point's in the sweep's grid";
     if (k >= statuses && k < statuses + STATUS_FIELDS)
         return is_status(s, len) ? NULL : "not a status name";
+    if (k == statuses + STATUS_FIELDS)
+        return len == 0 || is_loading_limit(s, len) ? NULL : "not a loading limit";
     return len == 0 || parse_number(s, len, &v) == 0 ? NULL : "not a number";
 }
 

@@ -133,6 +133,12 @@ class OutOfTree(unittest.TestCase):
         self.assertTrue(1.0585 < best[0] < 1.05928, best)  # below the exact corner
         self.assertAlmostEqual(ok[-1][0], 0.7515, delta=5e-5)
         self.assertEqual(ok[-1][1], 1.0)
+        # The latch limits loading below μ*, the motor above (model.md §9.4).
+        mu_star = math.tan(math.radians(1)) * (70 * math.cos(math.radians(1))) ** 0.35
+        limits = [(m, r["lamsa.loading_limit"]) for r, m in zip(rows, mu)]
+        self.assertEqual(limits[0], (0.0, ""))
+        for m, limit in limits[1:]:
+            self.assertEqual(limit, "friction" if m < mu_star else "motor", m)
 
 
 class InstalledWithExamples(unittest.TestCase):
