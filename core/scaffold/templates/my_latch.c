@@ -86,6 +86,7 @@ static const lamsa_latch_api latch_api = {
     .geometry = latch_geometry,
     .properties = latch_properties,
     .position_at_rise = NULL, /* optional: see docs/plugin-abi.md */
+    .friction = NULL, /* optional, a friction law instead of mu: plugin-abi.md */
 };
 
 static const lamsa_component descriptor = {
