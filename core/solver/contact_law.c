@@ -2,6 +2,7 @@
  * model.md §9). */
 #include "solver/contact_law.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -111,9 +112,14 @@ static int fold(law_eval *e, double *F_m)
     double hi = fmax(e->p->force_scale, 1e-300), lo = 0.0;
     if (h_slope(hi, e) > 0) { /* shrink towards 0 for a point below the fold */
         lo = hi / FOLD_STEP;
-        for (int i = 0; i < SHRINK_STEPS && lo > 0 && !e->failed && h_slope(lo, e) > 0; i++) {
+        for (int i = 0; i < SHRINK_STEPS && lo >= DBL_MIN && !e->failed && h_slope(lo, e) > 0;
+             i++) {
             hi = lo;
             lo /= FOLD_STEP;
+        }
+        if (!(lo >= DBL_MIN) && !e->failed) { /* below every normal double (B ≈ 0): 0 */
+            *F_m = 0.0;
+            return 0;
         }
     } else {
         for (int i = 0; i < GROW_STEPS && !e->failed && !(h_slope(hi, e) > 0); i++) {
@@ -124,9 +130,11 @@ static int fold(law_eval *e, double *F_m)
     }
     if (e->failed) return -1;
     if (!(h_slope(hi, e) > 0)) return 1;
-    if (lsa_find_root_within(h_slope, e, lo, hi, FOLD_TOLERANCE, F_m) != 0 || e->failed)
-        return -1;
-    return 0;
+    /* Not converged to FOLD_TOLERANCE is still a point of the bracket,
+     * and R_f's error is quadratic in it. */
+    *F_m = NAN;
+    lsa_find_root_within(h_slope, e, lo, hi, FOLD_TOLERANCE, F_m);
+    return e->failed || !(*F_m >= lo && *F_m <= hi) ? -1 : 0;
 }
 
 /* Without a fold (h increasing from 0): the root for R > 0, its odd

@@ -179,6 +179,10 @@ static int steep_surface(const lsa_unlatching *c, double rise, double *x, double
 {
     const lsa_part *latch = &c->sys->part[LSA_ROLE_LATCH];
     lamsa_latch_geometry g;
+    /* y = y0 + y_L(x) - y_L(0) rounds, so a start on a steep surface can
+     * be a few ulps of y0 + y_L(0) below rise 0, where position_at_rise is
+     * NaN. */
+    if (rise < 0 && rise >= -4 * DBL_EPSILON * (fabs(c->y0) + fabs(c->height0))) rise = 0.0;
     double past = rise - c->rise_edge;
     if (past >= 0) {
         g = c->edge;

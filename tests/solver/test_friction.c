@@ -335,6 +335,43 @@ static void deactivating_motor_with_a_law_is_refused(void **state)
     fixture_close(&f);
 }
 
+/* Two starts that used to fail (a random model each): a weak power law
+ * (n = -0.05) on a heavy load puts the fold, N0 (A/((1+n) μ_k |B|))^(1/n),
+ * below every double where the latch leaves its flat start (B ≈ 0); and
+ * a friction-limited latch starting on its steep part, where rounding of
+ * y = y0 + y_L(0) - y_L(0) put the start a few ulps below rise 0. */
+static void fold_below_every_double(void **state)
+{
+    (void)state;
+    const char *sets[] = {"latch.n=-0.05"};
+    check_friction_energy(TABLE_A1_SOFT, sets, 1);
+}
+
+static void friction_limited_start_on_the_steep_part(void **state)
+{
+    (void)state;
+    fixture f;
+    fixture_open_text(&f, "steep start",
+                      "name: steep start\n"
+                      "loading_motor: {plugin: linear_motor, F_max: 23.2512, range: 0.00148369,"
+                      " v_max: 4.03114}\n"
+                      "unlatching_motor: {plugin: hill_muscle, F_max: 0.0735272, v_max: 0.276801,"
+                      " L_opt: 0.00908294, r_act: 928.923}\n"
+                      "spring: {plugin: standard_linear_solid, k_0: 3376.88, k_inf: 995.58,"
+                      " eta: 0.129989, mass: 5.06884e-05}\n"
+                      "latch: {plugin: soft_friction_latch, radius: 0.000242942, mu_s: 0.0311514,"
+                      " mu_k: 0.019385, n: -0.777312, N0: 0.287249, mass: 0.00879368,"
+                      " runway: -0.000215666}\n"
+                      "load: {plugin: point_mass, mass: 0.000180801, EMA: 1.6411,"
+                      " lever_mass: 0.00120952}\n"
+                      "solver: {rtol: 1e-08, atol: 1e-14}\n");
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
+    assert_int_equal(f.lamsa.loading_limit, LSA_LIMIT_FRICTION);
+    assert_true(f.lamsa.value[LSA_T_L] > 0);
+    fixture_close(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -352,6 +389,8 @@ int main(void)
         cmocka_unit_test(friction_jam_coulomb_and_law),
         cmocka_unit_test(hostile_law_is_a_status),
         cmocka_unit_test(deactivating_motor_with_a_law_is_refused),
+        cmocka_unit_test(fold_below_every_double),
+        cmocka_unit_test(friction_limited_start_on_the_steep_part),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

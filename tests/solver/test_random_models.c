@@ -155,13 +155,18 @@ static void latch(text *t, rng *r, int which, int steep)
     double R = around(r, 2e-4, 1.0), curve = R; /* the curve's length along x */
     if (which == 0) {
         add(t, "latch: {plugin: rounded_latch, radius: %.6g", R);
-    } else {
+    } else if (which == 1) {
         curve = around(r, R, 0.5);
         add(t, "latch: {plugin: parabolic_latch, coefficient: %.6g, width: %.6g",
             around(r, 1.0 / (2.0 * R), 0.5), curve);
+    } else { /* a friction law, model.md §9.1 */
+        double mu_s = between(r, 0.0, 0.3);
+        add(t, "latch: {plugin: soft_friction_latch, radius: %.6g, mu_s: %.6g, mu_k: %.6g, "
+            "n: %.6g, N0: %.6g", R, mu_s, mu_s * between(r, 0.5, 1.0), between(r, -0.9, 0.0),
+            around(r, 1.0, 1.0));
     }
     add(t, ", mass: %.6g", around(r, 0.003, 1.0));
-    if (chance(r, 0.5)) add(t, ", mu: %.6g", between(r, 0.0, 0.3));
+    if (which < 2 && chance(r, 0.5)) add(t, ", mu: %.6g", between(r, 0.0, 0.3));
     if (chance(r, 0.3)) add(t, ", v0: %.6g", around(r, 0.05, 1.0));
     double p = uniform(r);
     if (steep || p < 0.2) add(t, ", runway: %.6g", -curve * between(r, 0.05, 0.9));
@@ -183,7 +188,7 @@ static void load(text *t, rng *r, int which)
     add(t, "}\n");
 }
 
-enum { LOADING = 3, UNLATCHING = 3, SPRINGS = 5, LATCHES = 2, LOADS = 2,
+enum { LOADING = 3, UNLATCHING = 3, SPRINGS = 5, LATCHES = 3, LOADS = 2,
        COMBINATIONS = LOADING * UNLATCHING * SPRINGS * LATCHES * LOADS };
 
 static void random_model(text *t, rng *r, int combination)
