@@ -166,10 +166,12 @@ static int open_outputs(const char *dir, run_outputs *o, lsa_diag *d)
 {
     memset(o, 0, sizeof *o);
     if (!dir) return 0;
+    /* another run may create it at the same time: EEXIST is fine if it is
+     * a directory */
     struct stat st;
-    if (stat(dir, &st) != 0 && mkdir(dir, 0777) != 0) {
+    if (mkdir(dir, 0777) != 0 && !(errno == EEXIST && stat(dir, &st) == 0 && S_ISDIR(st.st_mode))) {
         lsa_diag_error(d, (lsa_pos){dir, 0, 0}, "cannot create the output directory: %s",
-                       strerror(errno));
+                       errno == EEXIST ? "it exists and is not a directory" : strerror(errno));
         return -1;
     }
     if (lsa_csv_open(&o->lamsa_csv, dir, "timeseries-lamsa.csv", d) != 0) return -1;
