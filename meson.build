@@ -42,7 +42,8 @@ if get_option('tests')
   subdir('bench')
 endif
 
-install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', subdir : 'lamsa')
+install_headers('include/lamsa/plugin.h', 'include/lamsa/lamsa.h', 'include/lamsa/model.h',
+  subdir : 'lamsa')
 # The plugin SDK's header-only helpers (not part of the binary ABI).
 install_headers('include/lamsa/sdk/instance.h', 'include/lamsa/sdk/activation.h',
   'include/lamsa/sdk/hill.h', subdir : 'lamsa/sdk')
@@ -58,11 +59,17 @@ pkg.generate(
   subdirs : [],
   variables : ['plugindir=${libdir}/' + plugin_subdir])
 # For programs embedding the simulator: `pkg-config --cflags --libs lamsa`
-# (<lamsa/lamsa.h>, -llamsa).
+# (<lamsa/lamsa.h>, -llamsa: components by name), and `lamsa-model` for
+# model files (<lamsa/model.h>, -llamsa-model -llamsa).
 pkg.generate(liblamsa,
   name : 'lamsa',
   filebase : 'lamsa',
   description : 'Embed the lamsa LaMSA simulator (C API <lamsa/lamsa.h>)')
+pkg.generate(liblamsa_model,
+  name : 'lamsa-model',
+  filebase : 'lamsa-model',
+  requires : 'lamsa = ' + meson.project_version(),
+  description : 'Run lamsa model files (C API <lamsa/model.h>)')
 install_subdir('docs', install_dir : get_option('datadir') / 'doc' / 'lamsa',
   strip_directory : true)
 install_subdir('models', install_dir : get_option('datadir') / 'lamsa' / 'models',

@@ -8,12 +8,14 @@ base_sources = files(
   'base/suggest.c',
   'base/names.c',
   'base/json_string.c',
+  'base/param_check.c',
 )
 host_sources = files(
   'host/registry.c',
   'host/search_path.c',
   'host/trust.c',
   'host/dlopen_fd.c',
+  'host/choose.c',
 )
 system_sources = files(
   'system/system.c',
@@ -31,6 +33,7 @@ solver_sources = files(
   'solver/report.c',
   'solver/properties.c',
   'solver/metrics.c',
+  'solver/settings.c',
 )
 output_sources = files(
   'output/json.c',
@@ -84,19 +87,24 @@ core_args = []
 openmp_dep = dependency('openmp')
 # Everything the layers use together (the fuzzer compiles them in one).
 core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, openmp_dep] + model_deps
-core_deps += dependency('threads') # api.c locks a context's messages
 
 # One static library per layer, each linked to the layers below it only:
-# the engine (base, host, system, solver) knows no YAML, OpenMP or gnuplot.
-layer_options = {'include_directories' : core_inc, 'c_args' : core_args, 'pic' : true,
-                 'gnu_symbol_visibility' : 'hidden'}
-lamsa_base = static_library('lamsa_base', base_sources, kwargs : layer_options)
+# the engine (base, host, system, solver, and the C API over them) knows
+# no YAML, OpenMP or gnuplot.  The engine's symbols keep default
+# visibility so that liblamsa can export them to liblamsa-model (its
+# version script decides what is exported); the applications' are hidden.
+engine_options = {'include_directories' : core_inc, 'c_args' : core_args, 'pic' : true}
+layer_options = engine_options + {'gnu_symbol_visibility' : 'hidden'}
+lamsa_base = static_library('lamsa_base', base_sources, kwargs : engine_options)
 lamsa_host = static_library('lamsa_host', host_sources, link_with : lamsa_base,
-  dependencies : [dl_dep], kwargs : layer_options)
+  dependencies : [dl_dep], kwargs : engine_options)
 lamsa_system = static_library('lamsa_system', system_sources, link_with : lamsa_host,
-  dependencies : [m_dep], kwargs : layer_options)
+  dependencies : [m_dep], kwargs : engine_options)
 lamsa_solver = static_library('lamsa_solver', solver_sources, link_with : lamsa_system,
-  dependencies : [m_dep, gsl_dep, sundials_dep], kwargs : layer_options)
+  dependencies : [m_dep, gsl_dep, sundials_dep], kwargs : engine_options)
+threads_dep = dependency('threads') # a context's messages are locked
+lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c',
+  link_with : lamsa_solver, dependencies : [m_dep, threads_dep], kwargs : engine_options)
 engine_dep = declare_dependency(link_with : [lamsa_solver, lamsa_system, lamsa_host, lamsa_base],
   include_directories : core_inc, dependencies : [m_dep, dl_dep, gsl_dep, sundials_dep])
 
@@ -115,15 +123,30 @@ lamsa_sensitivity = static_library('lamsa_sensitivity', sensitivity_sources,
 lamsa_plot = static_library('lamsa_plot', plot_sources, dependencies : output_dep,
   kwargs : layer_options)
 
-# The installed shared liblamsa: the public API of <lamsa/lamsa.h> (api.c)
-# over the engine and the model layer, everything else hidden.
+# The installed shared libraries.  liblamsa, the engine: the public API of
+# <lamsa/lamsa.h> (api/) over base, host, system and solver; its version
+# script exports lamsa_* (LAMSA_1) and, for liblamsa-model alone, the
+# engine's lsa_* (LAMSA_PRIVATE: no stability promise, same version only).
+# -Bsymbolic-functions keeps the engine's calls to itself direct.
 liblamsa_map = meson.current_source_dir() / 'liblamsa.map'
-liblamsa = shared_library('lamsa', 'api.c',
-  include_directories : core_inc,
-  link_whole : [lamsa_model, lamsa_solver, lamsa_system, lamsa_host, lamsa_base],
-  link_args : ['-Wl,--version-script=' + liblamsa_map],
+liblamsa = shared_library('lamsa',
+  link_whole : [lamsa_api, lamsa_solver, lamsa_system, lamsa_host, lamsa_base],
+  link_args : ['-Wl,--version-script=' + liblamsa_map, '-Wl,-Bsymbolic-functions'],
   link_depends : files('liblamsa.map'),
-  dependencies : [model_dep, dependency('threads')],
+  dependencies : [m_dep, dl_dep, gsl_dep, sundials_dep, threads_dep],
+  version : meson.project_version(),
+  install : true)
+
+# liblamsa-model: model files, <lamsa/model.h>, over the shared liblamsa
+# (no copy of the engine: the model layer's objects call liblamsa's).
+liblamsa_model_map = meson.current_source_dir() / 'liblamsa-model.map'
+liblamsa_model = shared_library('lamsa-model', 'model/model_api.c',
+  objects : lamsa_model.extract_all_objects(recursive : false),
+  include_directories : core_inc,
+  link_with : liblamsa,
+  link_args : ['-Wl,--version-script=' + liblamsa_model_map],
+  link_depends : files('liblamsa-model.map'),
+  dependencies : [m_dep, yaml_dep] + model_deps,
   c_args : core_args,
   gnu_symbol_visibility : 'hidden',
   version : meson.project_version(),
@@ -133,8 +156,10 @@ liblamsa = shared_library('lamsa', 'api.c',
 liblamsa_dep = declare_dependency(link_with : [lamsa_sweep, lamsa_sensitivity, lamsa_plot],
   dependencies : [output_dep, openmp_dep])
 
-# Users of the public API (tests/api) link the shared library.
+# Users of the public API (tests/api) link the shared libraries.
 liblamsa_public_dep = declare_dependency(link_with : liblamsa,
+  include_directories : inc)
+liblamsa_model_public_dep = declare_dependency(link_with : [liblamsa_model, liblamsa],
   include_directories : inc)
 
 # `lamsa new-plugin`'s templates, compiled in (tests/scaffold builds and

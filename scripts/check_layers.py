@@ -3,14 +3,15 @@
 every build (core/meson.build): an #include of a higher layer's header stops
 the build.
 
-    engine (liblamsa)             applications
-    base  <  host  <  system  <  solver  <  model  <  output  <  sweep, sensitivity,
-                                                                 plot, scaffold  <  cli
+    engine (liblamsa)                      applications
+    base  <  host  <  system  <  solver  <  api  <  model  <  output  <  sweep, sensitivity,
+                                                                        plot, scaffold  <  cli
 
 - base: diagnostics, identifiers, message text and name suggestions;
 - host: plugin search path, dlopen, descriptor checks;
 - system: instances of one set of components and values (a system spec);
 - solver: the phases, the integrator, results and metrics;
+- api: the C API of <lamsa/lamsa.h> (contexts, simulations of components);
 - model: model files (YAML), expressions, sweeps' grids;
 - output: tables, JSON, CSV, provenance; then the commands' libraries.
 
@@ -24,14 +25,14 @@ import os
 import re
 import sys
 
-RANK = {"base": 0, "host": 1, "system": 2, "solver": 3, "model": 4, "output": 5,
-        "sweep": 6, "sensitivity": 6, "plot": 6, "scaffold": 6, "cli": 7}
+RANK = {"base": 0, "host": 1, "system": 2, "solver": 3, "api": 4, "model": 5, "output": 6,
+        "sweep": 7, "sensitivity": 7, "plot": 7, "scaffold": 7, "cli": 8}
 INCLUDE = re.compile(r'\s*#\s*include\s+"([^"]+)"')
 
 
 def layer_of(core, path):
-    """The layer a file under core/ belongs to (None: not layered, e.g. the
-    C API's api.c, which sits on top of the engine and the model)."""
+    """The layer a file under core/ belongs to (None: not in a layer's
+    folder)."""
     parts = os.path.relpath(path, core).split(os.sep)
     return parts[0] if len(parts) > 1 and parts[0] in RANK else None
 

@@ -17,6 +17,13 @@ const char *lsa_role_name(lsa_role role)
     return role < LSA_ROLE_COUNT ? role_names[role] : "?";
 }
 
+int lsa_role_of_name(const char *name)
+{
+    for (int r = 0; name && r < LSA_ROLE_COUNT; r++)
+        if (strcmp(name, role_names[r]) == 0) return r;
+    return -1;
+}
+
 const char *lsa_kind_name(uint32_t kind)
 {
     return kind < KIND_LIMIT && kind_names[kind] ? kind_names[kind] : "?";

@@ -16,6 +16,8 @@ typedef enum lsa_role {
 } lsa_role;
 
 const char *lsa_role_name(lsa_role role); /* "loading_motor", ...; "?" */
+/* The role of that name, or -1. */
+int lsa_role_of_name(const char *name);
 /* "motor", "spring", "latch", "load"; "?" for any other value. */
 const char *lsa_kind_name(uint32_t kind);
 /* The kind of that name, or 0 (no kind). */

@@ -100,6 +100,14 @@ const lamsa_param *lsa_param_at(const lamsa_component *c, uint32_t i)
                                                (size_t)i * c->param_size);
 }
 
+int lsa_param_index(const lamsa_component *c, const char *name)
+{
+    for (uint32_t i = 0; i < c->param_count; i++)
+        if (strcmp(lsa_param_at(c, i)->name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
 /* ---- validation (docs/plugin-abi.md, "What the host checks") ---- */
 
 /* Exactly the table of the descriptor's kind is set (plugin.h). */

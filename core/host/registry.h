@@ -15,6 +15,7 @@
 
 #include "base/diag.h"
 #include "base/names.h"
+#include "base/text.h"
 #include "lamsa/plugin.h"
 
 typedef struct lsa_registry lsa_registry;
@@ -74,7 +75,21 @@ const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i,
  * plugin built against another minor may have a different lamsa_param). */
 const lamsa_param *lsa_param_at(const lamsa_component *c, uint32_t i);
 
+/* Index of parameter `name` in c's table, or -1. */
+int lsa_param_index(const lamsa_component *c, const char *name);
+
 /* Does component c fit a model role?  (kind, and motor role bits.) */
 int lsa_role_accepts(lsa_role role, const lamsa_component *c);
+
+/* The component `name` for `role` (host/choose.c): NULL, after reporting
+ * at `pos` why not (unknown, with a suggestion; or of a kind the role
+ * cannot take) and what is available.  *path (if non-NULL) receives its
+ * file. */
+const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role,
+                                           const char *name, lsa_pos pos, lsa_diag *diag,
+                                           const char **path);
+
+/* Appends "available: NAME, NAME" (the components that can fill role). */
+void lsa_text_available(lsa_text *t, const lsa_registry *r, lsa_role role);
 
 #endif

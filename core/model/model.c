@@ -7,14 +7,6 @@
 #include "loader.h"
 #include "source.h"
 
-int lsa_param_index(const lamsa_component *c, const char *name)
-{
-    for (uint32_t i = 0; i < c->param_count; i++)
-        if (strcmp(lsa_param_at(c, i)->name, name) == 0)
-            return (int)i;
-    return -1;
-}
-
 static void free_strings(char **strings, size_t n)
 {
     for (size_t i = 0; strings && i < n; i++)

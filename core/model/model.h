@@ -82,8 +82,6 @@ int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values
 int lsa_point_values_alloc(const lsa_model *model, lsa_point_values *out);
 void lsa_point_values_free(lsa_point_values *v);
 
-void lsa_solver_settings_default(lsa_solver_settings *s);
-
 /* Parses `path`, resolves plugins in `registry`, applies `sets` (strings
  * "role.param=value", from --set) and checks every value against its
  * plugin's parameter table.  Returns 0 on success; on failure returns -1
@@ -99,8 +97,5 @@ void lsa_model_free(lsa_model *model);
 int lsa_model_load_text(const char *file, const char *text, size_t len,
                         const lsa_registry *registry, const char *const *sets,
                         size_t nsets, lsa_model *model, lsa_diag *diag);
-
-/* Index of parameter `name` in c's table, or -1. */
-int lsa_param_index(const lamsa_component *c, const char *name);
 
 #endif

@@ -103,14 +103,6 @@ static void list_params(const lsa_loader *ld, int role, lsa_text *why)
         lsa_text_addf(why, "%s%s", i ? ", " : "", lsa_param_at(c, i)->name);
 }
 
-static int find_role(const char *name)
-{
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        if (strcmp(lsa_role_name((lsa_role)r), name) == 0)
-            return r;
-    return -1;
-}
-
 static lsa_ref_status unknown(const lsa_loader *ld, const char *name,
                               const char *section, int role,
                               const lsa_names *extra, lsa_text *why)
@@ -140,7 +132,7 @@ lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
         n = SECTION_MAX - 1; /* too long for any section: unknown anyway */
     memcpy(section, name, n);
     section[n] = '\0';
-    int r = find_role(section);
+    int r = lsa_role_of_name(section);
     if (r < 0 || !dot)
         return unknown(ld, name, section, r, extra, why);
     const lsa_model_component *mc = &ld->model->component[r];

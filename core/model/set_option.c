@@ -71,14 +71,6 @@ static const char *make_label(lsa_loader *ld, const char *option)
     return label;
 }
 
-static int find_role(const char *name)
-{
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        if (strcmp(lsa_role_name((lsa_role)r), name) == 0)
-            return r;
-    return -1;
-}
-
 static void unknown_section(lsa_loader *ld, const char *name, lsa_pos pos)
 {
     lsa_names names;
@@ -123,7 +115,7 @@ static void apply_parts(lsa_loader *ld, const set_parts *parts, lsa_pos pos)
         lsa_solver_assign(ld, parts->param, pos, &src);
         return;
     }
-    int role = find_role(parts->section);
+    int role = lsa_role_of_name(parts->section);
     if (role < 0)
         unknown_section(ld, parts->section, pos);
     else

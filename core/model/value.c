@@ -9,48 +9,8 @@
 
 #include "number.h"
 
-#define MUST_BE_FINITE " (this parameter must be finite)"
 /* Longest number echoed whole in a message, in bytes. */
 #define ECHO_MAX 48
-#define SUBNORMAL "is subnormal (nonzero, but of magnitude below %.17g, the smallest " \
-                  "normal double): a value that small cannot be computed with; write 0 " \
-                  "or a normal number"
-
-void lsa_text_expected(lsa_text *t, lsa_param_rule rule)
-{
-    const lamsa_param *p = rule.param;
-    if (p->flags & LAMSA_PARAM_BOOLEAN)
-        lsa_text_addf(t, "true or false (or 1 or 0)");
-    else if (rule.integer)
-        lsa_text_addf(t, "an integer");
-    else if (p->unit && p->unit[0])
-        lsa_text_addf(t, "a number in SI units (%s)", p->unit);
-    else
-        lsa_text_addf(t, "a number (dimensionless)");
-}
-
-static void add_unit(lsa_text *t, const lamsa_param *p)
-{
-    if (p->unit && p->unit[0])
-        lsa_text_addf(t, " %s", p->unit);
-}
-
-void lsa_text_range(lsa_text *t, const lamsa_param *p)
-{
-    int has_min = p->min > -INFINITY, has_max = p->max < INFINITY;
-    int min_open = (p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) != 0;
-    int max_open = (p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) != 0;
-    if (has_min && has_max)
-        lsa_text_addf(t, "in %c%.15g, %.15g%c", min_open ? '(' : '[', p->min, p->max,
-                      max_open ? ')' : ']');
-    else if (has_min)
-        lsa_text_addf(t, "%s %.15g", min_open ? ">" : ">=", p->min);
-    else if (has_max)
-        lsa_text_addf(t, "%s %.15g", max_open ? "<" : "<=", p->max);
-    else
-        return;
-    add_unit(t, p);
-}
 
 /* "<param> in <where>: " */
 static void begin(lsa_text *t, const char *where, lsa_param_rule rule)
@@ -141,18 +101,6 @@ static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int below_min(const lamsa_param *p, double v)
-{
-    return (p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min)
-                                                 : !(v >= p->min);
-}
-
-static int above_max(const lamsa_param *p, double v)
-{
-    return (p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max)
-                                                 : !(v <= p->max);
-}
-
 static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
                         const char *where, lsa_param_rule rule, double *out)
 {
@@ -182,11 +130,9 @@ static int subnormal(lsa_diag *diag, const lsa_value_src *src,
     lsa_text t;
     begin(&t, where, rule);
     add_number_text(&t, src->text);
-    lsa_text_addf(&t, " " SUBNORMAL, DBL_MIN);
+    lsa_text_addf(&t, " " LSA_SUBNORMAL, DBL_MIN);
     return report(diag, src, &t, out);
 }
-
-static int is_subnormal(double v) { return v != 0 && fabs(v) < DBL_MIN; }
 
 /* A finite number, or +inf where allowed. */
 static int check_number(lsa_diag *diag, const lsa_value_src *src,
@@ -198,9 +144,9 @@ static int check_number(lsa_diag *diag, const lsa_value_src *src,
         *out = v;
         return 0;
     }
-    if (is_subnormal(v) || (v == 0 && !lsa_number_spells_zero(src->text)))
+    if (lsa_is_subnormal(v) || (v == 0 && !lsa_number_spells_zero(src->text)))
         return subnormal(diag, src, where, rule, out);
-    if (below_min(p, v) || above_max(p, v))
+    if (lsa_param_below_min(p, v) || lsa_param_above_max(p, v))
         return out_of_range(diag, src, where, rule, out);
     if (rule.integer && floor(v) != v)
         return not_integer(diag, src, where, rule, out);
@@ -234,13 +180,13 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
         return check_number(diag, src, where, rule, v, out);
     case LSA_SCALAR_INF:
         if (!(rule.param->flags & LAMSA_PARAM_INF_OK))
-            return not_allowed(diag, src, where, rule, MUST_BE_FINITE, out);
+            return not_allowed(diag, src, where, rule, LSA_MUST_BE_FINITE, out);
         return check_number(diag, src, where, rule, v, out);
     case LSA_SCALAR_NEG_INF:
         return not_allowed(diag, src, where, rule,
                            (rule.param->flags & LAMSA_PARAM_INF_OK)
                                ? " (only +.inf is)"
-                               : MUST_BE_FINITE,
+                               : LSA_MUST_BE_FINITE,
                            out);
     case LSA_SCALAR_NAN:
         return not_allowed(diag, src, where, rule, "", out);
@@ -252,56 +198,3 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
     }
 }
 
-void lsa_text_number(lsa_text *t, double v)
-{
-    if (isnan(v)) {
-        lsa_text_addf(t, "nan"); /* not "-nan" */
-        return;
-    }
-    char buf[32];
-    snprintf(buf, sizeof buf, "%.15g", v);
-    if (isfinite(v) && strtod(buf, NULL) != v)
-        snprintf(buf, sizeof buf, "%.17g", v);
-    lsa_text_addf(t, "%s", buf);
-}
-
-static int check_failed(lsa_text *why, const char *format, const char *arg)
-{
-    lsa_text_addf(why, format, arg);
-    return -1;
-}
-
-static int check_boolean(double v, lsa_text *why)
-{
-    if (v == 0.0 || v == 1.0)
-        return 0;
-    return check_failed(why, "%s", "is neither 0 nor 1 (this parameter is "
-                                   "false or true)");
-}
-
-int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why)
-{
-    const lamsa_param *p = rule.param;
-    if (isnan(v))
-        return check_failed(why, "%s", "is not a number (NaN)");
-    if (p->flags & LAMSA_PARAM_BOOLEAN)
-        return check_boolean(v, why);
-    if (isinf(v) && (v < 0 || !(p->flags & LAMSA_PARAM_INF_OK)))
-        return check_failed(why, "is not allowed%s",
-                            (p->flags & LAMSA_PARAM_INF_OK) ? " (only +inf is)"
-                                                            : MUST_BE_FINITE);
-    if (isinf(v))
-        return 0;
-    if (is_subnormal(v)) {
-        lsa_text_addf(why, SUBNORMAL, DBL_MIN);
-        return -1;
-    }
-    if (below_min(p, v) || above_max(p, v)) {
-        lsa_text_addf(why, "is out of range; expected a value ");
-        lsa_text_range(why, p);
-        return -1;
-    }
-    if (rule.integer && floor(v) != v)
-        return check_failed(why, "%s", "is not an integer");
-    return 0;
-}

@@ -4,6 +4,9 @@
 #ifndef LSA_SETTINGS_H
 #define LSA_SETTINGS_H
 
+#include "base/diag.h"
+#include "base/param_check.h"
+
 typedef struct lsa_solver_settings {
     double rtol;     /* relative tolerance (model.md §7 default 1e-8)       */
     double atol;     /* absolute tolerance (model.md §7 default 1e-12)      */
@@ -13,5 +16,17 @@ typedef struct lsa_solver_settings {
                              (solver/budget.c)                          */
     int samples;     /* time-series rows per phase                      */
 } lsa_solver_settings;
+
+/* The settings as a table of parameters (solver/settings.c): each has a
+ * name ("rtol", ...), a default, a range and a doc, like a plugin's. */
+void lsa_solver_settings_default(lsa_solver_settings *s);
+/* Index of the setting `name`, or -1. */
+int lsa_solver_setting_find(const char *name);
+/* Setting `index` as values are checked against it. */
+lsa_param_rule lsa_solver_setting_rule(int index);
+void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v);
+double lsa_solver_setting_value(const lsa_solver_settings *s, int index);
+/* Reports at pos that `name` is no setting, suggesting the nearest. */
+void lsa_solver_setting_unknown(lsa_diag *diag, lsa_pos pos, const char *name);
 
 #endif

@@ -1,10 +1,13 @@
 /*
- * lamsa/lamsa.h — the public C API of liblamsa: load a model file, run the
- * LaMSA system and its direct-actuation comparison, read metrics.
+ * lamsa/lamsa.h — the public C API of liblamsa, the engine: make a system
+ * of components (plugins) with parameter values, run the LaMSA system and
+ * its direct-actuation comparison, read metrics.  Model files (YAML) are
+ * read by liblamsa-model, <lamsa/model.h>, built on this.
  *
  * Handles are opaque.  A context holds the plugin registry and the
  * messages (errors, warnings) of everything done through it; a simulation
- * is one model with its plugin instances.  A simulation belongs to one
+ * is one system of five components with their parameter values, solver
+ * settings and plugin instances.  A simulation belongs to one
  * thread at a time; separate simulations (even of one context) may run on
  * separate threads concurrently (each hands its messages to the context
  * under a lock), but the context's messages must then be read only after
@@ -48,11 +51,32 @@ void lamsa_context_free(lamsa_context *ctx);
 size_t lamsa_message_count(const lamsa_context *ctx);
 const char *lamsa_message(const lamsa_context *ctx, size_t index);
 
-/* Loads and instantiates a model file with overrides ("latch.mu=0.1").
- * NULL on bad input; the reasons are messages of ctx. */
-lamsa_simulation *lamsa_simulation_load(lamsa_context *ctx, const char *model_path,
-                                        const char *const *sets, size_t nsets);
+/* The components of a system, by name (`lamsa plugins` lists them). */
+typedef struct lamsa_components {
+    const char *loading_motor;    /* a motor that can load the spring */
+    const char *unlatching_motor; /* a motor that can unlatch          */
+    const char *spring;
+    const char *latch;
+    const char *load;
+} lamsa_components;
+
+/* A simulation of these components, each parameter at its default and the
+ * solver at its defaults (docs/solver.md); lamsa_simulation_set changes
+ * them.  NULL on bad input (an unknown component, one that cannot fill its
+ * role, a create that failed); the reasons are messages of ctx. */
+lamsa_simulation *lamsa_simulation_new(lamsa_context *ctx, const lamsa_components *components);
 void lamsa_simulation_free(lamsa_simulation *sim);
+
+/* Sets "ROLE.PARAMETER" (e.g. "latch.mu", in its SI unit) or
+ * "solver.SETTING" ("solver.rtol"), checked against its range, for the
+ * runs that follow (they create the plugin instances anew).  A parameter
+ * marked required in `lamsa describe` has no default: set it before the
+ * first run.  A simulation of a model file takes its component parameters
+ * from the file, so there only solver settings can be set.  Returns 0, or
+ * -1 (a message of the context says why; nothing changed). */
+int lamsa_simulation_set(lamsa_simulation *sim, const char *name, double value);
+/* The current value of such a name (NaN: not set, no default).  0 or -1. */
+int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value);
 
 /* Runs one system.  Returns 0 with *status set (any physical status is a
  * result), -1 on an error (a message says why). */

@@ -1,4 +1,8 @@
+# Model files through liblamsa-model; components through liblamsa alone.
 test('api', executable('test_api', 'test_api.c',
+    dependencies : [liblamsa_model_public_dep, cmocka_dep, m_dep]),
+  env : test_env, depends : plugin_modules, suite : 'api')
+test('engine_api', executable('test_engine_api', 'test_engine_api.c',
     dependencies : [liblamsa_public_dep, cmocka_dep, m_dep]),
   env : test_env, depends : plugin_modules, suite : 'api')
 
@@ -18,7 +22,9 @@ if valgrind.found() and get_option('b_sanitize') == 'none'
     suite : ['api', 'script'], timeout : 120)
 endif
 
-# liblamsa exports the public API and nothing else.
+# liblamsa exports its API (and the engine for liblamsa-model), and needs
+# no YAML, OpenMP or muParser; liblamsa-model exports its API only and
+# holds no copy of the engine.
 test('api_exports', find_program('sh'),
-  args : [files('check_exports.sh'), liblamsa],
+  args : [files('check_exports.sh'), liblamsa, liblamsa_model],
   suite : ['api', 'script'])

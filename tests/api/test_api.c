@@ -1,7 +1,8 @@
-/* test_api.c — the public API of <lamsa/lamsa.h>, used as a library user
- * would (only the public header, the shared liblamsa), checked against
+/* test_api.c — the public API of <lamsa/model.h>, simulations of model
+ * files, used as a library user would (only the public headers, the
+ * shared liblamsa-model and liblamsa), checked against
  * tests/reference/table-a1.csv (10 g, fv+act row). */
-#include <lamsa/lamsa.h>
+#include <lamsa/model.h>
 
 #include <math.h>
 #include <setjmp.h>
@@ -78,12 +79,34 @@ static void bad_input_gives_messages(void **state)
     lamsa_context_free(ctx);
 }
 
+/* A model file's values are the file's (coupled parameters follow from
+ * it): set takes solver settings only, and says so for a parameter. */
+static void a_model_simulation_sets_solver_settings_only(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_simulation *sim = lamsa_simulation_load(ctx, model_path(), NULL, 0);
+    assert_non_null(sim);
+    double v = 0;
+    assert_int_equal(lamsa_simulation_get(sim, "solver.rtol", &v), 0);
+    assert_true(v == 1e-10); /* the file's solver: section */
+    assert_int_equal(lamsa_simulation_get(sim, "load.mass", &v), 0);
+    assert_true(v == 0.01);
+    size_t before = lamsa_message_count(ctx);
+    assert_int_equal(lamsa_simulation_set(sim, "load.mass", 0.02), -1);
+    assert_non_null(strstr(lamsa_message(ctx, before), "only solver settings can be set"));
+    assert_int_equal(lamsa_simulation_set(sim, "solver.rtol", 1e-9), 0);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(runs_the_default_model),
         cmocka_unit_test(overrides_and_statuses),
         cmocka_unit_test(bad_input_gives_messages),
+        cmocka_unit_test(a_model_simulation_sets_solver_settings_only),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

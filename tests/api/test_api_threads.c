@@ -1,5 +1,6 @@
 /* test_api_threads.c — simulations of one context on concurrent threads
- * (<lamsa/lamsa.h> allows it), each with a spring whose prepare fails and
+ * (<lamsa/lamsa.h> allows it), made of components through the engine's
+ * API alone (no model file), each with a spring whose prepare fails and
  * says why through host->error, naming its own k (tests/solver/plugins/
  * faulty_spring.c).  Every run must return -1 and leave exactly its
  * message, intact, in the context's messages.  The messages must not
@@ -36,21 +37,37 @@ static void *run_failing(void *arg)
 
 static double stiffness(int t) { return 2000.0 + t; }
 
+/* tests/solver/models/faulty-spring.yaml, with prepare failing */
+static void set_values(lamsa_simulation *sim, int t)
+{
+    static const struct {
+        const char *name;
+        double value;
+    } values[] = {
+        {"loading_motor.F_max", 20},  {"loading_motor.v_max", 5},
+        {"loading_motor.L_opt", 0.010}, {"loading_motor.r_act", 200},
+        {"unlatching_motor.F_max", 0.25}, {"unlatching_motor.v_max", 1},
+        {"unlatching_motor.range", 0.005}, {"spring.fail_above", -0.001},
+        {"spring.prepare_status", -1}, {"latch.radius", 2.0e-4},
+        {"latch.mass", 0.003},        {"load.mass", 0.01},
+    };
+    for (size_t i = 0; i < sizeof values / sizeof *values; i++)
+        assert_int_equal(lamsa_simulation_set(sim, values[i].name, values[i].value), 0);
+    assert_int_equal(lamsa_simulation_set(sim, "spring.k", stiffness(t)), 0);
+}
+
 static void concurrent_prepare_errors_reach_the_context_intact(void **state)
 {
     (void)state;
-    char model[4096];
-    snprintf(model, sizeof model, "%s/tests/solver/models/faulty-spring.yaml",
-             getenv("LAMSA_SOURCE_ROOT"));
     lamsa_context *ctx = lamsa_context_new(NULL);
     assert_non_null(ctx);
+    const lamsa_components components = {"hill_muscle", "linear_motor", "faulty_spring",
+                                         "rounded_latch", "point_mass"};
     worker w[THREADS];
-    char k[THREADS][64];
     for (int t = 0; t < THREADS; t++) {
-        snprintf(k[t], sizeof k[t], "spring.k=%g", stiffness(t));
-        const char *sets[] = {"spring.prepare_status=-1", k[t]};
-        w[t] = (worker){lamsa_simulation_load(ctx, model, sets, 2), 0};
+        w[t] = (worker){lamsa_simulation_new(ctx, &components), 0};
         assert_non_null(w[t].sim);
+        set_values(w[t].sim, t);
     }
     size_t before = lamsa_message_count(ctx);
     pthread_t thread[THREADS];

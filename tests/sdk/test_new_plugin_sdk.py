@@ -131,7 +131,7 @@ class NewPluginOutOfTree(unittest.TestCase):
 
 
 EMBED_C = r"""
-#include <lamsa/lamsa.h>
+#include <lamsa/model.h>
 #include <stdio.h>
 
 /* Runs MODEL's two systems; prints their take-off velocities. */
@@ -157,24 +157,75 @@ int main(int argc, char **argv)
 """
 
 
+# The same system from components by name, through liblamsa alone.
+EMBED_ENGINE_C = r"""
+#include <lamsa/lamsa.h>
+#include <stdio.h>
+
+static const struct { const char *name; double value; } values[] = {
+    {"loading_motor.F_max", 20}, {"loading_motor.v_max", 5}, {"loading_motor.L_opt", 0.010},
+    {"loading_motor.L_initial", 0.010}, {"loading_motor.r_act", 200},
+    {"unlatching_motor.F_max", 0.25}, {"unlatching_motor.v_max", 1},
+    {"unlatching_motor.range", 0.005}, {"spring.k0", 2000}, {"spring.l_c", 0.010},
+    {"spring.F_max", 20}, {"spring.mass", 2.0e-5}, {"latch.radius", 2.0e-4},
+    {"latch.mass", 0.003}, {"load.mass", 0.01}, {"solver.rtol", 1e-10}, {"solver.atol", 1e-14},
+};
+
+/* Runs Table A1's two systems; prints their take-off velocities. */
+int main(void)
+{
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    const lamsa_components c = {"hill_muscle", "linear_motor", "exponential_spring",
+                                "rounded_latch", "point_mass"};
+    lamsa_simulation *sim = ctx ? lamsa_simulation_new(ctx, &c) : NULL;
+    int ok = sim != NULL;
+    for (size_t i = 0; ok && i < sizeof values / sizeof *values; i++)
+        ok = lamsa_simulation_set(sim, values[i].name, values[i].value) == 0;
+    lamsa_status lamsa, direct;
+    double v_lamsa, v_direct;
+    ok = ok && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &lamsa) == 0 &&
+         lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &direct) == 0 &&
+         lamsa_simulation_metric(sim, LAMSA_SYSTEM_LAMSA, "v_to", &v_lamsa) == 0 &&
+         lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, "v_to", &v_direct) == 0;
+    for (size_t i = 0; ctx && i < lamsa_message_count(ctx); i++)
+        fprintf(stderr, "%s\n", lamsa_message(ctx, i));
+    if (ok)
+        printf("%s %s %.17g %.17g\n", lamsa_status_name(lamsa), lamsa_status_name(direct),
+               v_lamsa, v_direct);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+    return ok ? 0 : 1;
+}
+"""
+
+
 class EmbeddingOutOfTree(unittest.TestCase):
-    def test_a_program_built_with_pkg_config_lamsa_runs_the_default_model(self):
-        source = os.path.join(WORK, "embed.c")
+    def build_and_run(self, name, text, package, *args):
+        source = os.path.join(WORK, name + ".c")
         with open(source, "w", encoding="utf-8") as f:
-            f.write(EMBED_C)
-        flags = run(["pkg-config", "--cflags", "--libs", "lamsa"]).stdout.split()
-        program = os.path.join(WORK, "embed")
+            f.write(text)
+        flags = run(["pkg-config", "--cflags", "--libs", package]).stdout.split()
+        program = os.path.join(WORK, name)
         run(["cc", "-std=c17", "-Wall", "-Wextra", "-Wpedantic", "-Werror", source,
              "-o", program, *flags])
         env = dict(INST.env, LD_LIBRARY_PATH=INST.libdir)  # a prefix of its own
-        out = run([program, os.path.join(INST.models_dir, "cook2022-table-a1.yaml")],
-                  env=env).stdout.split()
+        return run([program, *args], env=env).stdout.split()
+
+    def assert_table_a1(self, out):
         self.assertEqual(out[:2], ["ok", "ok"])
         with open(REFERENCE, newline="") as f:
             row = next(r for r in csv.DictReader(f)
                        if float(r["load_mass"]) == 0.01 and r["motor"] == "fv+act")
         self.assertAlmostEqual(float(out[2]) / float(row["lamsa_v_to"]), 1.0, delta=1e-6)
         self.assertAlmostEqual(float(out[3]) / float(row["direct_v_to"]), 1.0, delta=1e-6)
+
+    def test_a_program_built_with_pkg_config_lamsa_model_runs_the_default_model(self):
+        self.assert_table_a1(self.build_and_run(
+            "embed", EMBED_C, "lamsa-model",
+            os.path.join(INST.models_dir, "cook2022-table-a1.yaml")))
+
+    def test_a_program_built_with_pkg_config_lamsa_runs_components_by_name(self):
+        self.assert_table_a1(self.build_and_run("embed_engine", EMBED_ENGINE_C, "lamsa"))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,183 @@
+/* test_engine_api.c — liblamsa alone (<lamsa/lamsa.h>, no model file and
+ * no liblamsa-model): a system made of components by name, its parameters
+ * and solver settings set by name, run and checked against
+ * tests/reference/table-a1.csv (the Table A1 system, fv+act rows); and
+ * every way of asking for something that is not there gives -1 or NULL
+ * with a message naming what was asked. */
+#include <lamsa/lamsa.h>
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static const lamsa_components table_a1 = {"hill_muscle", "linear_motor", "exponential_spring",
+                                          "rounded_latch", "point_mass"};
+
+typedef struct setting {
+    const char *name;
+    double value;
+} setting;
+
+/* Table A1 of Cook et al. 2022 (as models/cook2022-table-a1.yaml). */
+static const setting table_a1_values[] = {
+    {"loading_motor.F_max", 20},      {"loading_motor.v_max", 5},
+    {"loading_motor.L_opt", 0.010},   {"loading_motor.L_initial", 0.010},
+    {"loading_motor.r_act", 200},     {"unlatching_motor.F_max", 0.25},
+    {"unlatching_motor.v_max", 1},    {"unlatching_motor.range", 0.005},
+    {"spring.k0", 2000},              {"spring.l_c", 0.010},
+    {"spring.F_max", 20},             {"spring.mass", 2.0e-5},
+    {"latch.radius", 2.0e-4},         {"latch.mass", 0.003},
+    {"load.mass", 0.01},              {"solver.rtol", 1e-10},
+    {"solver.atol", 1e-14},
+};
+
+static lamsa_simulation *table_a1_simulation(lamsa_context *ctx)
+{
+    lamsa_simulation *sim = lamsa_simulation_new(ctx, &table_a1);
+    assert_non_null(sim);
+    for (size_t i = 0; i < sizeof table_a1_values / sizeof *table_a1_values; i++)
+        if (lamsa_simulation_set(sim, table_a1_values[i].name, table_a1_values[i].value) != 0)
+            fail_msg("set %s: %s", table_a1_values[i].name,
+                     lamsa_message(ctx, lamsa_message_count(ctx) - 1));
+    return sim;
+}
+
+static void assert_close(double got, double want, double rel)
+{
+    if (!(fabs(got - want) <= rel * fabs(want))) fail_msg("%.17g, expected %.17g", got, want);
+}
+
+static double metric(lamsa_simulation *sim, lamsa_system_kind which, const char *name)
+{
+    double v = NAN;
+    assert_int_equal(lamsa_simulation_metric(sim, which, name, &v), 0);
+    return v;
+}
+
+static void runs_components_without_a_model_file(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    assert_non_null(ctx);
+    lamsa_simulation *sim = table_a1_simulation(ctx);
+    lamsa_status s = LAMSA_STATUS_ERROR;
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_int_equal(s, LAMSA_STATUS_OK);
+    /* tests/reference/table-a1.csv, load_mass 0.01, fv+act */
+    assert_close(metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), 0.9245073681887327, 1e-6);
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s), 0);
+    assert_close(metric(sim, LAMSA_SYSTEM_DIRECT, "v_to"), 1.2242729188306536, 1e-6);
+    /* a new value takes effect at the next run: load_mass 0.1, fv+act */
+    assert_int_equal(lamsa_simulation_set(sim, "load.mass", 0.1), 0);
+    double v = NAN;
+    assert_int_equal(lamsa_simulation_metric(sim, LAMSA_SYSTEM_LAMSA, "v_to", &v), -1);
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_close(metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), 0.2939049203056788, 1e-6);
+    assert_int_equal(lamsa_simulation_get(sim, "load.mass", &v), 0);
+    assert_true(v == 0.1);
+    assert_int_equal(lamsa_simulation_get(sim, "solver.max_evaluations", &v), 0);
+    assert_true(v == 0); /* the default: scaled to the model */
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+/* Some message of ctx from index `from` on contains `needle`. */
+static void assert_message(const lamsa_context *ctx, size_t from, const char *needle)
+{
+    for (size_t i = from; i < lamsa_message_count(ctx); i++)
+        if (strstr(lamsa_message(ctx, i), needle)) return;
+    fail_msg("no message contains \"%s\"", needle);
+}
+
+static void unknown_or_misplaced_components_are_refused(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_components c = table_a1;
+    c.loading_motor = "hill_musle";
+    assert_null(lamsa_simulation_new(ctx, &c));
+    assert_message(ctx, 0, "unknown plugin 'hill_musle' for loading_motor; did you mean "
+                           "'hill_muscle'?");
+    size_t before = lamsa_message_count(ctx);
+    c = table_a1;
+    c.spring = "rounded_latch";
+    assert_null(lamsa_simulation_new(ctx, &c));
+    assert_message(ctx, before, "plugin 'rounded_latch' is a latch; spring needs a spring");
+    before = lamsa_message_count(ctx);
+    c = table_a1;
+    c.load = NULL;
+    assert_null(lamsa_simulation_new(ctx, &c));
+    assert_message(ctx, before, "no component named for load");
+    lamsa_context_free(ctx);
+}
+
+static void required_parameters_must_be_set_before_a_run(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_simulation *sim = lamsa_simulation_new(ctx, &table_a1);
+    assert_non_null(sim);
+    double v = 0;
+    assert_int_equal(lamsa_simulation_get(sim, "load.mass", &v), 0);
+    assert_true(isnan(v)); /* point_mass's mass has no default */
+    lamsa_status s;
+    size_t before = lamsa_message_count(ctx);
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), -1);
+    assert_message(ctx, before, "missing required parameter 'mass' in load (point_mass): set "
+                                "load.mass");
+    assert_string_equal(lamsa_simulation_reason(sim, LAMSA_SYSTEM_LAMSA), "not run");
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+static void bad_values_and_names_change_nothing(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_simulation *sim = table_a1_simulation(ctx);
+    static const struct {
+        const char *name;
+        double value;
+        const char *message;
+    } bad[] = {
+        {"latch.mu", -0.1, "latch.mu: -0.1 is out of range; expected a value >= 0"},
+        {"latch.radius", NAN, "latch.radius: nan is not a number (NaN)"},
+        {"load.mass", INFINITY, "load.mass: inf is not allowed (this parameter must be "
+                                "finite)"},
+        {"latch.radus", 1, "unknown parameter 'latch.radus' (expected ROLE.PARAMETER or "
+                           "solver.SETTING); did you mean 'latch.radius'?"},
+        {"spring", 1, "unknown parameter 'spring'"},
+        {"solver.rtl", 1e-6, "unknown setting 'rtl' in solver; did you mean 'rtol'?"},
+        {"solver.samples", 2.5, "solver.samples: 2.5 is not an integer"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+        size_t before = lamsa_message_count(ctx);
+        if (lamsa_simulation_set(sim, bad[i].name, bad[i].value) != -1)
+            fail_msg("%s = %g was taken", bad[i].name, bad[i].value);
+        assert_message(ctx, before, bad[i].message);
+    }
+    lamsa_status s;
+    size_t before = lamsa_message_count(ctx);
+    if (lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s) != 0)
+        fail_msg("run: %s", lamsa_message(ctx, before));
+    assert_close(metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), 0.9245073681887327, 1e-6);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(runs_components_without_a_model_file),
+        cmocka_unit_test(unknown_or_misplaced_components_are_refused),
+        cmocka_unit_test(required_parameters_must_be_set_before_a_run),
+        cmocka_unit_test(bad_values_and_names_change_nothing),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
