@@ -130,15 +130,13 @@ class NewPluginOutOfTree(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0, r.stdout)
 
 
-EMBED_C = r"""
-#include <lamsa/model.h>
+# Runs a simulation's two systems and prints their statuses and take-off
+# velocities: the part both embedding programs share.
+RUN_AND_PRINT_C = r"""
 #include <stdio.h>
 
-/* Runs MODEL's two systems; prints their take-off velocities. */
-int main(int argc, char **argv)
+static int run_and_print(lamsa_context *ctx, lamsa_simulation *sim)
 {
-    lamsa_context *ctx = argc == 2 ? lamsa_context_new(NULL) : NULL;
-    lamsa_simulation *sim = ctx ? lamsa_simulation_load(ctx, argv[1], NULL, 0) : NULL;
     lamsa_status lamsa, direct;
     double v_lamsa, v_direct;
     int ok = sim && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &lamsa) == 0 &&
@@ -156,12 +154,17 @@ int main(int argc, char **argv)
 }
 """
 
+# MODEL through liblamsa-model.
+EMBED_C = "#include <lamsa/model.h>\n" + RUN_AND_PRINT_C + r"""
+int main(int argc, char **argv)
+{
+    lamsa_context *ctx = argc == 2 ? lamsa_context_new(NULL) : NULL;
+    return run_and_print(ctx, ctx ? lamsa_simulation_load(ctx, argv[1], NULL, 0) : NULL);
+}
+"""
 
 # The same system from components by name, through liblamsa alone.
-EMBED_ENGINE_C = r"""
-#include <lamsa/lamsa.h>
-#include <stdio.h>
-
+EMBED_ENGINE_C = "#include <lamsa/lamsa.h>\n" + RUN_AND_PRINT_C + r"""
 static const struct { const char *name; double value; } values[] = {
     {"loading_motor.F_max", 20}, {"loading_motor.v_max", 5}, {"loading_motor.L_opt", 0.010},
     {"loading_motor.L_initial", 0.010}, {"loading_motor.r_act", 200},
@@ -171,30 +174,18 @@ static const struct { const char *name; double value; } values[] = {
     {"latch.mass", 0.003}, {"load.mass", 0.01}, {"solver.rtol", 1e-10}, {"solver.atol", 1e-14},
 };
 
-/* Runs Table A1's two systems; prints their take-off velocities. */
 int main(void)
 {
     lamsa_context *ctx = lamsa_context_new(NULL);
     const lamsa_components c = {"hill_muscle", "linear_motor", "exponential_spring",
                                 "rounded_latch", "point_mass"};
     lamsa_simulation *sim = ctx ? lamsa_simulation_new(ctx, &c) : NULL;
-    int ok = sim != NULL;
-    for (size_t i = 0; ok && i < sizeof values / sizeof *values; i++)
-        ok = lamsa_simulation_set(sim, values[i].name, values[i].value) == 0;
-    lamsa_status lamsa, direct;
-    double v_lamsa, v_direct;
-    ok = ok && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &lamsa) == 0 &&
-         lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &direct) == 0 &&
-         lamsa_simulation_metric(sim, LAMSA_SYSTEM_LAMSA, "v_to", &v_lamsa) == 0 &&
-         lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, "v_to", &v_direct) == 0;
-    for (size_t i = 0; ctx && i < lamsa_message_count(ctx); i++)
-        fprintf(stderr, "%s\n", lamsa_message(ctx, i));
-    if (ok)
-        printf("%s %s %.17g %.17g\n", lamsa_status_name(lamsa), lamsa_status_name(direct),
-               v_lamsa, v_direct);
-    lamsa_simulation_free(sim);
-    lamsa_context_free(ctx);
-    return ok ? 0 : 1;
+    for (size_t i = 0; sim && i < sizeof values / sizeof *values; i++)
+        if (lamsa_simulation_set(sim, values[i].name, values[i].value) != 0) {
+            lamsa_simulation_free(sim);
+            sim = NULL;
+        }
+    return run_and_print(ctx, sim);
 }
 """
 
