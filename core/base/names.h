@@ -1,5 +1,7 @@
 /* names.h — the names lamsa writes things by, each written once: the roles
- * a model fills and the kinds of component (plugin.h's lamsa_kind). */
+ * a model fills, the kinds of component (plugin.h's lamsa_kind) and the
+ * statuses of a run (plugin.h's lamsa_status).  (The phases' names stand
+ * with their enum in solver/results.h; the metrics' in its table.) */
 #ifndef LSA_BASE_NAMES_H
 #define LSA_BASE_NAMES_H
 
@@ -22,5 +24,8 @@ int lsa_role_of_name(const char *name);
 const char *lsa_kind_name(uint32_t kind);
 /* The kind of that name, or 0 (no kind). */
 uint32_t lsa_kind_of_name(const char *name);
+
+/* Name of a status as model.md §7 writes it ("ok", "latch_stuck", ...). */
+const char *lsa_status_name(lamsa_status s);
 
 #endif

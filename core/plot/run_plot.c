@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "plot/plot.h"
+#include "solver/results.h"
 
 /* The time-series columns the figure uses (docs/cli.md). */
 enum { C_T, C_Y, C_YDOT, C_X, C_XDOT, C_LATCH_N, C_LOAD_N, C_FSP, C_FMOTOR, C_PHASE, NCOLS };
@@ -91,10 +92,10 @@ static double unlatching_end(const series *s)
     int released = 0;
     for (size_t r = 0; r < s->table.nrows; r++) {
         const char *phase = lsa_table_cell(&s->table, r, (size_t)s->col[C_PHASE]);
-        if (strcmp(phase, "unlatching") == 0) {
+        if (strcmp(phase, lsa_phase_name(LSA_PHASE_UNLATCHING)) == 0) {
             t_L = s->v[C_T][r];
             released = 0;
-        } else if (strcmp(phase, "actuation") == 0)
+        } else if (strcmp(phase, lsa_phase_name(LSA_PHASE_ACTUATION)) == 0)
             released = 1;
     }
     return released ? t_L : NAN;

@@ -1,4 +1,4 @@
-/* metrics.c — the metric, status and phase names of model.md §7, and the
+/* metrics.c — the metric and phase names of model.md §7, and the
  * per-thread workspace. */
 #include <stdlib.h>
 
@@ -20,20 +20,6 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_W_UM] = {"W_um", "J", "work of the unlatching motor", 0},
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
 };
-
-const char *lsa_status_name(lamsa_status s)
-{
-    switch (s) {
-    case LAMSA_STATUS_OK: return "ok";
-    case LAMSA_STATUS_LOADING_FAILED: return "loading_failed";
-    case LAMSA_STATUS_LATCH_STUCK: return "latch_stuck";
-    case LAMSA_STATUS_FRICTION_JAM: return "friction_jam";
-    case LAMSA_STATUS_NO_FORCE: return "no_force";
-    case LAMSA_STATUS_SOLVER_FAILED: return "solver_failed";
-    case LAMSA_STATUS_PLUGIN_FAILED: return "plugin_failed";
-    default: return "error";
-    }
-}
 
 const char *lsa_phase_name(lsa_phase_kind phase)
 {

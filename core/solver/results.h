@@ -6,6 +6,7 @@
 
 #include <stdint.h>
 
+#include "base/names.h"
 #include "lamsa/plugin.h"
 
 /* The integrated phases a time-series row belongs to, numbered as the
@@ -46,8 +47,6 @@ typedef struct lsa_metric_info {
 
 extern const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT];
 
-/* Name of a status as model.md §7 writes it ("ok", "latch_stuck", ...). */
-const char *lsa_status_name(lamsa_status s);
 
 typedef struct lsa_result {
     lamsa_status status;
