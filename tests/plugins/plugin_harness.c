@@ -6,6 +6,24 @@
 #include <stdlib.h>
 #include <string.h>
 
+void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why,
+                   size_t size)
+{
+    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        snprintf(why, size, "dlopen %s: %s", path, dlerror());
+        return NULL;
+    }
+    void *sym = dlsym(handle, LAMSA_PLUGIN_ENTRY_NAME);
+    if (!sym) {
+        snprintf(why, size, "%s: no %s", path, LAMSA_PLUGIN_ENTRY_NAME);
+        dlclose(handle);
+        return NULL;
+    }
+    memcpy(entry, &sym, sizeof *entry); /* object → function pointer */
+    return handle;
+}
+
 int harness_load(harness_plugin *plugins, size_t n)
 {
     const char *dir = getenv("LAMSA_PLUGIN_PATH");
@@ -14,20 +32,14 @@ int harness_load(harness_plugin *plugins, size_t n)
         return -1;
     }
     for (size_t i = 0; i < n; i++) {
-        char path[4096];
+        char path[4096], why[4200];
         snprintf(path, sizeof path, "%s/%s.so", dir, plugins[i].name);
-        plugins[i].handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-        if (!plugins[i].handle) {
-            fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
-            return -1;
-        }
-        void *sym = dlsym(plugins[i].handle, LAMSA_PLUGIN_ENTRY_NAME);
-        if (!sym) {
-            fprintf(stderr, "%s: no %s\n", path, LAMSA_PLUGIN_ENTRY_NAME);
-            return -1;
-        }
         lamsa_plugin_entry_fn entry;
-        memcpy(&entry, &sym, sizeof entry); /* object → function pointer */
+        plugins[i].handle = harness_open(path, &entry, why, sizeof why);
+        if (!plugins[i].handle) {
+            fprintf(stderr, "%s\n", why);
+            return -1;
+        }
         plugins[i].component = entry(0);
         if (!plugins[i].component || entry(1) != NULL) {
             fprintf(stderr, "%s: expected exactly one descriptor\n", path);
@@ -110,66 +122,13 @@ const lamsa_host harness_host = {
 
 /* ---- parameter values ---- */
 
-int harness_param_index(const lamsa_component *c, const char *name)
+/* Index of parameter `name` of c, or -1. */
+static int harness_param_index(const lamsa_component *c, const char *name)
 {
     for (uint32_t i = 0; i < c->param_count; i++)
         if (strcmp(c->params[i].name, name) == 0)
             return (int)i;
     return -1;
-}
-
-const lamsa_param *param_of(int plugin, const char *name)
-{
-    const lamsa_component *c = component(plugin);
-    int i = harness_param_index(c, name);
-    if (i < 0)
-        fail_msg("%s has no parameter %s", c->name, name);
-    return &c->params[i];
-}
-
-double default_of(int plugin, const char *name)
-{
-    return param_of(plugin, name)->default_value;
-}
-
-uint32_t flags_of(int plugin, const char *name)
-{
-    return param_of(plugin, name)->flags;
-}
-
-const char *unit_of(int plugin, const char *name)
-{
-    return param_of(plugin, name)->unit;
-}
-
-int harness_value_allowed(const lamsa_param *p, double v)
-{
-    if (isnan(v))
-        return (p->flags & LAMSA_PARAM_DERIVED) != 0;
-    if (isinf(v) && v > 0 && !(p->flags & LAMSA_PARAM_INF_OK))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_BOOLEAN) && v != 0.0 && v != 1.0)
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min))
-        return 0;
-    if ((p->flags & LAMSA_PARAM_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max))
-        return 0;
-    return 1;
-}
-
-void expect_inf_ok_only(int plugin, const char *const *listed,
-                        size_t capacity)
-{
-    const lamsa_component *c = component(plugin);
-    for (uint32_t j = 0; j < c->param_count; j++) {
-        const lamsa_param *p = &c->params[j];
-        int is_listed = 0;
-        for (size_t k = 0; k < capacity && listed[k]; k++)
-            is_listed |= strcmp(p->name, listed[k]) == 0;
-        if (is_listed != ((p->flags & LAMSA_PARAM_INF_OK) != 0))
-            fail_msg("%s.%s: INF_OK should be %d", c->name, p->name,
-                     is_listed);
-    }
 }
 
 /* Defaults, overridden by `set`; NaN for absent DERIVED parameters.  Fails
@@ -191,7 +150,7 @@ static void fill_values(const lamsa_component *c, const named_value *set,
         values[i] = s->value;
     }
     for (uint32_t i = 0; i < c->param_count; i++)
-        if (!harness_value_allowed(&c->params[i], values[i]))
+        if (!param_value_allowed(&c->params[i], values[i]))
             fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
                      values[i]);
 }
@@ -231,68 +190,6 @@ void expect_rejected(int plugin, const named_value *set,
 void destroy(int plugin, lamsa_instance *self)
 {
     component(plugin)->destroy(self);
-}
-
-/* ---- descriptors ---- */
-
-static int is_identifier(const char *s)
-{
-    if (!s || !(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-                (*s >= 'a' && *s <= 'z')))
-        return 0;
-    for (; *s; s++)
-        if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') ||
-              (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9')))
-            return 0;
-    return 1;
-}
-
-void harness_check_descriptor(int plugin)
-{
-    const lamsa_component *c = component(plugin);
-    assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
-    assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
-    assert_int_equal(c->struct_size, sizeof(lamsa_component));
-    assert_int_equal(c->param_size, sizeof(lamsa_param));
-    assert_int_equal(c->kind, set_plugins[plugin].kind);
-    assert_string_equal(c->name, set_plugins[plugin].name);
-    assert_non_null(c->version);
-    assert_true(c->summary && *c->summary);
-    assert_true(c->citation && *c->citation);
-    assert_non_null(c->create);
-    assert_non_null(c->destroy);
-    assert_true((c->motor != NULL) == (c->kind == LAMSA_KIND_MOTOR));
-    assert_true((c->spring != NULL) == (c->kind == LAMSA_KIND_SPRING));
-    assert_true((c->latch != NULL) == (c->kind == LAMSA_KIND_LATCH));
-    assert_true((c->load != NULL) == (c->kind == LAMSA_KIND_LOAD));
-    /* Internal states come as a complete set or not at all. */
-    assert_true((c->state_count != NULL) == (c->state_initial != NULL));
-    assert_true((c->state_count != NULL) == (c->state_derivative != NULL));
-
-    assert_non_null(c->params);
-    assert_true(c->param_count > 0 && c->param_count <= HARNESS_MAX_PARAMS);
-    for (uint32_t j = 0; j < c->param_count; j++) {
-        const lamsa_param *p = &c->params[j];
-        if (!is_identifier(p->name))
-            fail_msg("%s: parameter %u has a bad name", c->name, j);
-        for (uint32_t k = 0; k < j; k++)
-            assert_string_not_equal(p->name, c->params[k].name);
-        assert_non_null(p->unit);
-        if (!p->doc || strlen(p->doc) < 10)
-            fail_msg("%s.%s has no doc", c->name, p->name);
-        assert_false(isnan(p->min));
-        assert_false(isnan(p->max));
-        assert_true(p->min <= p->max);
-        assert_false((p->flags & LAMSA_PARAM_REQUIRED) &&
-                     (p->flags & LAMSA_PARAM_DERIVED));
-        if (p->flags & LAMSA_PARAM_BOOLEAN) {
-            assert_true(p->min == 0.0 && p->max == 1.0);
-        }
-        if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
-            !harness_value_allowed(p, p->default_value))
-            fail_msg("%s.%s: default %g outside its bounds", c->name, p->name,
-                     p->default_value);
-    }
 }
 
 /* ---- latches ---- */

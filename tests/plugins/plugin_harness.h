@@ -16,6 +16,8 @@
 
 #include <lamsa/plugin.h>
 
+#include "descriptor_rules.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -28,10 +30,14 @@
 /* A loaded plugin module and its one descriptor. */
 typedef struct harness_plugin {
     const char *name;          /* module and component name */
-    uint32_t kind;             /* expected lamsa_kind       */
     void *handle;
     const lamsa_component *component;
 } harness_plugin;
+
+/* dlopen the module at `path` as the host does (RTLD_NOW | RTLD_LOCAL) and
+ * find its entry point; NULL with the reason in why[0 .. size-1]. */
+void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why,
+                   size_t size);
 
 /* dlopen each of plugins[0 .. n-1] by name; 0, or -1 with a message on
  * stderr (each module must hold exactly one descriptor). */
@@ -62,23 +68,6 @@ typedef struct named_value {
 } named_value;
 #define END_VALUES {NULL, 0.0}
 
-/* Index of parameter `name` of c, or -1. */
-int harness_param_index(const lamsa_component *c, const char *name);
-/* Whether v satisfies p's bounds and flags (the host's check). */
-int harness_value_allowed(const lamsa_param *p, double v);
-
-/* The parameter `name` of `plugin` (fails the test if absent), and its
- * default, flags and unit. */
-const lamsa_param *param_of(int plugin, const char *name);
-double default_of(int plugin, const char *name);
-uint32_t flags_of(int plugin, const char *name);
-const char *unit_of(int plugin, const char *name);
-
-/* Fails unless exactly the parameters named in listed[0 .. capacity-1]
- * (up to the first NULL) accept +inf (LAMSA_PARAM_INF_OK). */
-void expect_inf_ok_only(int plugin, const char *const *listed,
-                        size_t capacity);
-
 /* create(values from defaults overridden by `set`); fails the test if a
  * value is not one the host would pass, or create fails or reports. */
 lamsa_instance *make(int plugin, const named_value *set);
@@ -86,10 +75,6 @@ lamsa_instance *make(int plugin, const named_value *set);
 void expect_rejected(int plugin, const named_value *set,
                      const char *parameter);
 void destroy(int plugin, lamsa_instance *self);
-
-/* The descriptor-level checks every plugin passes: ABI fields, kind,
- * exactly its kind's table, and a well-formed parameter table. */
-void harness_check_descriptor(int plugin);
 
 /* ---- latches ---- */
 

@@ -15,99 +15,14 @@
 enum { HILL, LINEAR, EXPSPRING, ROUNDED, POINT, N_PLUGINS };
 
 static harness_plugin plugins[N_PLUGINS] = {
-    [HILL] = {"hill_muscle", LAMSA_KIND_MOTOR, NULL, NULL},
-    [LINEAR] = {"linear_motor", LAMSA_KIND_MOTOR, NULL, NULL},
-    [EXPSPRING] = {"exponential_spring", LAMSA_KIND_SPRING, NULL, NULL},
-    [ROUNDED] = {"rounded_latch", LAMSA_KIND_LATCH, NULL, NULL},
-    [POINT] = {"point_mass", LAMSA_KIND_LOAD, NULL, NULL},
+    [HILL] = {"hill_muscle", NULL, NULL},
+    [LINEAR] = {"linear_motor", NULL, NULL},
+    [EXPSPRING] = {"exponential_spring", NULL, NULL},
+    [ROUNDED] = {"rounded_latch", NULL, NULL},
+    [POINT] = {"point_mass", NULL, NULL},
 };
 
 #define RTOL 1e-13
-
-/* ------------------------------------------------------------------ */
-/* Descriptors                                                          */
-/* ------------------------------------------------------------------ */
-
-static void test_descriptors(void **state)
-{
-    (void)state;
-    for (int i = 0; i < N_PLUGINS; i++) {
-        const lamsa_component *c = component(i);
-        /* ABI fields, kind, exactly the table of its kind, parameters. */
-        harness_check_descriptor(i);
-        /* None of the built-ins has internal states or needs prepare. */
-        assert_null(c->prepare);
-        assert_null(c->state_count);
-        assert_null(c->state_initial);
-        assert_null(c->state_derivative);
-    }
-    /* Kind tables' sizes and the motors' roles. */
-    for (int i = HILL; i <= LINEAR; i++) {
-        const lamsa_motor_api *m = component(i)->motor;
-        assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
-        assert_int_equal(m->roles, LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING);
-        assert_int_equal(m->flags, 0);
-        assert_non_null(m->force);
-        assert_non_null(m->range);
-    }
-    const lamsa_spring_api *s = component(EXPSPRING)->spring;
-    assert_int_equal(s->struct_size, sizeof(lamsa_spring_api));
-    assert_true(s->force && s->mass && s->range);
-    const lamsa_latch_api *l = component(ROUNDED)->latch;
-    assert_int_equal(l->struct_size, sizeof(lamsa_latch_api));
-    assert_true(l->geometry && l->properties && l->position_at_rise);
-    const lamsa_load_api *d = component(POINT)->load;
-    assert_int_equal(d->struct_size, sizeof(lamsa_load_api));
-    assert_true(d->effective_mass && d->ema);
-    assert_null(d->geometric_force);
-    assert_null(d->end_kinematics);
-    assert_null(d->kinetic_energy);
-    /* Only the muscle has a time breakpoint. */
-    assert_non_null(component(HILL)->breakpoints);
-    for (int i = LINEAR; i < N_PLUGINS; i++)
-        assert_null(component(i)->breakpoints);
-}
-
-/* The documented defaults of model.md §6. */
-static void test_spec_defaults(void **state)
-{
-    (void)state;
-    assert_true(default_of(HILL, "a_L") == 2.08);
-    assert_true(default_of(HILL, "b_L") == -2.89);
-    assert_true(default_of(HILL, "s") == -0.75);
-    assert_true(flags_of(HILL, "L_initial") & LAMSA_PARAM_DERIVED);
-    assert_true(flags_of(HILL, "v_max") & LAMSA_PARAM_INF_OK);
-    assert_true(flags_of(HILL, "r_act") & LAMSA_PARAM_INF_OK);
-    assert_false(flags_of(HILL, "F_max") & LAMSA_PARAM_INF_OK);
-    assert_true(default_of(LINEAR, "voltage_fraction") == 1.0);
-    assert_true(default_of(LINEAR, "braking") == 0.0);
-    assert_true(flags_of(LINEAR, "braking") & LAMSA_PARAM_BOOLEAN);
-    assert_true(flags_of(LINEAR, "v_max") & LAMSA_PARAM_INF_OK);
-    assert_false(flags_of(LINEAR, "range") & LAMSA_PARAM_INF_OK);
-    assert_true(default_of(EXPSPRING, "mass") == 0.0);
-    assert_true(default_of(EXPSPRING, "F_max") == INFINITY);
-    assert_true(default_of(EXPSPRING, "rest_length") == 0.01);
-    assert_true(flags_of(EXPSPRING, "F_max") & LAMSA_PARAM_INF_OK);
-    assert_true(default_of(ROUNDED, "mu") == 0.0);
-    assert_true(default_of(ROUNDED, "v0") == 0.0);
-    assert_true(default_of(ROUNDED, "min_latching_dist") == 0.0);
-    assert_true(default_of(ROUNDED, "max_latching_dist") == INFINITY);
-    assert_true(default_of(ROUNDED, "runway") == 0.0);
-    assert_true(flags_of(ROUNDED, "max_latching_dist") & LAMSA_PARAM_INF_OK);
-    assert_true(flags_of(ROUNDED, "radius") & LAMSA_PARAM_REQUIRED);
-    assert_true(default_of(POINT, "lever_mass") == 0.0);
-    assert_true(default_of(POINT, "EMA") == 1.0);
-    assert_true(flags_of(POINT, "mass") & LAMSA_PARAM_REQUIRED);
-    /* ∞ only where model.md §6 allows it. */
-    static const char *const inf_ok[N_PLUGINS][3] = {
-        [HILL] = {"v_max", "r_act"},
-        [LINEAR] = {"v_max"},
-        [EXPSPRING] = {"F_max"},
-        [ROUNDED] = {"max_latching_dist"},
-    };
-    for (int i = 0; i < N_PLUGINS; i++)
-        expect_inf_ok_only(i, inf_ok[i], 3);
-}
 
 /* ------------------------------------------------------------------ */
 /* hill_muscle (model.md §6.1)                                          */
@@ -690,8 +605,6 @@ static void test_point_mass(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_descriptors),
-        cmocka_unit_test(test_spec_defaults),
         cmocka_unit_test(test_hill_force_length),
         cmocka_unit_test(test_hill_force_velocity),
         cmocka_unit_test(test_hill_activation),

@@ -19,101 +19,14 @@
 enum { TWO_PART, DEACT, ROTATING, POINT, N_PLUGINS };
 
 static harness_plugin plugins[N_PLUGINS] = {
-    [TWO_PART] = {"two_part_muscle", LAMSA_KIND_MOTOR, NULL, NULL},
-    [DEACT] = {"deactivating_motor", LAMSA_KIND_MOTOR, NULL, NULL},
-    [ROTATING] = {"rotating_mass", LAMSA_KIND_LOAD, NULL, NULL},
-    [POINT] = {"point_mass", LAMSA_KIND_LOAD, NULL, NULL},
+    [TWO_PART] = {"two_part_muscle", NULL, NULL},
+    [DEACT] = {"deactivating_motor", NULL, NULL},
+    [ROTATING] = {"rotating_mass", NULL, NULL},
+    [POINT] = {"point_mass", NULL, NULL},
 };
 
 #define RTOL 1e-13
 #define HALF_PI 1.5707963267948966
-
-/* ------------------------------------------------------------------ */
-/* Descriptors and parameter tables                                     */
-/* ------------------------------------------------------------------ */
-
-static void test_descriptors(void **state)
-{
-    (void)state;
-    for (int i = 0; i < N_PLUGINS; i++) {
-        const lamsa_component *c = component(i);
-        /* ABI fields, kind, exactly the table of its kind, parameters. */
-        harness_check_descriptor(i);
-        /* No internal ODE states in any of them. */
-        assert_null(c->state_count);
-        assert_null(c->state_initial);
-        assert_null(c->state_derivative);
-    }
-    /* two_part_muscle: loading or unlatching, an activation breakpoint. */
-    const lamsa_motor_api *m = component(TWO_PART)->motor;
-    assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
-    assert_int_equal(m->roles, LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING);
-    assert_int_equal(m->flags, 0);
-    assert_true(m->force && m->range);
-    assert_null(component(TWO_PART)->prepare);
-    assert_non_null(component(TWO_PART)->breakpoints);
-    /* deactivating_motor: unlatching only, holds the latch, prepared. */
-    m = component(DEACT)->motor;
-    assert_int_equal(m->struct_size, sizeof(lamsa_motor_api));
-    assert_int_equal(m->roles, LAMSA_ROLE_UNLATCHING);
-    assert_int_equal(m->flags, LAMSA_MOTOR_HOLDS_LATCH);
-    assert_true(m->force && m->range);
-    assert_non_null(component(DEACT)->prepare);
-    assert_null(component(DEACT)->breakpoints);
-    /* rotating_mass: every optional load function. */
-    const lamsa_load_api *d = component(ROTATING)->load;
-    assert_int_equal(d->struct_size, sizeof(lamsa_load_api));
-    assert_true(d->effective_mass && d->ema && d->geometric_force &&
-                d->end_kinematics && d->kinetic_energy && d->range);
-    assert_null(component(ROTATING)->prepare);
-    assert_null(component(ROTATING)->breakpoints);
-}
-
-static void test_spec_defaults(void **state)
-{
-    (void)state;
-    /* model.md §6.1: F_max, l_CEopt, L_PEE0 (0.9), L_initial (required),
-     * r_act (200), dW_des (0.15), dW_asc (0.15). */
-    assert_int_equal(component(TWO_PART)->param_count, 7);
-    assert_true(flags_of(TWO_PART, "F_max") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(TWO_PART, "l_CEopt") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(TWO_PART, "L_initial") & LAMSA_PARAM_REQUIRED);
-    assert_true(default_of(TWO_PART, "L_PEE0") == 0.9);
-    assert_true(default_of(TWO_PART, "r_act") == 200.0);
-    assert_true(default_of(TWO_PART, "dW_des") == 0.15);
-    assert_true(default_of(TWO_PART, "dW_asc") == 0.15);
-    assert_string_equal(param_of(TWO_PART, "r_act")->unit, "1/s");
-    assert_string_equal(param_of(TWO_PART, "l_CEopt")->unit, "m");
-    /* model.md §6.1: r_deact (1/s), no default. */
-    assert_int_equal(component(DEACT)->param_count, 1);
-    assert_true(flags_of(DEACT, "r_deact") & LAMSA_PARAM_REQUIRED);
-    assert_string_equal(param_of(DEACT, "r_deact")->unit, "1/s");
-    /* model.md §6.4: mass, lever_mass (0), L1, L2, theta0. */
-    assert_int_equal(component(ROTATING)->param_count, 5);
-    assert_true(flags_of(ROTATING, "mass") & LAMSA_PARAM_REQUIRED);
-    assert_true(default_of(ROTATING, "lever_mass") == 0.0);
-    assert_true(flags_of(ROTATING, "L1") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(ROTATING, "L2") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(ROTATING, "theta0") & LAMSA_PARAM_REQUIRED);
-    assert_string_equal(param_of(ROTATING, "theta0")->unit, "rad");
-    /* ∞ only where model.md §6 allows it: the muscle's r_act. */
-    static const char *const inf_ok[N_PLUGINS][1] = {[TWO_PART] = {"r_act"}};
-    for (int i = TWO_PART; i <= ROTATING; i++)
-        expect_inf_ok_only(i, inf_ok[i], 1);
-    /* The host refuses out-of-table values before create sees them. */
-    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), HALF_PI));
-    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), -HALF_PI));
-    assert_false(harness_value_allowed(param_of(ROTATING, "theta0"), 2.0));
-    assert_true(harness_value_allowed(param_of(ROTATING, "theta0"), -1.5));
-    assert_false(harness_value_allowed(param_of(ROTATING, "L1"), 0.0));
-    assert_false(harness_value_allowed(param_of(ROTATING, "L2"), -1.0));
-    assert_false(harness_value_allowed(param_of(ROTATING, "mass"), 0.0));
-    assert_true(harness_value_allowed(param_of(ROTATING, "lever_mass"), 0.0));
-    assert_false(harness_value_allowed(param_of(DEACT, "r_deact"), 0.0));
-    assert_false(harness_value_allowed(param_of(DEACT, "r_deact"), INFINITY));
-    assert_true(harness_value_allowed(param_of(TWO_PART, "r_act"), INFINITY));
-    assert_false(harness_value_allowed(param_of(TWO_PART, "dW_des"), 0.0));
-}
 
 /* ------------------------------------------------------------------ */
 /* two_part_muscle (model.md §6.1), written out again                   */
@@ -945,8 +858,6 @@ static void test_rotating_range_and_create(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_descriptors),
-        cmocka_unit_test(test_spec_defaults),
         cmocka_unit_test(test_two_part_isometric),
         cmocka_unit_test(test_two_part_parallel_element),
         cmocka_unit_test(test_two_part_concentric),

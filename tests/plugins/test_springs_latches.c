@@ -17,93 +17,14 @@
 enum { LINSPRING, LINEXT, EXPEXT, SLS, PARABOLIC, N_PLUGINS };
 
 static harness_plugin plugins[N_PLUGINS] = {
-    [LINSPRING] = {"linear_spring", LAMSA_KIND_SPRING, NULL, NULL},
-    [LINEXT] = {"linear_elastic_extensional", LAMSA_KIND_SPRING, NULL, NULL},
-    [EXPEXT] = {"exponential_elastic_extensional", LAMSA_KIND_SPRING, NULL,
-                NULL},
-    [SLS] = {"standard_linear_solid", LAMSA_KIND_SPRING, NULL, NULL},
-    [PARABOLIC] = {"parabolic_latch", LAMSA_KIND_LATCH, NULL, NULL},
+    [LINSPRING] = {"linear_spring", NULL, NULL},
+    [LINEXT] = {"linear_elastic_extensional", NULL, NULL},
+    [EXPEXT] = {"exponential_elastic_extensional", NULL, NULL},
+    [SLS] = {"standard_linear_solid", NULL, NULL},
+    [PARABOLIC] = {"parabolic_latch", NULL, NULL},
 };
 
 #define RTOL 1e-13
-
-/* ------------------------------------------------------------------ */
-/* Descriptors and the defaults of model.md §6.2, §6.3                  */
-/* ------------------------------------------------------------------ */
-
-static void test_descriptors(void **state)
-{
-    (void)state;
-    for (int i = 0; i < N_PLUGINS; i++) {
-        const lamsa_component *c = component(i);
-        harness_check_descriptor(i);
-        assert_null(c->prepare);
-        assert_null(c->breakpoints);
-        /* Only the standard linear solid has (one) internal state. */
-        assert_true((c->state_count != NULL) == (i == SLS));
-        if (c->spring) {
-            assert_int_equal(c->spring->struct_size, sizeof(lamsa_spring_api));
-            assert_true(c->spring->force && c->spring->mass &&
-                        c->spring->range);
-        }
-    }
-    const lamsa_latch_api *l = component(PARABOLIC)->latch;
-    assert_int_equal(l->struct_size, sizeof(lamsa_latch_api));
-    assert_true(l->geometry && l->properties && l->position_at_rise);
-}
-
-static void test_spec_defaults(void **state)
-{
-    (void)state;
-    /* linear_spring: k, mass (0), F_max (∞), rest_length (0.01). */
-    assert_true(flags_of(LINSPRING, "k") & LAMSA_PARAM_REQUIRED);
-    assert_true(default_of(LINSPRING, "mass") == 0.0);
-    assert_true(default_of(LINSPRING, "F_max") == INFINITY);
-    assert_true(default_of(LINSPRING, "rest_length") == 0.01);
-    assert_string_equal(unit_of(LINSPRING, "k"), "N/m");
-    /* The extensional springs: E, A, L required, rho (0), sigma_f (∞). */
-    for (int p = LINEXT; p <= EXPEXT; p++) {
-        assert_true(flags_of(p, "E") & LAMSA_PARAM_REQUIRED);
-        assert_true(flags_of(p, "A") & LAMSA_PARAM_REQUIRED);
-        assert_true(flags_of(p, "L") & LAMSA_PARAM_REQUIRED);
-        assert_true(default_of(p, "rho") == 0.0);
-        assert_true(default_of(p, "sigma_f") == INFINITY);
-        assert_string_equal(unit_of(p, "E"), "Pa");
-        assert_string_equal(unit_of(p, "A"), "m^2");
-        assert_string_equal(unit_of(p, "rho"), "kg/m^3");
-        assert_int_equal(harness_param_index(component(p), "rest_length"), -1);
-    }
-    assert_true(flags_of(EXPEXT, "l_c") & LAMSA_PARAM_REQUIRED);
-    /* standard_linear_solid: k_0, k_inf, eta required; mass, rest_length. */
-    assert_true(flags_of(SLS, "k_0") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(SLS, "k_inf") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(SLS, "eta") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(SLS, "eta") & LAMSA_PARAM_MIN_EXCLUSIVE);
-    assert_true(param_of(SLS, "eta")->max == INFINITY);
-    assert_string_equal(unit_of(SLS, "eta"), "N s/m");
-    assert_true(default_of(SLS, "mass") == 0.0);
-    assert_true(default_of(SLS, "rest_length") == 0.01);
-    /* parabolic_latch: the common latch parameters, coefficient, width. */
-    assert_true(flags_of(PARABOLIC, "mass") & LAMSA_PARAM_REQUIRED);
-    assert_true(default_of(PARABOLIC, "mu") == 0.0);
-    assert_true(default_of(PARABOLIC, "v0") == 0.0);
-    assert_true(default_of(PARABOLIC, "min_latching_dist") == 0.0);
-    assert_true(default_of(PARABOLIC, "max_latching_dist") == INFINITY);
-    assert_true(default_of(PARABOLIC, "runway") == 0.0);
-    assert_true(flags_of(PARABOLIC, "coefficient") & LAMSA_PARAM_REQUIRED);
-    assert_true(flags_of(PARABOLIC, "width") & LAMSA_PARAM_REQUIRED);
-    assert_string_equal(unit_of(PARABOLIC, "coefficient"), "1/m");
-
-    /* ∞ only where model.md §6 allows it. */
-    static const char *const inf_ok[N_PLUGINS][2] = {
-        [LINSPRING] = {"F_max"},
-        [LINEXT] = {"sigma_f"},
-        [EXPEXT] = {"sigma_f"},
-        [PARABOLIC] = {"max_latching_dist"},
-    };
-    for (int i = 0; i < N_PLUGINS; i++)
-        expect_inf_ok_only(i, inf_ok[i], 2);
-}
 
 /* ------------------------------------------------------------------ */
 /* Springs without internal state                                       */
@@ -820,8 +741,6 @@ static void test_parabolic_latch_create(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_descriptors),
-        cmocka_unit_test(test_spec_defaults),
         cmocka_unit_test(test_linear_spring),
         cmocka_unit_test(test_linear_elastic_extensional),
         cmocka_unit_test(test_exponential_elastic_extensional),
