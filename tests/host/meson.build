@@ -48,7 +48,7 @@ foreach name, srcs : host_tests
     c_args : host_test_args + (name == 'host_example'
       ? ['-DLAMSA_PLUGIN_ENTRY=example_entry'] : []),
     link_with : host_test_lib,
-    dependencies : [liblamsa_dep, cmocka_dep, m_dep])
+    dependencies : [liblamsa_dep, cmocka_dep, m_dep, descriptor_rules_dep])
   test(name, exe,
     env : test_env,
     depends : host_test_depends,

@@ -1,8 +1,10 @@
 /* test_example.c — the example plugin of docs/plugin-abi.md
  * (tests/host/example_spring.c) works: built as a module, found and
- * validated by the loader, created through a host table, evaluated as the
- * ABI says, and driving a whole LaMSA simulation to the analytic result of
- * model.md §8 (instantaneous unlatching with a linear spring).
+ * validated by the loader, meeting the plugin tests' descriptor contract
+ * (tests/plugins/descriptor_rules.h), created through a host table,
+ * evaluated as the ABI says, and driving a whole LaMSA simulation to the
+ * analytic result of model.md §8 (instantaneous unlatching with a linear
+ * spring).
  *
  * The same source is also linked into this program with its entry point
  * renamed (LAMSA_PLUGIN_ENTRY=example_entry, as a host that links plugins
@@ -11,6 +13,7 @@
  * EXAMPLE_PLUGIN_DIR holds example_spring.so; PLUGIN_BUILD_DIR the
  * built-ins (tests/host/meson.build). */
 #include "host_test.h"
+#include "descriptor_rules.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -82,9 +85,8 @@ static void descriptor_as_documented(void **state)
     lsa_diag_init(&diag);
     lsa_registry *r;
     const lamsa_component *c = load_example(&r, &diag);
-    assert_int_equal(c->abi_major, LAMSA_ABI_MAJOR);
-    assert_int_equal(c->abi_minor, LAMSA_ABI_MINOR);
-    assert_int_equal(c->struct_size, sizeof(lamsa_component));
+    char why[512];
+    if (descriptor_problem(c, why, sizeof why)) fail_msg("%s", why);
     assert_int_equal(c->kind, LAMSA_KIND_SPRING);
     assert_true(lsa_role_accepts(LSA_ROLE_SPRING, c));
     assert_int_equal(c->param_count, 3);
@@ -98,9 +100,6 @@ static void descriptor_as_documented(void **state)
     assert_null(c->prepare);
     assert_null(c->state_count);
     assert_null(c->breakpoints);
-    assert_null(c->motor);
-    assert_null(c->latch);
-    assert_null(c->load);
     lsa_registry_close(r);
     lsa_diag_free(&diag);
 }

@@ -1,7 +1,7 @@
 /* test_registry.c — the plugin loader over real directories of modules
  * (core/host/registry.c): a broken plugin is a warning naming its file and
  * problem and is skipped, a duplicate name is an error naming both files, the built-ins load
- * with their kinds, a directory reached twice is searched once, and the
+ * from their own files, a directory reached twice is searched once, and the
  * descriptor-size rule of the versioning scheme, and the refusal of
  * plugins other users could have written (file, directory, any parent,
  * a symlink's target) and of relative entries not named explicitly, with
@@ -11,7 +11,7 @@
  *   BROKEN_PLUGIN_DIR   tests/plugins/broken: six broken modules and one
  *                       valid one (test_extra_spring)
  *   DUP_PLUGIN_DIR      two modules defining duplicate_name
- *   PLUGIN_BUILD_DIR    the five built-in plugins
+ *   PLUGIN_BUILD_DIR    the built-in plugins
  *   HOST_PLUGIN_DIR     tests/host/plugins: size_exact, size_short
  *   LYING_PLUGIN_DIR    tests/host/plugins/lying: declared counts and sizes
  *                       beyond the caps, and 1000 parameters
@@ -21,6 +21,7 @@
 #define _DEFAULT_SOURCE /* symlink, setenv, unsetenv, fchmod, clock_gettime, mkfifo */
 #include "host_test.h"
 
+#include <dirent.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,50 +191,42 @@ static void duplicate_name_names_both_files(void **state)
 
 /* ---- the built-in plugins ---- */
 
-static const struct {
-    const char *name;
-    uint32_t kind;
-} builtins[] = {
-    {"exponential_spring", LAMSA_KIND_SPRING}, {"hill_muscle", LAMSA_KIND_MOTOR},
-    {"linear_motor", LAMSA_KIND_MOTOR},       {"point_mass", LAMSA_KIND_LOAD},
-    {"rounded_latch", LAMSA_KIND_LATCH},
-};
-#define NBUILTINS (sizeof builtins / sizeof *builtins)
+/* How many plugin files (*.so) directory `dir` holds. */
+static size_t modules_in(const char *dir)
+{
+    DIR *d = opendir(dir);
+    assert_non_null(d);
+    size_t n = 0;
+    for (struct dirent *e; (e = readdir(d));) {
+        size_t len = strlen(e->d_name);
+        n += len > 3 && e->d_name[0] != '.' && strcmp(e->d_name + len - 3, ".so") == 0;
+    }
+    closedir(d);
+    return n;
+}
 
-/* How many components the built-in directory holds, opened once: the five
- * above and any the library has grown since (0 until measured). */
-static size_t builtin_count;
-
-/* The five built-ins, each from <dir>/<name>.so, and every component of
- * the directory exactly once. */
+/* Every module of the built-in directory, each component from
+ * <dir>/<its name>.so, exactly once.  (What each descriptor declares:
+ * tests/plugins/test_descriptors.c.) */
 static void expect_builtins(const lsa_registry *r, const char *dir)
 {
-    assert_true(lsa_registry_count(r) >= NBUILTINS);
-    if (builtin_count) assert_int_equal(lsa_registry_count(r), builtin_count);
+    assert_int_equal(lsa_registry_count(r), modules_in(PLUGIN_BUILD_DIR));
     for (size_t i = 0; i < lsa_registry_count(r); i++) {
         const char *path = NULL;
-        assert_non_null(lsa_registry_at(r, i, &path));
-        if (strncmp(path, dir, strlen(dir)) != 0) fail_msg("%s is not in %s", path, dir);
-    }
-    for (size_t i = 0; i < NBUILTINS; i++) {
-        const char *path = NULL;
-        const lamsa_component *c = lsa_registry_find(r, builtins[i].name, &path);
-        if (!c) fail_msg("built-in component %s not found", builtins[i].name);
-        assert_int_equal(c->kind, builtins[i].kind);
-        assert_string_equal(c->name, builtins[i].name);
+        const lamsa_component *c = lsa_registry_at(r, i, &path);
+        assert_non_null(c);
         char file[256];
-        snprintf(file, sizeof file, "%s.so", builtins[i].name);
+        snprintf(file, sizeof file, "%s.so", c->name);
         assert_string_equal(path, join(dir, file));
     }
 }
 
-static void builtins_load_with_their_kinds(void **state)
+static void builtins_load_and_roles_follow_kinds(void **state)
 {
     (void)state;
     lsa_registry *r = open_one(PLUGIN_BUILD_DIR, &diag);
     expect_clean(&diag);
     expect_builtins(r, PLUGIN_BUILD_DIR);
-    builtin_count = lsa_registry_count(r);
     /* Roles follow kinds and the motors' role bits. */
     const lamsa_component *motor = lsa_registry_find(r, "linear_motor", NULL);
     assert_true(lsa_role_accepts(LSA_ROLE_LOADING_MOTOR, motor));
@@ -624,7 +617,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(loading_continues_past_broken_files, setup, teardown),
         cmocka_unit_test_setup_teardown(non_plugin_files, setup, teardown),
         cmocka_unit_test_setup_teardown(duplicate_name_names_both_files, setup, teardown),
-        cmocka_unit_test_setup_teardown(builtins_load_with_their_kinds, setup, teardown),
+        cmocka_unit_test_setup_teardown(builtins_load_and_roles_follow_kinds, setup, teardown),
         cmocka_unit_test_setup_teardown(same_directory_twice_is_searched_once, setup, teardown),
         cmocka_unit_test_setup_teardown(search_path_naming_builtin_dir_twice, setup, teardown),
         cmocka_unit_test_setup_teardown(registries_open_together, setup, teardown),

@@ -3,8 +3,11 @@
  * docs/plugin-abi.md, "What the host checks"), one defect at a time, on
  * descriptors handed to lsa_registry_add by an entry function linked into
  * this program.  Each defect must be refused with its own message, naming
- * the label (which stands for the file) and the component's index. */
+ * the label (which stands for the file) and the component's index; and
+ * the plugin tests' descriptor contract (tests/plugins/descriptor_rules.h)
+ * must refuse each defect too, so that it is no weaker than the host. */
 #include "host_test.h"
+#include "descriptor_rules.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -312,10 +315,15 @@ static const defect defects[] = {
 static void each_defect_is_refused_with_its_message(void **state)
 {
     (void)state;
+    char why[512];
     for (size_t i = 0; i < sizeof defects / sizeof *defects; i++) {
         const defect *d = &defects[i];
         reset(d->kind);
+        if (descriptor_problem(&components[0], why, sizeof why))
+            fail_msg("the valid %s fails the plugin tests' contract: %s", d->what, why);
         d->apply(&components[0]);
+        if (!descriptor_problem(&components[0], why, sizeof why))
+            fail_msg("defect \"%s\" passes the plugin tests' contract", d->what);
         char label[128], problem[256];
         snprintf(label, sizeof label, "<%s>", d->what);
         snprintf(problem, sizeof problem, "): %s (host ABI %u.%u)", d->problem,
