@@ -16,10 +16,7 @@
 #define KNOWN_ROLES (LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING)
 #define KNOWN_MOTOR_FLAGS LAMSA_MOTOR_HOLDS_LATCH
 
-/* Writes the problem to why and returns 1 (a rule is broken). */
-static int broken(char *why, size_t size, const char *format, ...)
-    LAMSA_PRINTF(3, 4);
-static int broken(char *why, size_t size, const char *format, ...)
+int broken_rule(char *why, size_t size, const char *format, ...)
 {
     va_list ap;
     va_start(ap, format);
@@ -120,9 +117,12 @@ int is_si_unit(const char *unit)
             while (is_digit(*s))
                 s++;
         }
-        if (*s == ' ' || *s == '/')
+        if (*s == ' ' || *s == '/') {
             if (!*++s)
                 return 0;
+        } else if (*s) {
+            return 0;
+        }
     }
     return 1;
 }
@@ -134,24 +134,25 @@ int is_si_unit(const char *unit)
 static int version_problem(const lamsa_component *c, char *why, size_t size)
 {
     if (c->abi_major != LAMSA_ABI_MAJOR || c->abi_minor != LAMSA_ABI_MINOR)
-        return broken(why, size, "ABI %u.%u, not this header's %u.%u",
-                      c->abi_major, c->abi_minor, LAMSA_ABI_MAJOR,
-                      LAMSA_ABI_MINOR);
+        return broken_rule(why, size, "ABI %u.%u, not this header's %u.%u",
+                           c->abi_major, c->abi_minor, LAMSA_ABI_MAJOR,
+                           LAMSA_ABI_MINOR);
     if (c->struct_size != sizeof(lamsa_component))
-        return broken(why, size, "struct_size %u, not sizeof(lamsa_component) %zu",
-                      c->struct_size, sizeof(lamsa_component));
+        return broken_rule(why, size, "struct_size %u, not sizeof(lamsa_component) %zu",
+                           c->struct_size, sizeof(lamsa_component));
     return 0;
 }
 
 static int text_problem(const lamsa_component *c, char *why, size_t size)
 {
     if (!is_identifier(c->name))
-        return broken(why, size, "the component's name is not an identifier");
+        return broken_rule(why, size, "the component's name is not an identifier");
     if (!is_version(c->version))
-        return broken(why, size, "%s: version is not MAJOR.MINOR.PATCH", c->name);
+        return broken_rule(why, size, "%s: version is not MAJOR.MINOR.PATCH", c->name);
     if (!is_line(c->summary) || !is_line(c->citation))
-        return broken(why, size, "%s: summary or citation missing, empty or not one line",
-                      c->name);
+        return broken_rule(why, size,
+                           "%s: summary or citation missing, empty or not one line",
+                           c->name);
     return 0;
 }
 
@@ -160,71 +161,63 @@ static int text_problem(const lamsa_component *c, char *why, size_t size)
 static int function_problem(const lamsa_component *c, char *why, size_t size)
 {
     if (!c->create || !c->destroy)
-        return broken(why, size, "%s: create or destroy is NULL", c->name);
+        return broken_rule(why, size, "%s: create or destroy is NULL", c->name);
     int states = (c->state_count != NULL) + (c->state_initial != NULL) +
                  (c->state_derivative != NULL);
     if (states != 0 && states != 3)
-        return broken(why, size,
-                      "%s: state_count, state_initial, state_derivative not all set",
-                      c->name);
+        return broken_rule(why, size,
+                           "%s: state_count, state_initial, state_derivative not all set",
+                           c->name);
     if (states && (c->kind == LAMSA_KIND_LATCH || c->kind == LAMSA_KIND_LOAD))
-        return broken(why, size, "%s: a latch or load declares internal states",
-                      c->name);
+        return broken_rule(why, size, "%s: a latch or load declares internal states",
+                           c->name);
     return 0;
 }
 
 /* ---- the kind's table ---- */
 
+/* The table of c's kind as the contract sees it: its declared and its
+ * header's size, and whether the functions the host calls are set. */
+typedef struct kind_table {
+    uint32_t declared;
+    size_t size;
+    int complete;
+    const char *required; /* the functions' names, for a message */
+} kind_table;
+
+static kind_table table_of(const lamsa_component *c)
+{
+    const lamsa_motor_api *m = c->motor;
+    const lamsa_spring_api *s = c->spring;
+    const lamsa_latch_api *l = c->latch;
+    const lamsa_load_api *d = c->load;
+    switch (c->kind) {
+    case LAMSA_KIND_MOTOR:
+        return (kind_table){m->struct_size, sizeof *m, m->force && m->range,
+                            "force, range"};
+    case LAMSA_KIND_SPRING:
+        return (kind_table){s->struct_size, sizeof *s,
+                            s->force && s->mass && s->range, "force, mass, range"};
+    case LAMSA_KIND_LATCH:
+        return (kind_table){l->struct_size, sizeof *l, l->geometry && l->properties,
+                            "geometry, properties"};
+    default:
+        return (kind_table){d->struct_size, sizeof *d, d->effective_mass && d->ema,
+                            "effective_mass, ema"};
+    }
+}
+
+/* A motor's roles: loading, unlatching or both; only the known flags. */
 static int motor_problem(const lamsa_component *c, char *why, size_t size)
 {
     const lamsa_motor_api *m = c->motor;
-    if (m->struct_size != sizeof *m)
-        return broken(why, size, "%s: motor table size %u, not %zu", c->name,
-                      m->struct_size, sizeof *m);
-    if (!m->force || !m->range)
-        return broken(why, size, "%s: motor table lacks force or range", c->name);
     if (!m->roles || (m->roles & ~KNOWN_ROLES))
-        return broken(why, size, "%s: motor roles 0x%x are not loading/unlatching bits",
-                      c->name, m->roles);
+        return broken_rule(why, size,
+                           "%s: motor roles 0x%x are not loading/unlatching bits",
+                           c->name, m->roles);
     if (m->flags & ~KNOWN_MOTOR_FLAGS)
-        return broken(why, size, "%s: motor flags 0x%x has unknown bits", c->name,
-                      m->flags);
-    return 0;
-}
-
-static int spring_problem(const lamsa_component *c, char *why, size_t size)
-{
-    const lamsa_spring_api *s = c->spring;
-    if (s->struct_size != sizeof *s)
-        return broken(why, size, "%s: spring table size %u, not %zu", c->name,
-                      s->struct_size, sizeof *s);
-    if (!s->force || !s->mass || !s->range)
-        return broken(why, size, "%s: spring table lacks force, mass or range",
-                      c->name);
-    return 0;
-}
-
-static int latch_problem(const lamsa_component *c, char *why, size_t size)
-{
-    const lamsa_latch_api *l = c->latch;
-    if (l->struct_size != sizeof *l)
-        return broken(why, size, "%s: latch table size %u, not %zu", c->name,
-                      l->struct_size, sizeof *l);
-    if (!l->geometry || !l->properties)
-        return broken(why, size, "%s: latch table lacks geometry or properties",
-                      c->name);
-    return 0;
-}
-
-static int load_problem(const lamsa_component *c, char *why, size_t size)
-{
-    const lamsa_load_api *d = c->load;
-    if (d->struct_size != sizeof *d)
-        return broken(why, size, "%s: load table size %u, not %zu", c->name,
-                      d->struct_size, sizeof *d);
-    if (!d->effective_mass || !d->ema)
-        return broken(why, size, "%s: load table lacks effective_mass or ema",
-                      c->name);
+        return broken_rule(why, size, "%s: motor flags 0x%x has unknown bits", c->name,
+                           m->flags);
     return 0;
 }
 
@@ -234,17 +227,19 @@ static int kind_problem(const lamsa_component *c, char *why, size_t size)
     static const char *const kinds[] = {"?", "motor", "spring", "latch", "load"};
     const void *tables[] = {NULL, c->motor, c->spring, c->latch, c->load};
     if (c->kind < LAMSA_KIND_MOTOR || c->kind > LAMSA_KIND_LOAD)
-        return broken(why, size, "%s: unknown kind %u", c->name, c->kind);
+        return broken_rule(why, size, "%s: unknown kind %u", c->name, c->kind);
     for (uint32_t k = LAMSA_KIND_MOTOR; k <= LAMSA_KIND_LOAD; k++)
         if ((tables[k] != NULL) != (k == c->kind))
-            return broken(why, size, "%s: kind %s, but the %s table is %s", c->name,
-                          kinds[c->kind], kinds[k], tables[k] ? "set" : "NULL");
-    switch (c->kind) {
-    case LAMSA_KIND_MOTOR: return motor_problem(c, why, size);
-    case LAMSA_KIND_SPRING: return spring_problem(c, why, size);
-    case LAMSA_KIND_LATCH: return latch_problem(c, why, size);
-    default: return load_problem(c, why, size);
-    }
+            return broken_rule(why, size, "%s: kind %s, but the %s table is %s", c->name,
+                               kinds[c->kind], kinds[k], tables[k] ? "set" : "NULL");
+    kind_table t = table_of(c);
+    if (t.declared != t.size)
+        return broken_rule(why, size, "%s: %s table size %u, not %zu", c->name,
+                           kinds[c->kind], t.declared, t.size);
+    if (!t.complete)
+        return broken_rule(why, size, "%s: %s table lacks one of %s", c->name,
+                           kinds[c->kind], t.required);
+    return c->kind == LAMSA_KIND_MOTOR ? motor_problem(c, why, size) : 0;
 }
 
 /* ---- the parameter table ---- */
@@ -253,14 +248,14 @@ static int kind_problem(const lamsa_component *c, char *why, size_t size)
 static int table_problem(const lamsa_component *c, char *why, size_t size)
 {
     if (c->param_count > MAX_PARAMS)
-        return broken(why, size, "%s: param_count %u exceeds %u", c->name,
-                      c->param_count, MAX_PARAMS);
+        return broken_rule(why, size, "%s: param_count %u exceeds %u", c->name,
+                           c->param_count, MAX_PARAMS);
     if (c->param_count && !c->params)
-        return broken(why, size, "%s: %u parameters but no table", c->name,
-                      c->param_count);
+        return broken_rule(why, size, "%s: %u parameters but no table", c->name,
+                           c->param_count);
     if (c->param_count && c->param_size != sizeof(lamsa_param))
-        return broken(why, size, "%s: param_size %u, not sizeof(lamsa_param) %zu",
-                      c->name, c->param_size, sizeof(lamsa_param));
+        return broken_rule(why, size, "%s: param_size %u, not sizeof(lamsa_param) %zu",
+                           c->name, c->param_size, sizeof(lamsa_param));
     return 0;
 }
 
@@ -269,28 +264,28 @@ static int entry_problem(const lamsa_component *c, const lamsa_param *p,
                          char *why, size_t size)
 {
     if (!is_identifier(p->name) || strcmp(p->name, "plugin") == 0)
-        return broken(why, size, "%s: a parameter's name is not an identifier, or "
-                      "is the reserved 'plugin'", c->name);
+        return broken_rule(why, size, "%s: a parameter's name is not an identifier, or "
+                           "is the reserved 'plugin'", c->name);
     const char *n = p->name;
     if (!is_si_unit(p->unit))
-        return broken(why, size, "%s.%s: unit is not an SI unit", c->name, n);
+        return broken_rule(why, size, "%s.%s: unit is not an SI unit", c->name, n);
     if (!is_sentence(p->doc))
-        return broken(why, size, "%s.%s: doc is not one sentence", c->name, n);
+        return broken_rule(why, size, "%s.%s: doc is not one sentence", c->name, n);
     if (p->flags & ~KNOWN_PARAM_FLAGS)
-        return broken(why, size, "%s.%s: unknown flag bits 0x%x", c->name, n,
-                      p->flags & ~KNOWN_PARAM_FLAGS);
+        return broken_rule(why, size, "%s.%s: unknown flag bits 0x%x", c->name, n,
+                           p->flags & ~KNOWN_PARAM_FLAGS);
     if ((p->flags & LAMSA_PARAM_REQUIRED) && (p->flags & LAMSA_PARAM_DERIVED))
-        return broken(why, size, "%s.%s: both REQUIRED and DERIVED", c->name, n);
+        return broken_rule(why, size, "%s.%s: both REQUIRED and DERIVED", c->name, n);
     if (!(p->min <= p->max))
-        return broken(why, size, "%s.%s: bounds [%g, %g] are empty or NaN", c->name,
-                      n, p->min, p->max);
+        return broken_rule(why, size, "%s.%s: bounds [%g, %g] are empty or NaN", c->name,
+                           n, p->min, p->max);
     if ((p->flags & LAMSA_PARAM_BOOLEAN) && !(p->min == 0.0 && p->max == 1.0))
-        return broken(why, size, "%s.%s: BOOLEAN, but bounds are not [0, 1]", c->name,
-                      n);
+        return broken_rule(why, size, "%s.%s: BOOLEAN, but bounds are not [0, 1]",
+                           c->name, n);
     if (!(p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) &&
         !param_value_allowed(p, p->default_value))
-        return broken(why, size, "%s.%s: default %g outside its own range", c->name, n,
-                      p->default_value);
+        return broken_rule(why, size, "%s.%s: default %g outside its own range",
+                           c->name, n, p->default_value);
     return 0;
 }
 
@@ -303,8 +298,8 @@ static int params_problem(const lamsa_component *c, char *why, size_t size)
             return 1;
         for (uint32_t j = 0; j < i; j++)
             if (strcmp(c->params[i].name, c->params[j].name) == 0)
-                return broken(why, size, "%s: parameter %s is declared twice",
-                              c->name, c->params[i].name);
+                return broken_rule(why, size, "%s: parameter %s is declared twice",
+                                   c->name, c->params[i].name);
     }
     return 0;
 }

@@ -143,17 +143,6 @@ static const builtin_row rows[] = {
 
 /* ---- the row's checks ---- */
 
-static int mismatch(char *why, size_t size, const char *format, ...)
-    LAMSA_PRINTF(3, 4);
-static int mismatch(char *why, size_t size, const char *format, ...)
-{
-    va_list ap;
-    va_start(ap, format);
-    vsnprintf(why, size, format, ap);
-    va_end(ap);
-    return 1;
-}
-
 /* model.md §6: ∞ is allowed for motors' v_max and r_act, springs' F_max
  * and sigma_f, and max_latching_dist; nowhere else. */
 static int infinity_allowed(uint32_t kind, const char *name)
@@ -189,23 +178,23 @@ static int param_mismatch(const lamsa_component *c, const lamsa_param *p,
                           const param_row *want, char *why, size_t size)
 {
     if (strcmp(p->name, want->name) != 0)
-        return mismatch(why, size, "%s: parameter %s where %s is expected", c->name,
-                        p->name, want->name);
+        return broken_rule(why, size, "%s: parameter %s where %s is expected", c->name,
+                           p->name, want->name);
     if (strcmp(p->unit, want->unit) != 0)
-        return mismatch(why, size, "%s.%s: unit '%s', expected '%s'", c->name,
-                        p->name, p->unit, want->unit);
+        return broken_rule(why, size, "%s.%s: unit '%s', expected '%s'", c->name,
+                           p->name, p->unit, want->unit);
     lamsa_param d = domain_declaration(want->domain);
     uint32_t flags = want->presence | d.flags |
                      (infinity_allowed(c->kind, p->name) ? LAMSA_PARAM_INF_OK : 0u);
     if (p->flags != flags)
-        return mismatch(why, size, "%s.%s: flags 0x%x, expected 0x%x", c->name,
-                        p->name, p->flags, flags);
+        return broken_rule(why, size, "%s.%s: flags 0x%x, expected 0x%x", c->name,
+                           p->name, p->flags, flags);
     if (p->min != d.min || p->max != d.max)
-        return mismatch(why, size, "%s.%s: bounds [%g, %g], expected [%g, %g]",
-                        c->name, p->name, p->min, p->max, d.min, d.max);
+        return broken_rule(why, size, "%s.%s: bounds [%g, %g], expected [%g, %g]",
+                           c->name, p->name, p->min, p->max, d.min, d.max);
     if (!want->presence && p->default_value != want->default_value)
-        return mismatch(why, size, "%s.%s: default %.17g, expected %.17g", c->name,
-                        p->name, p->default_value, want->default_value);
+        return broken_rule(why, size, "%s.%s: default %.17g, expected %.17g", c->name,
+                           p->name, p->default_value, want->default_value);
     return 0;
 }
 
@@ -230,21 +219,22 @@ static int row_mismatch(const builtin_row *row, const lamsa_component *c,
                         char *why, size_t size)
 {
     if (strcmp(c->name, row->name) != 0 || c->kind != row->kind)
-        return mismatch(why, size, "%s (kind %u) where %s (kind %u) is expected",
-                        c->name, c->kind, row->name, row->kind);
-    if (c->motor && (c->motor->roles != row->roles || c->motor->flags != row->motor_flags))
-        return mismatch(why, size, "%s: roles 0x%x, flags 0x%x, expected 0x%x, 0x%x",
-                        c->name, c->motor->roles, c->motor->flags, row->roles,
-                        row->motor_flags);
+        return broken_rule(why, size, "%s (kind %u) where %s (kind %u) is expected",
+                           c->name, c->kind, row->name, row->kind);
+    if (c->motor &&
+        (c->motor->roles != row->roles || c->motor->flags != row->motor_flags))
+        return broken_rule(why, size, "%s: roles 0x%x, flags 0x%x, expected 0x%x, 0x%x",
+                           c->name, c->motor->roles, c->motor->flags, row->roles,
+                           row->motor_flags);
     if (optional_functions(c) != row->optional)
-        return mismatch(why, size, "%s: optional functions 0x%x, expected 0x%x",
-                        c->name, optional_functions(c), row->optional);
+        return broken_rule(why, size, "%s: optional functions 0x%x, expected 0x%x",
+                           c->name, optional_functions(c), row->optional);
     uint32_t n = 0;
     while (n < MAX_ROW_PARAMS && row->params[n].name)
         n++;
     if (c->param_count != n)
-        return mismatch(why, size, "%s: %u parameters, expected %u", c->name,
-                        c->param_count, n);
+        return broken_rule(why, size, "%s: %u parameters, expected %u", c->name,
+                           c->param_count, n);
     for (uint32_t i = 0; i < n; i++)
         if (param_mismatch(c, &c->params[i], &row->params[i], why, size))
             return 1;
@@ -260,16 +250,16 @@ static int entry_problem(lamsa_plugin_entry_fn entry, const builtin_row *row,
 {
     const lamsa_component *first = entry(0);
     if (!first)
-        return mismatch(why, size, "no descriptor at index 0");
+        return broken_rule(why, size, "no descriptor at index 0");
     uint32_t i = 0;
     for (const lamsa_component *c = first; c && i < 1024; c = entry(++i)) {
         if (i > 0 && c == first)
-            return mismatch(why, size, "the entry point ignores its index");
+            return broken_rule(why, size, "the entry point ignores its index");
         if (descriptor_problem(c, why, size))
             return 1;
     }
     if (row && i != 1)
-        return mismatch(why, size, "%u descriptors, a built-in has one", i);
+        return broken_rule(why, size, "%u descriptors, a built-in has one", i);
     return row ? row_mismatch(row, first, why, size) : 0;
 }
 
@@ -343,6 +333,24 @@ static void broken_modules_are_rejected(void **state)
     snprintf(path, sizeof path, "%s/good_extra.so", BROKEN_PLUGIN_DIR);
     if (module_problem(path, NULL, why, sizeof why))
         fail_msg("%s: %s", path, why);
+}
+
+/* The units of plugin.h's examples and the library pass; others do not. */
+static void si_units(void **state)
+{
+    (void)state;
+    static const char *const si[] = {"", "N", "m/s", "1/s", "kg", "N/m", "1/m",
+                                     "Pa", "rad", "N s/m", "m^2", "kg/m^3", "J",
+                                     "W", "1", "kg m^2", "N m/rad"};
+    static const char *const other[] = {"ft/s", "m/", "/s", "m s ", "m^", "m^x", "ms",
+                                        "m^2s", "N  m", "mm", "g", " m", "m-s"};
+    for (size_t i = 0; i < sizeof si / sizeof *si; i++)
+        if (!is_si_unit(si[i]))
+            fail_msg("'%s' is refused", si[i]);
+    for (size_t i = 0; i < sizeof other / sizeof *other; i++)
+        if (is_si_unit(other[i]))
+            fail_msg("'%s' is accepted", other[i]);
+    assert_false(is_si_unit(NULL));
 }
 
 /* ---- one expectation broken at a time ---- */
@@ -504,6 +512,7 @@ int main(void)
         cmocka_unit_test(every_builtin_meets_its_row),
         cmocka_unit_test(every_builtin_has_a_row),
         cmocka_unit_test(broken_modules_are_rejected),
+        cmocka_unit_test(si_units),
         cmocka_unit_test(each_broken_expectation_is_found),
     };
     return cmocka_run_group_tests_name("plugin descriptors", tests, NULL, NULL);
