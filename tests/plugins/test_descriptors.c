@@ -158,7 +158,8 @@ static int infinity_allowed(uint32_t kind, const char *name)
 /* The declaration a domain stands for: bounds and flag bits. */
 static lamsa_param domain_declaration(domain d)
 {
-    const double half_pi = 1.5707963267948966; /* π/2 */
+    /* rotating-mass.md: θ ∈ (-π/2, π/2), where cos θ > 0 */
+    const double half_pi = 1.5707963267948966;
     switch (d) {
     case POSITIVE: return (lamsa_param){.min = 0.0, .max = INFINITY,
                                         .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
@@ -174,6 +175,7 @@ static lamsa_param domain_declaration(domain d)
     }
 }
 
+/* Parameter p of c is what `want` says: name, unit, flags, bounds, default. */
 static int param_mismatch(const lamsa_component *c, const lamsa_param *p,
                           const param_row *want, char *why, size_t size)
 {
@@ -243,6 +245,9 @@ static int row_mismatch(const builtin_row *row, const lamsa_component *c,
 
 /* ---- the one check: a module ---- */
 
+/* The host's cap on the descriptors of one file (docs/plugin-abi.md §2). */
+#define MAX_DESCRIPTORS 1024u
+
 /* The descriptors `entry` enumerates meet the contract (and, given a row,
  * there is exactly one and it is the row's); 0, or 1 with why. */
 static int entry_problem(lamsa_plugin_entry_fn entry, const builtin_row *row,
@@ -252,7 +257,7 @@ static int entry_problem(lamsa_plugin_entry_fn entry, const builtin_row *row,
     if (!first)
         return broken_rule(why, size, "no descriptor at index 0");
     uint32_t i = 0;
-    for (const lamsa_component *c = first; c && i < 1024; c = entry(++i)) {
+    for (const lamsa_component *c = first; c && i < MAX_DESCRIPTORS; c = entry(++i)) {
         if (i > 0 && c == first)
             return broken_rule(why, size, "the entry point ignores its index");
         if (descriptor_problem(c, why, size))
