@@ -128,9 +128,9 @@ typedef struct lamsa_host {
 #define LAMSA_PARAM_BOOLEAN 0x4u       /* 0 or 1; YAML true/false               */
 #define LAMSA_PARAM_MIN_EXCLUSIVE 0x8u /* value must be > min (else ≥ min)      */
 #define LAMSA_PARAM_MAX_EXCLUSIVE 0x10u/* value must be < max (else ≤ max)      */
-#define LAMSA_PARAM_DERIVED 0x20u      /* optional, default derived by the
-                                          plugin from others: the host passes
-                                          NaN when absent; doc says how     */
+/* optional, default derived by the plugin from others: the host passes
+ * NaN when absent; doc says how */
+#define LAMSA_PARAM_DERIVED 0x20u
 
 typedef struct lamsa_param {
     const char *name;      /* identifier: [A-Za-z_][A-Za-z0-9_]*         */
@@ -185,10 +185,10 @@ typedef double (*lamsa_force_fn)(const lamsa_instance *self, double t,
 #define LAMSA_ROLE_LOADING 0x1u    /* may load the spring / drive directly */
 #define LAMSA_ROLE_UNLATCHING 0x2u /* may pull the latch                   */
 
-#define LAMSA_MOTOR_HOLDS_LATCH 0x1u /* holds a latch steeper than friction
-                                        allows (a deactivating motor): exempt
-                                        from the μ ≥ y_L'(0) loading test and
-                                        the t = 0 stuck test (model.md §2, §3) */
+/* The motor holds a latch steeper than friction allows (a deactivating
+ * motor): exempt from the μ ≥ y_L'(0) loading test and the t = 0 stuck test
+ * (model.md §2, §3). */
+#define LAMSA_MOTOR_HOLDS_LATCH 0x1u
 
 typedef struct lamsa_motor_api {
     uint32_t struct_size;
