@@ -8,6 +8,7 @@ test_env_vars = {
 }
 test_env = environment(test_env_vars + {'LAMSA_PLUGIN_PATH' : plugin_build_dir})
 
+subdir('base')
 subdir('plugins')
 subdir('model')
 subdir('solver')

@@ -50,8 +50,7 @@ const lsa_registry *lsa_api_registry(const lamsa_context *ctx) { return ctx->reg
 void lsa_api_hand_on(lamsa_context *ctx, lsa_diag *from)
 {
     pthread_mutex_lock(&ctx->diag_lock);
-    for (size_t i = 0; i < from->count; i++)
-        lsa_diag_add_formatted(&ctx->diag, from->messages[i]);
+    lsa_diag_append(&ctx->diag, from);
     pthread_mutex_unlock(&ctx->diag_lock);
     lsa_diag_free(from);
     lsa_diag_init(from);

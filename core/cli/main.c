@@ -279,10 +279,8 @@ static int point_zero_invalid(const lsa_model *model, lsa_diag *d)
 {
     if (!model->sweep.nexpressions) return 0;
     lsa_point_values v;
-    char why[256];
     if (lsa_point_values_alloc(model, &v) != 0) return 1;
-    int bad = lsa_model_point(model, 0, &v, why, sizeof why) != 0;
-    if (bad) lsa_diag_error(d, (lsa_pos){model->file, 0, 0}, "%s", why);
+    int bad = lsa_model_point(model, 0, &v, d) != 0;
     lsa_point_values_free(&v);
     return bad;
 }

@@ -62,20 +62,21 @@ int lsa_model_system_create(lsa_system *sys, const lsa_model *m, const lsa_point
 /* Fills `out` (allocated by the caller) with the parameter values of sweep
  * point `index`: the model's values, the point's axis values, then every
  * expression evaluated in order; each value is checked against its
- * parameter's range like a value in the file.  Returns 0, or -1 with a
- * message in `why` (e.g. "latch.radius = -1e-3 at this point is outside
- * (0, inf) m") — the point is then not simulated (a sweep records it with
- * status "bad_parameter" and goes on).  Thread-safe for distinct `out`
- * (each from lsa_point_values_alloc): no lock is taken. */
+ * parameter's range like a value in the file.  Returns 0, or -1 with an
+ * error in `diag`, positioned at the model's file (e.g. "m.yaml: error:
+ * latch.radius = -0.001 is out of range; expected a value > 0 m") — the
+ * point is then not simulated (a sweep records it with status
+ * "bad_parameter" and goes on).  Thread-safe for distinct `out` (each from
+ * lsa_point_values_alloc) and distinct `diag`: no lock is taken. */
 int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
-                    char *why, size_t why_size);
+                    lsa_diag *diag);
 
 /* Re-evaluates every expression parameter in `values` (in order) from the
  * other values in it — after a caller changed one, e.g. a sensitivity's
  * perturbation — and checks the results as lsa_model_point does.  The
- * free sweep variables take their point-0 values.  Returns 0 or -1 (why). */
+ * free sweep variables take their point-0 values.  Returns 0 or -1 (diag). */
 int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
-                                char *why, size_t why_size);
+                                lsa_diag *diag);
 
 /* Copies the model's values into freshly allocated buffers (free with
  * lsa_point_values_free); returns 0 or -1 (out of memory). */

@@ -4,7 +4,6 @@
 #include "point.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -110,7 +109,7 @@ int lsa_point_expressions(const lsa_model *m, size_t index,
 
 /* "latch.radius = -0.001 is out of range; expected a value > 0 m" */
 static int bad_value(const lsa_model *m, int role, int param, double v,
-                     const lsa_text *problem, char *why, size_t why_size)
+                     const lsa_text *problem, lsa_diag *diag)
 {
     lsa_text t;
     lsa_text_init(&t);
@@ -118,13 +117,12 @@ static int bad_value(const lsa_model *m, int role, int param, double v,
     lsa_text_addf(&t, " = ");
     lsa_text_number(&t, v);
     lsa_text_addf(&t, " %s", lsa_text_str(problem));
-    if (why && why_size)
-        snprintf(why, why_size, "%s", lsa_text_str(&t));
+    lsa_diag_error(diag, (lsa_pos){m->file, 0, 0}, "%s", lsa_text_str(&t));
     return -1;
 }
 
 static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
-                      char *why, size_t why_size)
+                      lsa_diag *diag)
 {
     const lsa_sweep *s = &m->sweep;
     for (size_t k = 0; k < s->naxes; k++) {
@@ -136,13 +134,13 @@ static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
         lsa_text problem;
         lsa_text_init(&problem);
         if (lsa_value_check(x, rule_of(m, a->role, a->param), &problem) != 0)
-            return bad_value(m, a->role, a->param, x, &problem, why, why_size);
+            return bad_value(m, a->role, a->param, x, &problem, diag);
     }
     return 0;
 }
 
 static int expressions_at(const lsa_model *m, size_t index,
-                          lsa_point_values *v, char *why, size_t why_size)
+                          lsa_point_values *v, lsa_diag *diag)
 {
     size_t failed = 0;
     lsa_text problem;
@@ -151,7 +149,7 @@ static int expressions_at(const lsa_model *m, size_t index,
         return 0;
     const lsa_expression *e = &m->sweep.expressions[failed];
     return bad_value(m, e->role, e->param, v->values[e->role][e->param],
-                     &problem, why, why_size);
+                     &problem, diag);
 }
 
 static void copy_values(const lsa_model *m, lsa_point_values *out)
@@ -165,25 +163,24 @@ static void copy_values(const lsa_model *m, lsa_point_values *out)
 }
 
 int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
-                    char *why, size_t why_size)
+                    lsa_diag *diag)
 {
     size_t points = model->sweep.points ? model->sweep.points : 1;
     if (index >= points) {
-        if (why && why_size)
-            snprintf(why, why_size, "point %zu is beyond the sweep's %zu "
-                                    "points", index, points);
+        lsa_diag_error(diag, (lsa_pos){model->file, 0, 0},
+                       "point %zu is beyond the sweep's %zu points", index, points);
         return -1;
     }
     copy_values(model, out);
-    if (apply_axes(model, index, out, why, why_size) != 0)
+    if (apply_axes(model, index, out, diag) != 0)
         return -1;
-    return expressions_at(model, index, out, why, why_size);
+    return expressions_at(model, index, out, diag);
 }
 
 int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
-                                char *why, size_t why_size)
+                                lsa_diag *diag)
 {
-    return expressions_at(model, 0, values, why, why_size);
+    return expressions_at(model, 0, values, diag);
 }
 
 int lsa_point_values_alloc(const lsa_model *model, lsa_point_values *out)

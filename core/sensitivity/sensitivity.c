@@ -163,13 +163,6 @@ int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
 
 /* ---- evaluating a point ---- */
 
-/* The last message without its "error: " prefix (no position here). */
-static const char *last_message(const lsa_diag *d)
-{
-    const char *m = d->messages[d->count - 1];
-    return strncmp(m, "error: ", 7) == 0 ? m + 7 : m;
-}
-
 /* Simulates both systems with `values`.  Returns 0 (results filled), 1
  * when the point cannot be simulated (a component rejected it: why), or
  * -1 (out of memory). */
@@ -179,8 +172,8 @@ static int evaluate(const lsa_model *model, const lsa_point_values *values,
 {
     lsa_system sys;
     if (lsa_model_system_create(&sys, model, values, diag) != 0) {
-        snprintf(why, why_size, "%s", diag->count ? last_message(diag)
-                                                  : "the components could not be created");
+        const char *error = lsa_diag_last_error(diag);
+        snprintf(why, why_size, "%s", error ? error : "the components could not be created");
         return 1;
     }
     memset(result, 0, LSA_SENS_SYSTEMS * sizeof *result);
@@ -190,7 +183,7 @@ static int evaluate(const lsa_model *model, const lsa_point_values *values,
     lsa_system_destroy(&sys);
     if (a == 0 && b == 0) return 0;
     if (!diag->errors) return -1;
-    snprintf(why, why_size, "%s", last_message(diag));
+    snprintf(why, why_size, "%s", lsa_diag_last_error(diag));
     return 1;
 }
 
@@ -268,14 +261,15 @@ static int perturb(const lsa_model *model, lsa_param_ref ref, const char *name,
         return 1;
     }
     values->values[ref.role][ref.param] = v;
-    char expr_why[512] = "";
-    if (lsa_model_apply_expressions(model, values, expr_why, sizeof expr_why) != 0) {
-        snprintf(why, why_size, "at %s x (%s): %s", name, factor_label(label), expr_why);
+    lsa_diag scratch;
+    lsa_diag_init(&scratch);
+    if (lsa_model_apply_expressions(model, values, &scratch) != 0) {
+        snprintf(why, why_size, "at %s x (%s): %s", name, factor_label(label),
+                 lsa_diag_last_error(&scratch));
+        lsa_diag_free(&scratch);
         return 1;
     }
     pt->factor = factor;
-    lsa_diag scratch;
-    lsa_diag_init(&scratch);
     char sim_why[1024] = "";
     int rc = evaluate(model, values, w, pt->result, &scratch, sim_why, sizeof sim_why);
     lsa_diag_free(&scratch);

@@ -1,7 +1,5 @@
 /* isolated_run.c — `lamsa run --isolate` (isolate.h): the LaMSA system and
  * direct actuation, each simulated in a worker process of its own. */
-#include <stdio.h>
-#include <string.h>
 
 #include "sweep/isolate.h"
 #include "sweep/sweep_point.h"
@@ -9,7 +7,7 @@
 /* A worker's reply: one system's result, and the messages of its run. */
 typedef struct run_reply {
     int rc;                /* lsa_simulate_*'s, -1 also when create failed */
-    char messages[3072];   /* lsa_diag messages, one a line                */
+    char messages[3072];   /* its lsa_diag, packed (lsa_diag_pack)         */
     lsa_result result;
 } run_reply;
 
@@ -18,15 +16,6 @@ typedef struct run_job_context {
     const lsa_series *const *series;
     lsa_workspace *workspace;
 } run_job_context;
-
-static void pack_messages(const lsa_diag *d, char *out, size_t size)
-{
-    size_t used = 0;
-    for (size_t i = 0; i < d->count && used < size; i++) {
-        int n = snprintf(out + used, size - used, "%s\n", d->messages[i]);
-        used += n > 0 ? (size_t)n : 0;
-    }
-}
 
 /* Job LSA_SWEEP_LAMSA or LSA_SWEEP_DIRECT, in a worker. */
 static void run_system(void *ctx, size_t job, void *reply)
@@ -44,15 +33,18 @@ static void run_system(void *ctx, size_t job, void *reply)
                       : lsa_simulate_direct(&sys, s, c->workspace, &out->result, c->series[1]);
         lsa_system_destroy(&sys);
     }
-    pack_messages(&d, out->messages, sizeof out->messages);
+    lsa_diag_pack(&d, out->messages, sizeof out->messages);
     lsa_diag_free(&d);
 }
 
 /* Both workers create the same components: a message is kept once. */
-static void unpack_messages(char *text, lsa_diag *d)
+static void unpack_messages(const run_reply *reply, lsa_diag *d)
 {
-    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n"))
-        if (!lsa_diag_contains(d, line)) lsa_diag_add_formatted(d, line);
+    lsa_diag got;
+    lsa_diag_init(&got);
+    lsa_diag_unpack(&got, reply->messages, sizeof reply->messages);
+    lsa_diag_append_new(d, &got);
+    lsa_diag_free(&got);
 }
 
 /* Both jobs' ends into lamsa, direct.  0, or -1 if a run reported an error. */
@@ -69,7 +61,7 @@ static int collect(lsa_pool *pool, lsa_result *lamsa, lsa_result *direct, lsa_di
             continue;
         }
         *r = reply.result;
-        unpack_messages(reply.messages, d);
+        unpack_messages(&reply, d);
         if (reply.rc != 0) rc = -1;
     }
     if (got < 0) lsa_diag_error(d, (lsa_pos){0}, "waiting for the worker processes failed");

@@ -17,7 +17,7 @@
 /* A worker's reply: one system of one point. */
 typedef struct system_reply {
     int valid;
-    char why[192];
+    char why[1024];     /* the point's lsa_point_result.why, packed */
     lsa_result result;
 } system_reply;
 
@@ -53,7 +53,8 @@ static void simulate_system(void *ctx, size_t job, void *reply)
     if (lsa_sweep_point_values(&c->worker, job / 2, &r) == 0)
         lsa_sweep_point_simulate(&c->worker, 1u << system, NULL, &r);
     out->valid = r.valid;
-    memcpy(out->why, r.why, sizeof out->why);
+    lsa_diag_pack(&r.why, out->why, sizeof out->why);
+    lsa_point_result_free(&r);
     out->result = system == LSA_SWEEP_LAMSA ? r.lamsa : r.direct;
 }
 
@@ -85,6 +86,7 @@ static void teardown(isolated_sweep *s)
 {
     lsa_pool_free(s->pool);
     if (s->job.worker.model) lsa_sweep_worker_free(&s->job.worker);
+    for (size_t k = 0; s->slots && k < s->capacity; k++) lsa_point_result_free(&s->slots[k].r);
     free(s->slots);
     free(s->storage);
 }
@@ -145,7 +147,8 @@ static void record(isolated_sweep *s, size_t job, const system_reply *reply, con
                          r->reason);
     } else if (!reply->valid) {
         sl->r.valid = 0;
-        memcpy(sl->r.why, reply->why, sizeof sl->r.why);
+        lsa_point_result_free(&sl->r); /* the other system's, if it was refused too */
+        lsa_diag_unpack(&sl->r.why, reply->why, sizeof reply->why);
     } else {
         *r = reply->result;
     }

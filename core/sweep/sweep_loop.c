@@ -33,6 +33,7 @@ static int block_alloc(block *b, const lsa_model *m, size_t capacity)
 
 static void block_free(block *b)
 {
+    for (size_t i = 0; b->results && i < b->capacity; i++) lsa_point_result_free(&b->results[i]);
     free(b->results);
     free(b->coord);
     free(b->coupled);

@@ -1,6 +1,5 @@
 /* sweep_point.c — one sweep point on one thread: its parameter values,
  * its plugin instances, both simulations. */
-#include <stdio.h>
 #include <string.h>
 
 #include "sweep/sweep_point.h"
@@ -27,12 +26,6 @@ void lsa_sweep_worker_free(lsa_sweep_worker *w)
     memset(w, 0, sizeof *w);
 }
 
-static void reject(lsa_point_result *r, const char *why)
-{
-    r->valid = 0;
-    snprintf(r->why, sizeof r->why, "%s", why);
-}
-
 /* Messages of an earlier point (a component's warning) are not this one's. */
 static void forget_messages(lsa_diag *d)
 {
@@ -40,10 +33,15 @@ static void forget_messages(lsa_diag *d)
     lsa_diag_init(d);
 }
 
-/* The first message a plugin reported at this point, for its reason. */
+void lsa_point_result_free(lsa_point_result *r) { forget_messages(&r->why); }
+
+/* The messages a plugin reported at this point, for its reason. */
 static void reject_from_diag(lsa_point_result *r, lsa_diag *d)
 {
-    reject(r, d->count ? d->messages[0] : "a component could not be created");
+    r->valid = 0;
+    lsa_diag_append(&r->why, d);
+    if (!r->why.errors)
+        lsa_diag_error(&r->why, (lsa_pos){0}, "a component could not be created");
     forget_messages(d);
 }
 
@@ -59,9 +57,9 @@ int lsa_sweep_point_values(lsa_sweep_worker *w, size_t index, lsa_point_result *
     const lsa_model *m = w->model;
     r->index = index;
     r->valid = 1;
-    r->why[0] = '\0';
+    forget_messages(&r->why);
     lsa_sweep_coordinates(&m->sweep, index, r->coord);
-    if (lsa_model_point(m, index, &w->values, r->why, sizeof r->why) != 0) {
+    if (lsa_model_point(m, index, &w->values, &r->why) != 0) {
         r->valid = 0;
         return -1;
     }

@@ -24,9 +24,13 @@ typedef struct lsa_point_result {
     double *coord;             /* naxes axis values (owned by the block) */
     double *coupled;           /* nexpressions coupled values (ditto)    */
     int valid;                 /* 0: its parameter values were rejected */
-    char why[192];             /* the reason when !valid                */
+    lsa_diag why;              /* the reason when !valid (its errors;
+                                  free with lsa_point_result_free)      */
     lsa_result lamsa, direct;
 } lsa_point_result;
+
+/* Frees r->why (a zeroed result holds nothing to free). */
+void lsa_point_result_free(lsa_point_result *r);
 
 typedef struct lsa_sweep_totals {
     size_t done, failures;     /* failures: points not ok in a system   */

@@ -80,9 +80,11 @@ static void use_point(const lsa_model *model, size_t i)
     lsa_point_values values;
     if (lsa_point_values_alloc(model, &values) != 0)
         return;
-    char why[512];
-    if (lsa_model_point(model, i, &values, why, sizeof why) == 0)
-        (void)lsa_model_apply_expressions(model, &values, why, sizeof why);
+    lsa_diag diag;
+    lsa_diag_init(&diag);
+    if (lsa_model_point(model, i, &values, &diag) == 0)
+        (void)lsa_model_apply_expressions(model, &values, &diag);
+    lsa_diag_free(&diag);
     lsa_point_values_free(&values);
 }
 

@@ -175,15 +175,14 @@ static void test_points(void **state)
     test_fixture *f = *state;
     test_assert_loads(f, SWEEP, NULL, 0);
     lsa_point_values v;
+    lsa_diag d;
+    lsa_diag_init(&d);
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
     static const size_t points[] = {0, 5, 57, 333, 1000, POINTS - 1};
     for (size_t n = 0; n < sizeof points / sizeof points[0]; n++) {
-        char why[256] = "";
         size_t i[4];
         indices(points[n], i);
-        assert_int_equal(lsa_model_point(&f->model, points[n], &v, why,
-                                         sizeof why),
-                         0);
+        assert_int_equal(lsa_model_point(&f->model, points[n], &v, &d), 0);
         double mass = point_value(f, &v, LSA_ROLE_LOAD, "mass");
         assert_close(mass, logspace_value(i[0]));
         assert_close(point_value(f, &v, LSA_ROLE_SPRING, "k0"),
@@ -197,10 +196,12 @@ static void test_points(void **state)
                      0.003 * linspace_value(0.5, 2, N_S, i[3]));
         assert_true(point_value(f, &v, LSA_ROLE_SPRING, "l_c") == 0.010);
     }
-    char why[128];
-    assert_int_equal(lsa_model_point(&f->model, POINTS, &v, why, sizeof why),
-                     -1);
-    assert_string_equal(why, "point 1400 is beyond the sweep's 1400 points");
+    assert_int_equal(d.count, 0);
+    assert_int_equal(lsa_model_point(&f->model, POINTS, &v, &d), -1);
+    assert_int_equal(d.errors, 1);
+    assert_string_equal(lsa_diag_last_error(&d),
+                        "point 1400 is beyond the sweep's 1400 points");
+    lsa_diag_free(&d);
     lsa_point_values_free(&v);
     lsa_point_values_free(&v); /* freeing twice is safe */
 }
@@ -222,9 +223,8 @@ static void test_chain(void **state)
     assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 0.01);
     assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 2e-4);
     lsa_point_values v;
-    char why[256];
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
-    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, &f->diag), 0);
     assert_true(point_value(f, &v, LSA_ROLE_LATCH, "radius") == 2e-4);
     lsa_point_values_free(&v);
 }
@@ -235,13 +235,13 @@ static void test_apply_expressions(void **state)
     test_fixture *f = *state;
     test_assert_loads(f, COUPLED, NULL, 0);
     lsa_point_values v;
-    char why[256] = "";
+    lsa_diag d;
+    lsa_diag_init(&d);
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
     v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
                                               "F_max")] = 40;
-    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, why,
-                                                 sizeof why),
-                     0);
+    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, &d), 0);
+    assert_int_equal(d.count, 0);
     assert_true(point_value(f, &v, LSA_ROLE_SPRING, "k0") == 4000);
     assert_true(point_value(f, &v, LSA_ROLE_LOAD, "mass") == 0.02);
     assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
@@ -250,11 +250,12 @@ static void test_apply_expressions(void **state)
     assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 2000);
     v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
                                               "F_max")] = -1;
-    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, why,
-                                                 sizeof why),
-                     -1);
-    assert_non_null(strstr(why, "spring.k0 = -100 is out of range; expected "
-                                "a value > 0"));
+    assert_int_equal(lsa_model_apply_expressions(&f->model, &v, &d), -1);
+    assert_int_equal(d.errors, 1);
+    assert_non_null(strstr(lsa_diag_last_error(&d),
+                           "spring.k0 = -100 is out of range; expected "
+                           "a value > 0"));
+    lsa_diag_free(&d);
     lsa_point_values_free(&v);
 }
 
@@ -298,19 +299,22 @@ static void test_point_out_of_range(void **state)
     assert_loads_text(f, s_model, NULL, 0);
     assert_int_equal(f->diag.count, 0); /* point 0 is fine: no warning */
     lsa_point_values v;
-    char why[256] = "";
+    lsa_diag d;
+    lsa_diag_init(&d);
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
-    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
-    assert_int_equal(lsa_model_point(&f->model, 1, &v, why, sizeof why), -1);
-    assert_string_equal(why, "latch.radius = -0.0002 is out of range; "
-                             "expected a value > 0 m");
-    assert_int_equal(lsa_model_point(&f->model, 2, &v, why, sizeof why), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, &d), 0);
+    assert_int_equal(d.count, 0);
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, &d), -1);
+    assert_int_equal(d.count, 1);
+    assert_int_equal(d.errors, 1);
+    assert_string_equal(lsa_diag_last_error(&d), "latch.radius = -0.0002 is out of range; "
+                                                 "expected a value > 0 m");
+    /* positioned at the model's file, as `lamsa run` prints it */
+    assert_true(lsa_diag_contains(&d, "text.yaml: error: latch.radius = -0.0002"));
+    assert_int_equal(lsa_model_point(&f->model, 2, &v, &d), 0);
+    assert_int_equal(d.count, 1);
     assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"), 4e-4);
-    char tiny[8];
-    assert_int_equal(lsa_model_point(&f->model, 1, &v, tiny, sizeof tiny),
-                     -1);
-    assert_string_equal(tiny, "latch.r"); /* truncated, terminated */
-    assert_int_equal(lsa_model_point(&f->model, 1, &v, NULL, 0), -1);
+    lsa_diag_free(&d);
     lsa_point_values_free(&v);
 }
 
@@ -327,10 +331,11 @@ static void test_bad_point_0_warns(void **state)
                                             "'-2e-4 * s' gives -0.0002 at the "
                                             "sweep's first point"));
     lsa_point_values v;
-    char why[256];
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
-    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), -1);
-    assert_int_equal(lsa_model_point(&f->model, 1, &v, why, sizeof why), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, &f->diag), -1);
+    assert_int_equal(f->diag.errors, 1);
+    assert_int_equal(lsa_model_point(&f->model, 1, &v, &f->diag), 0);
+    assert_int_equal(f->diag.errors, 1);
     lsa_point_values_free(&v);
 }
 
@@ -454,9 +459,8 @@ static void test_empty_sweep(void **state)
     assert_int_equal(f->model.sweep.nexpressions, 0);
     assert_int_equal(f->model.sweep.points, 1);
     lsa_point_values v;
-    char why[64];
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
-    assert_int_equal(lsa_model_point(&f->model, 0, &v, why, sizeof why), 0);
+    assert_int_equal(lsa_model_point(&f->model, 0, &v, &f->diag), 0);
     assert_true(point_value(f, &v, LSA_ROLE_LOAD, "mass") == 0.01);
     lsa_point_values_free(&v);
 }
@@ -604,6 +608,7 @@ typedef struct worker {
     const test_fixture *f;
     const double *reference; /* radius and latch mass of every point */
     int mismatches;
+    lsa_diag diag;           /* the thread's own (zeroed: empty) */
 } worker;
 
 static void *work(void *arg)
@@ -618,8 +623,7 @@ static void *work(void *arg)
     int mass = index_of(w->f, LSA_ROLE_LATCH, "mass");
     for (int round = 0; round < ROUNDS; round++) {
         for (size_t p = 0; p < POINTS; p++) {
-            char why[128];
-            if (lsa_model_point(&w->f->model, p, &v, why, sizeof why) != 0
+            if (lsa_model_point(&w->f->model, p, &v, &w->diag) != 0
                 || v.values[LSA_ROLE_LATCH][radius] != w->reference[2 * p]
                 || v.values[LSA_ROLE_LATCH][mass] != w->reference[2 * p + 1])
                 w->mismatches++;
@@ -641,8 +645,8 @@ static void test_own_evaluators(void **state)
     assert_non_null(a.evaluators);
     assert_non_null(b.evaluators);
     assert_ptr_not_equal(a.evaluators, b.evaluators);
-    assert_int_equal(lsa_model_point(&f->model, 1, &a, NULL, 0), 0);
-    assert_int_equal(lsa_model_point(&f->model, 1, &b, NULL, 0), 0);
+    assert_int_equal(lsa_model_point(&f->model, 1, &a, &f->diag), 0);
+    assert_int_equal(lsa_model_point(&f->model, 1, &b, &f->diag), 0);
     assert_true(point_value(f, &a, LSA_ROLE_LATCH, "radius")
                 == point_value(f, &b, LSA_ROLE_LATCH, "radius"));
     lsa_point_values_free(&a);
@@ -659,7 +663,7 @@ static void test_threads(void **state)
     lsa_point_values v;
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
     for (size_t p = 0; p < POINTS; p++) {
-        assert_int_equal(lsa_model_point(&f->model, p, &v, NULL, 0), 0);
+        assert_int_equal(lsa_model_point(&f->model, p, &v, &f->diag), 0);
         reference[2 * p] = point_value(f, &v, LSA_ROLE_LATCH, "radius");
         reference[2 * p + 1] = point_value(f, &v, LSA_ROLE_LATCH, "mass");
     }
@@ -667,7 +671,7 @@ static void test_threads(void **state)
     pthread_t threads[THREADS];
     worker workers[THREADS];
     for (int i = 0; i < THREADS; i++) {
-        workers[i] = (worker){f, reference, 0};
+        workers[i] = (worker){.f = f, .reference = reference};
         assert_int_equal(pthread_create(&threads[i], NULL, work, &workers[i]),
                          0);
     }
@@ -675,6 +679,8 @@ static void test_threads(void **state)
     for (int i = 0; i < THREADS; i++) {
         pthread_join(threads[i], NULL);
         mismatches += workers[i].mismatches;
+        assert_int_equal(workers[i].diag.count, 0);
+        lsa_diag_free(&workers[i].diag);
     }
     free(reference);
     assert_int_equal(mismatches, 0);

@@ -1,7 +1,8 @@
 /* test_pool.c — the worker pool of --isolate (core/sweep/isolate.c): a job
  * that crashes, exits, hangs or closes its socket ends as a failure saying
  * so, its worker is replaced, the other jobs' replies arrive, and freeing
- * the pool leaves no child process and no open descriptor. */
+ * the pool leaves no child process and no open descriptor; a worker's
+ * messages (lsa_diag_pack) arrive with their severities. */
 #define _GNU_SOURCE
 #include <dirent.h>
 #include <errno.h>
@@ -17,6 +18,7 @@
 
 #include <cmocka.h>
 
+#include "base/diag.h"
 #include "sweep/isolate.h"
 
 enum { GOOD, SEGFAULT, EXIT, HANG, CLOSE_AND_HANG, KINDS };
@@ -116,30 +118,93 @@ static void busy_workers_are_killed_at_free(void **state)
     assert_int_equal(waitpid(-1, NULL, WNOHANG), -1);
 }
 
-/* A worker's messages come back as text (core/sweep/isolated_run.c) and are
- * re-added with their severity. */
-static void formatted_messages_keep_their_severity(void **state)
+/* The messages a worker reports (core/sweep/isolated_run.c): a warning
+ * whose text reads like an error, errors with and without a position. */
+static void report_messages(lsa_diag *d)
+{
+    lsa_diag_error(d, (lsa_pos){"m.yaml", 3, 4}, "spring: bad");
+    lsa_diag_warning(d, (lsa_pos){0}, "x: error: quoted");
+    lsa_diag_warning(d, (lsa_pos){"dir/m.yaml", 2, 0}, "error: in the text");
+    lsa_diag_error(d, (lsa_pos){0}, "plain");
+}
+
+typedef struct message_reply {
+    char packed[512];
+} message_reply;
+
+static void run_reporting_job(void *ctx, size_t job, void *out)
+{
+    (void)ctx;
+    (void)job;
+    lsa_diag d;
+    lsa_diag_init(&d);
+    report_messages(&d);
+    lsa_diag_pack(&d, ((message_reply *)out)->packed, sizeof ((message_reply *)out)->packed);
+    lsa_diag_free(&d);
+}
+
+/* A worker's messages reach the parent with their severities: a warning
+ * stays a warning whatever its text says, and every message reads as the
+ * worker wrote it. */
+static void worker_messages_keep_their_severity(void **state)
 {
     (void)state;
-    lsa_diag in, out;
-    lsa_diag_init(&in);
-    lsa_diag_init(&out);
-    lsa_diag_error(&in, (lsa_pos){"m.yaml", 3, 4}, "spring: bad");
-    lsa_diag_warning(&in, (lsa_pos){0}, "x: error: quoted");
-    lsa_diag_warning(&in, (lsa_pos){"dir/m.yaml", 2, 0}, "error: in the text");
-    lsa_diag_error(&in, (lsa_pos){0}, "plain");
-    for (size_t i = 0; i < in.count; i++) lsa_diag_add_formatted(&out, in.messages[i]);
-    assert_int_equal(out.count, 4);
-    assert_int_equal(out.errors, 2);
-    for (size_t i = 0; i < in.count; i++) assert_string_equal(out.messages[i], in.messages[i]);
-    lsa_diag_free(&in);
-    lsa_diag_free(&out);
+    lsa_isolated_work work = {run_reporting_job, NULL, sizeof(message_reply)};
+    lsa_pool *pool = lsa_pool_new(&work, 1, 10.0);
+    assert_non_null(pool);
+    assert_int_equal(lsa_pool_submit(pool, 0), 0);
+    size_t job = 99;
+    message_reply r;
+    char failure[256];
+    assert_int_equal(lsa_pool_wait(pool, &job, &r, failure, sizeof failure), 1);
+    assert_string_equal(failure, "");
+    lsa_pool_free(pool);
+    lsa_diag sent, got;
+    lsa_diag_init(&sent);
+    lsa_diag_init(&got);
+    report_messages(&sent);
+    lsa_diag_unpack(&got, r.packed, sizeof r.packed);
+    assert_int_equal(got.count, 4);
+    assert_int_equal(got.errors, 2);
+    static const lsa_severity severity[] = {LSA_SEVERITY_ERROR, LSA_SEVERITY_WARNING,
+                                            LSA_SEVERITY_WARNING, LSA_SEVERITY_ERROR};
+    static const char *const text[] = {"spring: bad", "x: error: quoted", "error: in the text",
+                                       "plain"};
+    for (size_t i = 0; i < got.count; i++) {
+        assert_string_equal(got.messages[i], sent.messages[i]);
+        assert_int_equal(got.severity[i], severity[i]);
+        assert_string_equal(lsa_diag_text(&got, i), text[i]);
+    }
+    assert_string_equal(got.messages[2], "dir/m.yaml:2: warning: error: in the text");
+    lsa_diag_free(&sent);
+    lsa_diag_free(&got);
+}
+
+/* A reply too small for every message keeps the whole ones that fit. */
+static void packed_messages_that_do_not_fit_are_left_out(void **state)
+{
+    (void)state;
+    lsa_diag sent, got;
+    lsa_diag_init(&sent);
+    lsa_diag_init(&got);
+    report_messages(&sent);
+    char packed[40]; /* "e" "m.yaml:3:4: " "spring: bad": 26 bytes with the ends */
+    lsa_diag_pack(&sent, packed, sizeof packed);
+    lsa_diag_unpack(&got, packed, sizeof packed);
+    assert_int_equal(got.count, 1);
+    assert_string_equal(got.messages[0], "m.yaml:3:4: error: spring: bad");
+    lsa_diag_pack(&sent, packed, 1);
+    lsa_diag_unpack(&got, packed, 1);
+    assert_int_equal(got.count, 1);
+    lsa_diag_free(&sent);
+    lsa_diag_free(&got);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(formatted_messages_keep_their_severity),
+        cmocka_unit_test(worker_messages_keep_their_severity),
+        cmocka_unit_test(packed_messages_that_do_not_fit_are_left_out),
         cmocka_unit_test(every_failure_is_reported_and_nothing_leaks),
         cmocka_unit_test(busy_workers_are_killed_at_free),
     };
