@@ -34,16 +34,16 @@ static int scan_name(struct dl_phdr_info *info, size_t size, void *data)
 
 /* The loader's message without the name it gives the file (meaningless
  * to the user, whose message names the plugin's path). */
-static void copy_error(const char *name, char *error, size_t size)
+static void copy_error(const char *name, lsa_diag *diag)
 {
     const char *text = dlerror();
     if (!text) text = "unknown error";
     size_t n = strlen(name);
     if (strncmp(text, name, n) == 0 && strncmp(text + n, ": ", 2) == 0) text += n + 2;
-    snprintf(error, size, "%s", text);
+    lsa_diag_error(diag, (lsa_pos){0}, "%s", text);
 }
 
-void *lsa_dlopen_fd(int fd, const char *real, char *error, size_t size)
+void *lsa_dlopen_fd(int fd, const char *real, lsa_diag *diag)
 {
     /* Already loaded (another registry, or the same file by another name):
      * that object, nothing new runs.  Loading it by a descriptor's name
@@ -62,13 +62,13 @@ void *lsa_dlopen_fd(int fd, const char *real, char *error, size_t size)
     int fresh = -1;
     if (names.taken) {
         if ((fresh = fcntl(fd, F_DUPFD_CLOEXEC, names.highest + 1)) < 0) {
-            snprintf(error, size, "no file descriptor free to load it by");
+            lsa_diag_error(diag, (lsa_pos){0}, "no file descriptor free to load it by");
             return NULL;
         }
         snprintf(name, sizeof name, FD_NAME_FORMAT, fresh);
     }
     handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
-    if (!handle) copy_error(name, error, size);
+    if (!handle) copy_error(name, diag);
     if (fresh >= 0) close(fresh);
     return handle;
 }

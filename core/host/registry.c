@@ -333,20 +333,21 @@ static int keep_handle(lsa_registry *r, void *handle)
  * NULL after reporting why not. */
 static void *open_plugin(lsa_registry *r, const char *path, lsa_diag *diag)
 {
-    char why[PATH_MAX + 256], *real = NULL;
+    char *real = NULL;
+    lsa_diag why; /* the check's or the loader's error, for the rejection */
+    lsa_diag_init(&why);
     lsa_trust_failure failure;
-    int fd = lsa_trust_open(path, !r->options.allow_insecure, &real, why, sizeof why, &failure);
-    if (fd < 0) {
-        if (failure == LSA_TRUST_REFUSED)
-            reject(r, diag, 0, path, "plugin refused: %s " OVERRIDE_FILE, why);
-        else
-            reject(r, diag, 0, path, "cannot load plugin: %s", why);
-        return NULL;
-    }
-    void *handle = lsa_dlopen_fd(fd, real, why, sizeof why);
-    close(fd);
+    void *handle = NULL;
+    int fd = lsa_trust_open(path, !r->options.allow_insecure, &real, &why, &failure);
+    if (fd < 0 && failure == LSA_TRUST_REFUSED)
+        reject(r, diag, 0, path, "plugin refused: %s " OVERRIDE_FILE, lsa_diag_last_error(&why));
+    else if (fd < 0)
+        reject(r, diag, 0, path, "cannot load plugin: %s", lsa_diag_last_error(&why));
+    else if (!(handle = lsa_dlopen_fd(fd, real, &why)))
+        reject(r, diag, 0, path, "cannot load plugin: %s", lsa_diag_last_error(&why));
+    if (fd >= 0) close(fd);
     free(real);
-    if (!handle) reject(r, diag, 0, path, "cannot load plugin: %s", why);
+    lsa_diag_free(&why);
     return handle;
 }
 
@@ -425,10 +426,13 @@ static void load_dir(lsa_registry *r, const char *dir, const char *canonical, ls
 {
     size_t n;
     char **names = plugin_names(r, dir, &n, diag);
-    char why[PATH_MAX + 256];
-    int refused = n && !r->options.allow_insecure &&
-                  lsa_trust_directories(canonical, why, sizeof why) != 0;
-    if (refused) reject(r, diag, 0, dir, "plugin directory refused: %s " OVERRIDE_DIR, why);
+    lsa_diag why;
+    lsa_diag_init(&why);
+    int refused = n && !r->options.allow_insecure && lsa_trust_directories(canonical, &why) != 0;
+    if (refused)
+        reject(r, diag, 0, dir, "plugin directory refused: %s " OVERRIDE_DIR,
+               lsa_diag_last_error(&why));
+    lsa_diag_free(&why);
     for (size_t i = 0; i < n; i++) {
         if (!refused) load_named(r, dir, names[i], diag);
         free(names[i]);

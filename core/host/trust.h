@@ -12,12 +12,13 @@
 #ifndef LSA_TRUST_H
 #define LSA_TRUST_H
 
-#include <stddef.h>
+#include "base/diag.h"
 
 /* Checks `dir` (absolute and canonical, as realpath gives it) and every
- * directory above it.  Returns 0, or -1 with the failed check in `why`
- * (which directory, its owner's uid or its mode). */
-int lsa_trust_directories(const char *dir, char *why, size_t size);
+ * directory above it.  Returns 0, or -1 with the failed check as an error
+ * in `diag` (which directory, its owner's uid or its mode; no position:
+ * the caller names the plugin or directory). */
+int lsa_trust_directories(const char *dir, lsa_diag *diag);
 
 /* How lsa_trust_open failed. */
 typedef enum lsa_trust_failure {
@@ -30,14 +31,16 @@ typedef enum lsa_trust_failure {
  * itself (skipped when !check_trust), opens it read-only and checks the
  * open file (a regular file, the one checked by path, its owner and
  * mode).  Returns the descriptor (close-on-exec) with its resolved path
- * in *real (the caller frees it), or -1 with why and *failure. */
-int lsa_trust_open(const char *path, int check_trust, char **real, char *why, size_t size,
+ * in *real (the caller frees it), or -1 with *failure and an error in
+ * `diag` saying why (no position, as above). */
+int lsa_trust_open(const char *path, int check_trust, char **real, lsa_diag *diag,
                    lsa_trust_failure *failure);
 
 /* dlopen(RTLD_NOW | RTLD_LOCAL) of the file open as `fd` (from
  * lsa_trust_open; `real` its resolved path), so that the file checked is
  * the file loaded.  The descriptor may be closed afterwards.  Returns the
- * handle, or NULL with the loader's message in `error`. */
-void *lsa_dlopen_fd(int fd, const char *real, char *error, size_t size);
+ * handle, or NULL with the loader's message as an error in `diag` (no
+ * position). */
+void *lsa_dlopen_fd(int fd, const char *real, lsa_diag *diag);
 
 #endif
