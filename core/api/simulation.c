@@ -254,14 +254,15 @@ static int set_value(lamsa_simulation *sim, const char *name, double value)
                        name);
         return -1;
     }
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_diag why;
+    lsa_diag_init(&why);
     if (lsa_value_check(value, rule_of(sim, nv), &why) != 0) {
         lsa_text t;
         lsa_text_init(&t);
         lsa_text_number(&t, value);
         lsa_diag_error(&sim->diag, NOWHERE, "%s: %s %s", name, lsa_text_str(&t),
-                       lsa_text_str(&why));
+                       lsa_diag_last_error(&why));
+        lsa_diag_free(&why);
         return -1;
     }
     if (nv.role < 0) {

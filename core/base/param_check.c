@@ -84,7 +84,7 @@ static int check_boolean(double v, lsa_text *why)
                                    "false or true)");
 }
 
-int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why)
+static int check(double v, lsa_param_rule rule, lsa_text *why)
 {
     const lamsa_param *p = rule.param;
     if (isnan(v))
@@ -109,5 +109,15 @@ int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why)
     if (rule.integer && floor(v) != v)
         return check_failed(why, "%s", "is not an integer");
     return 0;
+}
+
+int lsa_value_check(double v, lsa_param_rule rule, lsa_diag *diag)
+{
+    lsa_text why;
+    lsa_text_init(&why);
+    if (check(v, rule, &why) == 0)
+        return 0;
+    lsa_diag_error(diag, (lsa_pos){0}, "%s", lsa_text_str(&why));
+    return -1;
 }
 

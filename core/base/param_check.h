@@ -6,6 +6,7 @@
 #ifndef LSA_BASE_PARAM_CHECK_H
 #define LSA_BASE_PARAM_CHECK_H
 
+#include "base/diag.h"
 #include "base/text.h"
 #include "lamsa/plugin.h"
 
@@ -28,11 +29,12 @@ int lsa_param_above_max(const lamsa_param *p, double v);
 /* Nonzero and below the smallest normal double. */
 int lsa_is_subnormal(double v);
 
-/* Checks a value against `rule`.  Returns 0, or -1 after appending what is
- * wrong with it, to follow the value in a sentence: "is out of range;
+/* Checks a value against `rule`.  Returns 0, or -1 after reporting what
+ * is wrong with it as an error without a position, its text to follow the
+ * value in the caller's message (lsa_diag_last_error): "is out of range;
  * expected a value > 0 m", "is not a number (NaN)", "is not allowed (this
  * parameter must be finite)", ... */
-int lsa_value_check(double v, lsa_param_rule rule, lsa_text *why);
+int lsa_value_check(double v, lsa_param_rule rule, lsa_diag *diag);
 
 /* Appends v in the shortest of %.15g / %.17g that reads back as v
  * ("0.001", "inf", "nan"). */

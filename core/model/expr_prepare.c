@@ -54,13 +54,13 @@ static int report_name(const prepare *p, const char *name,
     return report_at(p, lsa_expr_name_offset(p->e->text, name), message);
 }
 
-static int syntax_error(const prepare *p, size_t offset, const lsa_text *why)
+static int syntax_error(const prepare *p, size_t offset, const char *why)
 {
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_addf(&t, "invalid expression ");
     lsa_text_quote(&t, p->e->text, strlen(p->e->text));
-    lsa_text_addf(&t, ": %s", lsa_text_str(why));
+    lsa_text_addf(&t, ": %s", why);
     return report_at(p, offset, &t);
 }
 
@@ -206,11 +206,12 @@ static void finish(prepare *p, lsa_expression_input *inputs)
 
 static void prepare_one(prepare *p)
 {
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_diag why;
+    lsa_diag_init(&why);
     size_t where = 0;
     if (lsa_expr_parse_text(p->e->text, &p->parse, &why, &where) != 0) {
-        syntax_error(p, where, &why);
+        syntax_error(p, where, lsa_diag_last_error(&why));
+        lsa_diag_free(&why);
         return;
     }
     if (p->parse.nnames > LSA_EXPR_MAX_NAMES) {

@@ -314,11 +314,9 @@ static int parse_all(parse *p)
     return code < 0 ? 0 : muparser_error(p, code, pos);
 }
 
-int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_text *why,
-                        size_t *where)
+static int parse_within_limits(const char *text, lsa_expr_parse *out, lsa_text *why,
+                               size_t *where)
 {
-    memset(out, 0, sizeof *out);
-    *where = 0;
     if (strlen(text) > LSA_EXPR_MAX_LEN) {
         lsa_text_addf(why, "the expression is longer than %d characters",
                       LSA_EXPR_MAX_LEN);
@@ -332,7 +330,19 @@ int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_text *why,
     *p = (parse){text, out, 0, {0}, 0, why, where};
     int status = parse_all(p);
     free(p);
-    if (status != 0)
-        lsa_expr_parse_free(out);
     return status;
+}
+
+int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag,
+                        size_t *where)
+{
+    memset(out, 0, sizeof *out);
+    *where = 0;
+    lsa_text why;
+    lsa_text_init(&why);
+    if (parse_within_limits(text, out, &why, where) == 0)
+        return 0;
+    lsa_expr_parse_free(out);
+    lsa_diag_error(diag, (lsa_pos){0}, "%s", lsa_text_str(&why));
+    return -1;
 }

@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 
+#include "base/diag.h"
 #include "base/suggest.h"
 #include "base/text.h"
 
@@ -27,11 +28,12 @@ typedef struct lsa_expr_parse {
     size_t nnames;
 } lsa_expr_parse;
 
-/* Parses `text`.  Returns 0, or -1 with `why` telling what is wrong (e.g.
- * "expected ')' at the end", "unexpected character '$'", "out of memory")
- * and *where the byte offset in `text` of the problem (strlen(text): at
- * the end); `out` is then empty. */
-int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_text *why,
+/* Parses `text`.  Returns 0, or -1 with an error in `diag` telling what
+ * is wrong (e.g. "expected ')' at the end", "unexpected character '$'",
+ * "out of memory"; no position: the caller's message places it) and
+ * *where the byte offset in `text` of the problem (strlen(text): at the
+ * end); `out` is then empty. */
+int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag,
                         size_t *where);
 void lsa_expr_parse_free(lsa_expr_parse *p);
 

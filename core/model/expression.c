@@ -105,7 +105,7 @@ void lsa_expression_forget(lsa_loader *ld, lsa_role role, int param)
 /* ---- point 0 ---- */
 
 static void report_bad_value(lsa_loader *ld, const lsa_expression *e,
-                             double v, const lsa_text *why)
+                             double v, const char *why)
 {
     int swept = ld->model->sweep.naxes > 0;
     lsa_text t;
@@ -116,7 +116,7 @@ static void report_bad_value(lsa_loader *ld, const lsa_expression *e,
     lsa_text_addf(&t, " gives ");
     lsa_text_number(&t, v);
     lsa_text_addf(&t, "%s, which %s", swept ? " at the sweep's first point" : "",
-                  lsa_text_str(why));
+                  why);
     if (swept) /* the sweep records such points and goes on */
         lsa_diag_warning(ld->diag, e->pos, "%s (lamsa run uses that point)",
                          lsa_text_str(&t));
@@ -133,10 +133,11 @@ void lsa_expressions_evaluate(lsa_loader *ld)
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         view.values[r] = m->component[r].values;
     size_t failed = 0;
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_diag why;
+    lsa_diag_init(&why);
     if (lsa_point_expressions(m, 0, &view, &failed, &why) == 0)
         return;
     const lsa_expression *e = &m->sweep.expressions[failed];
-    report_bad_value(ld, e, view.values[e->role][e->param], &why);
+    report_bad_value(ld, e, view.values[e->role][e->param], lsa_diag_last_error(&why));
+    lsa_diag_free(&why);
 }

@@ -56,25 +56,25 @@ static double evaluate(const lsa_model *m, lsa_evaluators *set, size_t i,
 }
 
 static int unusable(const lsa_model *m, lsa_point_values *v, size_t i,
-                    size_t *failed, lsa_text *why, const char *problem)
+                    size_t *failed, lsa_diag *diag, const char *problem)
 {
     const lsa_expression *e = &m->sweep.expressions[i];
     v->values[e->role][e->param] = NAN;
     *failed = i;
-    lsa_text_addf(why, "%s", problem);
+    lsa_diag_error(diag, (lsa_pos){0}, "%s", problem);
     return -1;
 }
 
 static int evaluate_all(const lsa_model *m, lsa_evaluators *set, size_t index,
-                        lsa_point_values *v, size_t *failed, lsa_text *why)
+                        lsa_point_values *v, size_t *failed, lsa_diag *diag)
 {
     for (size_t i = 0; i < m->sweep.nexpressions; i++) {
         const lsa_expression *e = &m->sweep.expressions[i];
         double *slot = &v->values[e->role][e->param];
         if (!e->parsed)
-            return unusable(m, v, i, failed, why, "has no usable expression");
+            return unusable(m, v, i, failed, diag, "has no usable expression");
         *slot = evaluate(m, set, i, index, v);
-        if (lsa_value_check(*slot, rule_of(m, e->role, e->param), why) != 0) {
+        if (lsa_value_check(*slot, rule_of(m, e->role, e->param), diag) != 0) {
             *failed = i;
             return -1;
         }
@@ -91,15 +91,15 @@ static int all_parsed(const lsa_sweep *s)
 }
 
 int lsa_point_expressions(const lsa_model *m, size_t index,
-                          lsa_point_values *v, size_t *failed, lsa_text *why)
+                          lsa_point_values *v, size_t *failed, lsa_diag *diag)
 {
     if (m->sweep.nexpressions == 0)
         return 0;
     lsa_evaluators *own = NULL, *set = v->evaluators;
     if (!set && all_parsed(&m->sweep))
         set = own = lsa_evaluators_create(&m->sweep);
-    int status = set ? evaluate_all(m, set, index, v, failed, why)
-                     : unusable(m, v, 0, failed, why,
+    int status = set ? evaluate_all(m, set, index, v, failed, diag)
+                     : unusable(m, v, 0, failed, diag,
                                 all_parsed(&m->sweep)
                                     ? "cannot be evaluated (out of memory)"
                                     : "has no usable expression");
@@ -107,18 +107,18 @@ int lsa_point_expressions(const lsa_model *m, size_t index,
     return status;
 }
 
-/* "latch.radius = -0.001 is out of range; expected a value > 0 m" */
-static int bad_value(const lsa_model *m, int role, int param, double v,
-                     const lsa_text *problem, lsa_diag *diag)
+/* "MODEL: error: latch.radius = -0.001 is out of range; expected a value
+ * > 0 m" */
+static void bad_value(const lsa_model *m, int role, int param, double v,
+                      const char *problem, lsa_diag *diag)
 {
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_ref(&t, m, role, param);
     lsa_text_addf(&t, " = ");
     lsa_text_number(&t, v);
-    lsa_text_addf(&t, " %s", lsa_text_str(problem));
+    lsa_text_addf(&t, " %s", problem);
     lsa_diag_error(diag, (lsa_pos){m->file, 0, 0}, "%s", lsa_text_str(&t));
-    return -1;
 }
 
 static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
@@ -131,10 +131,13 @@ static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
             continue;
         double x = a->values[axis_index(s, index, k)];
         v->values[a->role][a->param] = x;
-        lsa_text problem;
-        lsa_text_init(&problem);
-        if (lsa_value_check(x, rule_of(m, a->role, a->param), &problem) != 0)
-            return bad_value(m, a->role, a->param, x, &problem, diag);
+        lsa_diag problem;
+        lsa_diag_init(&problem);
+        if (lsa_value_check(x, rule_of(m, a->role, a->param), &problem) != 0) {
+            bad_value(m, a->role, a->param, x, lsa_diag_last_error(&problem), diag);
+            lsa_diag_free(&problem);
+            return -1;
+        }
     }
     return 0;
 }
@@ -143,13 +146,15 @@ static int expressions_at(const lsa_model *m, size_t index,
                           lsa_point_values *v, lsa_diag *diag)
 {
     size_t failed = 0;
-    lsa_text problem;
-    lsa_text_init(&problem);
+    lsa_diag problem;
+    lsa_diag_init(&problem);
     if (lsa_point_expressions(m, index, v, &failed, &problem) == 0)
         return 0;
     const lsa_expression *e = &m->sweep.expressions[failed];
-    return bad_value(m, e->role, e->param, v->values[e->role][e->param],
-                     &problem, diag);
+    bad_value(m, e->role, e->param, v->values[e->role][e->param],
+              lsa_diag_last_error(&problem), diag);
+    lsa_diag_free(&problem);
+    return -1;
 }
 
 static void copy_values(const lsa_model *m, lsa_point_values *out)

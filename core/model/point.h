@@ -7,14 +7,14 @@
 #include <stddef.h>
 
 #include "model.h"
-#include "base/text.h"
 
 /* Evaluates every expression of m in order into v, the free variables
  * taking their values at sweep point `index`, and checks each result.
  * Returns 0, or -1 with *failed the index of the expression whose value
- * (left in v) is bad and `why` what is wrong with it ("is out of range;
- * expected a value > 0 m"). */
+ * (left in v) is bad and what is wrong with it as an error in `diag`
+ * without a position, to follow the value in the caller's message ("is out
+ * of range; expected a value > 0 m"). */
 int lsa_point_expressions(const lsa_model *m, size_t index,
-                          lsa_point_values *v, size_t *failed, lsa_text *why);
+                          lsa_point_values *v, size_t *failed, lsa_diag *diag);
 
 #endif

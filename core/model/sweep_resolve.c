@@ -101,8 +101,8 @@ static void check_between(lsa_loader *ld, const lsa_sweep_axis *a,
                           yaml_node_t *list, const axis_rule *r)
 {
     for (size_t k = 1; k + 1 < a->count; k++) {
-        lsa_text why;
-        lsa_text_init(&why);
+        lsa_diag why;
+        lsa_diag_init(&why);
         if (lsa_value_check(a->values[k], r->rule, &why) == 0)
             continue;
         lsa_text t;
@@ -112,7 +112,8 @@ static void check_between(lsa_loader *ld, const lsa_sweep_axis *a,
                       a->spacing == LSA_AXIS_LOGSPACE ? "logspace"
                                                       : "linspace");
         lsa_text_number(&t, a->values[k]);
-        lsa_text_addf(&t, ", %s", lsa_text_str(&why));
+        lsa_text_addf(&t, ", %s", lsa_diag_last_error(&why));
+        lsa_diag_free(&why);
         lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, list), "%s",
                        lsa_text_str(&t));
         return;

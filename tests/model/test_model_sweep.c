@@ -536,19 +536,22 @@ static void test_syntax(void **state)
     (void)state;
     for (size_t i = 0; i < sizeof syntax_cases / sizeof syntax_cases[0]; i++) {
         const syntax_case *c = &syntax_cases[i];
-        lsa_text why, names;
-        lsa_text_init(&why);
+        lsa_text names;
         lsa_text_init(&names);
+        lsa_diag why;
+        lsa_diag_init(&why);
         lsa_expr_parse p;
         size_t where = 99;
         int status = lsa_expr_parse_text(c->text, &p, &why, &where);
         for (size_t j = 0; j < p.nnames; j++)
             lsa_text_addf(&names, "%s ", p.names[j]);
-        const char *got = status == 0 ? lsa_text_str(&names) : lsa_text_str(&why);
-        if (strcmp(got, c->result) != 0 || (status != 0 && where != c->where))
+        const char *got = status == 0 ? lsa_text_str(&names) : lsa_diag_last_error(&why);
+        if (strcmp(got, c->result) != 0 || (status != 0 && where != c->where)
+            || why.count != (status == 0 ? 0u : 1u))
             fail_msg("'%s': got \"%s\" at %zu, expected \"%s\" at %zu", c->text,
                      got, where, c->result, c->where);
         lsa_expr_parse_free(&p);
+        lsa_diag_free(&why);
     }
 }
 
@@ -569,8 +572,8 @@ static void test_syntax_limits(void **state)
 {
     (void)state;
     size_t depth = (LSA_EXPR_MAX_LEN - 1) / 2;
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_diag why;
+    lsa_diag_init(&why);
     lsa_expr_parse p;
     char *text = nested(depth, depth); /* as deep as the length allows */
     assert_non_null(text);
@@ -581,15 +584,16 @@ static void test_syntax_limits(void **state)
     text = nested(depth, depth - 1);
     assert_non_null(text);
     assert_int_equal(lsa_expr_parse_text(text, &p, &why, &where), -1);
-    assert_string_equal(lsa_text_str(&why), "expected ')' at the end");
+    assert_string_equal(lsa_diag_last_error(&why), "expected ')' at the end");
     assert_int_equal(where, strlen(text));
     free(text);
     text = nested(depth + 1, depth + 1);
     assert_non_null(text);
-    lsa_text_init(&why);
     assert_int_equal(lsa_expr_parse_text(text, &p, &why, &where), -1);
-    assert_string_equal(lsa_text_str(&why),
+    assert_int_equal(why.errors, 2);
+    assert_string_equal(lsa_diag_last_error(&why),
                         "the expression is longer than 1000 characters");
+    lsa_diag_free(&why);
     free(text);
     assert_true(lsa_expr_is_keyword("pi"));
     assert_true(lsa_expr_is_keyword("nandelta"));
