@@ -17,7 +17,6 @@
 
 #include "base/diag.h"
 #include "base/suggest.h"
-#include "base/text.h"
 
 /* Longest expression text, in bytes (muParser's error messages and names
  * pass through its 1024- and 2048-byte buffers). */
