@@ -138,11 +138,11 @@ static int self_reference(const prepare *p, const char *name)
 static int resolve_dotted(prepare *p, const char *name,
                           lsa_expression_input *in)
 {
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_text hint;
+    lsa_text_init(&hint);
     int role = -1, param = -1;
     switch (lsa_ref_find(p->ld, name, &p->free_variables, &role, &param,
-                         &why)) {
+                         &hint)) {
     case LSA_REF_FOUND:
         if (role == p->e->role && param == p->e->param)
             return self_reference(p, name);
@@ -155,7 +155,7 @@ static int resolve_dotted(prepare *p, const char *name,
         lsa_text_init(&t);
         lsa_text_addf(&t, "unknown name ");
         lsa_text_quote(&t, name, strlen(name));
-        lsa_text_addf(&t, " in the expression%s", lsa_text_str(&why));
+        lsa_text_addf(&t, " in the expression%s", lsa_text_str(&hint));
         return report_name(p, name, &t);
     }
     }

@@ -124,13 +124,15 @@ void lsa_expressions_order(lsa_loader *ld);
 typedef enum lsa_ref_status {
     LSA_REF_FOUND,
     LSA_REF_SKIP,   /* its section has an error of its own: say nothing */
-    LSA_REF_UNKNOWN /* why holds the reason ("; did you mean ...?")     */
+    LSA_REF_UNKNOWN /* hint holds what to write ("; did you mean ...?")  */
 } lsa_ref_status;
 /* The parameter "role.param" names; `extra` (may be NULL) are further
- * candidates for a suggestion (the free variables). */
+ * candidates for a suggestion (the free variables).  `hint` is not a
+ * message: the caller's error ("unknown parameter 'x' in sweep") ends
+ * with it. */
 lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
                             const lsa_names *extra, int *role, int *param,
-                            lsa_text *why);
+                            lsa_text *hint);
 /* "latch.radius" */
 void lsa_text_ref(lsa_text *t, const lsa_model *m, int role, int param);
 

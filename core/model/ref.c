@@ -70,60 +70,60 @@ static void pool_free(ref_pool *p)
 
 /* "; did you mean 'load.mass'?" for a near miss of the whole name. */
 static int suggest_whole(const lsa_loader *ld, const char *name,
-                         const lsa_names *extra, lsa_text *why)
+                         const lsa_names *extra, lsa_text *hint)
 {
     ref_pool pool;
     pool_init(&pool, ld->model, extra);
     const char *near = lsa_suggest(name, &pool.names);
     if (near)
-        lsa_text_addf(why, "; did you mean '%s'?", near);
+        lsa_text_addf(hint, "; did you mean '%s'?", near);
     pool_free(&pool);
     return near != NULL;
 }
 
-static void unknown_section(const char *section, lsa_text *why)
+static void unknown_section(const char *section, lsa_text *hint)
 {
     lsa_names names;
     lsa_names_init(&names);
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         lsa_names_add(&names, lsa_role_name((lsa_role)r));
-    lsa_text_addf(why, "; there is no section ");
-    lsa_text_quote(why, section, strlen(section));
-    lsa_text_suggestion(why, section, &names, "sections");
+    lsa_text_addf(hint, "; there is no section ");
+    lsa_text_quote(hint, section, strlen(section));
+    lsa_text_suggestion(hint, section, &names, "sections");
     lsa_names_free(&names);
 }
 
-static void list_params(const lsa_loader *ld, int role, lsa_text *why)
+static void list_params(const lsa_loader *ld, int role, lsa_text *hint)
 {
     const lamsa_component *c = ld->model->component[role].desc;
-    lsa_text_addf(why, "; valid parameters of ");
-    lsa_role_where(why, ld, (lsa_role)role);
-    lsa_text_addf(why, ": ");
+    lsa_text_addf(hint, "; valid parameters of ");
+    lsa_role_where(hint, ld, (lsa_role)role);
+    lsa_text_addf(hint, ": ");
     for (uint32_t i = 0; i < c->param_count; i++)
-        lsa_text_addf(why, "%s%s", i ? ", " : "", lsa_param_at(c, i)->name);
+        lsa_text_addf(hint, "%s%s", i ? ", " : "", lsa_param_at(c, i)->name);
 }
 
 static lsa_ref_status unknown(const lsa_loader *ld, const char *name,
                               const char *section, int role,
-                              const lsa_names *extra, lsa_text *why)
+                              const lsa_names *extra, lsa_text *hint)
 {
     if (strcmp(section, "solver") == 0) {
-        lsa_text_addf(why, "; solver settings cannot be swept or computed, "
+        lsa_text_addf(hint, "; solver settings cannot be swept or computed, "
                            "only component parameters");
         return LSA_REF_UNKNOWN;
     }
-    if (suggest_whole(ld, name, extra, why))
+    if (suggest_whole(ld, name, extra, hint))
         return LSA_REF_UNKNOWN;
     if (role < 0)
-        unknown_section(section, why);
+        unknown_section(section, hint);
     else
-        list_params(ld, role, why);
+        list_params(ld, role, hint);
     return LSA_REF_UNKNOWN;
 }
 
 lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
                             const lsa_names *extra, int *role, int *param,
-                            lsa_text *why)
+                            lsa_text *hint)
 {
     const char *dot = strchr(name, '.');
     size_t n = dot ? (size_t)(dot - name) : strlen(name);
@@ -134,18 +134,18 @@ lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
     section[n] = '\0';
     int r = lsa_role_of_name(section);
     if (r < 0 || !dot)
-        return unknown(ld, name, section, r, extra, why);
+        return unknown(ld, name, section, r, extra, hint);
     const lsa_model_component *mc = &ld->model->component[r];
     if (!mc->desc || !mc->values)
         return LSA_REF_SKIP;
     if (strcmp(dot + 1, "plugin") == 0) {
-        lsa_text_addf(why, "; a component's plugin cannot be swept or "
+        lsa_text_addf(hint, "; a component's plugin cannot be swept or "
                            "computed");
         return LSA_REF_UNKNOWN;
     }
     int p = lsa_param_index(mc->desc, dot + 1);
     if (p < 0)
-        return unknown(ld, name, section, r, extra, why);
+        return unknown(ld, name, section, r, extra, hint);
     *role = r;
     *param = p;
     return LSA_REF_FOUND;

@@ -17,11 +17,11 @@ int lsa_sweep_free_variable(const lsa_sweep *s, const char *name)
 
 static void resolve_axis(lsa_loader *ld, lsa_sweep_axis *a)
 {
-    lsa_text why;
-    lsa_text_init(&why);
+    lsa_text hint;
+    lsa_text_init(&hint);
     int role = -1, param = -1;
     lsa_ref_status status = lsa_ref_find(ld, a->name, NULL, &role, &param,
-                                         &why);
+                                         &hint);
     if (status == LSA_REF_FOUND) {
         a->role = role;
         a->param = param;
@@ -39,7 +39,7 @@ static void resolve_axis(lsa_loader *ld, lsa_sweep_axis *a)
         lsa_text_init(&t);
         lsa_text_addf(&t, "unknown parameter ");
         lsa_text_quote(&t, a->name, strlen(a->name));
-        lsa_text_addf(&t, " in sweep%s", lsa_text_str(&why));
+        lsa_text_addf(&t, " in sweep%s", lsa_text_str(&hint));
         lsa_diag_error(ld->diag, a->pos, "%s", lsa_text_str(&t));
     }
 }
