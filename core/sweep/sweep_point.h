@@ -20,12 +20,13 @@ void lsa_sweep_point(lsa_sweep_worker *w, size_t index, lsa_point_result *r);
 
 /* lsa_sweep_point in two steps, for running the systems apart (isolate.h).
  * The point's coordinates, parameter values (into w->values) and coupled
- * values into *r: 0, or -1 with r invalid and why. */
+ * values into *r: 0, or -1 with r invalid and r->why saying why. */
 int lsa_sweep_point_values(lsa_sweep_worker *w, size_t index, lsa_point_result *r);
 /* Then: creates the components with w->values and simulates the systems
  * `systems` (bit LSA_SWEEP_LAMSA into r->lamsa, bit LSA_SWEEP_DIRECT into
  * r->direct), each with its time series series[system] (series may be
- * NULL); a component refusing its values or failing makes r invalid. */
+ * NULL); a component refusing its values or failing makes r invalid (its
+ * messages in r->why). */
 enum { LSA_SWEEP_LAMSA = 0, LSA_SWEEP_DIRECT = 1, LSA_SWEEP_BOTH = 3 };
 void lsa_sweep_point_simulate(lsa_sweep_worker *w, unsigned systems,
                               const lsa_series *const *series, lsa_point_result *r);
