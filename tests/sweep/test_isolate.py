@@ -157,6 +157,20 @@ class Isolate(unittest.TestCase):
         self.assertEqual(r.stderr, plain.stderr)
         self.assertEqual(r.stdout, "")
 
+    def test_run_isolate_warning(self):
+        """A component's warning from both workers: printed once, as a warning (its text
+        reads like an error), exactly as in-process, and the run succeeds."""
+        model = self.model("warn_spring")
+        plain = lamsa("run", model)
+        r = lamsa("run", model, "--isolate")
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stderr, plain.stderr)
+        self.assertEqual(r.stderr.count("warning: spring (warn_spring): error: not really, k = 2000"),
+                         1, r.stderr)
+        self.assertEqual(json.loads(lamsa("run", model, "--json", "--isolate").stdout),
+                         json.loads(lamsa("run", model, "--json").stdout))
+
     def test_without_isolate_a_crash_is_a_crash(self):
         """What --isolate is for (docs/cli.md): in-process, the crash takes lamsa down."""
         r = lamsa("run", self.model("segfault_spring"), "--set", "spring.crash=1")

@@ -8,7 +8,10 @@
  *   exit_spring      exit(3)
  *   hang_spring      never returns
  *   print_spring     printf()s in create and in force (crash 1 or not):
- *                    that must never reach lamsa's stdout. */
+ *                    that must never reach lamsa's stdout
+ *   warn_spring      logs a warning in create (crash 1 or not), which
+ *                    must stay a warning when a worker process reports
+ *                    it (--isolate). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +23,7 @@
 #define EXIT 3
 #define HANG 4
 #define PRINT 5
+#define WARN 6
 
 #ifndef FAILURE
 #error "FAILURE must be defined"
@@ -40,7 +44,6 @@ static int *volatile nowhere; /* NULL */
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    (void)host;
     lamsa_instance *self = malloc(sizeof *self);
     if (!self) return NULL;
     self->k = values[0];
@@ -51,6 +54,8 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         return NULL;
     }
     if (FAILURE == PRINT) printf("%s: create, k = %g\n", COMPONENT, self->k);
+    if (FAILURE == WARN)
+        host->log(host->context, LAMSA_LOG_WARNING, "error: not really, k = %g", self->k);
     return self;
 }
 

@@ -1,11 +1,11 @@
-# Springs that crash, abort, exit, hang or print to stdout (failing_spring.c),
+# Springs that crash, abort, exit, hang, print to stdout or warn (failing_spring.c),
 # for the tests of --isolate and of lamsa's stdout:
 #   failing_plugin_dir      <build>/tests/plugins/broken/failing
 #   failing_plugin_modules  its modules (for depends)
 failing_plugin_modules = []
 foreach name, failure : {'segfault_spring' : 'SEGFAULT', 'abort_spring' : 'ABORT',
                          'exit_spring' : 'EXIT', 'hang_spring' : 'HANG',
-                         'print_spring' : 'PRINT'}
+                         'print_spring' : 'PRINT', 'warn_spring' : 'WARN'}
   failing_plugin_modules += shared_module(name, 'failing_spring.c',
     name_prefix : '',
     include_directories : inc,
