@@ -42,7 +42,10 @@ typedef struct lsa_integrator lsa_integrator;
 lsa_integrator *lsa_integrator_new(void);
 void lsa_integrator_free(lsa_integrator *it);
 
-/* (Re)start on `p` from (t0, u0); memory is reused across starts. */
+/* (Re)start on `p` from (t0, u0).  Nothing of an earlier start carries
+ * over (step size, controller history): a run's result must not depend on
+ * what the integrator did before it (the same simulation after another, in
+ * a sweep's thread or after a LaMSA run, gives the same bits). */
 int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
                          const double *u0, double rtol, double atol);
 /* One step, never past t_stop.  *t and u receive the new state. */

@@ -97,13 +97,14 @@ static int fail(lsa_integrator *it, const char *what, int flag)
     return -1;
 }
 
-/* Create ARKODE memory for it->u, or re-initialise the existing one. */
+/* Create ARKODE memory for it->u, anew at every start: ERKStepReInit
+ * (SUNDIALS 6.4) keeps the oldest entries of the step controller's error
+ * and step histories, so a start would depend on the run before it. */
 static int prepare_memory(lsa_integrator *it, double t0)
 {
     if (it->mem) {
-        it->rhs_done += current_rhs_evals(it); /* ReInit zeroes ARKODE's counter */
-        return ERKStepReInit(it->mem, rhs_adapter, t0, it->u) == ARK_SUCCESS ? 0
-               : fail(it, "ReInit", -1);
+        it->rhs_done += current_rhs_evals(it);
+        ERKStepFree(&it->mem);
     }
     it->mem = ERKStepCreate(rhs_adapter, t0, it->u, it->sunctx);
     if (!it->mem) return fail(it, "Create", -1);

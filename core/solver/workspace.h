@@ -5,7 +5,8 @@
 #include "solver/integrator.h"
 
 struct lsa_workspace {
-    lsa_integrator *integrator; /* reused across runs: no allocation per run */
+    lsa_integrator *integrator; /* reused across runs (its buffers; each start
+                                   begins afresh, integrator.h) */
 };
 
 #endif

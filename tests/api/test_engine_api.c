@@ -171,6 +171,39 @@ static void bad_values_and_names_change_nothing(void **state)
     lamsa_context_free(ctx);
 }
 
+/* A run's result is a function of the system and settings alone: direct
+ * actuation alone, after a LaMSA run, and after itself give the same bits
+ * (ARKODE's ReInit once carried its step controller's history over, so the
+ * second of two runs differed in the last bits: this system showed it in
+ * a_max). */
+static void a_run_does_not_depend_on_the_run_before(void **state)
+{
+    (void)state;
+    static const char *const metrics[] = {"t_to", "v_to", "v_max", "a_max", "KE_max", "P_max"};
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    double first[6] = {0};
+    for (int before = 0; before < 3; before++) {
+        lamsa_simulation *sim = table_a1_simulation(ctx);
+        assert_int_equal(lamsa_simulation_set(sim, "spring.k0", 200), 0);
+        assert_int_equal(lamsa_simulation_set(sim, "load.mass", 1e-5), 0);
+        assert_int_equal(lamsa_simulation_set(sim, "solver.rtol", 1e-8), 0);
+        assert_int_equal(lamsa_simulation_set(sim, "solver.atol", 1e-12), 0);
+        lamsa_status s;
+        if (before == 1) assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+        if (before == 2) assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s), 0);
+        assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s), 0);
+        for (int m = 0; m < 6; m++) {
+            double v = metric(sim, LAMSA_SYSTEM_DIRECT, metrics[m]);
+            if (before == 0) first[m] = v;
+            else if (memcmp(&v, &first[m], sizeof v) != 0)
+                fail_msg("%s %.17g after %s, %.17g alone", metrics[m], v,
+                         before == 1 ? "a LaMSA run" : "a direct run", first[m]);
+        }
+        lamsa_simulation_free(sim);
+    }
+    lamsa_context_free(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -178,6 +211,7 @@ int main(void)
         cmocka_unit_test(unknown_or_misplaced_components_are_refused),
         cmocka_unit_test(required_parameters_must_be_set_before_a_run),
         cmocka_unit_test(bad_values_and_names_change_nothing),
+        cmocka_unit_test(a_run_does_not_depend_on_the_run_before),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
