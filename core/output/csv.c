@@ -6,27 +6,24 @@
 
 #include "output/output.h"
 
-static const char *const header =
-    "t [s],y [m],ydot [m/s],yddot [m/s^2],x [m],xdot [m/s],"
-    "latch_normal [N],latch_friction [N],load_normal [N],load_friction [N],"
-    "F_sp [N],F_motor [N],phase\n";
-
 int lsa_csv_open(lsa_csv *c, const char *dir, const char *name, lsa_diag *d)
 {
     memset(c, 0, sizeof *c);
     if (lsa_atomic_open(&c->file, dir, name, d) != 0) return -1;
-    fputs(header, c->file.f);
+    for (int j = 0; j < LSA_SAMPLE_COLUMNS; j++)
+        fprintf(c->file.f, "%s,", lsa_sample_columns[j].header);
+    fputs(LSA_PHASE_COLUMN "\n", c->file.f);
     return 0;
 }
 
 int lsa_csv_row(const lsa_sample *r, void *csv)
 {
     lsa_csv *c = csv;
-    if (fprintf(c->file.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n",
-                r->t, r->y, r->ydot, r->yddot, r->x, r->xdot, r->latch_normal,
-                r->latch_friction, r->load_normal, r->load_friction, r->spring_force,
-                r->motor_force, lsa_phase_name(r->phase)) < 0 && !c->error)
-        c->error = errno ? errno : EIO;
+    int failed = 0;
+    for (int j = 0; j < LSA_SAMPLE_COLUMNS; j++)
+        failed |= fprintf(c->file.f, "%.17g,", lsa_sample_value(r, j)) < 0;
+    failed |= fprintf(c->file.f, "%s\n", lsa_phase_name(r->phase)) < 0;
+    if (failed && !c->error) c->error = errno ? errno : EIO;
     return c->error ? -1 : 0;
 }
 

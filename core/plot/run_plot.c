@@ -12,9 +12,13 @@
 
 /* The time-series columns the figure uses (docs/cli.md). */
 enum { C_T, C_Y, C_YDOT, C_X, C_XDOT, C_LATCH_N, C_LOAD_N, C_FSP, C_FMOTOR, C_PHASE, NCOLS };
-static const char *const column_names[NCOLS] = {
-    "t [s]", "y [m]", "ydot [m/s]", "x [m]", "xdot [m/s]", "latch_normal [N]",
-    "load_normal [N]", "F_sp [N]", "F_motor [N]", "phase"};
+static const char *column_name(int c)
+{
+    static const int sample_column[NCOLS - 1] = {
+        LSA_COL_T, LSA_COL_Y, LSA_COL_YDOT, LSA_COL_X, LSA_COL_XDOT,
+        LSA_COL_LATCH_NORMAL, LSA_COL_LOAD_NORMAL, LSA_COL_F_SP, LSA_COL_F_MOTOR};
+    return c == C_PHASE ? LSA_PHASE_COLUMN : lsa_sample_columns[sample_column[c]].header;
+}
 
 typedef struct series {
     lsa_table table;
@@ -47,9 +51,9 @@ static int load_series(series *s, const char *dir, const char *name, lsa_text *e
         rc = LSA_PLOT_BAD_INPUT;
     }
     for (int c = 0; rc == LSA_PLOT_OK && c < NCOLS; c++)
-        if ((s->col[c] = lsa_table_column(&s->table, column_names[c])) < 0) {
+        if ((s->col[c] = lsa_table_column(&s->table, column_name(c))) < 0) {
             lsa_text_addf(err, "%s: not a lamsa time series (no column '%s'; see docs/cli.md)",
-                          path, column_names[c]);
+                          path, column_name(c));
             rc = LSA_PLOT_BAD_INPUT;
         }
     for (int c = 0; rc == LSA_PLOT_OK && c < NCOLS - 1; c++) {
@@ -58,7 +62,7 @@ static int load_series(series *s, const char *dir, const char *name, lsa_text *e
         for (size_t r = 0; rc == LSA_PLOT_OK && r < s->table.nrows; r++)
             if (lsa_table_number(&s->table, r, (size_t)s->col[c], &s->v[c][r]) != 1) {
                 lsa_text_addf(err, "%s:%d: column '%s': '%s' is not a number", path,
-                              s->table.lines[r], column_names[c],
+                              s->table.lines[r], column_name(c),
                               lsa_table_cell(&s->table, r, (size_t)s->col[c]));
                 rc = LSA_PLOT_BAD_INPUT;
             }

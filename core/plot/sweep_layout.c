@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "base/suggest.h"
+#include "solver/results.h"
 #include "plot/plot.h"
 
 int lsa_parameter_value(const lsa_table *t, size_t row, size_t col, double *v)
@@ -62,7 +63,7 @@ static int check_header(const lsa_table *t, long *first_status, lsa_text *err)
     if (strcmp(t->header[0], "point") != 0) {
         lsa_text_addf(err, "%s: not a lamsa sweep result (the header must start with 'point'%s)",
                       t->path,
-                      strcmp(t->header[0], "t [s]") == 0
+                      strcmp(t->header[0], lsa_sample_columns[LSA_COL_T].header) == 0
                           ? "; a time series: plot the directory of `lamsa run -o DIR`"
                           : "; see docs/cli.md");
         return LSA_PLOT_BAD_INPUT;

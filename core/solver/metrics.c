@@ -1,5 +1,6 @@
-/* metrics.c — the metric and phase names of model.md §7, and the
- * per-thread workspace. */
+/* metrics.c — the metric, time-series column and phase names of model.md
+ * §7, and the per-thread workspace. */
+#include <stddef.h>
 #include <stdlib.h>
 
 #include "solver/integrator.h"
@@ -19,6 +20,26 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_F_UM_MIN] = {"F_um_min", "N", "smallest unlatching-motor force", 0},
     [LSA_W_UM] = {"W_um", "J", "work of the unlatching motor", 0},
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
+};
+
+#define COLUMN(id, member, unit) \
+    [id] = {#member, unit, #member " [" unit "]", offsetof(lsa_sample, member)}
+#define COLUMN_NAMED(id, name, member, unit) \
+    [id] = {name, unit, name " [" unit "]", offsetof(lsa_sample, member)}
+
+const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
+    COLUMN(LSA_COL_T, t, "s"),
+    COLUMN(LSA_COL_Y, y, "m"),
+    COLUMN(LSA_COL_YDOT, ydot, "m/s"),
+    COLUMN(LSA_COL_YDDOT, yddot, "m/s^2"),
+    COLUMN(LSA_COL_X, x, "m"),
+    COLUMN(LSA_COL_XDOT, xdot, "m/s"),
+    COLUMN(LSA_COL_LATCH_NORMAL, latch_normal, "N"),
+    COLUMN(LSA_COL_LATCH_FRICTION, latch_friction, "N"),
+    COLUMN(LSA_COL_LOAD_NORMAL, load_normal, "N"),
+    COLUMN(LSA_COL_LOAD_FRICTION, load_friction, "N"),
+    COLUMN_NAMED(LSA_COL_F_SP, "F_sp", spring_force, "N"),
+    COLUMN_NAMED(LSA_COL_F_MOTOR, "F_motor", motor_force, "N"),
 };
 
 const char *lsa_phase_name(lsa_phase_kind phase)

@@ -4,6 +4,7 @@
 #ifndef LSA_RESULTS_H
 #define LSA_RESULTS_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "base/names.h"
@@ -82,6 +83,29 @@ typedef struct lsa_sample {
                                             loading motor (direct), N */
     lsa_phase_kind phase;
 } lsa_sample;
+
+/* The numeric columns of a row, in the order of the time-series files
+ * (model.md §7), each once: name, SI unit, "name [unit]" as a file's
+ * header writes it, and where it stands in lsa_sample.  The phase follows
+ * them as the last column ("phase"). */
+enum {
+    LSA_COL_T, LSA_COL_Y, LSA_COL_YDOT, LSA_COL_YDDOT, LSA_COL_X, LSA_COL_XDOT,
+    LSA_COL_LATCH_NORMAL, LSA_COL_LATCH_FRICTION, LSA_COL_LOAD_NORMAL, LSA_COL_LOAD_FRICTION,
+    LSA_COL_F_SP, LSA_COL_F_MOTOR, LSA_SAMPLE_COLUMNS
+};
+typedef struct lsa_column_info {
+    const char *name;
+    const char *unit;
+    const char *header;
+    size_t offset;
+} lsa_column_info;
+extern const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS];
+#define LSA_PHASE_COLUMN "phase"
+
+static inline double lsa_sample_value(const lsa_sample *row, int column)
+{
+    return *(const double *)(const void *)((const char *)row + lsa_sample_columns[column].offset);
+}
 
 typedef int (*lsa_sample_fn)(const lsa_sample *row, void *ctx);
 
