@@ -103,7 +103,8 @@ lamsa_system = static_library('lamsa_system', system_sources, link_with : lamsa_
 lamsa_solver = static_library('lamsa_solver', solver_sources, link_with : lamsa_system,
   dependencies : [m_dep, gsl_dep, sundials_dep], kwargs : engine_options)
 threads_dep = dependency('threads') # a context's messages are locked
-lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c',
+lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c', 'api/run.c',
+  'api/components.c',
   link_with : lamsa_solver, dependencies : [m_dep, threads_dep], kwargs : engine_options)
 engine_dep = declare_dependency(link_with : [lamsa_solver, lamsa_system, lamsa_host, lamsa_base],
   include_directories : core_inc, dependencies : [m_dep, dl_dep, gsl_dep, sundials_dep])

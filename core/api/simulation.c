@@ -1,9 +1,6 @@
-/* simulation.c — the C API's simulations (<lamsa/lamsa.h>): one system of
- * components with its parameter values and solver settings, run as LaMSA
- * and as direct actuation.  Its plugin instances report into its own diag
- * (their host contexts point there), handed on to the context's after
- * each call: other threads' simulations may be writing that one. */
-#include "api/api.h"
+/* simulation.c — the C API's simulations (<lamsa/lamsa.h>): made of
+ * components by name or of a model file's spec, their parameter values and
+ * solver settings set and read by name (runs: run.c). */
 
 #include <math.h>
 #include <stdio.h>
@@ -12,25 +9,9 @@
 
 #include "base/param_check.h"
 #include "base/suggest.h"
-#include "solver/simulate.h"
+#include "api/simulation.h"
 
-struct lamsa_simulation {
-    lamsa_context *ctx;
-    lsa_diag diag;
-    lsa_api_origin origin;
-    const lamsa_component *component[LSA_ROLE_COUNT];
-    const char *file[LSA_ROLE_COUNT];
-    double *values[LSA_ROLE_COUNT];
-    lsa_solver_settings solver;
-    lsa_system system;
-    int instantiated;  /* system holds instances of the current values */
-    lsa_workspace *workspace;
-    lsa_result result[2];
-    int ran[2];
-};
 
-#define API_EXPORT __attribute__((visibility("default")))
-#define NOWHERE ((lsa_pos){NULL, 0, 0})
 
 static void uninstantiate(lamsa_simulation *sim)
 {
@@ -43,6 +24,8 @@ static void simulation_free(lamsa_simulation *sim)
 {
     uninstantiate(sim);
     lsa_workspace_free(sim->workspace);
+    lsa_api_series_free(&sim->series[LAMSA_SYSTEM_LAMSA]);
+    lsa_api_series_free(&sim->series[LAMSA_SYSTEM_DIRECT]);
     for (int r = 0; r < LSA_ROLE_COUNT; r++) free(sim->values[r]);
     lsa_diag_free(&sim->diag);
     free(sim);
@@ -64,7 +47,7 @@ static int report_unset(lamsa_simulation *sim)
 }
 
 /* Creates the instances of the current values, if not yet done. */
-static int instantiate(lamsa_simulation *sim)
+int lsa_api_instantiate(lamsa_simulation *sim)
 {
     if (sim->instantiated) return 0;
     if (report_unset(sim) != 0) return -1;
@@ -105,7 +88,7 @@ lamsa_simulation *lsa_api_simulation_new(lamsa_context *ctx, const lsa_system_sp
     /* a model file's instances are made now, so that load reports their
      * errors; components' at the first run, when required values are set */
     int made = copy_values(sim, spec) == 0 && (sim->workspace = lsa_workspace_new()) != NULL &&
-               (origin == LSA_API_COMPONENTS || instantiate(sim) == 0);
+               (origin == LSA_API_COMPONENTS || lsa_api_instantiate(sim) == 0);
     lsa_api_hand_on(ctx, &sim->diag);
     if (!made) {
         simulation_free(sim);
@@ -293,50 +276,7 @@ API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, dou
     return 0;
 }
 
-/* ---- runs and their results ---- */
-
 API_EXPORT void lamsa_simulation_free(lamsa_simulation *sim)
 {
     if (sim) simulation_free(sim);
-}
-
-static int valid_kind(lamsa_system_kind which)
-{
-    return which == LAMSA_SYSTEM_LAMSA || which == LAMSA_SYSTEM_DIRECT;
-}
-
-API_EXPORT int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
-                                    lamsa_status *status)
-{
-    if (!valid_kind(which)) return -1;
-    lsa_result *r = &sim->result[which];
-    int rc = instantiate(sim);
-    if (rc == 0)
-        rc = which == LAMSA_SYSTEM_LAMSA
-                 ? lsa_simulate_lamsa(&sim->system, &sim->solver, sim->workspace, r, NULL)
-                 : lsa_simulate_direct(&sim->system, &sim->solver, sim->workspace, r, NULL);
-    lsa_api_hand_on(sim->ctx, &sim->diag); /* e.g. why a component's prepare failed */
-    sim->ran[which] = rc == 0;
-    if (rc == 0 && status) *status = r->status;
-    return rc == 0 ? 0 : -1;
-}
-
-API_EXPORT int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
-                                       const char *name, double *value)
-{
-    if (!valid_kind(which) || !sim->ran[which]) return -1;
-    for (int m = 0; m < LSA_METRIC_COUNT; m++)
-        if (strcmp(lsa_metric_table[m].name, name) == 0) {
-            if (!lsa_result_has(&sim->result[which], (lsa_metric)m)) return -1;
-            *value = sim->result[which].value[m];
-            return 0;
-        }
-    return -1;
-}
-
-API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim,
-                                               lamsa_system_kind which)
-{
-    if (!valid_kind(which) || !sim->ran[which]) return "not run";
-    return sim->result[which].reason;
 }

@@ -94,6 +94,52 @@ const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_ki
 /* Name of a status ("ok", "latch_stuck", ...). */
 const char *lamsa_status_name(lamsa_status status);
 
+/* The metrics of docs/model.md §7 by index (0 .. count-1): name ("v_to")
+ * and, if unit is non-NULL, *unit its SI unit ("m/s").  NULL past the end. */
+size_t lamsa_metric_count(void);
+const char *lamsa_metric_name(size_t index, const char **unit);
+
+/* ---- time series (docs/model.md §7) ---- */
+
+/* Keep the time series of the runs that follow (`solver.samples` rows per
+ * phase, uniform in time, and each phase's end; the solver then integrates
+ * each system twice, as `lamsa run -o` does), or (on = 0) not. */
+void lamsa_simulation_record(lamsa_simulation *sim, int on);
+/* The numeric columns, by index: name ("t", "y", "F_sp", ...) and SI unit,
+ * as the time-series files' headers write them.  NULL past the end. */
+size_t lamsa_series_column_count(void);
+const char *lamsa_series_column_name(size_t column, const char **unit);
+/* After a recorded run: its number of rows (0 if not recorded). */
+size_t lamsa_simulation_rows(const lamsa_simulation *sim, lamsa_system_kind which);
+/* Copies column `column` of the run's rows into values (rows of them).
+ * Returns 0, or -1 if the run was not recorded or there is no such column. */
+int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system_kind which,
+                            size_t column, double *values);
+/* The phase of row `row` ("unlatching", "actuation", "direct"); NULL past
+ * the end. */
+const char *lamsa_simulation_phase(const lamsa_simulation *sim, lamsa_system_kind which,
+                                   size_t row);
+
+/* ---- components (the plugin registry) ---- */
+
+/* The components the context found, in `lamsa list` order, as their
+ * plugins describe them (<lamsa/plugin.h>: name, kind, version, citation,
+ * parameter table); *file (if non-NULL) receives the plugin's file.  NULL
+ * past the end or for an unknown name.  Valid while the context lives. */
+size_t lamsa_component_count(const lamsa_context *ctx);
+const lamsa_component *lamsa_component_at(const lamsa_context *ctx, size_t index,
+                                          const char **file);
+const lamsa_component *lamsa_component_find(const lamsa_context *ctx, const char *name,
+                                            const char **file);
+/* Parameter `index` of a component's table (use this, not params[index]:
+ * a plugin built against another ABI minor may have another stride);
+ * NULL past the end. */
+const lamsa_param *lamsa_component_param(const lamsa_component *component, uint32_t index);
+/* The component filling `role` ("loading_motor", ..., "load") in sim;
+ * NULL for an unknown role. */
+const lamsa_component *lamsa_simulation_component(const lamsa_simulation *sim, const char *role,
+                                                  const char **file);
+
 #ifdef __cplusplus
 }
 #endif

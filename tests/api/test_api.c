@@ -100,6 +100,69 @@ static void a_model_simulation_sets_solver_settings_only(void **state)
     lamsa_context_free(ctx);
 }
 
+static size_t column_index(const char *name)
+{
+    for (size_t j = 0; j < lamsa_series_column_count(); j++)
+        if (strcmp(lamsa_series_column_name(j, NULL), name) == 0) return j;
+    fail_msg("no column %s", name);
+    return 0;
+}
+
+/* A recorded run's rows (docs/model.md §7): solver.samples per phase, from
+ * t = 0 in time order, the phases in order, the last row at take-off with
+ * the metrics' t_to and v_to (the load is a point mass: y is the end
+ * mass's coordinate). */
+static void recorded_runs_keep_their_time_series(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_simulation *sim = lamsa_simulation_load(ctx, model_path(), NULL, 0);
+    assert_non_null(sim);
+    lamsa_simulation_record(sim, 1);
+    double samples = 0;
+    assert_int_equal(lamsa_simulation_get(sim, "solver.samples", &samples), 0);
+    static const struct {
+        lamsa_system_kind which;
+        size_t phases;
+        const char *phase[2];
+    } systems[] = {{LAMSA_SYSTEM_LAMSA, 2, {"unlatching", "actuation"}},
+                   {LAMSA_SYSTEM_DIRECT, 1, {"direct", NULL}}};
+    for (size_t k = 0; k < 2; k++) {
+        lamsa_system_kind which = systems[k].which;
+        lamsa_status s;
+        assert_int_equal(lamsa_simulation_run(sim, which, &s), 0);
+        size_t rows = lamsa_simulation_rows(sim, which);
+        assert_int_equal(rows, systems[k].phases * (size_t)samples);
+        double *t = malloc(rows * sizeof *t), *ydot = malloc(rows * sizeof *ydot);
+        assert_int_equal(lamsa_simulation_column(sim, which, column_index("t"), t), 0);
+        assert_int_equal(lamsa_simulation_column(sim, which, column_index("ydot"), ydot), 0);
+        assert_true(t[0] == 0.0);
+        size_t phase = 0;
+        for (size_t i = 0; i < rows; i++) {
+            if (i) assert_true(t[i] >= t[i - 1]);
+            if (strcmp(lamsa_simulation_phase(sim, which, i), systems[k].phase[phase]) != 0)
+                assert_string_equal(lamsa_simulation_phase(sim, which, i),
+                                    systems[k].phase[++phase]);
+        }
+        assert_int_equal(phase, systems[k].phases - 1);
+        assert_null(lamsa_simulation_phase(sim, which, rows));
+        double t_to, v_to;
+        assert_int_equal(lamsa_simulation_metric(sim, which, "t_to", &t_to), 0);
+        assert_int_equal(lamsa_simulation_metric(sim, which, "v_to", &v_to), 0);
+        assert_true(fabs(t[rows - 1] - t_to) <= 1e-12 * t_to);
+        assert_true(fabs(ydot[rows - 1] - v_to) <= 1e-12 * v_to);
+        assert_int_equal(lamsa_simulation_column(sim, which, lamsa_series_column_count(), t), -1);
+        free(t);
+        free(ydot);
+    }
+    lamsa_simulation_record(sim, 0);
+    lamsa_status s;
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_int_equal(lamsa_simulation_rows(sim, LAMSA_SYSTEM_LAMSA), 0);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -107,6 +170,7 @@ int main(void)
         cmocka_unit_test(overrides_and_statuses),
         cmocka_unit_test(bad_input_gives_messages),
         cmocka_unit_test(a_model_simulation_sets_solver_settings_only),
+        cmocka_unit_test(recorded_runs_keep_their_time_series),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -204,6 +204,47 @@ static void a_run_does_not_depend_on_the_run_before(void **state)
     lamsa_context_free(ctx);
 }
 
+/* The registry as plugin.h describes it: the built-in rounded latch
+ * (docs/components.md) and its radius; a simulation's components. */
+static void components_and_their_parameters(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    assert_true(lamsa_component_count(ctx) >= 13);
+    int seen = 0;
+    for (size_t i = 0; i < lamsa_component_count(ctx); i++) {
+        const char *file = NULL;
+        const lamsa_component *c = lamsa_component_at(ctx, i, &file);
+        assert_non_null(c);
+        assert_non_null(strstr(file, c->name));
+        seen += strcmp(c->name, "rounded_latch") == 0;
+    }
+    assert_int_equal(seen, 1);
+    assert_null(lamsa_component_at(ctx, lamsa_component_count(ctx), NULL));
+    const lamsa_component *latch = lamsa_component_find(ctx, "rounded_latch", NULL);
+    assert_non_null(latch);
+    assert_int_equal(latch->kind, LAMSA_KIND_LATCH);
+    const lamsa_param *radius = NULL;
+    for (uint32_t i = 0; i < latch->param_count; i++)
+        if (strcmp(lamsa_component_param(latch, i)->name, "radius") == 0)
+            radius = lamsa_component_param(latch, i);
+    assert_non_null(radius);
+    assert_string_equal(radius->unit, "m");
+    assert_null(lamsa_component_param(latch, latch->param_count));
+    assert_null(lamsa_component_find(ctx, "no_such_component", NULL));
+    lamsa_simulation *sim = lamsa_simulation_new(ctx, &table_a1);
+    assert_ptr_equal(lamsa_simulation_component(sim, "latch", NULL), latch);
+    assert_null(lamsa_simulation_component(sim, "lever", NULL));
+    const char *unit = NULL;
+    int v_to = 0;
+    for (size_t m = 0; m < lamsa_metric_count(); m++)
+        if (strcmp(lamsa_metric_name(m, &unit), "v_to") == 0) v_to = strcmp(unit, "m/s") == 0;
+    assert_true(v_to);
+    assert_null(lamsa_metric_name(lamsa_metric_count(), NULL));
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -212,6 +253,7 @@ int main(void)
         cmocka_unit_test(required_parameters_must_be_set_before_a_run),
         cmocka_unit_test(bad_values_and_names_change_nothing),
         cmocka_unit_test(a_run_does_not_depend_on_the_run_before),
+        cmocka_unit_test(components_and_their_parameters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
