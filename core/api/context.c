@@ -63,4 +63,16 @@ API_EXPORT const char *lamsa_message(const lamsa_context *ctx, size_t index)
     return index < ctx->diag.count ? ctx->diag.messages[index] : NULL;
 }
 
+API_EXPORT const char *lamsa_message_parts(const lamsa_context *ctx, size_t index, int *is_error,
+                                           const char **file, int *line, int *column)
+{
+    if (index >= ctx->diag.count) return NULL;
+    const lsa_pos *pos = &ctx->diag.pos[index];
+    if (is_error) *is_error = ctx->diag.severity[index] == LSA_SEVERITY_ERROR;
+    if (file) *file = pos->file;
+    if (line) *line = pos->line;
+    if (column) *column = pos->column;
+    return lsa_diag_text(&ctx->diag, index);
+}
+
 API_EXPORT const char *lamsa_status_name(lamsa_status status) { return lsa_status_name(status); }

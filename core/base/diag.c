@@ -12,11 +12,14 @@ void lsa_diag_init(lsa_diag *d) { memset(d, 0, sizeof *d); }
 
 void lsa_diag_free(lsa_diag *d)
 {
-    for (size_t i = 0; i < d->count; i++)
+    for (size_t i = 0; i < d->count; i++) {
         free(d->messages[i]);
+        free((char *)d->pos[i].file);
+    }
     free(d->messages);
     free(d->severity);
     free(d->text);
+    free(d->pos);
     memset(d, 0, sizeof *d);
 }
 
@@ -46,46 +49,64 @@ static int reserve(lsa_diag *d)
     size_t *text = realloc(d->text, cap * sizeof *text);
     if (text)
         d->text = text;
-    if (!messages || !severity || !text)
+    lsa_pos *pos = realloc(d->pos, cap * sizeof *pos);
+    if (pos)
+        d->pos = pos;
+    if (!messages || !severity || !text || !pos)
         return -1;
     d->capacity = cap;
     return 0;
 }
 
-/* Appends msg (malloc'd; freed if it cannot be kept), TEXT at msg + text. */
-static void store(lsa_diag *d, char *msg, lsa_severity severity, size_t text)
+/* A malloc'd copy of s, or NULL (for NULL too). */
+static char *copy(const char *s)
 {
-    if (!msg || reserve(d) != 0) {
+    size_t n = s ? strlen(s) + 1 : 0;
+    char *c = n ? malloc(n) : NULL;
+    if (c)
+        memcpy(c, s, n);
+    return c;
+}
+
+/* Appends msg (malloc'd; freed if it cannot be kept), TEXT at msg + text,
+ * made at pos. */
+static void store(lsa_diag *d, char *msg, lsa_severity severity, size_t text, lsa_pos pos)
+{
+    char *file = copy(pos.file);
+    if (!msg || (pos.file && !file) || reserve(d) != 0) {
         free(msg);
+        free(file);
         return;
     }
     d->messages[d->count] = msg;
     d->severity[d->count] = severity;
+    d->pos[d->count] = (lsa_pos){file, pos.line, pos.column};
     d->text[d->count++] = text;
     if (severity == LSA_SEVERITY_ERROR)
         d->errors++;
 }
 
-/* A message of `severity` made of its position part `head` ("" when none)
- * and its `text`: "HEAD" "SEVERITY: " "TEXT". */
-static void add(lsa_diag *d, lsa_severity severity, const char *head, const char *text)
+/* A message of `severity` made at `pos` of its `text`: "POSITION: "
+ * "SEVERITY: " "TEXT". */
+static void add(lsa_diag *d, lsa_severity severity, lsa_pos pos, const char *text)
 {
+    char head[1024];
+    format_position(head, sizeof head, pos);
     const char *name = severity_name[severity];
     size_t prefix = strlen(head) + strlen(name) + 2;
     size_t n = prefix + strlen(text) + 1;
     char *msg = malloc(n);
     if (msg)
         snprintf(msg, n, "%s%s: %s", head, name, text);
-    store(d, msg, severity, prefix);
+    store(d, msg, severity, prefix, pos);
 }
 
 static void push(lsa_diag *d, lsa_pos pos, lsa_severity severity,
                  const char *format, va_list ap)
 {
-    char head[1024], body[2048];
-    format_position(head, sizeof head, pos);
+    char body[2048];
     vsnprintf(body, sizeof body, format, ap);
-    add(d, severity, head, body);
+    add(d, severity, pos, body);
 }
 
 void lsa_diag_error(lsa_diag *d, lsa_pos pos, const char *format, ...)
@@ -110,7 +131,7 @@ static void copy_message(lsa_diag *dst, const lsa_diag *src, size_t i)
     char *msg = malloc(n);
     if (msg)
         memcpy(msg, src->messages[i], n);
-    store(dst, msg, src->severity[i], src->text[i]);
+    store(dst, msg, src->severity[i], src->text[i], src->pos[i]);
 }
 
 void lsa_diag_append(lsa_diag *dst, const lsa_diag *src)
@@ -156,22 +177,18 @@ int lsa_diag_contains(const lsa_diag *d, const char *needle)
     return 0;
 }
 
-/* A packed message: its severity's code, then its position part and its
- * TEXT, each ended by '\0'; the messages end with a '\0' code. */
+/* A packed message: its severity's code, then its file ("" for none),
+ * line, column and TEXT, each ended by '\0'; the messages end with a '\0'
+ * code. */
 static const char severity_code[] = {'e', 'w'};
 
 static size_t pack_one(const lsa_diag *d, size_t i, char *out, size_t size)
 {
-    size_t head = d->text[i] - strlen(severity_name[d->severity[i]]) - 2;
-    size_t text = strlen(lsa_diag_text(d, i));
-    size_t n = 1 + head + 1 + text + 1;
-    if (n >= size) /* keeps a byte for the end */
-        return 0;
-    out[0] = severity_code[d->severity[i]];
-    memcpy(out + 1, d->messages[i], head);
-    out[1 + head] = '\0';
-    memcpy(out + 2 + head, lsa_diag_text(d, i), text + 1);
-    return n;
+    const lsa_pos *pos = &d->pos[i];
+    int n = snprintf(out, size, "%c%s%c%d%c%d%c%s%c", severity_code[d->severity[i]],
+                     pos->file ? pos->file : "", '\0', pos->line, '\0', pos->column, '\0',
+                     lsa_diag_text(d, i), '\0');
+    return n > 0 && (size_t)n < size ? (size_t)n : 0; /* keeps a byte for the end */
 }
 
 void lsa_diag_pack(const lsa_diag *d, char *out, size_t size)
@@ -185,19 +202,29 @@ void lsa_diag_pack(const lsa_diag *d, char *out, size_t size)
         out[used] = '\0';
 }
 
+/* The '\0'-ended field at *in (before end), moving *in past it; NULL if
+ * it is not ended. */
+static const char *field(const char **in, const char *end)
+{
+    const char *start = *in;
+    const char *stop = start < end ? memchr(start, '\0', (size_t)(end - start)) : NULL;
+    if (stop)
+        *in = stop + 1;
+    return stop ? start : NULL;
+}
+
 void lsa_diag_unpack(lsa_diag *d, const char *in, size_t size)
 {
     const char *end = in + size;
     while (in < end && (*in == severity_code[0] || *in == severity_code[1])) {
         lsa_severity severity = *in == severity_code[0] ? LSA_SEVERITY_ERROR
                                                         : LSA_SEVERITY_WARNING;
-        const char *head = in + 1;
-        const char *head_end = memchr(head, '\0', (size_t)(end - head));
-        const char *text = head_end ? head_end + 1 : end;
-        const char *text_end = text < end ? memchr(text, '\0', (size_t)(end - text)) : NULL;
-        if (!text_end)
+        in++;
+        const char *file = field(&in, end), *line = field(&in, end);
+        const char *column = field(&in, end), *text = field(&in, end);
+        if (!text)
             return;
-        add(d, severity, head, text);
-        in = text_end + 1;
+        lsa_pos pos = {*file ? file : NULL, atoi(line), atoi(column)};
+        add(d, severity, pos, text);
     }
 }

@@ -16,21 +16,23 @@
 
 typedef enum lsa_severity { LSA_SEVERITY_ERROR, LSA_SEVERITY_WARNING } lsa_severity;
 
-typedef struct lsa_diag {
-    char **messages;        /* "[POSITION: ]SEVERITY: TEXT" each        */
-    lsa_severity *severity; /* each message's                          */
-    size_t *text;           /* where each message's TEXT starts        */
-    size_t count;
-    size_t capacity;
-    size_t errors;          /* messages of severity LSA_SEVERITY_ERROR */
-} lsa_diag;
-
 /* A position in a source file; line and column are 1-based, 0 = unknown. */
 typedef struct lsa_pos {
     const char *file; /* may be NULL (e.g. the command line) */
     int line;
     int column;
 } lsa_pos;
+
+typedef struct lsa_diag {
+    char **messages;        /* "[POSITION: ]SEVERITY: TEXT" each        */
+    lsa_severity *severity; /* each message's                          */
+    size_t *text;           /* where each message's TEXT starts        */
+    lsa_pos *pos;           /* each message's position (its file copied
+                               and owned by the diag)                  */
+    size_t count;
+    size_t capacity;
+    size_t errors;          /* messages of severity LSA_SEVERITY_ERROR */
+} lsa_diag;
 
 void lsa_diag_init(lsa_diag *d);
 void lsa_diag_free(lsa_diag *d);
@@ -55,7 +57,7 @@ const char *lsa_diag_last_error(const lsa_diag *d);
 
 /* The messages as bytes into out (size bytes), for a worker process's
  * reply to its parent (core/sweep/isolate.h): per message its severity,
- * its position part and its TEXT, so that the severity travels with it.
+ * its position and its TEXT, so that both travel with it.
  * A message that does not fit is left out, with every one after it. */
 void lsa_diag_pack(const lsa_diag *d, char *out, size_t size);
 /* Adds to d the messages lsa_diag_pack wrote into `in` (size bytes). */

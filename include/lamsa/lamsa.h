@@ -50,6 +50,12 @@ void lamsa_context_free(lamsa_context *ctx);
  * call that takes the context. */
 size_t lamsa_message_count(const lamsa_context *ctx);
 const char *lamsa_message(const lamsa_context *ctx, size_t index);
+/* The same message in parts: returns its TEXT (without position and
+ * severity), and sets those out-parameters that are non-NULL: *is_error
+ * (1: an error, 0: a warning), *file (NULL if none), *line and *column
+ * (1-based; 0 if unknown).  NULL past the end. */
+const char *lamsa_message_parts(const lamsa_context *ctx, size_t index, int *is_error,
+                                const char **file, int *line, int *column);
 
 /* The components of a system, by name (`lamsa plugins` lists them). */
 typedef struct lamsa_components {

@@ -22,6 +22,12 @@ extern "C" {
 lamsa_simulation *lamsa_simulation_load(lamsa_context *ctx, const char *model_path,
                                         const char *const *sets, size_t nsets);
 
+/* The same with the model's YAML given as `text` (len bytes); `name`
+ * stands for the file in messages. */
+lamsa_simulation *lamsa_simulation_load_text(lamsa_context *ctx, const char *name,
+                                             const char *text, size_t len,
+                                             const char *const *sets, size_t nsets);
+
 #ifdef __cplusplus
 }
 #endif

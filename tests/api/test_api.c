@@ -79,6 +79,37 @@ static void bad_input_gives_messages(void **state)
     lamsa_context_free(ctx);
 }
 
+/* An error in a model file, in parts: file, line and column of the value
+ * (the YAML's own coordinates), the text without them. */
+static void messages_in_parts(void **state)
+{
+    (void)state;
+    static const char text[] = "name: t\n"
+                               "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}\n"
+                               "spring: {plugin: linear_spring, k: 2000, mass: 0}\n"
+                               "latch: {plugin: rounded_latch, radius: -2.0e-4, mass: 0.003}\n"
+                               "load: {plugin: point_mass, mass: 0.01}\n";
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    assert_null(lamsa_simulation_load_text(ctx, "inline.yaml", text, sizeof text - 1, NULL, 0));
+    size_t n = lamsa_message_count(ctx);
+    assert_true(n >= 1);
+    int is_error = 0, line = 0, column = 0;
+    const char *file = NULL;
+    const char *body = lamsa_message_parts(ctx, n - 1, &is_error, &file, &line, &column);
+    assert_non_null(body);
+    assert_true(is_error);
+    assert_string_equal(file, "inline.yaml");
+    assert_int_equal(line, 5);
+    assert_int_equal(column, (int)(strstr(text + 0, "radius: -2") - strstr(text, "latch:")) + 9);
+    assert_non_null(strstr(body, "radius in latch"));
+    assert_null(strstr(body, "inline.yaml"));
+    assert_string_equal(lamsa_message(ctx, n - 1) + strlen(lamsa_message(ctx, n - 1)) - strlen(body),
+                        body);
+    assert_null(lamsa_message_parts(ctx, n, NULL, NULL, NULL, NULL));
+    lamsa_context_free(ctx);
+}
+
 /* A model file's values are the file's (coupled parameters follow from
  * it): set takes solver settings only, and says so for a parameter. */
 static void a_model_simulation_sets_solver_settings_only(void **state)
@@ -169,6 +200,7 @@ int main(void)
         cmocka_unit_test(runs_the_default_model),
         cmocka_unit_test(overrides_and_statuses),
         cmocka_unit_test(bad_input_gives_messages),
+        cmocka_unit_test(messages_in_parts),
         cmocka_unit_test(a_model_simulation_sets_solver_settings_only),
         cmocka_unit_test(recorded_runs_keep_their_time_series),
     };
