@@ -141,7 +141,7 @@ liblamsa = shared_library('lamsa',
 # liblamsa-model: model files, <lamsa/model.h>, over the shared liblamsa
 # (no copy of the engine: the model layer's objects call liblamsa's).
 liblamsa_model_map = meson.current_source_dir() / 'liblamsa-model.map'
-liblamsa_model = shared_library('lamsa-model', 'model/model_api.c',
+liblamsa_model = shared_library('lamsa-model', 'model/model_api.c', 'model/sweep_api.c',
   objects : lamsa_model.extract_all_objects(recursive : false),
   include_directories : core_inc,
   link_with : liblamsa,

@@ -28,6 +28,39 @@ lamsa_simulation *lamsa_simulation_load_text(lamsa_context *ctx, const char *nam
                                              const char *text, size_t len,
                                              const char *const *sets, size_t nsets);
 
+/* ---- sweeps (docs/sweeps.md): a model file's grid, point by point ---- */
+
+typedef struct lamsa_sweep lamsa_sweep;
+
+/* Loads a model file (or its YAML text) for its sweep: section's grid (one
+ * point if it has none).  NULL on bad input (messages of ctx).  The
+ * context must outlive the sweep. */
+lamsa_sweep *lamsa_sweep_load(lamsa_context *ctx, const char *model_path,
+                              const char *const *sets, size_t nsets);
+lamsa_sweep *lamsa_sweep_load_text(lamsa_context *ctx, const char *name, const char *text,
+                                   size_t len, const char *const *sets, size_t nsets);
+void lamsa_sweep_free(lamsa_sweep *sweep);
+
+/* The grid: its points (the product of the axes' counts), numbered with
+ * the last axis varying fastest, as the sweep CSV's rows are. */
+size_t lamsa_sweep_points(const lamsa_sweep *sweep);
+/* Axis `axis`: its name ("load.mass", or a free variable "s"), and if
+ * non-NULL *count and *values (valid while the sweep lives).  NULL past
+ * the end. */
+size_t lamsa_sweep_axis_count(const lamsa_sweep *sweep);
+const char *lamsa_sweep_axis(const lamsa_sweep *sweep, size_t axis, size_t *count,
+                             const double **values);
+/* Point `point`'s value on every axis into coord[0 .. axis_count-1];
+ * 0, or -1 past the end. */
+int lamsa_sweep_coordinates(const lamsa_sweep *sweep, size_t point, double *coord);
+
+/* A simulation of point `point`: the model's values with the point's axis
+ * values and coupled parameters applied.  NULL when a value of the point is
+ * outside its parameter's range (the sweep CSV's "bad_parameter"; a message
+ * of the context says which) or past the end.  Separate points may be made
+ * and run on separate threads at once. */
+lamsa_simulation *lamsa_sweep_simulation(lamsa_sweep *sweep, size_t point);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,6 +2,9 @@
 test('api', executable('test_api', 'test_api.c',
     dependencies : [liblamsa_model_public_dep, cmocka_dep, m_dep]),
   env : test_env, depends : plugin_modules, suite : 'api')
+test('sweep_api', executable('test_sweep_api', 'test_sweep_api.c',
+    dependencies : [liblamsa_model_public_dep, cmocka_dep, m_dep, dependency('threads')]),
+  env : test_env, depends : plugin_modules, suite : 'api', timeout : 120)
 test('engine_api', executable('test_engine_api', 'test_engine_api.c',
     dependencies : [liblamsa_public_dep, cmocka_dep, m_dep]),
   env : test_env, depends : plugin_modules, suite : 'api')
