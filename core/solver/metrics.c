@@ -1,5 +1,6 @@
-/* metrics.c — the metric, status and phase names of model.md §7, and the
- * per-thread workspace. */
+/* metrics.c — the metric, time-series column and phase names of model.md
+ * §7, and the per-thread workspace. */
+#include <stddef.h>
 #include <stdlib.h>
 
 #include "solver/integrator.h"
@@ -22,19 +23,25 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_W_FRICTION] = {"W_friction", "J", "work dissipated by sliding friction", 0},
 };
 
-const char *lsa_status_name(lamsa_status s)
-{
-    switch (s) {
-    case LAMSA_STATUS_OK: return "ok";
-    case LAMSA_STATUS_LOADING_FAILED: return "loading_failed";
-    case LAMSA_STATUS_LATCH_STUCK: return "latch_stuck";
-    case LAMSA_STATUS_FRICTION_JAM: return "friction_jam";
-    case LAMSA_STATUS_NO_FORCE: return "no_force";
-    case LAMSA_STATUS_SOLVER_FAILED: return "solver_failed";
-    case LAMSA_STATUS_PLUGIN_FAILED: return "plugin_failed";
-    default: return "error";
-    }
-}
+#define COLUMN(id, member, unit) \
+    [id] = {#member, unit, #member " [" unit "]", offsetof(lsa_sample, member)}
+#define COLUMN_NAMED(id, name, member, unit) \
+    [id] = {name, unit, name " [" unit "]", offsetof(lsa_sample, member)}
+
+const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
+    COLUMN(LSA_COL_T, t, "s"),
+    COLUMN(LSA_COL_Y, y, "m"),
+    COLUMN(LSA_COL_YDOT, ydot, "m/s"),
+    COLUMN(LSA_COL_YDDOT, yddot, "m/s^2"),
+    COLUMN(LSA_COL_X, x, "m"),
+    COLUMN(LSA_COL_XDOT, xdot, "m/s"),
+    COLUMN(LSA_COL_LATCH_NORMAL, latch_normal, "N"),
+    COLUMN(LSA_COL_LATCH_FRICTION, latch_friction, "N"),
+    COLUMN(LSA_COL_LOAD_NORMAL, load_normal, "N"),
+    COLUMN(LSA_COL_LOAD_FRICTION, load_friction, "N"),
+    COLUMN_NAMED(LSA_COL_F_SP, "F_sp", spring_force, "N"),
+    COLUMN_NAMED(LSA_COL_F_MOTOR, "F_motor", motor_force, "N"),
+};
 
 const char *lsa_loading_limit_name(lsa_loading_limit limit)
 {

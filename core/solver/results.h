@@ -4,8 +4,10 @@
 #ifndef LSA_RESULTS_H
 #define LSA_RESULTS_H
 
+#include <stddef.h>
 #include <stdint.h>
 
+#include "base/names.h"
 #include "lamsa/plugin.h"
 
 /* The integrated phases a time-series row belongs to, numbered as the
@@ -59,9 +61,6 @@ typedef enum lsa_loading_limit {
 /* "motor", "range", "max_latching_dist", "friction"; NULL for NONE. */
 const char *lsa_loading_limit_name(lsa_loading_limit limit);
 
-/* Name of a status as model.md §7 writes it ("ok", "latch_stuck", ...). */
-const char *lsa_status_name(lamsa_status s);
-
 typedef struct lsa_result {
     lamsa_status status;
     double value[LSA_METRIC_COUNT];
@@ -97,6 +96,29 @@ typedef struct lsa_sample {
                                             loading motor (direct), N */
     lsa_phase_kind phase;
 } lsa_sample;
+
+/* The numeric columns of a row, in the order of the time-series files
+ * (model.md §7), each once: name, SI unit, "name [unit]" as a file's
+ * header writes it, and where it stands in lsa_sample.  The phase follows
+ * them as the last column ("phase"). */
+enum {
+    LSA_COL_T, LSA_COL_Y, LSA_COL_YDOT, LSA_COL_YDDOT, LSA_COL_X, LSA_COL_XDOT,
+    LSA_COL_LATCH_NORMAL, LSA_COL_LATCH_FRICTION, LSA_COL_LOAD_NORMAL, LSA_COL_LOAD_FRICTION,
+    LSA_COL_F_SP, LSA_COL_F_MOTOR, LSA_SAMPLE_COLUMNS
+};
+typedef struct lsa_column_info {
+    const char *name;
+    const char *unit;
+    const char *header;
+    size_t offset;
+} lsa_column_info;
+extern const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS];
+#define LSA_PHASE_COLUMN "phase"
+
+static inline double lsa_sample_value(const lsa_sample *row, int column)
+{
+    return *(const double *)(const void *)((const char *)row + lsa_sample_columns[column].offset);
+}
 
 typedef int (*lsa_sample_fn)(const lsa_sample *row, void *ctx);
 
