@@ -21,6 +21,7 @@ model_sources = files(
   'solver_section.c',
   'source.c',
   'sweep_resolve.c',
+  'sweep_names.c',
   'sweep_section.c',
   'toplevel.c',
   'value.c',

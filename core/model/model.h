@@ -99,4 +99,10 @@ int lsa_model_load_text(const char *file, const char *text, size_t len,
                         const lsa_registry *registry, const char *const *sets,
                         size_t nsets, lsa_model *model, lsa_diag *diag);
 
+/* A sweep column's unit (docs/sweeps.md): the parameter's, "-" for a free
+ * variable (role -1) or a parameter without one. */
+const char *lsa_sweep_unit(const lsa_model *model, int role, int param);
+/* A coupled parameter's name, "ROLE.PARAM", into buf (size n). */
+void lsa_sweep_coupled_name(const lsa_model *model, const lsa_expression *e, char *buf, size_t n);
+
 #endif

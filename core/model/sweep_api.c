@@ -4,6 +4,7 @@
  * many threads as it likes. */
 #include "lamsa/model.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "api/api.h"
@@ -11,13 +12,33 @@
 
 #define API_EXPORT __attribute__((visibility("default")))
 
+typedef char coupled_name[128]; /* "ROLE.PARAM" */
+
 struct lamsa_sweep {
     lamsa_context *ctx;
     lsa_model model;
+    coupled_name *coupled; /* one per expression parameter */
 };
+
+/* Names the coupled parameters; 0, or -1 when out of memory. */
+static int name_coupled(lamsa_sweep *sw)
+{
+    size_t n = sw->model.sweep.nexpressions;
+    sw->coupled = calloc(n ? n : 1, sizeof *sw->coupled);
+    if (!sw->coupled) return -1;
+    for (size_t k = 0; k < n; k++)
+        lsa_sweep_coupled_name(&sw->model, &sw->model.sweep.expressions[k], sw->coupled[k],
+                               sizeof sw->coupled[k]);
+    return 0;
+}
 
 static lamsa_sweep *sweep_of(lamsa_context *ctx, lamsa_sweep *sw, int loaded, lsa_diag *diag)
 {
+    if (loaded == 0 && name_coupled(sw) != 0) {
+        lsa_diag_error(diag, (lsa_pos){sw->model.file, 0, 0}, "out of memory");
+        lsa_model_free(&sw->model);
+        loaded = -1;
+    }
     lsa_api_hand_on(ctx, diag);
     if (loaded != 0) {
         free(sw);
@@ -55,6 +76,7 @@ API_EXPORT void lamsa_sweep_free(lamsa_sweep *sw)
 {
     if (!sw) return;
     lsa_model_free(&sw->model);
+    free(sw->coupled);
     free(sw);
 }
 
@@ -70,6 +92,26 @@ API_EXPORT const char *lamsa_sweep_axis(const lamsa_sweep *sw, size_t axis, size
     if (count) *count = a->count;
     if (values) *values = a->values;
     return a->name;
+}
+
+API_EXPORT const char *lamsa_sweep_axis_unit(const lamsa_sweep *sw, size_t axis)
+{
+    if (axis >= sw->model.sweep.naxes) return NULL;
+    const lsa_sweep_axis *a = &sw->model.sweep.axes[axis];
+    return lsa_sweep_unit(&sw->model, a->role, a->param);
+}
+
+API_EXPORT size_t lamsa_sweep_coupled_count(const lamsa_sweep *sw)
+{
+    return sw->model.sweep.nexpressions;
+}
+
+API_EXPORT const char *lamsa_sweep_coupled(const lamsa_sweep *sw, size_t index, const char **unit)
+{
+    if (index >= sw->model.sweep.nexpressions) return NULL;
+    const lsa_expression *e = &sw->model.sweep.expressions[index];
+    if (unit) *unit = lsa_sweep_unit(&sw->model, e->role, e->param);
+    return sw->coupled[index];
 }
 
 API_EXPORT int lamsa_sweep_coordinates(const lamsa_sweep *sw, size_t point, double *coord)

@@ -14,19 +14,6 @@ static const lsa_metric compared[] = {LSA_T_TO, LSA_V_TO, LSA_V_MAX,
                                       LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
 #define NCOMPARED (sizeof compared / sizeof *compared)
 
-const char *lsa_sweep_unit(const lsa_model *m, int role, int param)
-{
-    if (role < 0) return "-";
-    const lamsa_param *p = lsa_param_at(m->component[role].desc, (uint32_t)param);
-    return *p->unit ? p->unit : "-";
-}
-
-void lsa_sweep_coupled_name(const lsa_model *m, const lsa_expression *e, char *buf, size_t n)
-{
-    const lamsa_param *p = lsa_param_at(m->component[e->role].desc, (uint32_t)e->param);
-    snprintf(buf, n, "%s.%s", lsa_role_name((lsa_role)e->role), p->name);
-}
-
 char *lsa_sweep_header(const lsa_model *m)
 {
     char *text = NULL;

@@ -36,11 +36,6 @@ typedef struct lsa_sweep_totals {
     size_t done, failures;     /* failures: points not ok in a system   */
 } lsa_sweep_totals;
 
-/* A column's unit in the CSV header: the parameter's, "-" for a free
- * variable (role -1) or a parameter without one. */
-const char *lsa_sweep_unit(const lsa_model *model, int role, int param);
-/* A coupled parameter's name, "ROLE.PARAM", into buf (size n). */
-void lsa_sweep_coupled_name(const lsa_model *model, const lsa_expression *e, char *buf, size_t n);
 /* The CSV header line (with '\n') for the model's sweep; malloc'd. */
 char *lsa_sweep_header(const lsa_model *model);
 /* One row (with '\n') into f. */

@@ -50,6 +50,16 @@ size_t lamsa_sweep_points(const lamsa_sweep *sweep);
 size_t lamsa_sweep_axis_count(const lamsa_sweep *sweep);
 const char *lamsa_sweep_axis(const lamsa_sweep *sweep, size_t axis, size_t *count,
                              const double **values);
+/* The unit of axis `axis`'s values as the sweep CSV's header writes it
+ * ("kg"; "-" for a free variable or a parameter without one); NULL past
+ * the end. */
+const char *lamsa_sweep_axis_unit(const lamsa_sweep *sweep, size_t axis);
+/* The coupled (expression) parameters, the sweep CSV's columns after the
+ * axes, in its order: "ROLE.PARAM" ("latch.radius"), and if non-NULL
+ * *unit as for an axis.  A point's value is lamsa_simulation_get of its
+ * simulation.  NULL past the end. */
+size_t lamsa_sweep_coupled_count(const lamsa_sweep *sweep);
+const char *lamsa_sweep_coupled(const lamsa_sweep *sweep, size_t index, const char **unit);
 /* Point `point`'s value on every axis into coord[0 .. axis_count-1];
  * 0, or -1 past the end. */
 int lamsa_sweep_coordinates(const lamsa_sweep *sweep, size_t point, double *coord);

@@ -1,8 +1,9 @@
 /* test_sweep_api.c — sweeps through <lamsa/model.h>: the Fig. 3 grid of
  * models/cook2022-fig3.yaml point by point against
  * tests/reference/table-a1.csv (every row is one of its points), the same
- * points run on two threads at once giving the same bits, and a point whose
- * value is out of range refused with a message. */
+ * points run on two threads at once giving the same bits, the columns'
+ * units and coupled parameters, and a point whose value is out of range
+ * refused with a message. */
 #include <lamsa/model.h>
 
 #include <math.h>
@@ -132,6 +133,11 @@ static void the_fig3_grid_point_by_point(void **state)
     assert_int_equal(count, 41);
     assert_true(values[0] == 1e-5 && values[40] == 1.0);
     assert_null(lamsa_sweep_axis(sw, 3, NULL, NULL));
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 0), "m/s");
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 2), "kg");
+    assert_null(lamsa_sweep_axis_unit(sw, 3));
+    assert_int_equal(lamsa_sweep_coupled_count(sw), 0);
+    assert_null(lamsa_sweep_coupled(sw, 0, NULL));
     reference_row rows[MAX_ROWS];
     size_t n = read_reference(rows);
     assert_true(n >= 15);
@@ -193,8 +199,16 @@ static void a_point_out_of_range_is_refused(void **state)
     lamsa_context *ctx = lamsa_context_new(NULL);
     lamsa_sweep *sw = lamsa_sweep_load_text(ctx, "bad.yaml", text, sizeof text - 1, NULL, 0);
     if (!sw) fail_msg("%s", lamsa_message(ctx, lamsa_message_count(ctx) - 1));
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 0), "-");
+    assert_int_equal(lamsa_sweep_coupled_count(sw), 1);
+    const char *unit = NULL;
+    assert_string_equal(lamsa_sweep_coupled(sw, 0, &unit), "latch.radius");
+    assert_string_equal(unit, "m");
     lamsa_simulation *ok = lamsa_sweep_simulation(sw, 0);
     assert_non_null(ok);
+    double radius = 0;
+    assert_int_equal(lamsa_simulation_get(ok, "latch.radius", &radius), 0);
+    assert_true(radius == 2.0e-4 * 1);
     lamsa_simulation_free(ok);
     size_t before = lamsa_message_count(ctx);
     assert_null(lamsa_sweep_simulation(sw, 1));
