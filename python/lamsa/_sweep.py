@@ -1,0 +1,132 @@
+"""lamsa.sweep: a model's sweep grid (docs/sweeps.md), its points run on a
+thread pool, as the columns of the command's sweep CSV."""
+import ctypes
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from . import _lib, _model
+from ._context import Context
+from ._progress import progress_for
+from ._run import metrics_of
+from ._tables import metric_units
+
+# The metrics compared with direct actuation (the CSV's direct.* and
+# ratio.* columns) and the ratio's direction: LaMSA/direct, except times
+# (t_to): direct/LaMSA, so that > 1 means LaMSA does better.
+COMPARED = ("t_to", "v_to", "v_max", "a_max", "KE_max", "P_max")
+INVERTED = ("t_to",)
+BAD_PARAMETER = "bad_parameter"
+
+
+class _Grid:
+    """A lamsa_sweep's axes and coupled parameters, with their columns."""
+
+    def __init__(self, handle):
+        self.handle = handle
+        self.points = _lib.model.lamsa_sweep_points(handle)
+        self.axes = []
+        for k in range(_lib.model.lamsa_sweep_axis_count(handle)):
+            name = _lib.text(_lib.model.lamsa_sweep_axis(handle, k, None, None))
+            self.axes.append(f"{name} [{_lib.text(_lib.model.lamsa_sweep_axis_unit(handle, k))}]")
+        self.coupled = []
+        for k in range(_lib.model.lamsa_sweep_coupled_count(handle)):
+            unit = ctypes.c_char_p()
+            name = _lib.text(_lib.model.lamsa_sweep_coupled(handle, k, ctypes.byref(unit)))
+            self.coupled.append((name, f"{name} [{_lib.text(unit.value)}]"))
+
+    def coordinates(self, point):
+        coord = (ctypes.c_double * max(len(self.axes), 1))()
+        _lib.model.lamsa_sweep_coordinates(self.handle, point, coord)
+        return list(coord)[:len(self.axes)]
+
+
+def _run_point(grid, point):
+    """One point: (coordinates, coupled values, statuses, metrics of both
+    systems); a point the library refuses is bad_parameter in both."""
+    coord = grid.coordinates(point)
+    sim = _lib.model.lamsa_sweep_simulation(grid.handle, point)
+    if not sim:
+        nan = [float("nan")] * len(grid.coupled)
+        return coord, nan, (BAD_PARAMETER, BAD_PARAMETER), ({}, {})
+    try:
+        coupled = []
+        for name, _ in grid.coupled:
+            v = ctypes.c_double()
+            _lib.engine.lamsa_simulation_get(sim, name.encode(), ctypes.byref(v))
+            coupled.append(v.value)
+        statuses, metrics = [], []
+        for which in (_lib.LAMSA, _lib.DIRECT):
+            status = ctypes.c_int()
+            if _lib.engine.lamsa_simulation_run(sim, which, ctypes.byref(status)) != 0:
+                return coord, coupled, ("error", "error"), ({}, {})
+            statuses.append(_lib.text(_lib.engine.lamsa_status_name(status.value)))
+            metrics.append(metrics_of(sim, which))
+        return coord, coupled, tuple(statuses), tuple(metrics)
+    finally:
+        _lib.engine.lamsa_simulation_free(sim)
+
+
+def _ratio(lamsa, direct, metric):
+    a, b = lamsa.get(metric), direct.get(metric)
+    if a is None or b is None or a == 0 or b == 0:
+        return float("nan")
+    return b / a if metric in INVERTED else a / b
+
+
+def _columns(grid, rows):
+    """The CSV's columns, in its order, as NumPy arrays (NaN: an empty
+    cell)."""
+    units = metric_units()
+    cols = {"point": np.arange(len(rows), dtype=np.int64)}
+    for k, header in enumerate(grid.axes):
+        cols[header] = np.array([r[0][k] for r in rows], dtype=float)
+    for k, (_, header) in enumerate(grid.coupled):
+        cols[header] = np.array([r[1][k] for r in rows], dtype=float)
+    for s, system in enumerate(("lamsa", "direct")):
+        cols[f"{system}.status"] = np.array([r[2][s] for r in rows], dtype=str)
+    nan = float("nan")
+    for system, s, names in (("lamsa", 0, list(units)), ("direct", 1, COMPARED)):
+        for m in names:
+            cols[f"{system}.{m} [{units[m]}]"] = np.array([r[3][s].get(m, nan) for r in rows],
+                                                          dtype=float)
+    for m in COMPARED:
+        cols[f"ratio.{m}"] = np.array([_ratio(r[3][0], r[3][1], m) for r in rows], dtype=float)
+    return cols
+
+
+def _as_frame(cols):
+    try:
+        import pandas
+    except ImportError:
+        return cols
+    return pandas.DataFrame(cols)
+
+
+def sweep(model, set=None, threads=None, progress=None, plugin_path=None):
+    """Runs the sweep: section of a model file (a path) or YAML text (a str
+    holding a newline), with overrides `set`, every point's LaMSA and
+    direct-actuation simulation on `threads` threads (None: every core).
+    Returns the columns of `lamsa sweep`'s CSV (docs/sweeps.md) as a pandas
+    DataFrame when pandas is importable, else a dict of NumPy arrays; an
+    empty cell is NaN.  A progress line goes to stderr when progress is
+    True, or None and stderr is a terminal.  Raises lamsa.ModelError on
+    bad input."""
+    with Context(plugin_path) as ctx:
+        handle = _model.load(ctx, model, set, _lib.model.lamsa_sweep_load,
+                             _lib.model.lamsa_sweep_load_text)
+        try:
+            grid = _Grid(handle)
+            bar = progress_for(progress, grid.points)
+            rows, failures = [], 0
+            workers = threads or os.cpu_count() or 1
+            with ThreadPoolExecutor(max_workers=workers) as pool:
+                for row in pool.map(lambda i: _run_point(grid, i), range(grid.points)):
+                    rows.append(row)
+                    failures += any(s != "ok" for s in row[2])
+                    if bar:
+                        bar.update(len(rows), failures, final=len(rows) == grid.points)
+            return _as_frame(_columns(grid, rows))
+        finally:
+            _lib.model.lamsa_sweep_free(handle)
