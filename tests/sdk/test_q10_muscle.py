@@ -2,8 +2,8 @@
 """The plugin SDK out of tree: install lamsa into a temporary
 prefix, build examples/q10-muscle against the installation with meson and
 with a plain Makefile using nothing but pkg-config, load it through
-LAMSA_PLUGIN_PATH, and check what temperature does to LaMSA and to direct
-actuation.
+LAMSA_PLUGIN_PATH (and from the installed Python package), and check what
+temperature does to LaMSA and to direct actuation.
 
 Usage: test_q10_muscle.py SOURCE_ROOT
 (LAMSA_SDK_KEEP=1 keeps the temporary directory and prints its name.)
@@ -444,6 +444,55 @@ class Temperature(unittest.TestCase):
         for a, b in zip(temps, temps[1:]):
             for system in ("lamsa", "direct"):
                 self.assertLess(self.rows[a][system + ".v_to"], self.rows[b][system + ".v_to"])
+
+
+# Run by the installed Python package (docs/python.md) in a process of its
+# own: the third party's environment, PYTHONPATH naming the prefix's
+# package directory (python3 does not search a temporary prefix).
+PACKAGE_SCRIPT = """
+import json, os, sys
+import lamsa, lamsa._config
+r = lamsa.run(sys.argv[1], set=json.loads(sys.argv[2]), plugin_path=sys.argv[3], series=False)
+table = lamsa.sweep(sys.argv[1], set={"loading_motor.T": 283.15}, plugin_path=sys.argv[3],
+                    progress=False)
+print(json.dumps({"libdir": lamsa._config.LIBDIR, "file": lamsa.__file__,
+                  "lamsa": {"status": r.status, "metrics": r.metrics},
+                  "direct": {"status": r.direct.status, "metrics": r.direct.metrics},
+                  "plugin": r.provenance["components"]["loading_motor"]["file"],
+                  "sweep_v_to": float(table["lamsa.v_to [m/s]"][0])}))
+"""
+
+
+class PythonPackage(unittest.TestCase):
+    """`meson install` puts the package and a _config.py naming the
+    installed libdir: it finds liblamsa without LAMSA_LIBRARY_DIR or
+    LD_LIBRARY_PATH, and loads the third-party plugin from plugin_path."""
+
+    def test_installed_package_runs_the_q10_muscle(self):
+        python = os.environ.get("SDK_PYTHON")
+        if not python:
+            self.skipTest("SDK_PYTHON (a python3 with NumPy) not set")
+        inst = W["inst"]
+        found = [d for d, _, files in os.walk(inst.prefix)
+                 if os.path.basename(d) == "lamsa" and "_config.py" in files]
+        self.assertEqual(len(found), 1, found)
+        env = dict(inst.env, PYTHONPATH=os.path.dirname(found[0]))
+        env.pop("LD_LIBRARY_PATH", None)
+        values = {a.split("=", 1)[0]: float(a.split("=", 1)[1])
+                  for a in q10_sets(T=T_REF - 10) if a != "--set"}
+        out = run([python, "-c", PACKAGE_SCRIPT, q10_model(), json.dumps(values),
+                   W["meson_build"]], env, cwd=W["tmp"]).stdout
+        got = json.loads(out)
+        self.assertEqual(got["libdir"], inst.libdir)
+        self.assertTrue(got["file"].startswith(inst.prefix + os.sep), got["file"])
+        self.assertEqual(os.path.realpath(got["plugin"]),
+                         os.path.realpath(os.path.join(W["meson_build"], "q10_muscle.so")))
+        want = run_json(q10_model(), *q10_sets(T=T_REF - 10), plugins=W["meson_build"])
+        for system in ("lamsa", "direct"):
+            self.assertEqual(got[system], want[system], system)
+        swept = run_json(q10_model(), "--set", "loading_motor.T=283.15",
+                         plugins=W["meson_build"])
+        self.assertEqual(got["sweep_v_to"], swept["lamsa"]["metrics"]["v_to"])
 
 
 if __name__ == "__main__":
