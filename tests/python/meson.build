@@ -8,6 +8,7 @@ python_test_env = environment(test_env_vars + {
   'LAMSA_TEST_PLUGIN_DIR' : meson.project_build_root() / 'tests' / 'solver',
   'LAMSA_COMMAND' : lamsa_exe.full_path(),
   'PYTHONPATH' : py_package_dir,
+  'PYTHONDONTWRITEBYTECODE' : '1',  # no __pycache__ in the source tree
 })
 test('python', py_test,
   args : ['-m', 'unittest', '-v', 'test_lamsa'],

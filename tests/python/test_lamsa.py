@@ -3,7 +3,8 @@ Table A1 (tests/reference/table-a1.csv) through lamsa.run and lamsa.sweep,
 the metrics, statuses and provenance of `lamsa run --json`, the cells of
 `lamsa sweep`'s CSV, time series against the metrics they end at, threads
 against serial, errors with their positions, a plugin from outside the
-build's plugin directory, and the component tables.
+build's plugin directory, the component tables, and docs/python.md's
+Fig. 3 example against tests/reference/fig3.csv.
 
 Environment (tests/python/meson.build): LAMSA_SOURCE_ROOT, LAMSA_COMMAND
 (the lamsa executable), LAMSA_TEST_PLUGIN_DIR (the test plugins of
@@ -14,9 +15,11 @@ import io
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
+import types
 import unittest
 from unittest import mock
 
@@ -316,6 +319,55 @@ class ComponentTest(unittest.TestCase):
     def test_an_unknown_name(self):
         with self.assertRaises(KeyError):
             lamsa.describe("no_such_component")
+
+
+class DocsExampleTest(TestAssertions):
+    """docs/python.md's first example draws Fig. 3: its curves (through a
+    stand-in for matplotlib, which the tests do not need) are
+    tests/reference/fig3.csv's."""
+    CURVES = {"LaMSA": "lamsa_P_max",
+              "direct, force-velocity and activation": "direct_fv+act_P_max",
+              "direct, activation only": "direct_act_only_P_max",
+              "direct, force-velocity only": "direct_fv_only_P_max"}
+
+    def run_example(self):
+        with open(os.path.join(ROOT, "docs", "python.md")) as f:
+            code = re.findall(r"```python\n(.*?)```", f.read(), re.S)[0]
+        curves = {}
+        pyplot = types.ModuleType("matplotlib.pyplot")
+        pyplot.loglog = lambda x, y, *a, label=None: curves.setdefault(
+            label, (np.asarray(x), np.asarray(y)))
+        for name in ("xlabel", "ylabel", "legend", "savefig"):
+            setattr(pyplot, name, lambda *a, **k: None)
+        package = types.ModuleType("matplotlib")
+        package.pyplot = pyplot
+        here = os.getcwd()
+        os.chdir(ROOT)
+        try:
+            with mock.patch.dict(sys.modules, {"matplotlib": package,
+                                               "matplotlib.pyplot": pyplot}):
+                exec(compile(code, "docs/python.md", "exec"), {})
+        finally:
+            os.chdir(here)
+        return curves
+
+    def test_fig3(self):
+        try:
+            import pandas  # noqa: F401  (the example selects rows of a DataFrame)
+        except ImportError:
+            self.skipTest("pandas is not installed")
+        curves = self.run_example()
+        self.assertEqual(set(curves), set(self.CURVES))
+        with open(os.path.join(ROOT, "tests", "reference", "fig3.csv")) as f:
+            rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        self.assertGreater(len(rows), 10)
+        for label, column in self.CURVES.items():
+            x, y = curves[label]
+            self.assertEqual(len(x), 41, label)
+            for row in rows:
+                at = np.flatnonzero(np.isclose(x, row["load_mass"], rtol=1e-12))
+                self.assertEqual(len(at), 1, (label, row["load_mass"]))
+                self.assertClose(y[at[0]], row[column], f"{label} at {row['load_mass']} kg")
 
 
 if __name__ == "__main__":
