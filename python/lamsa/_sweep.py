@@ -44,12 +44,15 @@ class _Grid:
 
 def _run_point(grid, point):
     """One point: (coordinates, coupled values, statuses, metrics of both
-    systems); a point the library refuses is bad_parameter in both."""
+    systems).  A point whose values the library refuses, or whose
+    components fail to be made or prepared (a run that returns an error),
+    is bad_parameter in both systems with no coupled values, as in the
+    CSV."""
     coord = grid.coordinates(point)
+    bad = (coord, [float("nan")] * len(grid.coupled), (BAD_PARAMETER, BAD_PARAMETER), ({}, {}))
     sim = _lib.model.lamsa_sweep_simulation(grid.handle, point)
     if not sim:
-        nan = [float("nan")] * len(grid.coupled)
-        return coord, nan, (BAD_PARAMETER, BAD_PARAMETER), ({}, {})
+        return bad
     try:
         coupled = []
         for name, _ in grid.coupled:
@@ -60,7 +63,7 @@ def _run_point(grid, point):
         for which in (_lib.LAMSA, _lib.DIRECT):
             status = ctypes.c_int()
             if _lib.engine.lamsa_simulation_run(sim, which, ctypes.byref(status)) != 0:
-                return coord, coupled, ("error", "error"), ({}, {})
+                return bad
             statuses.append(_lib.text(_lib.engine.lamsa_status_name(status.value)))
             metrics.append(metrics_of(sim, which))
         return coord, coupled, tuple(statuses), tuple(metrics)

@@ -218,19 +218,21 @@ class SweepTest(TestAssertions):
                     self.assertClose(cols[f"{system}.{name} [{units[name]}]"][i], value,
                                      f"{system} {name} at {row['load_mass']} kg")
 
-    def test_the_commands_csv(self):
+    def assertCommandsCsv(self, text, plugin_path=None):
+        """lamsa.sweep's dict of arrays has the cells of `lamsa sweep`'s
+        CSV for the model `text`; returns it."""
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "sweep.yaml")
             with open(path, "w") as f:
-                f.write(SWEEP_TEXT)
-            out = subprocess.run([COMMAND, "sweep", path, "--threads", "2"],
+                f.write(text)
+            extra = ["--plugin-path", plugin_path] if plugin_path else []
+            out = subprocess.run([COMMAND, "sweep", path, "--threads", "2", *extra],
                                  capture_output=True, text=True, check=True).stdout
         rows = list(csv.reader(io.StringIO(out)))
         with mock.patch.dict(sys.modules, {"pandas": None}):  # the dict of arrays
-            table = lamsa.sweep(SWEEP_TEXT, progress=False)
+            table = lamsa.sweep(text, progress=False, plugin_path=plugin_path)
         self.assertIsInstance(table, dict)
         self.assertEqual(list(table), rows[0])
-        self.assertIn("latch.radius [m]", table)
         self.assertEqual(len(table["point"]), len(rows) - 1)
         for k, header in enumerate(rows[0]):
             for i, line in enumerate(rows[1:]):
@@ -241,7 +243,27 @@ class SweepTest(TestAssertions):
                     self.assertTrue(math.isnan(got), f"{header} of point {i}: {got}")
                 else:
                     self.assertEqual(got, float(cell), f"{header} of point {i}")
+        return table
+
+    def test_the_commands_csv(self):
+        table = self.assertCommandsCsv(SWEEP_TEXT)
+        self.assertIn("latch.radius [m]", table)
         self.assertEqual(list(table["lamsa.status"]).count("bad_parameter"), 2)
+
+    def test_the_commands_csv_for_failing_components(self):
+        # faulty_spring (tests/solver/plugins) returns prepare_status from
+        # prepare: 0 ok (then NaN once the load rises above fail_above = 0:
+        # solver_failed), 2 latch_stuck, -1 an error (the point is then
+        # bad_parameter), 99 no status at all.
+        text = SYSTEM_TEXT.replace(
+            "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20, mass: 2.0e-5}",
+            "spring: {plugin: faulty_spring, k: 2000, fail_above: 0}") + """\
+load: {plugin: point_mass, mass: 0.01}
+sweep: {spring.prepare_status: [0, 2, -1, 99]}
+"""
+        self.assertIn("faulty_spring", text)
+        table = self.assertCommandsCsv(text, os.environ["LAMSA_TEST_PLUGIN_DIR"])
+        self.assertEqual(list(table["lamsa.status"])[:3], ["solver_failed", "latch_stuck", "bad_parameter"])
 
     def test_threads_give_the_serial_results(self):
         sets = {"solver.rtol": 1e-8, "solver.atol": 1e-12}
