@@ -2,6 +2,7 @@
 thread pool, as the columns of the command's sweep CSV."""
 import ctypes
 import os
+from collections import namedtuple
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -18,6 +19,10 @@ from ._tables import metric_units
 COMPARED = ("t_to", "v_to", "v_max", "a_max", "KE_max", "P_max")
 INVERTED = ("t_to",)
 BAD_PARAMETER = "bad_parameter"
+
+# One point's outcome: its axis values, coupled parameter values, the
+# (LaMSA, direct) statuses and the (LaMSA, direct) metric dicts.
+PointResult = namedtuple("PointResult", "coord coupled statuses metrics")
 
 
 class _Grid:
@@ -43,13 +48,13 @@ class _Grid:
 
 
 def _run_point(grid, point):
-    """One point: (coordinates, coupled values, statuses, metrics of both
-    systems).  A point whose values the library refuses, or whose
+    """One point's PointResult.  A point whose values the library refuses, or whose
     components fail to be made or prepared (a run that returns an error),
     is bad_parameter in both systems with no coupled values, as in the
     CSV."""
     coord = grid.coordinates(point)
-    bad = (coord, [float("nan")] * len(grid.coupled), (BAD_PARAMETER, BAD_PARAMETER), ({}, {}))
+    bad = PointResult(coord, [float("nan")] * len(grid.coupled),
+                      (BAD_PARAMETER, BAD_PARAMETER), ({}, {}))
     sim = _lib.model.lamsa_sweep_simulation(grid.handle, point)
     if not sim:
         return bad
@@ -66,7 +71,7 @@ def _run_point(grid, point):
                 return bad
             statuses.append(_lib.text(_lib.engine.lamsa_status_name(status.value)))
             metrics.append(metrics_of(sim, which))
-        return coord, coupled, tuple(statuses), tuple(metrics)
+        return PointResult(coord, coupled, tuple(statuses), tuple(metrics))
     finally:
         _lib.engine.lamsa_simulation_free(sim)
 
@@ -78,25 +83,37 @@ def _ratio(lamsa, direct, metric):
     return b / a if metric in INVERTED else a / b
 
 
-def _columns(grid, rows):
+def _columns(grid, results):
     """The CSV's columns, in its order, as NumPy arrays (NaN: an empty
     cell)."""
     units = metric_units()
-    cols = {"point": np.arange(len(rows), dtype=np.int64)}
+    cols = {"point": np.arange(len(results), dtype=np.int64)}
     for k, header in enumerate(grid.axes):
-        cols[header] = np.array([r[0][k] for r in rows], dtype=float)
+        cols[header] = np.array([r.coord[k] for r in results], dtype=float)
     for k, (_, header) in enumerate(grid.coupled):
-        cols[header] = np.array([r[1][k] for r in rows], dtype=float)
+        cols[header] = np.array([r.coupled[k] for r in results], dtype=float)
     for s, system in enumerate(("lamsa", "direct")):
-        cols[f"{system}.status"] = np.array([r[2][s] for r in rows], dtype=str)
+        cols[f"{system}.status"] = np.array([r.statuses[s] for r in results], dtype=str)
     nan = float("nan")
     for system, s, names in (("lamsa", 0, list(units)), ("direct", 1, COMPARED)):
         for m in names:
-            cols[f"{system}.{m} [{units[m]}]"] = np.array([r[3][s].get(m, nan) for r in rows],
-                                                          dtype=float)
+            cols[f"{system}.{m} [{units[m]}]"] = np.array(
+                [r.metrics[s].get(m, nan) for r in results], dtype=float)
     for m in COMPARED:
-        cols[f"ratio.{m}"] = np.array([_ratio(r[3][0], r[3][1], m) for r in rows], dtype=float)
+        cols[f"ratio.{m}"] = np.array([_ratio(*r.metrics, m) for r in results], dtype=float)
     return cols
+
+
+def _run_points(grid, threads, bar):
+    """Every point's PointResult, in grid order, on a pool of `threads`."""
+    results, failures = [], 0
+    with ThreadPoolExecutor(max_workers=threads or os.cpu_count() or 1) as pool:
+        for result in pool.map(lambda i: _run_point(grid, i), range(grid.points)):
+            results.append(result)
+            failures += any(s != "ok" for s in result.statuses)
+            if bar:
+                bar.update(len(results), failures, final=len(results) == grid.points)
+    return results
 
 
 def _as_frame(cols):
@@ -121,15 +138,7 @@ def sweep(model, set=None, threads=None, progress=None, plugin_path=None):
                              _lib.model.lamsa_sweep_load_text)
         try:
             grid = _Grid(handle)
-            bar = progress_for(progress, grid.points)
-            rows, failures = [], 0
-            workers = threads or os.cpu_count() or 1
-            with ThreadPoolExecutor(max_workers=workers) as pool:
-                for row in pool.map(lambda i: _run_point(grid, i), range(grid.points)):
-                    rows.append(row)
-                    failures += any(s != "ok" for s in row[2])
-                    if bar:
-                        bar.update(len(rows), failures, final=len(rows) == grid.points)
-            return _as_frame(_columns(grid, rows))
+            results = _run_points(grid, threads, progress_for(progress, grid.points))
+            return _as_frame(_columns(grid, results))
         finally:
             _lib.model.lamsa_sweep_free(handle)
