@@ -3,7 +3,6 @@ import ctypes
 import math
 import os
 
-
 TEXT_NAME = "<text>"  # stands for the file in messages about YAML text
 
 
