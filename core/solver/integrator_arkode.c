@@ -23,15 +23,14 @@ struct lsa_integrator {
     int *fired;
     size_t events_cap;
     double t_prev, t_now;
-    double t_stop; /* stop time set in ARKODE (NAN: none yet) */
-    long rhs_done; /* evaluations of freed ARKODE memories */
+    double t_stop;   /* stop time set in ARKODE (NAN: none yet) */
+    long rhs_done;   /* evaluations of freed ARKODE memories */
     int left_domain; /* the last step failed outside the domain */
     char error[160];
 };
 
 /* ARKODE's messages go into it->error, not to stderr. */
-static void error_handler(int code, const char *module, const char *function, char *msg,
-                          void *data)
+static void error_handler(int code, const char *module, const char *function, char *msg, void *data)
 {
     lsa_integrator *it = data;
     snprintf(it->error, sizeof it->error, "%s %s (%d): %s", module, function, code, msg);
@@ -40,8 +39,7 @@ static void error_handler(int code, const char *module, const char *function, ch
 static int rhs_adapter(sunrealtype t, N_Vector u, N_Vector dudt, void *data)
 {
     lsa_integrator *it = data;
-    return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt),
-                           it->problem.ctx);
+    return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt), it->problem.ctx);
 }
 
 static int event_adapter(sunrealtype t, N_Vector u, sunrealtype *g, void *data)
@@ -145,8 +143,8 @@ static int set_tolerances(lsa_integrator *it, const lsa_problem *p, double rtol,
     return ERKStepSVtolerances(it->mem, rtol, it->abstol);
 }
 
-int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
-                         const double *u0, double rtol, double atol)
+int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0, const double *u0,
+                         double rtol, double atol)
 {
     it->problem = *p;
     it->error[0] = '\0';
@@ -172,8 +170,7 @@ int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
     return set_events(it, p);
 }
 
-lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t,
-                                    double *u)
+lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t, double *u)
 {
     double target = isfinite(t_stop) ? t_stop : DBL_MAX / 4;
     if (target != it->t_stop) {

@@ -18,8 +18,7 @@ typedef struct setting {
 } setting;
 
 static const setting settings[SETTING_COUNT] = {
-    [RTOL] = {{"rtol", "", 1e-8, 0.0, 1.0,
-               LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
+    [RTOL] = {{"rtol", "", 1e-8, 0.0, 1.0, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
                "Relative tolerance of the integrator."},
               0},
     /* The states are SI lengths and velocities (m, m/s) of millimetre
@@ -36,9 +35,7 @@ static const setting settings[SETTING_COUNT] = {
                           "Most evaluations of the equations of motion per simulation "
                           "(integrator stages, events, extrema); 0: scaled to the model."},
                          1},
-    [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0,
-                  "Time-series rows per phase."},
-                 1},
+    [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0, "Time-series rows per phase."}, 1},
 };
 
 void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
@@ -73,8 +70,7 @@ void lsa_solver_settings_default(lsa_solver_settings *s)
 int lsa_solver_setting_find(const char *name)
 {
     for (int i = 0; i < SETTING_COUNT; i++)
-        if (strcmp(settings[i].param.name, name) == 0)
-            return i;
+        if (strcmp(settings[i].param.name, name) == 0) return i;
     return -1;
 }
 
@@ -82,8 +78,7 @@ void lsa_solver_setting_unknown(lsa_diag *diag, lsa_pos pos, const char *name)
 {
     lsa_names names;
     lsa_names_init(&names);
-    for (int i = 0; i < SETTING_COUNT; i++)
-        lsa_names_add(&names, settings[i].param.name);
+    for (int i = 0; i < SETTING_COUNT; i++) lsa_names_add(&names, settings[i].param.name);
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_addf(&t, "unknown setting ");

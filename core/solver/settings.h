@@ -8,13 +8,13 @@
 #include "base/param_check.h"
 
 typedef struct lsa_solver_settings {
-    double rtol;     /* relative tolerance (model.md §7 default 1e-8)       */
-    double atol;     /* absolute tolerance (model.md §7 default 1e-12)      */
-    long max_steps;  /* integrator steps per simulation                 */
+    double rtol;          /* relative tolerance (model.md §7 default 1e-8)       */
+    double atol;          /* absolute tolerance (model.md §7 default 1e-12)      */
+    long max_steps;       /* integrator steps per simulation                 */
     long max_evaluations; /* evaluations of the equations of motion per
                              simulation; 0: scaled to the model
                              (solver/budget.c)                          */
-    int samples;     /* time-series rows per phase                      */
+    int samples;          /* time-series rows per phase                      */
 } lsa_solver_settings;
 
 /* The settings as a table of parameters (solver/settings.c): each has a
