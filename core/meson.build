@@ -21,6 +21,7 @@ system_sources = files(
   'system/system.c',
 )
 solver_sources = files(
+  'solver/integrator.c',
   'solver/integrator_arkode.c',
   'solver/roots.c',
   'solver/phase.c',

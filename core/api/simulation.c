@@ -242,10 +242,21 @@ static lsa_param_rule rule_of(const lamsa_simulation *sim, named_value nv)
     return (lsa_param_rule){lsa_param_at(sim->component[nv.role], (uint32_t)nv.index), 0};
 }
 
+/* A name-valued setting given a number, or a number-valued one a name. */
+static int wrong_kind(lamsa_simulation *sim, const char *name, int is_name)
+{
+    lsa_diag_error(&sim->diag, NOWHERE,
+                   is_name ? "%s takes a name, not a number: set it with lamsa_simulation_set_name"
+                           : "%s takes a number: set it with lamsa_simulation_set",
+                   name);
+    return -1;
+}
+
 static int set_value(lamsa_simulation *sim, const char *name, double value)
 {
     named_value nv;
     if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role < 0 && lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 1);
     if (nv.role >= 0 && sim->origin == LSA_API_MODEL_FILE) {
         lsa_diag_error(&sim->diag, NOWHERE,
                        "%s: a simulation of a model file takes its component parameters from "
@@ -281,10 +292,34 @@ API_EXPORT int lamsa_simulation_set(lamsa_simulation *sim, const char *name, dou
     return rc;
 }
 
+static int set_name(lamsa_simulation *sim, const char *name, const char *value)
+{
+    named_value nv;
+    if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 0);
+    if (lsa_solver_setting_store_name(&sim->solver, nv.index, value) != 0) {
+        lsa_solver_setting_bad_name(&sim->diag, NOWHERE, nv.index, value, "no name");
+        return -1;
+    }
+    sim->ran[0] = sim->ran[1] = 0;
+    return 0;
+}
+
+API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name,
+                                         const char *value)
+{
+    int rc = value ? set_name(sim, name, value) : -1;
+    if (!value) lsa_diag_error(&sim->diag, NOWHERE, "%s: no value (NULL)", name);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc;
+}
+
 API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value)
 {
     named_value nv;
     int rc = find_name(sim, name, &nv);
+    if (rc == 0 && nv.role < 0 && lsa_solver_setting_is_name(nv.index))
+        rc = wrong_kind(sim, name, 1);
     lsa_api_hand_on(sim->ctx, &sim->diag);
     if (rc != 0) return -1;
     *value = nv.role < 0 ? lsa_solver_setting_value(&sim->solver, nv.index)

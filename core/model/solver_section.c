@@ -1,8 +1,15 @@
 /* solver_section.c — the optional "solver:" section: integrator settings,
  * checked like plugin parameters against the solver's table of them
- * (solver/settings.c). */
+ * (solver/settings.c); a setting whose value is a name against its names. */
 #include "loader.h"
 #include "solver/settings.h"
+
+/* A setting whose value is a name (method: dopri5 | arkode). */
+static void assign_name(lsa_loader *ld, int index, const lsa_value_src *src)
+{
+    if (!src->text || lsa_solver_setting_store_name(&ld->model->solver, index, src->text) != 0)
+        lsa_solver_setting_bad_name(ld->diag, src->pos, index, src->text, src->kind);
+}
 
 void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos,
                        const lsa_value_src *src)
@@ -10,6 +17,10 @@ void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos,
     int index = lsa_solver_setting_find(name);
     if (index < 0) {
         lsa_solver_setting_unknown(ld->diag, name_pos, name);
+        return;
+    }
+    if (lsa_solver_setting_is_name(index)) {
+        assign_name(ld, index, src);
         return;
     }
     double v;

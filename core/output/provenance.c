@@ -45,10 +45,10 @@ static void json_component(FILE *f, const lsa_model_component *c, int with_paths
 /* The solver settings and the components ("file" only with_paths). */
 static void json_settings(FILE *f, const lsa_model *model, int with_paths)
 {
-    fprintf(f, "\"solver\": {\"rtol\": %.17g, \"atol\": %.17g, \"max_steps\": %ld, "
-               "\"max_evaluations\": %ld}",
-            model->solver.rtol, model->solver.atol, model->solver.max_steps,
-            model->solver.max_evaluations);
+    fprintf(f, "\"solver\": {\"method\": \"%s\", \"rtol\": %.17g, \"atol\": %.17g, "
+               "\"max_steps\": %ld, \"max_evaluations\": %ld}",
+            model->solver.method->name, model->solver.rtol, model->solver.atol,
+            model->solver.max_steps, model->solver.max_evaluations);
     fputs(", \"components\": {", f);
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
         fputs(r ? ", " : "", f);

@@ -69,12 +69,13 @@ int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s,
                         lsa_workspace *w, lsa_result *result, const lsa_series *series)
 {
     double t_to = 0.0;
+    lsa_integrator *it = lsa_workspace_integrator(w, s->method);
     lsa_result_reset(result);
-    int rc = run_direct(sys, s, w->integrator, result, NULL, &t_to);
+    int rc = run_direct(sys, s, it, result, NULL, &t_to);
     if (rc == 0 && series && result->status == LAMSA_STATUS_OK) {
         long first_evals = result->rhs_evals;
         lsa_result_reset(result); /* second run: rows at uniform times */
-        rc = run_direct(sys, s, w->integrator, result, series, &t_to);
+        rc = run_direct(sys, s, it, result, series, &t_to);
         result->rhs_evals += first_evals;
     }
     return rc;

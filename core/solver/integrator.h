@@ -1,6 +1,8 @@
 /* integrator.h — the one small interface between lamsa's phases and an ODE
- * integrator backend (today SUNDIALS ARKODE ERKStep, Dormand–Prince 5(4);
- * another backend implements these functions).
+ * integrator backend, chosen at run time (solver.method, docs/solver.md)
+ * from a table of types in the manner of GSL's gsl_odeiv2_step_type:
+ * lsa_integrator_arkode (SUNDIALS ARKODE ERKStep, Dormand–Prince 5(4)) and
+ * lsa_integrator_dopri5 (lamsa's own Dormand–Prince 5(4)).
  *
  * The phases drive it one step at a time: after every step they may read
  * the dense output anywhere inside that step, and events (sign changes of
@@ -37,10 +39,38 @@ typedef enum lsa_step_result {
     LSA_STEP_FAILED = -1 /* see lsa_integrator_error                    */
 } lsa_step_result;
 
+/* A backend: what each function of lsa_integrator_* below does, on its
+ * own state (made by alloc, released by free). */
+typedef struct lsa_integrator_type {
+    const char *name;        /* its solver.method value */
+    void *(*alloc)(void);
+    void (*free)(void *state);
+    int (*start)(void *state, const lsa_problem *p, double t0, const double *u0,
+                 double rtol, double atol);
+    lsa_step_result (*step)(void *state, double t_stop, double *t, double *u);
+    const int *(*events)(const void *state);
+    int (*set_max_step)(void *state, double h_max);
+    int (*dense)(void *state, double t, double *u);
+    double (*step_start)(const void *state);
+    double (*last_step)(const void *state);
+    long (*rhs_evals)(const void *state);
+    const char *(*error)(const void *state);
+    int (*left_domain)(const void *state);
+} lsa_integrator_type;
+
+extern const lsa_integrator_type *const lsa_integrator_arkode;
+
+/* Every backend, in the order docs/solver.md lists them. */
+enum { LSA_INTEGRATOR_TYPE_COUNT = 1 };
+extern const lsa_integrator_type *const lsa_integrator_types[LSA_INTEGRATOR_TYPE_COUNT];
+/* The backend named `name`, or NULL. */
+const lsa_integrator_type *lsa_integrator_type_find(const char *name);
+
 typedef struct lsa_integrator lsa_integrator;
 
-lsa_integrator *lsa_integrator_new(void);
+lsa_integrator *lsa_integrator_new(const lsa_integrator_type *type);
 void lsa_integrator_free(lsa_integrator *it);
+const lsa_integrator_type *lsa_integrator_type_of(const lsa_integrator *it);
 
 /* (Re)start on `p` from (t0, u0); memory is reused across starts. */
 int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
@@ -55,7 +85,8 @@ const int *lsa_integrator_events(const lsa_integrator *it);
 int lsa_integrator_set_max_step(lsa_integrator *it, double h_max);
 /* State at t inside the last step (dense output). */
 int lsa_integrator_dense(lsa_integrator *it, double t, double *u);
-/* Start time and size of the last step. */
+/* Start of the last reported piece (the time the last step call started
+ * from) and size of the last internal step. */
 double lsa_integrator_step_start(const lsa_integrator *it);
 double lsa_integrator_last_step(const lsa_integrator *it);
 /* Right-hand-side evaluations since lsa_integrator_new (all starts). */

@@ -1,7 +1,7 @@
 /* integrator_arkode.c — integrator.h on SUNDIALS ARKODE ERKStep with the
  * Dormand–Prince 5(4) table, its root finding for events and its Hermite
  * dense output (degree 5). */
-#include "solver/integrator.h"
+#include "solver/integrator_backend.h"
 
 #include <arkode/arkode_erkstep.h>
 #include <float.h>
@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <sundials/sundials_context.h>
 
-struct lsa_integrator {
+typedef struct arkode_state {
     SUNContext sunctx;
     void *mem;
     N_Vector u;
@@ -27,32 +27,32 @@ struct lsa_integrator {
     long rhs_done; /* evaluations of freed ARKODE memories */
     int left_domain; /* the last step failed outside the domain */
     char error[160];
-};
+} arkode_state;
 
 /* ARKODE's messages go into it->error, not to stderr. */
 static void error_handler(int code, const char *module, const char *function, char *msg,
                           void *data)
 {
-    lsa_integrator *it = data;
+    arkode_state *it = data;
     snprintf(it->error, sizeof it->error, "%s %s (%d): %s", module, function, code, msg);
 }
 
 static int rhs_adapter(sunrealtype t, N_Vector u, N_Vector dudt, void *data)
 {
-    lsa_integrator *it = data;
+    arkode_state *it = data;
     return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt),
                            it->problem.ctx);
 }
 
 static int event_adapter(sunrealtype t, N_Vector u, sunrealtype *g, void *data)
 {
-    lsa_integrator *it = data;
+    arkode_state *it = data;
     return it->problem.events(t, N_VGetArrayPointer(u), g, it->problem.ctx) < 0 ? -1 : 0;
 }
 
-lsa_integrator *lsa_integrator_new(void)
+static void *arkode_alloc(void)
 {
-    lsa_integrator *it = calloc(1, sizeof *it);
+    arkode_state *it = calloc(1, sizeof *it);
     if (!it) return NULL;
     if (SUNContext_Create(NULL, &it->sunctx) != 0) {
         free(it);
@@ -61,14 +61,14 @@ lsa_integrator *lsa_integrator_new(void)
     return it;
 }
 
-static long current_rhs_evals(const lsa_integrator *it)
+static long current_rhs_evals(const arkode_state *it)
 {
     long n = 0;
     if (it->mem) ERKStepGetNumRhsEvals(it->mem, &n);
     return n;
 }
 
-static void release_memory(lsa_integrator *it)
+static void release_memory(arkode_state *it)
 {
     it->rhs_done += current_rhs_evals(it);
     if (it->mem) ERKStepFree(&it->mem);
@@ -80,8 +80,9 @@ static void release_memory(lsa_integrator *it)
     it->dim = 0;
 }
 
-void lsa_integrator_free(lsa_integrator *it)
+static void arkode_free(void *state)
 {
+    arkode_state *it = state;
     if (!it) return;
     release_memory(it);
     free(it->events);
@@ -90,7 +91,7 @@ void lsa_integrator_free(lsa_integrator *it)
     free(it);
 }
 
-static int fail(lsa_integrator *it, const char *what, int flag)
+static int fail(arkode_state *it, const char *what, int flag)
 {
     if (!it->error[0])
         snprintf(it->error, sizeof it->error, "ARKODE %s failed (flag %d)", what, flag);
@@ -98,7 +99,7 @@ static int fail(lsa_integrator *it, const char *what, int flag)
 }
 
 /* Create ARKODE memory for it->u, or re-initialise the existing one. */
-static int prepare_memory(lsa_integrator *it, double t0)
+static int prepare_memory(arkode_state *it, double t0)
 {
     if (it->mem) {
         it->rhs_done += current_rhs_evals(it); /* ReInit zeroes ARKODE's counter */
@@ -113,7 +114,7 @@ static int prepare_memory(lsa_integrator *it, double t0)
     return flag == ARK_SUCCESS ? 0 : fail(it, "setup", flag);
 }
 
-static int set_events(lsa_integrator *it, const lsa_problem *p)
+static int set_events(arkode_state *it, const lsa_problem *p)
 {
     int flag = ERKStepRootInit(it->mem, (int)p->nevents, p->nevents ? event_adapter : NULL);
     if (flag != ARK_SUCCESS) return fail(it, "RootInit", flag);
@@ -136,7 +137,7 @@ static int set_events(lsa_integrator *it, const lsa_problem *p)
     return 0;
 }
 
-static int set_tolerances(lsa_integrator *it, const lsa_problem *p, double rtol, double atol)
+static int set_tolerances(arkode_state *it, const lsa_problem *p, double rtol, double atol)
 {
     if (!p->atol_factor) return ERKStepSStolerances(it->mem, rtol, atol);
     double *a = N_VGetArrayPointer(it->abstol);
@@ -144,9 +145,10 @@ static int set_tolerances(lsa_integrator *it, const lsa_problem *p, double rtol,
     return ERKStepSVtolerances(it->mem, rtol, it->abstol);
 }
 
-int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
-                         const double *u0, double rtol, double atol)
+static int arkode_start(void *state, const lsa_problem *p, double t0, const double *u0,
+                        double rtol, double atol)
 {
+    arkode_state *it = state;
     it->problem = *p;
     it->error[0] = '\0';
     if (it->dim != p->dim) release_memory(it);
@@ -171,9 +173,9 @@ int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
     return set_events(it, p);
 }
 
-lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t,
-                                    double *u)
+static lsa_step_result arkode_step(void *state, double t_stop, double *t, double *u)
 {
+    arkode_state *it = state;
     double target = isfinite(t_stop) ? t_stop : DBL_MAX / 4;
     if (target != it->t_stop) {
         if (ERKStepSetStopTime(it->mem, target) != ARK_SUCCESS) {
@@ -205,35 +207,72 @@ lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t
     return flag == ARK_TSTOP_RETURN ? LSA_STEP_STOP : LSA_STEP_OK;
 }
 
-int lsa_integrator_set_max_step(lsa_integrator *it, double h_max)
+static int arkode_set_max_step(void *state, double h_max)
 {
+    arkode_state *it = state;
     return ERKStepSetMaxStep(it->mem, h_max) == ARK_SUCCESS ? 0 : fail(it, "SetMaxStep", -1);
 }
 
-const int *lsa_integrator_events(const lsa_integrator *it) { return it->fired; }
-
-int lsa_integrator_dense(lsa_integrator *it, double t, double *u)
+static const int *arkode_events(const void *state)
 {
+    const arkode_state *it = state;
+    return it->fired;
+}
+
+static int arkode_dense(void *state, double t, double *u)
+{
+    arkode_state *it = state;
     if (ERKStepGetDky(it->mem, t, 0, it->dense) != ARK_SUCCESS) return -1;
     const double *src = N_VGetArrayPointer(it->dense);
     for (size_t i = 0; i < it->dim; i++) u[i] = src[i];
     return 0;
 }
 
-double lsa_integrator_step_start(const lsa_integrator *it) { return it->t_prev; }
-
-double lsa_integrator_last_step(const lsa_integrator *it)
+static double arkode_step_start(const void *state)
 {
+    const arkode_state *it = state;
+    return it->t_prev;
+}
+
+static double arkode_last_step(const void *state)
+{
+    const arkode_state *it = state;
     double h = 0;
     if (it->mem) ERKStepGetLastStep(it->mem, &h);
     return h;
 }
 
-long lsa_integrator_rhs_evals(const lsa_integrator *it)
+static long arkode_rhs_evals(const void *state)
 {
+    const arkode_state *it = state;
     return it->rhs_done + current_rhs_evals(it);
 }
 
-const char *lsa_integrator_error(const lsa_integrator *it) { return it->error; }
+static const char *arkode_error(const void *state)
+{
+    const arkode_state *it = state;
+    return it->error;
+}
 
-int lsa_integrator_left_domain(const lsa_integrator *it) { return it->left_domain; }
+static int arkode_left_domain(const void *state)
+{
+    const arkode_state *it = state;
+    return it->left_domain;
+}
+
+const lsa_integrator_type lsa_integrator_arkode_type = {
+    .name = "arkode",
+    .alloc = arkode_alloc,
+    .free = arkode_free,
+    .start = arkode_start,
+    .step = arkode_step,
+    .events = arkode_events,
+    .set_max_step = arkode_set_max_step,
+    .dense = arkode_dense,
+    .step_start = arkode_step_start,
+    .last_step = arkode_last_step,
+    .rhs_evals = arkode_rhs_evals,
+    .error = arkode_error,
+    .left_domain = arkode_left_domain,
+};
+const lsa_integrator_type *const lsa_integrator_arkode = &lsa_integrator_arkode_type;

@@ -350,8 +350,8 @@ int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
                        lsa_workspace *w, lsa_result *result, const lsa_series *series)
 {
     lsa_spans spans = {0, 0};
-    lsa_run run = {.sys = sys, .settings = s, .it = w->integrator, .result = result,
-                   .spans = &spans};
+    lsa_run run = {.sys = sys, .settings = s, .it = lsa_workspace_integrator(w, s->method),
+                   .result = result, .spans = &spans};
     int rc = simulate(&run);
     if (rc != 0 || !series) return rc;
     run.series = series; /* second run, same trajectory, rows at uniform times */

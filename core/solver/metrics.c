@@ -35,17 +35,24 @@ lsa_workspace *lsa_workspace_new(void)
 {
     lsa_workspace *w = calloc(1, sizeof *w);
     if (!w) return NULL;
-    w->integrator = lsa_integrator_new();
-    if (!w->integrator) {
-        free(w);
-        return NULL;
-    }
+    for (int i = 0; i < LSA_INTEGRATOR_TYPE_COUNT; i++)
+        if (!(w->integrator[i] = lsa_integrator_new(lsa_integrator_types[i]))) {
+            lsa_workspace_free(w);
+            return NULL;
+        }
     return w;
 }
 
 void lsa_workspace_free(lsa_workspace *w)
 {
     if (!w) return;
-    lsa_integrator_free(w->integrator);
+    for (int i = 0; i < LSA_INTEGRATOR_TYPE_COUNT; i++) lsa_integrator_free(w->integrator[i]);
     free(w);
+}
+
+lsa_integrator *lsa_workspace_integrator(lsa_workspace *w, const lsa_integrator_type *type)
+{
+    for (int i = 0; i < LSA_INTEGRATOR_TYPE_COUNT; i++)
+        if (lsa_integrator_types[i] == type) return w->integrator[i];
+    return w->integrator[0];
 }

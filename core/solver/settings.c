@@ -7,7 +7,7 @@
 
 #include "base/suggest.h"
 
-enum { RTOL, ATOL, MAX_STEPS, MAX_EVALUATIONS, SAMPLES, SETTING_COUNT };
+enum { RTOL, ATOL, MAX_STEPS, MAX_EVALUATIONS, SAMPLES, METHOD, SETTING_COUNT };
 
 #define INT_LIMIT 2147483647.0
 #define ATOL_LIMIT 1e-3
@@ -15,6 +15,8 @@ enum { RTOL, ATOL, MAX_STEPS, MAX_EVALUATIONS, SAMPLES, SETTING_COUNT };
 typedef struct setting {
     lamsa_param param;
     int integer;
+    const char *default_name; /* a setting whose value is a name: its
+                                 default (NULL: a number)            */
 } setting;
 
 static const setting settings[SETTING_COUNT] = {
@@ -39,6 +41,10 @@ static const setting settings[SETTING_COUNT] = {
     [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0,
                   "Time-series rows per phase."},
                  1},
+    [METHOD] = {{"method", "", 0.0, 0.0, 0.0, 0,
+                 "Integrator backend: arkode (SUNDIALS ARKODE) or dopri5 (lamsa's own "
+                 "Dormand-Prince 5(4))."},
+                0, "arkode"},
 };
 
 void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
@@ -66,8 +72,10 @@ void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
 
 void lsa_solver_settings_default(lsa_solver_settings *s)
 {
-    for (int i = 0; i < SETTING_COUNT; i++)
-        lsa_solver_setting_store(s, i, settings[i].param.default_value);
+    for (int i = 0; i < SETTING_COUNT; i++) {
+        if (settings[i].default_name) lsa_solver_setting_store_name(s, i, settings[i].default_name);
+        else lsa_solver_setting_store(s, i, settings[i].param.default_value);
+    }
 }
 
 int lsa_solver_setting_find(const char *name)
@@ -115,4 +123,42 @@ double lsa_solver_setting_value(const lsa_solver_settings *s, int index)
     default:
         return 0.0;
     }
+}
+
+int lsa_solver_setting_is_name(int index) { return settings[index].default_name != NULL; }
+
+int lsa_solver_setting_store_name(lsa_solver_settings *s, int index, const char *text)
+{
+    const lsa_integrator_type *type = index == METHOD ? lsa_integrator_type_find(text) : NULL;
+    if (!type) return -1;
+    s->method = type;
+    return 0;
+}
+
+const char *lsa_solver_setting_name_value(const lsa_solver_settings *s, int index)
+{
+    return index == METHOD ? s->method->name : "";
+}
+
+void lsa_solver_setting_bad_name(lsa_diag *diag, lsa_pos pos, int index, const char *text,
+                                 const char *kind)
+{
+    lsa_names names;
+    lsa_names_init(&names);
+    for (int i = 0; index == METHOD && i < LSA_INTEGRATOR_TYPE_COUNT; i++)
+        lsa_names_add(&names, lsa_integrator_types[i]->name);
+    lsa_text t;
+    lsa_text_init(&t);
+    lsa_text_addf(&t, "%s in solver: expected one of ", settings[index].param.name);
+    lsa_text_names(&t, &names);
+    lsa_text_addf(&t, ", got ");
+    if (text) {
+        lsa_text_quote(&t, text, strlen(text));
+        const char *near = lsa_suggest(text, &names);
+        if (near) lsa_text_addf(&t, "; did you mean '%s'?", near);
+    } else {
+        lsa_text_addf(&t, "%s", kind);
+    }
+    lsa_names_free(&names);
+    lsa_diag_error(diag, pos, "%s", lsa_text_str(&t));
 }

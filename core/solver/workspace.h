@@ -5,7 +5,12 @@
 #include "solver/integrator.h"
 
 struct lsa_workspace {
-    lsa_integrator *integrator; /* reused across runs: no allocation per run */
+    /* one of each backend (lsa_integrator_types' order), reused across
+     * runs: no allocation per run */
+    lsa_integrator *integrator[LSA_INTEGRATOR_TYPE_COUNT];
 };
+
+/* The workspace's integrator of backend `type`. */
+lsa_integrator *lsa_workspace_integrator(lsa_workspace *w, const lsa_integrator_type *type);
 
 #endif

@@ -77,6 +77,10 @@ void lamsa_simulation_free(lamsa_simulation *sim);
 int lamsa_simulation_set(lamsa_simulation *sim, const char *name, double value);
 /* The current value of such a name (NaN: not set, no default).  0 or -1. */
 int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value);
+/* Sets a solver setting whose value is a name, not a number:
+ * "solver.method" to "dopri5" or "arkode" (docs/solver.md).  0, or -1 (a
+ * message of the context says why; nothing changed). */
+int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value);
 
 /* Runs one system.  Returns 0 with *status set (any physical status is a
  * result), -1 on an error (a message says why). */
