@@ -23,6 +23,7 @@ system_sources = files(
 solver_sources = files(
   'solver/integrator.c',
   'solver/integrator_arkode.c',
+  'solver/integrator_dopri5.c',
   'solver/roots.c',
   'solver/phase.c',
   'solver/budget.c',

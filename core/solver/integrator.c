@@ -11,7 +11,7 @@ struct lsa_integrator {
 };
 
 const lsa_integrator_type *const lsa_integrator_types[LSA_INTEGRATOR_TYPE_COUNT] = {
-    &lsa_integrator_arkode_type};
+    &lsa_integrator_arkode_type, &lsa_integrator_dopri5_type};
 
 const lsa_integrator_type *lsa_integrator_type_find(const char *name)
 {

@@ -58,10 +58,10 @@ typedef struct lsa_integrator_type {
     int (*left_domain)(const void *state);
 } lsa_integrator_type;
 
-extern const lsa_integrator_type *const lsa_integrator_arkode;
+extern const lsa_integrator_type *const lsa_integrator_arkode, *const lsa_integrator_dopri5;
 
 /* Every backend, in the order docs/solver.md lists them. */
-enum { LSA_INTEGRATOR_TYPE_COUNT = 1 };
+enum { LSA_INTEGRATOR_TYPE_COUNT = 2 };
 extern const lsa_integrator_type *const lsa_integrator_types[LSA_INTEGRATOR_TYPE_COUNT];
 /* The backend named `name`, or NULL. */
 const lsa_integrator_type *lsa_integrator_type_find(const char *name);

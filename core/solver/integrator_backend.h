@@ -7,5 +7,6 @@
 #include "solver/integrator.h"
 
 extern const lsa_integrator_type lsa_integrator_arkode_type; /* integrator_arkode.c */
+extern const lsa_integrator_type lsa_integrator_dopri5_type; /* integrator_dopri5.c */
 
 #endif

@@ -36,8 +36,19 @@ static void open_registry(fixture *f)
     if (f->diag.errors) fail_with_diag(&f->diag, "opening the plugin registry");
 }
 
+/* LAMSA_TEST_METHOD=NAME runs every model of the test with that
+ * solver.method (the suites' runs with each backend, tests/solver). */
+static void choose_method(fixture *f)
+{
+    const char *method = getenv("LAMSA_TEST_METHOD");
+    if (method && lsa_solver_setting_store_name(&f->model.solver, lsa_solver_setting_find("method"),
+                                                method) != 0)
+        fail_msg("LAMSA_TEST_METHOD=%s is no solver.method", method);
+}
+
 static void create_system(fixture *f)
 {
+    choose_method(f);
     if (lsa_model_system_create(&f->system, &f->model, NULL, &f->diag) != 0)
         fail_with_diag(&f->diag, "creating the system");
     f->workspace = lsa_workspace_new();

@@ -1,0 +1,595 @@
+/* integrator_dopri5.c — integrator.h on lamsa's own Dormand–Prince 5(4)
+ * (Dormand & Prince 1980, J. Comput. Appl. Math. 6:19) on fixed-size state
+ * arrays, as in Hairer, Nørsett & Wanner, "Solving Ordinary Differential
+ * Equations I" (2nd ed., 1993; HNW below) §II.4–II.6 and their code DOPRI5:
+ * FSAL (the last stage is f at the new state, the next step's first), the
+ * embedded 4th-order error estimate, a PI step-size controller (HNW §IV.2,
+ * DOPRI5's β = 0.04), the initial step of HNW §II.4, and the continuous
+ * extension of order 4 of HNW §II.6 (DOPRI5's CONTD5) as dense output.
+ *
+ * Events are sign changes of the problem's functions between the ends of
+ * each accepted step, located on the dense output by the Illinois method
+ * (a regula falsi that halves the weight of a retained end) to a few ulps
+ * of t.  Like ARKODE's root finding, a step call returns each event of a
+ * step in turn (the "piece" from the previous return to it), then the rest
+ * of the step. */
+#include "solver/integrator_backend.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "solver/phase.h"
+
+#define MAX_EVENTS (LSA_MAX_TERMINAL + LSA_TRACK_COUNT)
+
+/* Step-size control (DOPRI5's defaults, HNW §II.4 and §IV.2). */
+#define SAFETY 0.9
+#define FAC_MIN 0.2  /* smallest step ratio after a step */
+#define FAC_MAX 10.0 /* largest step ratio after a step  */
+#define PI_BETA 0.04 /* β of the PI controller (Lund stabilisation) */
+#define PI_ALPHA (0.2 - 0.75 * PI_BETA) /* 1/5 - 0.75 β, DOPRI5's expo1 */
+#define FACOLD_MIN 1e-4
+#define MAX_REJECTIONS 40 /* consecutive error-test failures of one step */
+/* A stage outside the domain: the step is retried DOMAIN_SHRINK times
+ * smaller, up to MAX_DOMAIN_RETRIES times from one start (then the caller
+ * decides, as it does after ARKODE's first such failure: a phase whose
+ * outside lies past an end restarts with smaller steps, another fails). */
+#define DOMAIN_SHRINK 0.25
+#define MAX_DOMAIN_RETRIES 12
+/* Dense output is valid on the step widened by this many ulps (ARKODE's
+ * FUZZ_FACTOR, so that both backends accept the same times). */
+#define DENSE_FUZZ 100.0
+#define ROOT_ITERATIONS 200
+
+/* Dormand–Prince 5(4) (HNW Table II.5.2): nodes c, stages a, the 5th-order
+ * weights b (= the last row, FSAL), the error weights e = b - b̂. */
+static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+static const double a21 = 1.0 / 5;
+static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
+static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                    a54 = -212.0 / 729;
+static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+                    a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                    b6 = 11.0 / 84;
+static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                    e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+/* The continuous extension of order 4 (HNW §II.6, DOPRI5's D coefficients). */
+static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                    d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                    d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
+typedef struct dopri5_state {
+    lsa_problem p;
+    double rtol, atol[LSA_MAX_DIM];
+    double h_max;           /* 0: none                                   */
+    double h;               /* the next step to try (0: not chosen yet)  */
+    double facold;          /* the PI controller's last error            */
+    int rejected;           /* the last attempt was rejected             */
+    int domain_retries;     /* steps retried outside the domain since
+                               the start                                 */
+    /* the current state: the end of the last accepted step */
+    double t, u[LSA_MAX_DIM], f[LSA_MAX_DIM];
+    int have_f;             /* f = f(t, u) (FSAL)                         */
+    /* the last accepted step [t_old, t] and its dense output */
+    double t_old, h_step;
+    double cont[5][LSA_MAX_DIM];
+    /* events: values and reference signs where the next piece starts */
+    double g_lo[MAX_EVENTS], g_end[MAX_EVENTS];
+    int sign_lo[MAX_EVENTS];
+    int fired[MAX_EVENTS];
+    int have_g;             /* g_lo holds the values at t_report          */
+    int pending;            /* (t_report, t] of the step not yet returned */
+    double t_report;        /* where the next piece starts                */
+    double t_piece;         /* where the last returned piece started      */
+    long rhs_evals;
+    int left_domain;
+    char error[160];
+} dopri5_state;
+
+static void *dopri5_alloc(void) { return calloc(1, sizeof(dopri5_state)); }
+
+static void dopri5_free(void *state) { free(state); }
+
+static int failure(dopri5_state *s, const char *what)
+{
+    snprintf(s->error, sizeof s->error, "dopri5: %s at t = %.17g s (step %.3g s)", what, s->t,
+             s->h);
+    return -1;
+}
+
+static int dopri5_start(void *state, const lsa_problem *p, double t0, const double *u0,
+                        double rtol, double atol)
+{
+    dopri5_state *s = state;
+    s->error[0] = '\0';
+    s->left_domain = 0;
+    if (p->dim > LSA_MAX_DIM || p->nevents > MAX_EVENTS)
+        return failure(s, "more states or events than the fixed arrays hold");
+    s->p = *p;
+    s->rtol = rtol;
+    for (size_t i = 0; i < p->dim; i++)
+        s->atol[i] = p->atol_factor ? atol * p->atol_factor[i] : atol;
+    s->t = s->t_old = s->t_report = s->t_piece = t0;
+    memcpy(s->u, u0, p->dim * sizeof *u0);
+    s->h_max = s->h = s->h_step = 0.0;
+    s->facold = FACOLD_MIN;
+    s->rejected = s->have_f = s->have_g = s->pending = s->domain_retries = 0;
+    memset(s->fired, 0, sizeof s->fired);
+    return 0;
+}
+
+static int rhs(dopri5_state *s, double t, const double *u, double *dudt)
+{
+    s->rhs_evals++;
+    return s->p.rhs(t, u, dudt, s->p.ctx);
+}
+
+/* ---- one step (HNW §II.4, DOPRI5) ---- */
+
+typedef struct stages {
+    double k[7][LSA_MAX_DIM]; /* k[0] = f(t, u) ... k[6] = f(t + h, u_new) */
+    double u_new[LSA_MAX_DIM];
+} stages;
+
+/* u + h Σ_j a_j k_j over the first m stages. */
+static void stage_state(const dopri5_state *s, double h, const stages *st, const double *a,
+                        int m, double *out)
+{
+    for (size_t i = 0; i < s->p.dim; i++) {
+        double sum = 0.0;
+        for (int j = 0; j < m; j++) sum += a[j] * st->k[j][i];
+        out[i] = s->u[i] + h * sum;
+    }
+}
+
+/* Stages 2–7 from (s->t, s->u) with k[0] = s->f; the new state at t_new
+ * (t + h, or the stop time exactly).  Returns the right-hand side's code
+ * (0, > 0 outside the domain, < 0 failure). */
+static int compute_stages(dopri5_state *s, double h, double t_new, stages *st)
+{
+    static const double rows[5][6] = {{a21},
+                                      {a31, a32},
+                                      {a41, a42, a43},
+                                      {a51, a52, a53, a54},
+                                      {a61, a62, a63, a64, a65}};
+    static const double nodes[5] = {c2, c3, c4, c5, 1.0};
+    static const double b[6] = {b1, 0.0, b3, b4, b5, b6};
+    double y[LSA_MAX_DIM];
+    memcpy(st->k[0], s->f, s->p.dim * sizeof *y);
+    for (int m = 1; m <= 5; m++) {
+        stage_state(s, h, st, rows[m - 1], m, y);
+        double t = m == 5 ? t_new : s->t + nodes[m - 1] * h;
+        int rc = rhs(s, t, y, st->k[m]);
+        if (rc != 0) return rc;
+    }
+    stage_state(s, h, st, b, 6, st->u_new);
+    return rhs(s, t_new, st->u_new, st->k[6]);
+}
+
+/* The error of the step in the norm of HNW (4.11): the RMS over components
+ * of e_i / (atol_i + rtol max(|u_i|, |u_new_i|)). */
+static double error_norm(const dopri5_state *s, double h, const stages *st)
+{
+    static const double e[7] = {e1, 0.0, e3, e4, e5, e6, e7};
+    double sum = 0.0;
+    for (size_t i = 0; i < s->p.dim; i++) {
+        double err = 0.0;
+        for (int j = 0; j < 7; j++) err += e[j] * st->k[j][i];
+        double scale = s->atol[i] + s->rtol * fmax(fabs(s->u[i]), fabs(st->u_new[i]));
+        double r = h * err / scale;
+        sum += r * r;
+    }
+    return sqrt(sum / (double)s->p.dim);
+}
+
+/* The dense output of the accepted step (HNW §II.6, DOPRI5's CONTD5). */
+static void set_dense(dopri5_state *s, double h, const stages *st)
+{
+    for (size_t i = 0; i < s->p.dim; i++) {
+        double diff = st->u_new[i] - s->u[i], bspl = h * st->k[0][i] - diff;
+        s->cont[0][i] = s->u[i];
+        s->cont[1][i] = diff;
+        s->cont[2][i] = bspl;
+        s->cont[3][i] = diff - h * st->k[6][i] - bspl;
+        s->cont[4][i] = h * (d1 * st->k[0][i] + d3 * st->k[2][i] + d4 * st->k[3][i] +
+                             d5 * st->k[4][i] + d6 * st->k[5][i] + d7 * st->k[6][i]);
+    }
+}
+
+static double limit_step(const dopri5_state *s, double h)
+{
+    return s->h_max > 0 ? fmin(h, s->h_max) : h;
+}
+
+static double time_scale(const dopri5_state *s)
+{
+    double T = s->p.time_scale;
+    return T > 0 && isfinite(T) ? T : 1.0;
+}
+
+/* The first step (HNW §II.4, "Starting step size"): h0 = 0.01 |u|/|f| in
+ * the error norm's weights, one Euler step to estimate the second
+ * derivative, h = min(100 h0, (0.01 / max(|f'|, |f|))^(1/5)).  Hairer's
+ * absolute fallback 1e-6 is in units of the problem's time scale here, and
+ * no first step exceeds that scale. */
+static double initial_step(dopri5_state *s, double room)
+{
+    size_t n = s->p.dim;
+    double T = time_scale(s), dnf = 0.0, dny = 0.0, sk[LSA_MAX_DIM];
+    for (size_t i = 0; i < n; i++) {
+        sk[i] = s->atol[i] + s->rtol * fabs(s->u[i]);
+        dnf += (s->f[i] / sk[i]) * (s->f[i] / sk[i]);
+        dny += (s->u[i] / sk[i]) * (s->u[i] / sk[i]);
+    }
+    double h = dnf <= 1e-10 || dny <= 1e-10 ? 1e-6 * T : 0.01 * sqrt(dny / dnf);
+    double h_cap = fmin(limit_step(s, T), room);
+    h = fmin(h, h_cap);
+    double y1[LSA_MAX_DIM], f1[LSA_MAX_DIM];
+    for (size_t i = 0; i < n; i++) y1[i] = s->u[i] + h * s->f[i];
+    if (rhs(s, s->t + h, y1, f1) != 0) return 0.01 * h; /* stay well inside */
+    double der2 = 0.0;
+    for (size_t i = 0; i < n; i++) der2 += ((f1[i] - s->f[i]) / sk[i]) * ((f1[i] - s->f[i]) / sk[i]);
+    double der12 = fmax(sqrt(der2) / h, sqrt(dnf));
+    double h1 = der12 <= 1e-15 ? fmax(1e-6 * T, 1e-3 * h) : pow(0.01 / der12, 0.2);
+    return fmin(fmin(100.0 * h, h1), h_cap);
+}
+
+/* The PI controller (HNW (IV.2.43), DOPRI5): the ratio h / h_new. */
+static double pi_ratio(double err, double facold)
+{
+    double fac = pow(err, PI_ALPHA) / pow(facold, PI_BETA) / SAFETY;
+    return fmax(1.0 / FAC_MAX, fmin(1.0 / FAC_MIN, fac));
+}
+
+/* After an accepted step of size h: the new state, its dense output, the
+ * next step. */
+static void accept(dopri5_state *s, double h, double t_new, double err, const stages *st)
+{
+    double h_new = h / pi_ratio(err, s->facold);
+    if (s->rejected) h_new = fmin(h_new, h); /* no growth right after a rejection */
+    s->facold = fmax(err, FACOLD_MIN);
+    s->rejected = 0;
+    set_dense(s, h, st);
+    s->t_old = s->t;
+    s->h_step = h;
+    s->t = t_new;
+    memcpy(s->u, st->u_new, s->p.dim * sizeof *s->u);
+    memcpy(s->f, st->k[6], s->p.dim * sizeof *s->f);
+    s->h = limit_step(s, h_new);
+}
+
+static int too_small(const dopri5_state *s, double h)
+{
+    return 0.1 * h <= fabs(s->t) * DBL_EPSILON || !(h > 0);
+}
+
+/* One accepted step from (s->t, s->u), never past t_stop: retried smaller
+ * after a failed error test (the PI controller's reduction) or a stage
+ * outside the domain.  Returns 0, or -1 (s->error says why). */
+static int advance(dopri5_state *s, double t_stop)
+{
+    if (!s->have_f) {
+        int rc = rhs(s, s->t, s->u, s->f);
+        if (rc != 0) {
+            s->left_domain = rc > 0;
+            return failure(s, rc > 0 ? "the state is outside the model's domain"
+                                     : "the right-hand side failed");
+        }
+        s->have_f = 1;
+    }
+    if (!(s->h > 0)) s->h = initial_step(s, t_stop - s->t);
+    stages st;
+    int rejections = 0, retried_here = 0;
+    for (;;) {
+        double h = limit_step(s, s->h), t_new = s->t + h;
+        if (s->t + 1.01 * h >= t_stop) { /* DOPRI5: reach the stop time exactly */
+            h = t_stop - s->t;
+            t_new = t_stop;
+        }
+        if (too_small(s, h)) {
+            s->left_domain = retried_here;
+            return failure(s, "step size too small");
+        }
+        int rc = compute_stages(s, h, t_new, &st);
+        if (rc < 0) return failure(s, "the right-hand side failed");
+        if (rc > 0) { /* a stage outside the domain: retry smaller */
+            s->rejected = 1;
+            s->h = h * DOMAIN_SHRINK;
+            retried_here = 1;
+            if (++s->domain_retries > MAX_DOMAIN_RETRIES) {
+                s->left_domain = 1;
+                return failure(s, "stages stay outside the model's domain");
+            }
+            continue;
+        }
+        double err = error_norm(s, h, &st);
+        if (err <= 1.0) {
+            accept(s, h, t_new, err, &st);
+            return 0;
+        }
+        s->rejected = 1;
+        s->h = h / fmin(1.0 / FAC_MIN, pow(err, PI_ALPHA) / SAFETY);
+        if (!(err == err) || ++rejections > MAX_REJECTIONS)
+            return failure(s, "error test failed repeatedly");
+    }
+}
+
+/* ---- dense output ---- */
+
+static void interpolate(const dopri5_state *s, double t, double *u)
+{
+    double theta = (t - s->t_old) / s->h_step, theta1 = 1.0 - theta;
+    for (size_t i = 0; i < s->p.dim; i++)
+        u[i] = s->cont[0][i] +
+               theta * (s->cont[1][i] +
+                        theta1 * (s->cont[2][i] +
+                                  theta * (s->cont[3][i] + theta1 * s->cont[4][i])));
+}
+
+/* The state at t in the last step; the ends exactly as computed. */
+static void state_at(const dopri5_state *s, double t, double *u)
+{
+    if (t == s->t) memcpy(u, s->u, s->p.dim * sizeof *u);
+    else if (t == s->t_old) memcpy(u, s->cont[0], s->p.dim * sizeof *u);
+    else interpolate(s, t, u);
+}
+
+static int dopri5_dense(void *state, double t, double *u)
+{
+    dopri5_state *s = state;
+    double fuzz = DENSE_FUZZ * DBL_EPSILON * (fabs(s->t) + fabs(s->h_step));
+    if (!(t >= s->t_old - fuzz && t <= s->t + fuzz)) return -1;
+    if (s->h_step > 0) state_at(s, t, u);
+    else memcpy(u, s->u, s->p.dim * sizeof *u);
+    return 0;
+}
+
+/* ---- events ---- */
+
+static int events_at(dopri5_state *s, double t, const double *u, double *g)
+{
+    if (s->p.nevents == 0) return 0;
+    if (s->p.events(t, u, g, s->p.ctx) < 0) return failure(s, "an event function failed");
+    return 0;
+}
+
+static int sign_of(double v) { return (v > 0) - (v < 0); }
+
+/* Has event k crossed at a point where it is g, from its sign where the
+ * piece starts (0 there: it waits until it is non-zero), in a direction
+ * it reports? */
+static int crossed(const dopri5_state *s, size_t k, double g)
+{
+    int from = s->sign_lo[k];
+    if (from == 0 || (g != 0.0 && sign_of(g) == from)) return 0;
+    int dir = s->p.directions ? s->p.directions[k] : 0;
+    return dir == 0 || dir == -from;
+}
+
+static int any_crossed(const dopri5_state *s, const double *g)
+{
+    for (size_t k = 0; k < s->p.nevents; k++)
+        if (crossed(s, k, g[k])) return 1;
+    return 0;
+}
+
+/* The crossing event whose secant root lies earliest in (lo, hi]. */
+static size_t leading_event(const dopri5_state *s, const double *g_lo, const double *g_hi)
+{
+    size_t lead = 0;
+    double best = -1.0;
+    for (size_t k = 0; k < s->p.nevents; k++) {
+        if (!crossed(s, k, g_hi[k])) continue;
+        double frac = g_hi[k] == 0.0 ? 0.0 : fabs(g_hi[k] / (g_hi[k] - g_lo[k]));
+        if (frac > best) {
+            best = frac;
+            lead = k;
+        }
+    }
+    return lead;
+}
+
+/* The trial point of the regula falsi on the leading event's values
+ * (weighted), kept 5 % of the bracket inside it. */
+static double secant_point(double lo, double hi, double g_lo, double g_hi)
+{
+    double t = hi - (hi - lo) * g_hi / (g_hi - g_lo);
+    double margin = 0.05 * (hi - lo);
+    if (!(t > lo + margin && t < hi - margin)) t = 0.5 * (lo + hi);
+    return t;
+}
+
+typedef struct bracket {
+    double lo, hi;
+    double g_lo[MAX_EVENTS], g_hi[MAX_EVENTS];
+} bracket;
+
+static int bracket_done(const bracket *b)
+{
+    double mid = 0.5 * (b->lo + b->hi);
+    return b->hi - b->lo <= 2 * DBL_EPSILON * fmax(fabs(b->lo), fabs(b->hi)) || mid <= b->lo ||
+           mid >= b->hi;
+}
+
+/* Moves the end of the bracket that t replaces; 1 if that is hi. */
+static int narrow(dopri5_state *s, bracket *b, double t, const double *g)
+{
+    int root_below = any_crossed(s, g); /* the first crossing is in (lo, t] */
+    if (root_below) b->hi = t;
+    else b->lo = t;
+    memcpy(root_below ? b->g_hi : b->g_lo, g, s->p.nevents * sizeof *g);
+    return root_below;
+}
+
+/* Narrows [lo, hi] around the first crossing (hi crossed, lo not) to a few
+ * ulps of t: the Illinois method (the weight of an end retained twice in a
+ * row is halved), bisecting when three trials have not halved the bracket. */
+static int locate(dopri5_state *s, bracket *b)
+{
+    double u[LSA_MAX_DIM], g[MAX_EVENTS], w_lo = 1.0, w_hi = 1.0, width = b->hi - b->lo;
+    int last = -1, slow = 0;
+    for (int i = 0; i < ROOT_ITERATIONS && !bracket_done(b); i++) {
+        size_t k = leading_event(s, b->g_lo, b->g_hi);
+        double t = slow >= 3 ? 0.5 * (b->lo + b->hi)
+                             : secant_point(b->lo, b->hi, w_lo * b->g_lo[k], w_hi * b->g_hi[k]);
+        state_at(s, t, u);
+        if (events_at(s, t, u, g) != 0) return -1;
+        int moved_hi = narrow(s, b, t, g);
+        w_lo = moved_hi && last == 1 ? 0.5 * w_lo : 1.0;
+        w_hi = !moved_hi && last == 0 ? 0.5 * w_hi : 1.0;
+        last = moved_hi;
+        if (b->hi - b->lo <= 0.5 * width) {
+            width = b->hi - b->lo;
+            slow = 0;
+        } else {
+            slow++;
+        }
+    }
+    return 0;
+}
+
+/* New reference signs where the next piece starts, from the values there. */
+static void restart_signs(dopri5_state *s, const double *g)
+{
+    for (size_t k = 0; k < s->p.nevents; k++) {
+        s->g_lo[k] = g[k];
+        s->sign_lo[k] = sign_of(g[k]);
+    }
+}
+
+/* ---- one call: the next piece of the current step ---- */
+
+static void deliver(const dopri5_state *s, double t_at, double *t, double *u)
+{
+    *t = t_at;
+    state_at(s, t_at, u);
+}
+
+/* The piece (t_report, t_end] of the current step: up to its first event,
+ * or to its end. */
+static lsa_step_result next_piece(dopri5_state *s, double t_end, int at_stop, double *t,
+                                  double *u)
+{
+    s->t_piece = s->t_report;
+    if (s->p.nevents > 0 && any_crossed(s, s->g_end)) {
+        bracket b = {.lo = s->t_report, .hi = t_end};
+        memcpy(b.g_lo, s->g_lo, s->p.nevents * sizeof *b.g_lo);
+        memcpy(b.g_hi, s->g_end, s->p.nevents * sizeof *b.g_hi);
+        if (locate(s, &b) != 0) return LSA_STEP_FAILED;
+        for (size_t k = 0; k < s->p.nevents; k++)
+            s->fired[k] = crossed(s, k, b.g_hi[k]) ? -s->sign_lo[k] : 0;
+        restart_signs(s, b.g_hi);
+        s->t_report = b.hi;
+        deliver(s, b.hi, t, u);
+        return LSA_STEP_EVENT;
+    }
+    restart_signs(s, s->g_end);
+    s->pending = 0;
+    s->t_report = t_end;
+    deliver(s, t_end, t, u);
+    return at_stop ? LSA_STEP_STOP : LSA_STEP_OK;
+}
+
+/* The stop time moved inside the step whose rest is pending: the step
+ * ends there, on its dense output (which stays that of the whole step;
+ * the next step starts from it anew). */
+static void truncate_step(dopri5_state *s, double t_stop)
+{
+    double u[LSA_MAX_DIM];
+    interpolate(s, t_stop, u);
+    memcpy(s->u, u, s->p.dim * sizeof *u);
+    s->t = t_stop;
+    s->have_f = 0;
+}
+
+static lsa_step_result dopri5_step(void *state, double t_stop, double *t, double *u)
+{
+    dopri5_state *s = state;
+    s->left_domain = 0;
+    if (!s->pending) {
+        if (t_stop <= s->t) {
+            s->t_piece = s->t;
+            deliver(s, s->t, t, u);
+            return LSA_STEP_STOP;
+        }
+        if (!s->have_g) { /* the events where the integration starts */
+            if (events_at(s, s->t, s->u, s->g_lo) != 0) return LSA_STEP_FAILED;
+            restart_signs(s, s->g_lo);
+            s->have_g = 1;
+        }
+        if (advance(s, t_stop) != 0) return LSA_STEP_FAILED;
+        if (events_at(s, s->t, s->u, s->g_end) != 0) return LSA_STEP_FAILED;
+        s->t_report = s->t_old;
+        s->pending = 1;
+    } else if (t_stop < s->t) {
+        truncate_step(s, t_stop);
+        state_at(s, t_stop, u);
+        if (events_at(s, t_stop, u, s->g_end) != 0) return LSA_STEP_FAILED;
+    }
+    return next_piece(s, s->t, s->t == t_stop, t, u);
+}
+
+static const int *dopri5_events(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->fired;
+}
+
+static int dopri5_set_max_step(void *state, double h_max)
+{
+    dopri5_state *s = state;
+    s->h_max = h_max > 0 ? h_max : 0.0;
+    return 0;
+}
+
+static double dopri5_step_start(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->t_piece;
+}
+
+static double dopri5_last_step(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->h_step;
+}
+
+static long dopri5_rhs_evals(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->rhs_evals;
+}
+
+static const char *dopri5_error(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->error;
+}
+
+static int dopri5_left_domain(const void *state)
+{
+    const dopri5_state *s = state;
+    return s->left_domain;
+}
+
+const lsa_integrator_type lsa_integrator_dopri5_type = {
+    .name = "dopri5",
+    .alloc = dopri5_alloc,
+    .free = dopri5_free,
+    .start = dopri5_start,
+    .step = dopri5_step,
+    .events = dopri5_events,
+    .set_max_step = dopri5_set_max_step,
+    .dense = dopri5_dense,
+    .step_start = dopri5_step_start,
+    .last_step = dopri5_last_step,
+    .rhs_evals = dopri5_rhs_evals,
+    .error = dopri5_error,
+    .left_domain = dopri5_left_domain,
+};
+const lsa_integrator_type *const lsa_integrator_dopri5 = &lsa_integrator_dopri5_type;
