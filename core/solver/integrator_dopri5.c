@@ -287,11 +287,12 @@ static int advance(dopri5_state *s, double t_stop)
     int rejections = 0, retried_here = 0;
     for (;;) {
         double h = limit_step(s, s->h), t_new = s->t + h;
-        if (s->t + 1.01 * h >= t_stop) { /* DOPRI5: reach the stop time exactly */
+        int to_stop = s->t + 1.01 * h >= t_stop; /* DOPRI5: reach it exactly */
+        if (to_stop) {
             h = t_stop - s->t;
             t_new = t_stop;
         }
-        if (too_small(s, h)) {
+        if (!to_stop && too_small(s, h)) {
             s->left_domain = retried_here;
             return failure(s, "step size too small");
         }
@@ -309,7 +310,10 @@ static int advance(dopri5_state *s, double t_stop)
         }
         double err = error_norm(s, h, &st);
         if (err <= 1.0) {
+            double planned = s->h;
             accept(s, h, t_new, err, &st);
+            /* a step cut short by the stop time says little about the next */
+            if (to_stop && h < planned) s->h = fmax(s->h, limit_step(s, planned));
             return 0;
         }
         s->rejected = 1;

@@ -33,3 +33,7 @@ endforeach
 test('backends', executable('test_backends', 'test_backends.c', dependencies : fixture_dep),
   env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
   suite : 'solver', timeout : 300)
+
+# The dopri5 backend on closed forms.
+test('dopri5', executable('test_dopri5', 'test_dopri5.c', dependencies : fixture_dep),
+  suite : 'solver', timeout : 60)
