@@ -399,12 +399,13 @@ static size_t leading_event(const dopri5_state *s, const double *g_lo, const dou
 }
 
 /* The trial point of the regula falsi on the leading event's values
- * (weighted), kept 5 % of the bracket inside it. */
+ * (weighted), at least an ulp or so inside (lo, hi). */
 static double secant_point(double lo, double hi, double g_lo, double g_hi)
 {
     double t = hi - (hi - lo) * g_hi / (g_hi - g_lo);
-    double margin = 0.05 * (hi - lo);
-    if (!(t > lo + margin && t < hi - margin)) t = 0.5 * (lo + hi);
+    double margin = DBL_EPSILON * fmax(fabs(lo), fabs(hi));
+    if (!(t >= lo + margin)) t = lo + margin;
+    if (!(t <= hi - margin)) t = hi - margin;
     return t;
 }
 
@@ -432,14 +433,14 @@ static int narrow(dopri5_state *s, bracket *b, double t, const double *g)
 
 /* Narrows [lo, hi] around the first crossing (hi crossed, lo not) to a few
  * ulps of t: the Illinois method (the weight of an end retained twice in a
- * row is halved), bisecting when three trials have not halved the bracket. */
+ * row is halved), bisecting when four trials have not halved the bracket. */
 static int locate(dopri5_state *s, bracket *b)
 {
     double u[LSA_MAX_DIM], g[MAX_EVENTS], w_lo = 1.0, w_hi = 1.0, width = b->hi - b->lo;
     int last = -1, slow = 0;
     for (int i = 0; i < ROOT_ITERATIONS && !bracket_done(b); i++) {
         size_t k = leading_event(s, b->g_lo, b->g_hi);
-        double t = slow >= 3 ? 0.5 * (b->lo + b->hi)
+        double t = slow >= 4 ? 0.5 * (b->lo + b->hi)
                              : secant_point(b->lo, b->hi, w_lo * b->g_lo[k], w_hi * b->g_hi[k]);
         state_at(s, t, u);
         if (events_at(s, t, u, g) != 0) return -1;
