@@ -516,12 +516,13 @@ static lsa_step_result dopri5_step(void *state, double t_stop, double *t, double
 {
     dopri5_state *s = state;
     s->left_domain = 0;
+    double now = s->pending ? s->t_report : s->t;
+    if (t_stop <= now) { /* already there: no step */
+        s->t_piece = now;
+        deliver(s, now, t, u);
+        return LSA_STEP_STOP;
+    }
     if (!s->pending) {
-        if (t_stop <= s->t) {
-            s->t_piece = s->t;
-            deliver(s, s->t, t, u);
-            return LSA_STEP_STOP;
-        }
         if (!s->have_g) { /* the events where the integration starts */
             if (events_at(s, s->t, s->u, s->g_lo) != 0) return LSA_STEP_FAILED;
             restart_signs(s, s->g_lo);

@@ -171,10 +171,36 @@ static void bad_values_and_names_change_nothing(void **state)
     lamsa_context_free(ctx);
 }
 
+/* solver.method takes a name (lamsa_simulation_set_name), not a number; the
+ * other backend gives the same take-off (tests/reference/table-a1.csv). */
+static void chooses_the_integrator_by_name(void **state)
+{
+    (void)state;
+    lamsa_context *ctx = lamsa_context_new(NULL);
+    lamsa_simulation *sim = table_a1_simulation(ctx);
+    lamsa_status s = LAMSA_STATUS_ERROR;
+    assert_int_equal(lamsa_simulation_set_name(sim, "solver.method", "dopri5"), 0);
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
+    assert_int_equal(s, LAMSA_STATUS_OK);
+    assert_close(metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), 0.9245073681887327, 1e-6);
+    size_t before = lamsa_message_count(ctx);
+    assert_int_equal(lamsa_simulation_set_name(sim, "solver.method", "dopri"), -1);
+    assert_message(ctx, before, "expected one of arkode, dopri5, got 'dopri'; did you mean "
+                                "'dopri5'?");
+    double v = 0;
+    assert_int_equal(lamsa_simulation_set(sim, "solver.method", 1.0), -1);
+    assert_int_equal(lamsa_simulation_get(sim, "solver.method", &v), -1);
+    assert_int_equal(lamsa_simulation_set_name(sim, "solver.rtol", "1e-8"), -1);
+    lamsa_simulation_free(sim);
+    lamsa_context_free(ctx);
+}
+
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(runs_components_without_a_model_file),
+        cmocka_unit_test(chooses_the_integrator_by_name),
         cmocka_unit_test(unknown_or_misplaced_components_are_refused),
         cmocka_unit_test(required_parameters_must_be_set_before_a_run),
         cmocka_unit_test(bad_values_and_names_change_nothing),
