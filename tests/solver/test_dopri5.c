@@ -70,6 +70,15 @@ static lsa_integrator *start(const lsa_problem *p, const double *u0, double rtol
     return it;
 }
 
+/* Steps until a step is not an ordinary one (an event, the stop, a failure). */
+static lsa_step_result step_past_ordinary(lsa_integrator *it, double t_stop, double *t,
+                                          double *u)
+{
+    lsa_step_result r;
+    while ((r = lsa_integrator_step(it, t_stop, t, u)) == LSA_STEP_OK) continue;
+    return r;
+}
+
 /* Integrates to t_end; the largest error of the step ends and of the
  * dense output at 7 points inside each step, against cos t. */
 static void oscillator_errors(double h, double *step_error, double *dense_error)
@@ -142,9 +151,7 @@ static void event_located_to_full_precision(void **state)
     lsa_problem p = {1, cubic, 1, level_event, &up, &c, 1.0, NULL};
     double u[1] = {0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-8, 1e-12);
-    lsa_step_result r;
-    while ((r = lsa_integrator_step(it, 10.0, &t, u)) == LSA_STEP_OK) continue;
-    assert_int_equal(r, LSA_STEP_EVENT);
+    assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
     assert_int_equal(lsa_integrator_events(it)[0], +1);
     double exact = cbrt(2.0);
     printf("event at %.17g, exact %.17g (%.1f ulps)\n", t, exact,
@@ -161,13 +168,11 @@ static void first_crossing(int dir, double t_expected, int flag)
     lsa_problem p = {2, oscillator, 1, level_event, &dir, &c, 1.0, NULL};
     double u[2] = {1.0, 0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-12, 1e-14);
-    lsa_step_result r;
-    while ((r = lsa_integrator_step(it, 10.0, &t, u)) == LSA_STEP_OK) continue;
-    assert_int_equal(r, LSA_STEP_EVENT);
+    assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
     assert_int_equal(lsa_integrator_events(it)[0], flag);
     assert_true(fabs(t - t_expected) < 1e-10);
     /* the rest of that step, then on */
-    r = lsa_integrator_step(it, 10.0, &t, u);
+    lsa_step_result r = lsa_integrator_step(it, 10.0, &t, u);
     assert_true(r == LSA_STEP_OK || r == LSA_STEP_EVENT);
     lsa_integrator_free(it);
 }
@@ -213,9 +218,7 @@ static void domain_retry(void **state)
     lsa_problem p = {1, cubic, 1, level_event, &up, &c, 10.0, NULL};
     double u[1] = {0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-8, 1e-12);
-    lsa_step_result r;
-    while ((r = lsa_integrator_step(it, 10.0, &t, u)) == LSA_STEP_OK) continue;
-    assert_int_equal(r, LSA_STEP_EVENT);
+    assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
     assert_true(fabs(t - 1.0) <= 4 * DBL_EPSILON);
     assert_true(c.outside > 0); /* some stage did cross the wall */
 
@@ -224,6 +227,7 @@ static void domain_retry(void **state)
     u[0] = 0.0;
     t = 0.0;
     assert_int_equal(lsa_integrator_start(it, &q, 0.0, u, 1e-8, 1e-12), 0);
+    lsa_step_result r;
     while ((r = lsa_integrator_step(it, 10.0, &t, u)) == LSA_STEP_OK) assert_true(u[0] <= 1.0);
     assert_int_equal(r, LSA_STEP_FAILED);
     assert_true(lsa_integrator_left_domain(it));
