@@ -23,24 +23,24 @@ static const setting settings[SETTING_COUNT] = {
     [RTOL] = {{"rtol", "", 1e-8, 0.0, 1.0,
                LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
                "Relative tolerance of the integrator."},
-              0},
+              0, NULL},
     /* The states are SI lengths and velocities (m, m/s) of millimetre
      * and m/s scale: a tolerance of a millimetre or more accepts any
      * answer. */
     [ATOL] = {{"atol", "", 1e-12, 0.0, ATOL_LIMIT,
                LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
                "Absolute tolerance of the integrator, in the states' SI units (m, m/s)."},
-              0},
+              0, NULL},
     [MAX_STEPS] = {{"max_steps", "", 1e6, 1.0, INT_LIMIT, 0,
                     "Most integrator steps per simulation (all its phases)."},
-                   1},
+                   1, NULL},
     [MAX_EVALUATIONS] = {{"max_evaluations", "", 0.0, 0.0, 9.0e15, 0,
                           "Most evaluations of the equations of motion per simulation "
                           "(integrator stages, events, extrema); 0: scaled to the model."},
-                         1},
+                         1, NULL},
     [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0,
                   "Time-series rows per phase."},
-                 1},
+                 1, NULL},
     [METHOD] = {{"method", "", 0.0, 0.0, 0.0, 0,
                  "Integrator backend: arkode (SUNDIALS ARKODE) or dopri5 (lamsa's own "
                  "Dormand-Prince 5(4))."},
