@@ -177,6 +177,26 @@ class Provenance(unittest.TestCase):
         described = run("describe", "hill_muscle").stdout
         self.assertIn(motor["version"], described.splitlines()[0])
 
+    def test_records_the_integrator_method(self):
+        """solver.method (docs/solver.md) is in the provenance and its
+        fingerprint; both backends match the reference."""
+        docs = {}
+        for method in ("arkode", "dopri5"):
+            r = run("run", MODEL, "--json", "--set", "solver.method=" + method)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            docs[method] = json.loads(r.stdout)
+            self.assertEqual(docs[method]["provenance"]["solver"]["method"], method)
+            ref = reference_row(0.01, "fv+act")
+            self.assertTrue(close(docs[method]["lamsa"]["metrics"]["v_to"],
+                                  float(ref["lamsa_v_to"]), 1e-6))
+        self.assertNotEqual(docs["arkode"]["provenance"]["fingerprint"],
+                            docs["dopri5"]["provenance"]["fingerprint"])
+        default = json.loads(run("run", MODEL, "--json").stdout)
+        self.assertEqual(default["provenance"]["solver"]["method"], "arkode")
+        r = run("run", MODEL, "--set", "solver.method=rk4")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("method in solver: expected one of arkode, dopri5, got 'rk4'", r.stderr)
+
 
 class OutputDirectory(unittest.TestCase):
     def setUp(self):
