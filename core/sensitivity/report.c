@@ -171,6 +171,8 @@ void lsa_sensitivity_write_json(FILE *f, const lsa_model *model, const lsa_sensi
     json_number(f, s->step);
     fputs(", \"rtol\": ", f);
     json_number(f, model->solver.rtol);
+    fputs(", \"integrator\": ", f);
+    lsa_json_string(f, model->solver.method->name);
     fputs(",\n \"base\": {", f);
     for (int sys = 0; sys < LSA_SENS_SYSTEMS; sys++) {
         fprintf(f, "%s\"%s\": ", sys ? ", " : "", system_key[sys]);

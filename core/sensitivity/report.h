@@ -15,7 +15,8 @@
 void lsa_sensitivity_write_table(FILE *f, const lsa_model *model, const lsa_sensitivity *s);
 
 /* Exactly one JSON object and a newline:
- * {"model", "step", "rtol", "base": {"lamsa": {"status", "metrics"[,
+ * {"model", "step", "rtol", "integrator" (solver.method), "base":
+ * {"lamsa": {"status", "metrics"[,
  * "message"]}, "direct": ...}, "parameters": [{"parameter", "value",
  * "method"[, "note"]}], "elasticities": {"lamsa": {METRIC: [{"parameter",
  * "elasticity", "method"} or {"parameter", "elasticity": null, "reason"},

@@ -37,8 +37,9 @@ class Json(unittest.TestCase):
 
     def test_documented_keys(self):
         d = self.doc
-        self.assertEqual(set(d), {"model", "step", "rtol", "base", "parameters",
+        self.assertEqual(set(d), {"model", "step", "rtol", "integrator", "base", "parameters",
                                   "elasticities", "skipped"})
+        self.assertEqual(d["integrator"], "arkode")  # solver.method's default
         self.assertEqual(d["model"], "linear spring, instantaneous release")
         self.assertAlmostEqual(d["step"], 1e-3, delta=1e-12)  # cbrt(10 rtol), rtol 1e-10
         self.assertEqual(set(d["base"]), {"lamsa", "direct"})
