@@ -71,6 +71,8 @@ static const char usage[] =
     "  --loading L         only plugin or static components (default both)\n"
     "  --system S          only lamsa or direct (default both)\n"
     "  --tolerance T       only model or default (default both)\n"
+    "  --method NAME       solver.method, the integrator backend (arkode or\n"
+    "                      dopri5; default the model's)\n"
     "  --plugin-path DIRS  plugin directories (default $LAMSA_PLUGIN_PATH, else\n"
     "                      " LAMSA_BENCH_PLUGIN_DIR ")\n"
     "  --json              print one JSON object instead of the table\n"
@@ -80,6 +82,7 @@ static const char usage[] =
 
 typedef struct options {
     const char *model, *plugin_path;
+    const lsa_integrator_type *method;   /* NULL: the model's            */
     double seconds, warmup;
     int repetitions, json;
     long runs;                           /* > 0: fixed count per repetition */
@@ -370,10 +373,19 @@ static const measurement *at(const summary *s, int p, int sys, int tol)
     return &s->m[(p * SYS_COUNT + sys) * TOL_COUNT + tol];
 }
 
+/* The integrator of the measurements (one for all: --method or the model's). */
+static const char *integrator_name(const summary *s)
+{
+    for (int i = 0; i < PROV_COUNT * SYS_COUNT * TOL_COUNT; i++)
+        if (s->m[i].active) return s->m[i].settings.method->name;
+    return "";
+}
+
 static void print_table(const summary *s)
 {
     const options *o = s->opt;
-    printf("lamsa simulation benchmark: %s (%s)\n", s->model_name, o->model);
+    printf("lamsa simulation benchmark: %s (%s), integrator %s\n", s->model_name, o->model,
+           integrator_name(s));
     if (o->runs > 0)
         printf("build: %s, %s; %d repetitions of %ld simulations per measurement, "
                "warm-up %.3g s; CLOCK_MONOTONIC\n",
@@ -435,6 +447,8 @@ static void print_json(const summary *s)
     json_string(stdout, s->model_name);
     printf(",\n  \"file\": ");
     json_string(stdout, o->model);
+    printf(",\n  \"integrator\": ");
+    json_string(stdout, integrator_name(s));
     printf(",\n  \"buildtype\": ");
     json_string(stdout, LAMSA_BENCH_BUILDTYPE);
     printf(",\n  \"compiler\": ");
@@ -513,7 +527,7 @@ static int pick(const char *opt, const char *v, const char *const *names, int n)
 
 static int parse_args(int argc, char **argv, options *o)
 {
-    *o = (options){LAMSA_BENCH_MODEL, NULL, 1.0, 0.1, 5, 0, 0, -1, -1, -1};
+    *o = (options){LAMSA_BENCH_MODEL, NULL, NULL, 1.0, 0.1, 5, 0, 0, -1, -1, -1};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -521,7 +535,7 @@ static int parse_args(int argc, char **argv, options *o)
                     strcmp(a, "--repetitions") == 0 || strcmp(a, "--warmup") == 0 ||
                     strcmp(a, "--plugin-path") == 0 || strcmp(a, "--runs") == 0 ||
                     strcmp(a, "--loading") == 0 || strcmp(a, "--system") == 0 ||
-                    strcmp(a, "--tolerance") == 0;
+                    strcmp(a, "--tolerance") == 0 || strcmp(a, "--method") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             fputs(usage, stdout);
             exit(0);
@@ -539,6 +553,12 @@ static int parse_args(int argc, char **argv, options *o)
         i++;
         if (strcmp(a, "--model") == 0) o->model = v;
         else if (strcmp(a, "--plugin-path") == 0) o->plugin_path = v;
+        else if (strcmp(a, "--method") == 0) {
+            if (!(o->method = lsa_integrator_type_find(v))) {
+                fprintf(stderr, "bench_simulate: --method wants arkode or dopri5, not '%s'\n", v);
+                return -1;
+            }
+        }
         else if (strcmp(a, "--seconds") == 0) {
             if (parse_double(a, v, &o->seconds, 1e-6) != 0) return -1;
         } else if (strcmp(a, "--warmup") == 0) {
@@ -609,6 +629,7 @@ int main(int argc, char **argv)
             m[i].settings.rtol = d.rtol;
             m[i].settings.atol = d.atol;
         }
+        if (o.method) m[i].settings.method = o.method;
         m[i].us_per_sim = calloc((size_t)o.repetitions, sizeof *m[i].us_per_sim);
         if (!m[i].us_per_sim) rc = 1;
     }
