@@ -3,9 +3,10 @@
  * arrays, as in Hairer, Nørsett & Wanner, "Solving Ordinary Differential
  * Equations I" (2nd ed., 1993; HNW below) §II.4–II.6 and their code DOPRI5:
  * FSAL (the last stage is f at the new state, the next step's first), the
- * embedded 4th-order error estimate, a PI step-size controller (HNW §IV.2,
- * DOPRI5's β = 0.04), the initial step of HNW §II.4, and the continuous
- * extension of order 4 of HNW §II.6 (DOPRI5's CONTD5) as dense output.
+ * embedded 4th-order error estimate, a PI step-size controller (HNW vol. II
+ * §IV.2; DOPRI5's β = 0.04), the initial step of HNW §II.4, and the
+ * continuous extension of order 4 of HNW §II.6 (DOPRI5's CONTD5) as dense
+ * output.
  *
  * Events are sign changes of the problem's functions between the ends of
  * each accepted step, located on the dense output by the Illinois method
@@ -25,7 +26,7 @@
 
 #define MAX_EVENTS (LSA_MAX_TERMINAL + LSA_TRACK_COUNT)
 
-/* Step-size control (DOPRI5's defaults, HNW §II.4 and §IV.2). */
+/* Step-size control (DOPRI5's defaults, HNW §II.4 and vol. II §IV.2). */
 #define SAFETY 0.9
 #define FAC_MIN 0.2  /* smallest step ratio after a step */
 #define FAC_MAX 10.0 /* largest step ratio after a step  */
@@ -239,7 +240,8 @@ static double initial_step(dopri5_state *s, double room)
     return fmin(fmin(100.0 * h, h1), h_cap);
 }
 
-/* The PI controller (HNW (IV.2.43), DOPRI5): the ratio h / h_new. */
+/* The PI controller (HNW vol. II §IV.2; DOPRI5's FAC11 / FACOLD^β): the
+ * ratio h / h_new, err^α / err_old^β / safety, within [1/FAC_MAX, 1/FAC_MIN]. */
 static double pi_ratio(double err, double facold)
 {
     double fac = pow(err, PI_ALPHA) / pow(facold, PI_BETA) / SAFETY;
