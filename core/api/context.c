@@ -50,8 +50,7 @@ const lsa_registry *lsa_api_registry(const lamsa_context *ctx) { return ctx->reg
 void lsa_api_hand_on(lamsa_context *ctx, lsa_diag *from)
 {
     pthread_mutex_lock(&ctx->diag_lock);
-    for (size_t i = 0; i < from->count; i++)
-        lsa_diag_add_formatted(&ctx->diag, from->messages[i]);
+    lsa_diag_append(&ctx->diag, from);
     pthread_mutex_unlock(&ctx->diag_lock);
     lsa_diag_free(from);
     lsa_diag_init(from);
@@ -62,6 +61,18 @@ API_EXPORT size_t lamsa_message_count(const lamsa_context *ctx) { return ctx->di
 API_EXPORT const char *lamsa_message(const lamsa_context *ctx, size_t index)
 {
     return index < ctx->diag.count ? ctx->diag.messages[index] : NULL;
+}
+
+API_EXPORT const char *lamsa_message_parts(const lamsa_context *ctx, size_t index, int *is_error,
+                                           const char **file, int *line, int *column)
+{
+    if (index >= ctx->diag.count) return NULL;
+    const lsa_pos *pos = &ctx->diag.pos[index];
+    if (is_error) *is_error = ctx->diag.severity[index] == LSA_SEVERITY_ERROR;
+    if (file) *file = pos->file;
+    if (line) *line = pos->line;
+    if (column) *column = pos->column;
+    return lsa_diag_text(&ctx->diag, index);
 }
 
 API_EXPORT const char *lamsa_status_name(lamsa_status status) { return lsa_status_name(status); }

@@ -6,7 +6,7 @@
 
 struct lsa_workspace {
     /* one of each backend (lsa_integrator_types' order), reused across
-     * runs: no allocation per run */
+     * runs (their buffers; each start begins afresh, integrator.h) */
     lsa_integrator *integrator[LSA_INTEGRATOR_TYPE_COUNT];
 };
 
