@@ -82,11 +82,11 @@ static const char usage[] =
 
 typedef struct options {
     const char *model, *plugin_path;
-    const lsa_integrator_type *method;   /* NULL: the model's            */
+    const lsa_integrator_type *method; /* NULL: the model's            */
     double seconds, warmup;
     int repetitions, json;
-    long runs;                           /* > 0: fixed count per repetition */
-    int loading, system, tolerance;      /* index selected, -1: all         */
+    long runs;                      /* > 0: fixed count per repetition */
+    int loading, system, tolerance; /* index selected, -1: all         */
 } options;
 
 /* ---- one way of providing the components: plugins or static ---- */
@@ -118,9 +118,9 @@ typedef struct measurement {
     long sims;            /* timed simulations, all repetitions  */
     double timed_s;       /* timed wall time, all repetitions    */
     double median, min;
-    int active;           /* selected by --loading/--system/--tolerance */
-    int mismatch;         /* a later run differed from reference */
-    char why[512];        /* how (the first time)                 */
+    int active;    /* selected by --loading/--system/--tolerance */
+    int mismatch;  /* a later run differed from reference */
+    char why[512]; /* how (the first time)                 */
 } measurement;
 
 static double now_s(void)
@@ -155,8 +155,7 @@ static rss peak_rss(void)
 
 static void print_diag(const lsa_diag *d)
 {
-    for (size_t i = 0; i < d->count; i++)
-        fprintf(stderr, "bench_simulate: %s\n", d->messages[i]);
+    for (size_t i = 0; i < d->count; i++) fprintf(stderr, "bench_simulate: %s\n", d->messages[i]);
 }
 
 static lsa_registry *open_static_registry(lsa_diag *d)
@@ -165,8 +164,7 @@ static lsa_registry *open_static_registry(lsa_diag *d)
     if (!r) return NULL;
     for (size_t i = 0; i < N_STATIC; i++)
         if (lsa_registry_add(r, static_components[i].entry, static_components[i].label, d) != 0)
-            lsa_diag_error(d, (lsa_pos){static_components[i].label, 0, 0},
-                           "no component added");
+            lsa_diag_error(d, (lsa_pos){static_components[i].label, 0, 0}, "no component added");
     return r;
 }
 
@@ -196,8 +194,8 @@ static int provider_open(provider *p, const char *name, const options *o)
     lsa_diag *d = &p->diag;
     lsa_diag_init(d);
     double t0 = now_s();
-    p->registry = strcmp(name, "static") == 0 ? open_static_registry(d)
-                                              : open_plugin_registry(o, d);
+    p->registry =
+        strcmp(name, "static") == 0 ? open_static_registry(d) : open_plugin_registry(o, d);
     if (p->registry && d->errors == 0 &&
         lsa_model_load(o->model, p->registry, NULL, 0, &p->model, d) == 0) {
         p->model_loaded = 1;
@@ -219,8 +217,7 @@ static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0;
 static int results_identical(const lsa_result *a, const lsa_result *b, char *why, size_t n)
 {
     if (a->status != b->status) {
-        snprintf(why, n, "status %s vs %s", lsa_status_name(a->status),
-                 lsa_status_name(b->status));
+        snprintf(why, n, "status %s vs %s", lsa_status_name(a->status), lsa_status_name(b->status));
         return 0;
     }
     if (a->present != b->present) {
@@ -281,8 +278,7 @@ static void check_repeat(measurement *m, const lsa_result *r, const char *which)
     if (m->mismatch || results_identical(&m->reference, r, why, sizeof why)) return;
     char what[160];
     describe(m, what, sizeof what);
-    snprintf(m->why, sizeof m->why, "%s: %s run differs from the first: %s", what, which,
-             why);
+    snprintf(m->why, sizeof m->why, "%s: %s run differs from the first: %s", what, which, why);
     m->mismatch = 1;
 }
 
@@ -336,8 +332,7 @@ static void summarise(measurement *m, int reps)
     memcpy(sorted, m->us_per_sim, (size_t)reps * sizeof *sorted);
     qsort(sorted, (size_t)reps, sizeof *sorted, cmp_double);
     m->min = sorted[0];
-    m->median = reps % 2 ? sorted[reps / 2]
-                         : 0.5 * (sorted[reps / 2 - 1] + sorted[reps / 2]);
+    m->median = reps % 2 ? sorted[reps / 2] : 0.5 * (sorted[reps / 2 - 1] + sorted[reps / 2]);
     free(sorted);
 }
 
@@ -348,23 +343,26 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
     for (; s && *s; s++) {
         unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
-        else if (c < 0x20) fprintf(f, "\\u%04x", c);
-        else fputc(c, f);
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
     }
     fputc('"', f);
 }
 
 typedef struct summary {
     const options *opt;
-    const provider *prov;           /* [PROV_COUNT] */
-    const measurement *m;           /* [PROV_COUNT][SYS_COUNT][TOL_COUNT] */
+    const provider *prov; /* [PROV_COUNT] */
+    const measurement *m; /* [PROV_COUNT][SYS_COUNT][TOL_COUNT] */
     const char *model_name;
     rss rss_setup, rss_warm, rss_end; /* KiB */
-    int pairs;                      /* plugin/static pairs compared */
-    int pairs_identical;            /* 1: all compared pairs agree  */
+    int pairs;                        /* plugin/static pairs compared */
+    int pairs_identical;              /* 1: all compared pairs agree  */
     char pair_why[300];
-    int repeatable;                 /* 1: every run equal to its first */
+    int repeatable; /* 1: every run equal to its first */
     char repeat_why[600];
 } summary;
 
@@ -393,8 +391,8 @@ static void print_table(const summary *s)
     else
         printf("build: %s, %s; %d repetitions of >= %.3g s per measurement "
                "(>= %.3g s timed), warm-up %.3g s; CLOCK_MONOTONIC\n",
-               LAMSA_BENCH_BUILDTYPE, __VERSION__, o->repetitions,
-               o->seconds / o->repetitions, o->seconds, o->warmup);
+               LAMSA_BENCH_BUILDTYPE, __VERSION__, o->repetitions, o->seconds / o->repetitions,
+               o->seconds, o->warmup);
     printf("\n%-7s %-7s %-8s %-13s %11s %11s %10s %8s  %s\n", "loading", "system", "tol",
            "rtol/atol", "median us", "min us", "rhs evals", "sims", "status");
     for (int p = 0; p < PROV_COUNT; p++)
@@ -455,8 +453,7 @@ static void print_json(const summary *s)
     json_string(stdout, __VERSION__);
     printf(",\n  \"seconds\": %.6g,\n  \"runs\": %ld,\n  \"repetitions\": %d,\n"
            "  \"warmup_seconds\": %.6g,\n",
-           o->runs > 0 ? 0.0 : o->seconds, o->runs > 0 ? o->runs : 0, o->repetitions,
-           o->warmup);
+           o->runs > 0 ? 0.0 : o->seconds, o->runs > 0 ? o->runs : 0, o->repetitions, o->warmup);
     printf("  \"measurements\": [\n");
     int first = 1;
     for (int p = 0; p < PROV_COUNT; p++)
@@ -488,7 +485,9 @@ static void print_json(const summary *s)
            "\"vmhwm_end\": %ld, \"ru_maxrss_end\": %ld},\n",
            s->rss_setup.hwm, s->rss_warm.hwm, s->rss_end.hwm, s->rss_end.maxrss);
     printf("  \"plugin_vs_static\": {\"pairs\": %d, \"identical\": %s", s->pairs,
-           !s->pairs ? "null" : s->pairs_identical ? "true" : "false");
+           !s->pairs            ? "null"
+           : s->pairs_identical ? "true"
+                                : "false");
     if (s->pairs && !s->pairs_identical) {
         printf(", \"difference\": ");
         json_string(stdout, s->pair_why);
@@ -520,8 +519,7 @@ static int pick(const char *opt, const char *v, const char *const *names, int n)
 {
     for (int i = 0; i < n; i++)
         if (strcmp(v, names[i]) == 0) return i;
-    fprintf(stderr, "bench_simulate: %s wants %s or %s, not '%s'\n", opt, names[0], names[1],
-            v);
+    fprintf(stderr, "bench_simulate: %s wants %s or %s, not '%s'\n", opt, names[0], names[1], v);
     return -1;
 }
 
@@ -551,15 +549,16 @@ static int parse_args(int argc, char **argv, options *o)
             return -1;
         }
         i++;
-        if (strcmp(a, "--model") == 0) o->model = v;
-        else if (strcmp(a, "--plugin-path") == 0) o->plugin_path = v;
+        if (strcmp(a, "--model") == 0)
+            o->model = v;
+        else if (strcmp(a, "--plugin-path") == 0)
+            o->plugin_path = v;
         else if (strcmp(a, "--method") == 0) {
             if (!(o->method = lsa_integrator_type_find(v))) {
                 fprintf(stderr, "bench_simulate: --method wants arkode or dopri5, not '%s'\n", v);
                 return -1;
             }
-        }
-        else if (strcmp(a, "--seconds") == 0) {
+        } else if (strcmp(a, "--seconds") == 0) {
             if (parse_double(a, v, &o->seconds, 1e-6) != 0) return -1;
         } else if (strcmp(a, "--warmup") == 0) {
             if (parse_double(a, v, &o->warmup, 0.0) != 0) return -1;
@@ -616,8 +615,7 @@ int main(int argc, char **argv)
         m[i].prov = &prov[p];
         m[i].sys = (i / TOL_COUNT) % SYS_COUNT;
         m[i].tol = i % TOL_COUNT;
-        m[i].active = (o.loading < 0 || o.loading == p) &&
-                      (o.system < 0 || o.system == m[i].sys) &&
+        m[i].active = (o.loading < 0 || o.loading == p) && (o.system < 0 || o.system == m[i].sys) &&
                       (o.tolerance < 0 || o.tolerance == m[i].tol);
         if (!m[i].active) continue;
         /* The model file's settings; "default" replaces its tolerances by
@@ -671,8 +669,10 @@ int main(int argc, char **argv)
                              system_names[sys], tol_names[tol], why);
                 }
             }
-        if (o.json) print_json(&s);
-        else print_table(&s);
+        if (o.json)
+            print_json(&s);
+        else
+            print_table(&s);
         if (!s.pairs_identical || !s.repeatable) rc = 1;
     }
 

@@ -35,17 +35,14 @@ struct lamsa_instance {
 enum { P_R_DEACT, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"r_deact", "1/s", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"r_deact", "1/s", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Deactivation rate: the holding force decays as exp(-r_deact t)."},
 };
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance motor = {
-        .host = host,
-        .r_deact = values[P_R_DEACT],
-        .f_hold = NAN, /* not prepared yet */
+        .host = host, .r_deact = values[P_R_DEACT], .f_hold = NAN, /* not prepared yet */
     };
     return lamsa_instance_copy(host, &motor, sizeof motor);
 }
@@ -64,12 +61,10 @@ static double holding_force(double spring_force, double slope, double mu)
 /* Whether the loaded state carries field f (it has since 1.0). */
 #define HAS(s, f) LAMSA_STRUCT_HAS_FIELD(lamsa_loaded_state, s, f)
 
-static lamsa_status prepare(lamsa_instance *self,
-                            const lamsa_loaded_state *loaded)
+static lamsa_status prepare(lamsa_instance *self, const lamsa_loaded_state *loaded)
 {
     self->f_hold = NAN;
-    if (!HAS(loaded, spring_force) || !HAS(loaded, latch_slope) ||
-        !HAS(loaded, mu)) {
+    if (!HAS(loaded, spring_force) || !HAS(loaded, latch_slope) || !HAS(loaded, mu)) {
         self->host->error(self->host->context, NULL,
                           "the host's loaded state lacks the spring force, "
                           "latch slope or friction coefficient");
@@ -79,27 +74,25 @@ static lamsa_status prepare(lamsa_instance *self,
     if (!isfinite(loaded->spring_force) || !isfinite(slope) || !isfinite(mu)) {
         self->host->error(self->host->context, NULL,
                           "non-finite loaded state (F_sp = %g N, y_L'(0) = %g, "
-                          "mu = %g)", loaded->spring_force, slope, mu);
+                          "mu = %g)",
+                          loaded->spring_force, slope, mu);
         return LAMSA_STATUS_ERROR;
     }
     /* y_L'(0) ≤ μ: friction alone holds the latch, and deactivating cannot
      * release it (model.md §6.1; the reference's test is inverted [fix]). */
-    if (slope <= mu)
-        return LAMSA_STATUS_LATCH_STUCK;
+    if (slope <= mu) return LAMSA_STATUS_LATCH_STUCK;
     self->f_hold = holding_force(loaded->spring_force, slope, mu);
     return LAMSA_STATUS_OK;
 }
 
 /* F(t) = F_hold e^(-r_deact t) (model.md §6.1): 0 at t = ∞; F_hold before the
  * clock starts (t < 0, the motor still holds); NaN until prepared. */
-static double motor_force(const lamsa_instance *self, double t, double x,
-                          double xdot, const double *state)
+static double motor_force(const lamsa_instance *self, double t, double x, double xdot,
+                          const double *state)
 {
     (void)state;
-    if (isnan(t) || !isfinite(x) || !isfinite(xdot))
-        return NAN;
-    if (t <= 0.0)
-        return self->f_hold;
+    if (isnan(t) || !isfinite(x) || !isfinite(xdot)) return NAN;
+    if (t <= 0.0) return self->f_hold;
     return self->f_hold * exp(-self->r_deact * t);
 }
 

@@ -17,16 +17,14 @@ enum { P_L_C = EXTENSIONAL_PARAM_COUNT, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
     EXTENSIONAL_PARAMS,
-    {"l_c", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"l_c", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Characteristic length of the exponential stiffening."},
 };
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     elastic_spring bar;
-    if (extensional_read(host, values, &bar) != 0)
-        return NULL;
+    if (extensional_read(host, values, &bar) != 0) return NULL;
     bar.l_c = values[P_L_C];
     return lamsa_instance_copy(host, &bar, sizeof bar);
 }

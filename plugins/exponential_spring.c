@@ -16,11 +16,9 @@
 enum { P_K0, P_L_C, P_MASS, P_F_MAX, P_REST_LENGTH, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"k0", "N/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"k0", "N/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Stiffness at zero deformation."},
-    {"l_c", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"l_c", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Characteristic length of the exponential stiffening."},
     ELASTIC_SPRING_COMMON_PARAMS,
 };

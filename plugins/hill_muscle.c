@@ -23,8 +23,7 @@ static const lamsa_param params[LAMSA_HILL_PARAM_COUNT] = {LAMSA_HILL_PARAMS};
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance self;
-    if (!lamsa_hill_from_values(host, values, &self.muscle))
-        return NULL;
+    if (!lamsa_hill_from_values(host, values, &self.muscle)) return NULL;
     return lamsa_instance_copy(host, &self, sizeof self);
 }
 

@@ -19,8 +19,7 @@ static const lamsa_param params[EXTENSIONAL_PARAM_COUNT] = {
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     elastic_spring bar;
-    if (extensional_read(host, values, &bar) != 0)
-        return NULL;
+    if (extensional_read(host, values, &bar) != 0) return NULL;
     return lamsa_instance_copy(host, &bar, sizeof bar);
 }
 

@@ -22,14 +22,12 @@ struct lamsa_instance {
 enum { P_F_MAX, P_V_MAX, P_RANGE, P_VOLTAGE_FRACTION, P_BRAKING, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"F_max", "N", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"F_max", "N", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Stall force at full voltage."},
     {"v_max", "m/s", NAN, 0.0, INFINITY,
      LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
      "No-load velocity at full voltage (.inf: constant force)."},
-    {"range", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"range", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Largest contraction |x| over which the motor pulls."},
     {"voltage_fraction", "", 1.0, 0.0, 1.0, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Fraction Vf of full voltage, scaling stall force and no-load velocity."},
@@ -49,13 +47,12 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     return lamsa_instance_copy(host, &motor, sizeof motor);
 }
 
-static double motor_force(const lamsa_instance *self, double t, double x,
-                          double xdot, const double *state)
+static double motor_force(const lamsa_instance *self, double t, double x, double xdot,
+                          const double *state)
 {
     (void)t;
     (void)state;
-    if (!isfinite(x) || !isfinite(xdot))
-        return NAN;
+    if (!isfinite(x) || !isfinite(xdot)) return NAN;
     if (fabs(x) > self->range) /* beyond its range (model.md §6.1) */
         return 0.0;
     double vf = self->voltage_fraction;
@@ -65,10 +62,7 @@ static double motor_force(const lamsa_instance *self, double t, double x,
     return self->braking ? f : fmax(f, 0.0);
 }
 
-static double motor_range(const lamsa_instance *self)
-{
-    return self->range;
-}
+static double motor_range(const lamsa_instance *self) { return self->range; }
 
 static const lamsa_motor_api motor_api = {
     .struct_size = sizeof(lamsa_motor_api),

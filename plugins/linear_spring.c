@@ -15,8 +15,7 @@
 enum { P_K, P_MASS, P_F_MAX, P_REST_LENGTH, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"k", "N/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"k", "N/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Stiffness of the spring."},
     ELASTIC_SPRING_COMMON_PARAMS,
 };

@@ -27,11 +27,9 @@ enum { P_COEFFICIENT = LATCH_COMMON_PARAM_COUNT, P_WIDTH, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
     LATCH_COMMON_PARAMS,
-    {"coefficient", "1/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"coefficient", "1/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Coefficient c of the surface y_L = c u^2."},
-    {"width", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"width", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Length w of the curved part along x, after which the load slides off."},
 };
 
@@ -40,8 +38,7 @@ static const lamsa_param params[P_COUNT] = {
 static int parabola_shape(const void *shape, double u, lamsa_latch_geometry *g)
 {
     const parabola *p = shape;
-    if (!(u >= 0.0 && u <= p->w))
-        return 1; /* beyond the edge (or NaN) */
+    if (!(u >= 0.0 && u <= p->w)) return 1; /* beyond the edge (or NaN) */
     g->height = p->c * u * u;
     g->slope = 2.0 * p->c * u;
     g->curvature = 2.0 * p->c;
@@ -53,8 +50,7 @@ static int parabola_shape(const void *shape, double u, lamsa_latch_geometry *g)
 static double parabola_u_at_height(const void *shape, double h)
 {
     const parabola *p = shape;
-    if (!(h >= 0.0 && h <= p->c * p->w * p->w))
-        return NAN;
+    if (!(h >= 0.0 && h <= p->c * p->w * p->w)) return NAN;
     return fmin(sqrt(h / p->c), p->w);
 }
 
@@ -63,20 +59,16 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     lamsa_instance latch = {
         .shape = {.c = values[P_COEFFICIENT], .w = values[P_WIDTH]},
     };
-    if (latch_common_read(host, values, latch.shape.w, &latch.common) != 0)
-        return NULL;
+    if (latch_common_read(host, values, latch.shape.w, &latch.common) != 0) return NULL;
     return lamsa_instance_copy(host, &latch, sizeof latch);
 }
 
-static int latch_geometry(const lamsa_instance *self, double x,
-                          lamsa_latch_geometry *g)
+static int latch_geometry(const lamsa_instance *self, double x, lamsa_latch_geometry *g)
 {
-    return latch_common_geometry(&self->common, &self->shape, parabola_shape,
-                                 x, g);
+    return latch_common_geometry(&self->common, &self->shape, parabola_shape, x, g);
 }
 
-static void latch_properties(const lamsa_instance *self,
-                             lamsa_latch_properties *p)
+static void latch_properties(const lamsa_instance *self, lamsa_latch_properties *p)
 {
     /* The load slides off the edge at u = w (model.md §6.3). */
     latch_common_properties(&self->common, p);
@@ -84,9 +76,8 @@ static void latch_properties(const lamsa_instance *self,
 
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
 {
-    return latch_common_position_at_rise(&self->common, &self->shape,
-                                         parabola_shape, parabola_u_at_height,
-                                         rise);
+    return latch_common_position_at_rise(&self->common, &self->shape, parabola_shape,
+                                         parabola_u_at_height, rise);
 }
 
 static const lamsa_latch_api latch_api = {

@@ -18,8 +18,7 @@ struct lamsa_instance {
 enum { P_MASS, P_LEVER_MASS, P_EMA, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"mass", "kg", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"mass", "kg", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "End mass m_end being accelerated."},
     {"lever_mass", "kg", 0.0, 0.0, INFINITY, 0u,
      "Mass m_rod of the uniform lever carrying the end mass."},
@@ -32,8 +31,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     double ema = values[P_EMA];
     lamsa_instance load = {
         /* I/L1², constant at small angles (model.md §6.4, eq. B.5). */
-        .m_load = lever_reduced_mass(values[P_MASS], values[P_LEVER_MASS],
-                                     1.0 / ema),
+        .m_load = lever_reduced_mass(values[P_MASS], values[P_LEVER_MASS], 1.0 / ema),
         .ema = ema,
     };
     return lamsa_instance_copy(host, &load, sizeof load);
@@ -46,10 +44,7 @@ static double effective_mass(const lamsa_instance *self, double y)
     return self->m_load;
 }
 
-static double load_ema(const lamsa_instance *self)
-{
-    return self->ema;
-}
+static double load_ema(const lamsa_instance *self) { return self->ema; }
 
 static const lamsa_load_api load_api = {
     .struct_size = sizeof(lamsa_load_api),

@@ -21,8 +21,7 @@ enum { P_RADIUS = LATCH_COMMON_PARAM_COUNT, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
     LATCH_COMMON_PARAMS,
-    {"radius", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"radius", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Radius R of the latch's rounded edge."},
 };
 
@@ -32,13 +31,12 @@ static const lamsa_param params[P_COUNT] = {
 static int circle_shape(const void *shape, double u, lamsa_latch_geometry *g)
 {
     double r = *(const double *)shape;
-    if (!(u >= 0.0 && u < r))
-        return 1; /* beyond the edge (or NaN) */
-    double d2 = (r - u) * (r + u); /* R² - u² */
+    if (!(u >= 0.0 && u < r)) return 1; /* beyond the edge (or NaN) */
+    double d2 = (r - u) * (r + u);      /* R² - u² */
     double d = sqrt(d2);
-    g->height = u * u / (r + d);            /* R(1 - sqrt(1 - u²/R²)) */
-    g->slope = u / d;                       /* u / sqrt(R² - u²)      */
-    g->curvature = r * r / (d2 * d);        /* R² / (R² - u²)^(3/2)   */
+    g->height = u * u / (r + d);     /* R(1 - sqrt(1 - u²/R²)) */
+    g->slope = u / d;                /* u / sqrt(R² - u²)      */
+    g->curvature = r * r / (d2 * d); /* R² / (R² - u²)^(3/2)   */
     return 0;
 }
 
@@ -47,28 +45,23 @@ static int circle_shape(const void *shape, double u, lamsa_latch_geometry *g)
 static double circle_u_at_height(const void *shape, double h)
 {
     double r = *(const double *)shape;
-    if (!(h >= 0.0 && h <= r))
-        return NAN;
+    if (!(h >= 0.0 && h <= r)) return NAN;
     return sqrt(h * (2.0 * r - h));
 }
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance latch = {.radius = values[P_RADIUS]};
-    if (latch_common_read(host, values, latch.radius, &latch.common) != 0)
-        return NULL;
+    if (latch_common_read(host, values, latch.radius, &latch.common) != 0) return NULL;
     return lamsa_instance_copy(host, &latch, sizeof latch);
 }
 
-static int latch_geometry(const lamsa_instance *self, double x,
-                          lamsa_latch_geometry *g)
+static int latch_geometry(const lamsa_instance *self, double x, lamsa_latch_geometry *g)
 {
-    return latch_common_geometry(&self->common, &self->radius, circle_shape,
-                                 x, g);
+    return latch_common_geometry(&self->common, &self->radius, circle_shape, x, g);
 }
 
-static void latch_properties(const lamsa_instance *self,
-                             lamsa_latch_properties *p)
+static void latch_properties(const lamsa_instance *self, lamsa_latch_properties *p)
 {
     /* The load slides off the edge at u = R (model.md §6.3). */
     latch_common_properties(&self->common, p);
@@ -76,9 +69,8 @@ static void latch_properties(const lamsa_instance *self,
 
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
 {
-    return latch_common_position_at_rise(&self->common, &self->radius,
-                                         circle_shape, circle_u_at_height,
-                                         rise);
+    return latch_common_position_at_rise(&self->common, &self->radius, circle_shape,
+                                         circle_u_at_height, rise);
 }
 
 static const lamsa_latch_api latch_api = {

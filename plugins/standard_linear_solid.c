@@ -30,17 +30,13 @@ struct lamsa_instance {
 enum { P_K_0, P_K_INF, P_ETA, P_MASS, P_REST_LENGTH, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"k_0", "N/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"k_0", "N/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Instantaneous stiffness (the series spring k1)."},
-    {"k_inf", "N/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"k_inf", "N/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Relaxed, long-time stiffness; must be below k_0."},
-    {"eta", "N s/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"eta", "N s/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Damping coefficient of the dashpot (very large: frozen during release)."},
-    {"mass", "kg", 0.0, 0.0, INFINITY, 0u,
-     "Spring mass (a third of it moves with the load)."},
+    {"mass", "kg", 0.0, 0.0, INFINITY, 0u, "Spring mass (a third of it moves with the load)."},
     {"rest_length", "m", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Stress-free length (informational; the model uses displacements)."},
 };
@@ -48,10 +44,7 @@ static const lamsa_param params[P_COUNT] = {
 /* k2 = k_inf k_0 / (k_0 - k_inf), model.md §6.2, written k_inf (k_0 / (k_0 -
  * k_inf)) so that it overflows only if k2 itself does (k_0 - k_inf is exact
  * when k_inf is close to k_0). */
-static double voigt_stiffness(double k_0, double k_inf)
-{
-    return k_inf * (k_0 / (k_0 - k_inf));
-}
+static double voigt_stiffness(double k_0, double k_inf) { return k_inf * (k_0 / (k_0 - k_inf)); }
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
@@ -59,7 +52,8 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     if (!(k_inf < k_0)) {
         host->error(host->context, "k_inf",
                     "relaxed stiffness k_inf (%g N/m) must be below the "
-                    "instantaneous stiffness k_0 (%g N/m)", k_inf, k_0);
+                    "instantaneous stiffness k_0 (%g N/m)",
+                    k_inf, k_0);
         return NULL;
     }
     double k2 = voigt_stiffness(k_0, k_inf);
@@ -74,7 +68,8 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     if (!isfinite(relax_rate)) {
         host->error(host->context, "eta",
                     "eta = %g N s/m is too small: the relaxation rate "
-                    "(k_0 + k2)/eta overflows", eta);
+                    "(k_0 + k2)/eta overflows",
+                    eta);
         return NULL;
     }
     lamsa_instance solid = {
@@ -96,19 +91,15 @@ static double relaxed_force(const lamsa_instance *self, double y)
 /* F_sp: the internal state F during release; relaxed at t = ∞, when the
  * host passes no state (plugin ABI §8, §9).  Without a state at a finite
  * t the force is undefined. */
-static double spring_force(const lamsa_instance *self, double t, double y,
-                           double ydot, const double *state)
+static double spring_force(const lamsa_instance *self, double t, double y, double ydot,
+                           const double *state)
 {
     (void)ydot;
-    if (state)
-        return isfinite(y) && isfinite(state[0]) ? state[0] : NAN;
+    if (state) return isfinite(y) && isfinite(state[0]) ? state[0] : NAN;
     return t == INFINITY ? relaxed_force(self, y) : NAN;
 }
 
-static double spring_mass(const lamsa_instance *self)
-{
-    return self->mass;
-}
+static double spring_mass(const lamsa_instance *self) { return self->mass; }
 
 /* No force limit: loadable to any |y| (model.md §6.2). */
 static double spring_range(const lamsa_instance *self)
@@ -125,8 +116,8 @@ static uint32_t state_count(const lamsa_instance *self)
 
 /* Fully relaxed after quasi-static loading, F(0) = -k_inf y0 (model.md §6.2);
  * 0 at the start of direct actuation (loaded = NULL), which has no spring. */
-static void state_initial(const lamsa_instance *self,
-                          const lamsa_loaded_state *loaded, double *state)
+static void state_initial(const lamsa_instance *self, const lamsa_loaded_state *loaded,
+                          double *state)
 {
     state[0] = loaded ? relaxed_force(self, loaded->y0) : 0.0;
 }
@@ -135,8 +126,8 @@ static void state_initial(const lamsa_instance *self,
  * as -k1 ẏ - (k1 + k2)/eta · (F + k_inf y), using k1 k2 = k_inf (k1 + k2):
  * the same function, exact at the fixed point F = -k_inf y, ẏ = 0, and
  * without eta·ẏ/eta for a very large eta. */
-static void state_derivative(const lamsa_instance *self, double t, double y,
-                             double ydot, const double *state, double *rate)
+static void state_derivative(const lamsa_instance *self, double t, double y, double ydot,
+                             const double *state, double *rate)
 {
     (void)t;
     double lag = state[0] - relaxed_force(self, y); /* F + k_inf y */

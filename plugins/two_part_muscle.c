@@ -37,23 +37,18 @@ struct lamsa_instance {
     double k_pee;     /* PEE stiffness, N/m^2.5                */
 };
 
-enum { P_F_MAX, P_L_CEOPT, P_L_PEE0, P_L_INITIAL, P_R_ACT, P_DW_DES,
-       P_DW_ASC, P_COUNT };
+enum { P_F_MAX, P_L_CEOPT, P_L_PEE0, P_L_INITIAL, P_R_ACT, P_DW_DES, P_DW_ASC, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"F_max", "N", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"F_max", "N", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Maximum isometric force of the contractile element."},
-    {"l_CEopt", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"l_CEopt", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Optimal length of the contractile element."},
     {"L_PEE0", "", 0.9, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Rest length of the parallel elastic element, in units of l_CEopt."},
-    {"L_initial", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"L_initial", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Length of the contractile element at zero contraction."},
-    {"r_act", "1/s", 200.0, 0.0, INFINITY,
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
+    {"r_act", "1/s", 200.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
      "Activation rate: full activation at t = 1/r_act (.inf: instantaneous)."},
     {"dW_des", "", 0.15, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Width of the force-length curve above l_CEopt (descending limb)."},
@@ -63,8 +58,7 @@ static const lamsa_param params[P_COUNT] = {
 
 /* K_PEE = F_PEE F_max / (l_CEopt (dW_des + 1 - L_PEE0))^ν_PEE
  * (model.md §6.1; Haeufle et al. 2014). */
-static double pee_stiffness(double f_max, double l_opt, double dw_des,
-                            double l_pee0_rel)
+static double pee_stiffness(double f_max, double l_opt, double dw_des, double l_pee0_rel)
 {
     return F_PEE * f_max / pow(l_opt * (dw_des + 1.0 - l_pee0_rel), NU_PEE);
 }
@@ -88,8 +82,8 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
         .r_act = values[P_R_ACT],
         .dw_des = values[P_DW_DES],
         .dw_asc = values[P_DW_ASC],
-        .k_pee = pee_stiffness(values[P_F_MAX], values[P_L_CEOPT],
-                               values[P_DW_DES], values[P_L_PEE0]),
+        .k_pee =
+            pee_stiffness(values[P_F_MAX], values[P_L_CEOPT], values[P_DW_DES], values[P_L_PEE0]),
     };
     return lamsa_instance_copy(host, &muscle, sizeof muscle);
 }
@@ -107,8 +101,7 @@ static double activation(const lamsa_instance *m, double t)
 static double isometric_force(const lamsa_instance *m, double l_ce)
 {
     double strain = l_ce / m->l_opt - 1.0;
-    if (l_ce >= m->l_opt)
-        return exp(-pow(fabs(strain / m->dw_des), NU_DESCENDING));
+    if (l_ce >= m->l_opt) return exp(-pow(fabs(strain / m->dw_des), NU_DESCENDING));
     return exp(-pow(fabs(strain / m->dw_asc), NU_ASCENDING));
 }
 
@@ -120,8 +113,8 @@ typedef struct hill_constants {
     double b_rel; /* velocity constant, 1/s   */
 } hill_constants;
 
-static hill_constants concentric_constants(const lamsa_instance *m, double q,
-                                           double l_ce, double f_isom)
+static hill_constants concentric_constants(const lamsa_instance *m, double q, double l_ce,
+                                           double f_isom)
 {
     double length_factor = l_ce >= m->l_opt ? f_isom : 1.0;
     return (hill_constants){
@@ -137,8 +130,7 @@ static hill_constants eccentric_constants(hill_constants conc, double q_isom)
 {
     return (hill_constants){
         .a_rel = -F_ECC * q_isom,
-        .b_rel = q_isom * (1.0 - F_ECC) / (q_isom + conc.a_rel) * conc.b_rel /
-                 S_ECC,
+        .b_rel = q_isom * (1.0 - F_ECC) / (q_isom + conc.a_rel) * conc.b_rel / S_ECC,
     };
 }
 
@@ -147,13 +139,11 @@ static hill_constants eccentric_constants(hill_constants conc, double q_isom)
  * F_max (q F_isom l_CEopt B_rel + A_rel v_CE)/(l_CEopt B_rel - v_CE): the
  * first form loses q F_isom against A_rel when activation is tiny (at the
  * start of the ramp, q = r_act t), and would report a zero force there. */
-static double contractile_force(const lamsa_instance *m, double q,
-                                double l_ce, double v_ce)
+static double contractile_force(const lamsa_instance *m, double q, double l_ce, double v_ce)
 {
     double f_isom = isometric_force(m, l_ce), q_isom = q * f_isom;
     hill_constants c = concentric_constants(m, q, l_ce, f_isom);
-    if (v_ce > 0.0)
-        c = eccentric_constants(c, q_isom);
+    if (v_ce > 0.0) c = eccentric_constants(c, q_isom);
     double lb = m->l_opt * c.b_rel; /* velocity scale, m/s (< 0 eccentric) */
     return m->f_max * (q_isom * lb + c.a_rel * v_ce) / (lb - v_ce);
 }
@@ -166,12 +156,11 @@ static double parallel_force(const lamsa_instance *m, double l_ce)
     return stretch >= 0.0 ? m->k_pee * pow(stretch, NU_PEE) : 0.0;
 }
 
-static double muscle_force(const lamsa_instance *self, double t, double x,
-                           double xdot, const double *state)
+static double muscle_force(const lamsa_instance *self, double t, double x, double xdot,
+                           const double *state)
 {
     (void)state;
-    if (!isfinite(x) || !isfinite(xdot) || isnan(t) || t == -INFINITY)
-        return NAN;
+    if (!isfinite(x) || !isfinite(xdot) || isnan(t) || t == -INFINITY) return NAN;
     double l_ce = self->l_initial - x; /* model.md §6.1 [fix]: not l_CEopt - x */
     double v_ce = -xdot;               /* contraction shortens the CE */
     double q = activation(self, t);
@@ -189,11 +178,9 @@ static double muscle_range(const lamsa_instance *self)
 
 /* Where q is not smooth (model.md §7): it leaves its floor at t = Q_MIN/r_act
  * and the ramp ends at t = 1/r_act. */
-static uint32_t breakpoints(const lamsa_instance *self, double *times,
-                            uint32_t capacity)
+static uint32_t breakpoints(const lamsa_instance *self, double *times, uint32_t capacity)
 {
-    if (isinf(self->r_act))
-        return 0;
+    if (isinf(self->r_act)) return 0;
     const double at[2] = {Q_MIN / self->r_act, 1.0 / self->r_act};
     for (uint32_t i = 0; i < 2 && i < capacity; i++) times[i] = at[i];
     return 2;

@@ -15,8 +15,8 @@ API_EXPORT const lamsa_component *lamsa_component_at(const lamsa_context *ctx, s
     return index < lsa_registry_count(r) ? lsa_registry_at(r, index, file) : NULL;
 }
 
-API_EXPORT const lamsa_component *lamsa_component_find(const lamsa_context *ctx,
-                                                       const char *name, const char **file)
+API_EXPORT const lamsa_component *lamsa_component_find(const lamsa_context *ctx, const char *name,
+                                                       const char **file)
 {
     return lsa_registry_find(lsa_api_registry(ctx), name, file);
 }

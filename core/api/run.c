@@ -78,8 +78,7 @@ API_EXPORT int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system
     return -1;
 }
 
-API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim,
-                                               lamsa_system_kind which)
+API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which)
 {
     if (!valid_kind(which) || !sim->ran[which]) return "not run";
     return sim->result[which].reason;
@@ -133,8 +132,8 @@ API_EXPORT int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system
     return 0;
 }
 
-API_EXPORT const char *lamsa_simulation_phase(const lamsa_simulation *sim,
-                                              lamsa_system_kind which, size_t row)
+API_EXPORT const char *lamsa_simulation_phase(const lamsa_simulation *sim, lamsa_system_kind which,
+                                              size_t row)
 {
     const lsa_api_series *s = series_of(sim, which);
     return s && row < s->count ? lsa_phase_name(s->rows[row].phase) : NULL;

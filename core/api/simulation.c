@@ -11,8 +11,6 @@
 #include "base/suggest.h"
 #include "api/simulation.h"
 
-
-
 static void uninstantiate(lamsa_simulation *sim)
 {
     if (sim->instantiated) lsa_system_destroy(&sim->system);
@@ -76,8 +74,7 @@ static int copy_values(lamsa_simulation *sim, const lsa_system_spec *spec)
 }
 
 lamsa_simulation *lsa_api_simulation_new(lamsa_context *ctx, const lsa_system_spec *spec,
-                                         const lsa_solver_settings *settings,
-                                         lsa_api_origin origin)
+                                         const lsa_solver_settings *settings, lsa_api_origin origin)
 {
     lamsa_simulation *sim = calloc(1, sizeof *sim);
     if (!sim) return NULL;
@@ -107,17 +104,16 @@ static double *default_values(const lamsa_component *c)
     double *v = malloc((c->param_count ? c->param_count : 1) * sizeof *v);
     for (uint32_t i = 0; v && i < c->param_count; i++) {
         const lamsa_param *p = lsa_param_at(c, i);
-        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN
-                                                                         : p->default_value;
+        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN : p->default_value;
     }
     return v;
 }
 
 static const char *component_name(const lamsa_components *components, lsa_role role)
 {
-    const char *const names[LSA_ROLE_COUNT] = {
-        components->loading_motor, components->unlatching_motor, components->spring,
-        components->latch, components->load};
+    const char *const names[LSA_ROLE_COUNT] = {components->loading_motor,
+                                               components->unlatching_motor, components->spring,
+                                               components->latch, components->load};
     return names[role];
 }
 
@@ -160,8 +156,8 @@ API_EXPORT lamsa_simulation *lamsa_simulation_new(lamsa_context *ctx,
 /* ---- parameters by name: "ROLE.PARAMETER" or "solver.SETTING" ---- */
 
 typedef struct named_value {
-    int role;     /* -1: a solver setting */
-    int index;    /* parameter or setting */
+    int role;  /* -1: a solver setting */
+    int index; /* parameter or setting */
 } named_value;
 
 /* Every name `set` takes for this simulation, in one buffer (for a
@@ -174,8 +170,7 @@ static void suggest_name(const lamsa_simulation *sim, const char *name, lsa_text
     lsa_names_init(&names);
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         for (uint32_t i = 0; i < sim->component[r]->param_count; i++) {
-            int n = snprintf(pool + used, sizeof pool - used, "%s.%s",
-                             lsa_role_name((lsa_role)r),
+            int n = snprintf(pool + used, sizeof pool - used, "%s.%s", lsa_role_name((lsa_role)r),
                              lsa_param_at(sim->component[r], i)->name);
             if (n < 0 || (size_t)n >= sizeof pool - used) break;
             lsa_names_add(&names, pool + used);
@@ -289,8 +284,7 @@ static int set_name(lamsa_simulation *sim, const char *name, const char *value)
     return 0;
 }
 
-API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name,
-                                         const char *value)
+API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value)
 {
     int rc = value ? set_name(sim, name, value) : -1;
     if (!value) lsa_diag_error(&sim->diag, NOWHERE, "%s: no value (NULL)", name);

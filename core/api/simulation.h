@@ -24,7 +24,7 @@ struct lamsa_simulation {
     double *values[LSA_ROLE_COUNT];
     lsa_solver_settings solver;
     lsa_system system;
-    int instantiated;  /* system holds instances of the current values */
+    int instantiated; /* system holds instances of the current values */
     lsa_workspace *workspace;
     lsa_result result[2];
     int ran[2];

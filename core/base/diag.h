@@ -31,17 +31,15 @@ typedef struct lsa_diag {
                                and owned by the diag)                  */
     size_t count;
     size_t capacity;
-    size_t errors;          /* messages of severity LSA_SEVERITY_ERROR */
+    size_t errors; /* messages of severity LSA_SEVERITY_ERROR */
 } lsa_diag;
 
 void lsa_diag_init(lsa_diag *d);
 void lsa_diag_free(lsa_diag *d);
 
 /* "FILE:LINE:COL: error: ..." (position parts omitted when unknown). */
-void lsa_diag_error(lsa_diag *d, lsa_pos pos, const char *format, ...)
-    LAMSA_PRINTF(3, 4);
-void lsa_diag_warning(lsa_diag *d, lsa_pos pos, const char *format, ...)
-    LAMSA_PRINTF(3, 4);
+void lsa_diag_error(lsa_diag *d, lsa_pos pos, const char *format, ...) LAMSA_PRINTF(3, 4);
+void lsa_diag_warning(lsa_diag *d, lsa_pos pos, const char *format, ...) LAMSA_PRINTF(3, 4);
 
 /* Copies src's messages, with their severities, to the end of dst's. */
 void lsa_diag_append(lsa_diag *dst, const lsa_diag *src);

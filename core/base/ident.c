@@ -8,10 +8,8 @@ static int ident_start(char c)
 
 int lsa_is_identifier(const char *s)
 {
-    if (!s || !ident_start(*s))
-        return 0;
+    if (!s || !ident_start(*s)) return 0;
     for (; *s; s++)
-        if (!ident_start(*s) && !(*s >= '0' && *s <= '9'))
-            return 0;
+        if (!ident_start(*s) && !(*s >= '0' && *s <= '9')) return 0;
     return 1;
 }

@@ -3,19 +3,17 @@
 
 #include <string.h>
 
-static const char *const role_names[LSA_ROLE_COUNT] = {
-    "loading_motor", "unlatching_motor", "spring", "latch", "load"};
+static const char *const role_names[LSA_ROLE_COUNT] = {"loading_motor", "unlatching_motor",
+                                                       "spring", "latch", "load"};
 
-static const char *const kind_names[] = {
-    [LAMSA_KIND_MOTOR] = "motor", [LAMSA_KIND_SPRING] = "spring",
-    [LAMSA_KIND_LATCH] = "latch", [LAMSA_KIND_LOAD] = "load"};
+static const char *const kind_names[] = {[LAMSA_KIND_MOTOR] = "motor",
+                                         [LAMSA_KIND_SPRING] = "spring",
+                                         [LAMSA_KIND_LATCH] = "latch",
+                                         [LAMSA_KIND_LOAD] = "load"};
 
 #define KIND_LIMIT (sizeof kind_names / sizeof *kind_names)
 
-const char *lsa_role_name(lsa_role role)
-{
-    return role < LSA_ROLE_COUNT ? role_names[role] : "?";
-}
+const char *lsa_role_name(lsa_role role) { return role < LSA_ROLE_COUNT ? role_names[role] : "?"; }
 
 int lsa_role_of_name(const char *name)
 {
@@ -27,14 +25,22 @@ int lsa_role_of_name(const char *name)
 const char *lsa_status_name(lamsa_status s)
 {
     switch (s) {
-    case LAMSA_STATUS_OK: return "ok";
-    case LAMSA_STATUS_LOADING_FAILED: return "loading_failed";
-    case LAMSA_STATUS_LATCH_STUCK: return "latch_stuck";
-    case LAMSA_STATUS_FRICTION_JAM: return "friction_jam";
-    case LAMSA_STATUS_NO_FORCE: return "no_force";
-    case LAMSA_STATUS_SOLVER_FAILED: return "solver_failed";
-    case LAMSA_STATUS_PLUGIN_FAILED: return "plugin_failed";
-    default: return "error";
+    case LAMSA_STATUS_OK:
+        return "ok";
+    case LAMSA_STATUS_LOADING_FAILED:
+        return "loading_failed";
+    case LAMSA_STATUS_LATCH_STUCK:
+        return "latch_stuck";
+    case LAMSA_STATUS_FRICTION_JAM:
+        return "friction_jam";
+    case LAMSA_STATUS_NO_FORCE:
+        return "no_force";
+    case LAMSA_STATUS_SOLVER_FAILED:
+        return "solver_failed";
+    case LAMSA_STATUS_PLUGIN_FAILED:
+        return "plugin_failed";
+    default:
+        return "error";
     }
 }
 

@@ -19,9 +19,10 @@ typedef struct lsa_param_rule {
 
 /* Message fragments of the checks, for readers of written values too. */
 #define LSA_MUST_BE_FINITE " (this parameter must be finite)"
-#define LSA_SUBNORMAL "is subnormal (nonzero, but of magnitude below %.17g, the smallest " \
-                      "normal double): a value that small cannot be computed with; write 0 " \
-                      "or a normal number"
+#define LSA_SUBNORMAL                                                                              \
+    "is subnormal (nonzero, but of magnitude below %.17g, the smallest "                           \
+    "normal double): a value that small cannot be computed with; write 0 "                         \
+    "or a normal number"
 
 /* Outside [min, max] as the entry's EXCLUSIVE flags read them (NaN is). */
 int lsa_param_below_min(const lamsa_param *p, double v);

@@ -31,8 +31,7 @@ const char *lsa_suggest(const char *word, const lsa_names *names);
 
 /* Appends "; did you mean 'X'?" when there is a near miss, else
  * "; valid <what>: a, b, c" (or "; there are no valid <what>"). */
-void lsa_text_suggestion(lsa_text *t, const char *word, const lsa_names *names,
-                         const char *what);
+void lsa_text_suggestion(lsa_text *t, const char *word, const lsa_names *names, const char *what);
 
 /* Appends "a, b, c" (or "none"). */
 void lsa_text_names(lsa_text *t, const lsa_names *names);

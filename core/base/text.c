@@ -29,8 +29,7 @@ void lsa_text_addf(lsa_text *t, const char *format, ...)
     va_start(ap, format);
     int n = vsnprintf(t->buf + t->len, room, format, ap);
     va_end(ap);
-    if (n < 0)
-        return;
+    if (n < 0) return;
     if ((size_t)n >= room)
         mark_truncated(t);
     else
@@ -41,11 +40,9 @@ void lsa_text_addf(lsa_text *t, const char *format, ...)
  * character boundary. */
 static size_t utf8_prefix(const char *s, size_t len, size_t max)
 {
-    if (len <= max)
-        return len;
+    if (len <= max) return len;
     size_t n = max;
-    while (n > 0 && ((unsigned char)s[n] & 0xC0u) == 0x80u)
-        n--;
+    while (n > 0 && ((unsigned char)s[n] & 0xC0u) == 0x80u) n--;
     return n;
 }
 
@@ -65,8 +62,7 @@ void lsa_text_quote(lsa_text *t, const char *s, size_t len)
 {
     size_t n = utf8_prefix(s, len, QUOTE_MAX);
     lsa_text_addf(t, "'");
-    for (size_t i = 0; i < n; i++)
-        add_char(t, (unsigned char)s[i]);
+    for (size_t i = 0; i < n; i++) add_char(t, (unsigned char)s[i]);
     lsa_text_addf(t, n < len ? "...'" : "'");
 }
 
@@ -76,15 +72,13 @@ char *lsa_copy_string(const char *s)
 {
     size_t n = strlen(s) + 1;
     char *copy = malloc(n);
-    if (copy)
-        memcpy(copy, s, n);
+    if (copy) memcpy(copy, s, n);
     return copy;
 }
 
 int lsa_equal_nocase(const char *a, const char *b)
 {
     for (; *a && *b; a++, b++)
-        if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
-            return 0;
+        if (tolower((unsigned char)*a) != tolower((unsigned char)*b)) return 0;
     return *a == *b;
 }

@@ -9,8 +9,12 @@
 #include "host/registry.h"
 #include "model/model.h"
 
-enum { LSA_EXIT_RESULT = 0, LSA_EXIT_INTERNAL = 1, LSA_EXIT_BAD_INPUT = 2,
-       LSA_EXIT_NOT_OK = 3 /* run --require-ok: a status other than ok */ };
+enum {
+    LSA_EXIT_RESULT = 0,
+    LSA_EXIT_INTERNAL = 1,
+    LSA_EXIT_BAD_INPUT = 2,
+    LSA_EXIT_NOT_OK = 3 /* run --require-ok: a status other than ok */
+};
 
 /* --plugin-path DIRS (may be NULL), then $LAMSA_PLUGIN_PATH, then the
  * built-in directory.  Files and directories writable by other users, and
@@ -43,14 +47,14 @@ FILE *lsa_cli_stdout(void);
 int lsa_cli_parse_timeout(const char *arg, double *seconds);
 
 /* The --help lines of --isolate and --point-timeout. */
-#define LSA_CLI_ISOLATE_HELP                                                           \
-    "  --isolate              each simulation in a worker process: a plugin that\n"     \
-    "                         crashes, exits or hangs gives status plugin_failed\n"     \
+#define LSA_CLI_ISOLATE_HELP                                                                       \
+    "  --isolate              each simulation in a worker process: a plugin that\n"                \
+    "                         crashes, exits or hangs gives status plugin_failed\n"                \
     "  --point-timeout S      with --isolate: the limit per simulation, s (default 300)\n"
 
 /* The --help line of --allow-insecure-plugins. */
-#define LSA_CLI_INSECURE_HELP                                                         \
-    "  --allow-insecure-plugins  also load plugins writable by other users, and from\n" \
+#define LSA_CLI_INSECURE_HELP                                                                      \
+    "  --allow-insecure-plugins  also load plugins writable by other users, and from\n"            \
     "                         the current directory (docs/plugin-abi.md, section 17)\n"
 
 #endif

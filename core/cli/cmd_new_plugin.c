@@ -36,8 +36,10 @@ static int name_taken(const char *name, const char *plugin_path)
     const char *path = NULL;
     int taken = reg && lsa_registry_find(reg, name, &path) != NULL;
     if (taken)
-        fprintf(stderr, "lamsa: a component named '%s' exists already (%s); choose "
-                "another NAME\n", name, path);
+        fprintf(stderr,
+                "lamsa: a component named '%s' exists already (%s); choose "
+                "another NAME\n",
+                name, path);
     lsa_registry_close(reg);
     lsa_diag_free(&d);
     return taken;
@@ -45,7 +47,8 @@ static int name_taken(const char *name, const char *plugin_path)
 
 static void print_next_steps(const char *name, const char *dir)
 {
-    fprintf(lsa_cli_stdout(), "created %s: %s.c, %s.yaml, tests/test_%s.c, meson.build\n"
+    fprintf(lsa_cli_stdout(),
+            "created %s: %s.c, %s.yaml, tests/test_%s.c, meson.build\n"
             "next:\n"
             "  cd %s && meson setup build && meson test -C build\n"
             "  lamsa run --plugin-path build %s.yaml\n",
@@ -55,16 +58,20 @@ static void print_next_steps(const char *name, const char *dir)
 int lsa_cmd_new_plugin(int argc, char **argv)
 {
     static const struct option options[] = {
-        {"help", no_argument, 0, 'h'},
-        {"plugin-path", required_argument, 0, 'p'},
-        {0, 0, 0, 0}};
+        {"help", no_argument, 0, 'h'}, {"plugin-path", required_argument, 0, 'p'}, {0, 0, 0, 0}};
     const char *plugin_path = NULL;
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h': fputs(usage, lsa_cli_stdout()); return LSA_EXIT_RESULT;
-        case 'p': plugin_path = optarg; break;
-        default: fputs(usage, stderr); return LSA_EXIT_BAD_INPUT;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            return LSA_EXIT_RESULT;
+        case 'p':
+            plugin_path = optarg;
+            break;
+        default:
+            fputs(usage, stderr);
+            return LSA_EXIT_BAD_INPUT;
         }
     }
     int npos = argc - optind;
@@ -84,7 +91,6 @@ int lsa_cmd_new_plugin(int argc, char **argv)
                                              : LSA_EXIT_BAD_INPUT;
     lsa_cli_print_diag(&d);
     lsa_diag_free(&d);
-    if (rc == LSA_EXIT_RESULT)
-        print_next_steps(name, dir);
+    if (rc == LSA_EXIT_RESULT) print_next_steps(name, dir);
     return rc;
 }

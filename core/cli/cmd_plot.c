@@ -55,42 +55,68 @@ typedef struct plot_options {
 static int parse_format(const char *s, plot_options *o)
 {
     o->png = o->svg = 0;
-    if (strcmp(s, "png") == 0) o->png = 1;
-    else if (strcmp(s, "svg") == 0) o->svg = 1;
-    else if (strcmp(s, "png,svg") == 0 || strcmp(s, "svg,png") == 0) o->png = o->svg = 1;
-    else return -1;
+    if (strcmp(s, "png") == 0)
+        o->png = 1;
+    else if (strcmp(s, "svg") == 0)
+        o->svg = 1;
+    else if (strcmp(s, "png,svg") == 0 || strcmp(s, "svg,png") == 0)
+        o->png = o->svg = 1;
+    else
+        return -1;
     return 0;
 }
 
 static int parse(int argc, char **argv, plot_options *o)
 {
     enum { O_METRIC = 256, O_X, O_Y, O_BY, O_SYSTEM, O_ZONE, O_LINEAR, O_FORMAT };
-    static const struct option options[] = {
-        {"help", no_argument, 0, 'h'},         {"metric", required_argument, 0, O_METRIC},
-        {"x", required_argument, 0, O_X},      {"y", required_argument, 0, O_Y},
-        {"by", required_argument, 0, O_BY},    {"system", required_argument, 0, O_SYSTEM},
-        {"zone", no_argument, 0, O_ZONE},      {"linear", no_argument, 0, O_LINEAR},
-        {"format", required_argument, 0, O_FORMAT}, {0, 0, 0, 0}};
+    static const struct option options[] = {{"help", no_argument, 0, 'h'},
+                                            {"metric", required_argument, 0, O_METRIC},
+                                            {"x", required_argument, 0, O_X},
+                                            {"y", required_argument, 0, O_Y},
+                                            {"by", required_argument, 0, O_BY},
+                                            {"system", required_argument, 0, O_SYSTEM},
+                                            {"zone", no_argument, 0, O_ZONE},
+                                            {"linear", no_argument, 0, O_LINEAR},
+                                            {"format", required_argument, 0, O_FORMAT},
+                                            {0, 0, 0, 0}};
     memset(o, 0, sizeof *o);
     o->png = 1;
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h': fputs(usage, lsa_cli_stdout()); return 0;
-        case O_METRIC: o->metric = optarg; break;
-        case O_X: o->x = optarg; break;
-        case O_Y: o->y = optarg; break;
-        case O_BY: o->by = optarg; break;
-        case O_SYSTEM: o->system = optarg; break;
-        case O_ZONE: o->zone = 1; break;
-        case O_LINEAR: o->linear = 1; break;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            return 0;
+        case O_METRIC:
+            o->metric = optarg;
+            break;
+        case O_X:
+            o->x = optarg;
+            break;
+        case O_Y:
+            o->y = optarg;
+            break;
+        case O_BY:
+            o->by = optarg;
+            break;
+        case O_SYSTEM:
+            o->system = optarg;
+            break;
+        case O_ZONE:
+            o->zone = 1;
+            break;
+        case O_LINEAR:
+            o->linear = 1;
+            break;
         case O_FORMAT:
             if (parse_format(optarg, o) != 0) {
                 fprintf(stderr, "lamsa: plot: --format '%s': use png, svg or png,svg\n", optarg);
                 return LSA_PLOT_BAD_INPUT;
             }
             break;
-        default: fputs(usage, stderr); return LSA_PLOT_BAD_INPUT;
+        default:
+            fputs(usage, stderr);
+            return LSA_PLOT_BAD_INPUT;
         }
         if (opt != O_FORMAT && opt != 'h') o->sweep_only = 1;
     }
@@ -133,8 +159,10 @@ static int render(const char *dir, const char *stem, char *text, size_t len, int
 static int plot_run(const plot_options *o, lsa_text *err)
 {
     if (o->sweep_only) {
-        lsa_text_addf(err, "%s is a run directory: only --format applies (the other options "
-                      "are for a sweep CSV)", o->input);
+        lsa_text_addf(err,
+                      "%s is a run directory: only --format applies (the other options "
+                      "are for a sweep CSV)",
+                      o->input);
         return LSA_PLOT_BAD_INPUT;
     }
     char *text = NULL;
@@ -227,11 +255,15 @@ static int plot_sweep(const plot_options *o, lsa_text *err)
     if (rc == LSA_PLOT_OK && (!dir || !stem || !(mem = open_memstream(&text, &len))))
         rc = LSA_PLOT_INTERNAL;
     if (mem) {
-        lsa_sweep_plot p = {
-            .table = &t, .layout = &layout, .csv_name = name, .metric = metric,
-            .lamsa = strcmp(system, "direct") != 0,
-            .direct = strcmp(system, "lamsa") != 0 && has_direct,
-            .zone = o->zone, .linear = o->linear, .stem = stem};
+        lsa_sweep_plot p = {.table = &t,
+                            .layout = &layout,
+                            .csv_name = name,
+                            .metric = metric,
+                            .lamsa = strcmp(system, "direct") != 0,
+                            .direct = strcmp(system, "lamsa") != 0 && has_direct,
+                            .zone = o->zone,
+                            .linear = o->linear,
+                            .stem = stem};
         rc = map ? lsa_plot_map_script(mem, &p, err) : lsa_plot_lines_script(mem, &p, err);
         if (fclose(mem) != 0 && rc == LSA_PLOT_OK) rc = LSA_PLOT_INTERNAL;
     }

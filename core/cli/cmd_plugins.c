@@ -21,9 +21,8 @@ static const char usage[] =
     "options:\n"
     "  --json                 print one JSON object {\"components\": [...], \"rejected\": [...]}\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
-    "                         (then $LAMSA_PLUGIN_PATH, then the built-in directory)\n"
-    LSA_CLI_INSECURE_HELP
-    "  -h, --help             this text\n"
+    "                         (then $LAMSA_PLUGIN_PATH, then the built-in "
+    "directory)\n" LSA_CLI_INSECURE_HELP "  -h, --help             this text\n"
     "\n"
     "exit status: 0 a result, 2 bad options, 1 internal error\n";
 
@@ -35,20 +34,29 @@ typedef struct plugins_cli {
 /* -1 to go on, else the exit status. */
 static int parse(int argc, char **argv, plugins_cli *c)
 {
-    static const struct option options[] = {
-        {"help", no_argument, 0, 'h'},
-        {"json", no_argument, 0, 'j'},
-        {"plugin-path", required_argument, 0, 'p'},
-        {"allow-insecure-plugins", no_argument, 0, 'I'},
-        {0, 0, 0, 0}};
+    static const struct option options[] = {{"help", no_argument, 0, 'h'},
+                                            {"json", no_argument, 0, 'j'},
+                                            {"plugin-path", required_argument, 0, 'p'},
+                                            {"allow-insecure-plugins", no_argument, 0, 'I'},
+                                            {0, 0, 0, 0}};
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h': fputs(usage, lsa_cli_stdout()); return LSA_EXIT_RESULT;
-        case 'j': c->json = 1; break;
-        case 'p': c->plugin_path = optarg; break;
-        case 'I': c->allow_insecure = 1; break;
-        default: fputs(usage, stderr); return LSA_EXIT_BAD_INPUT;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            return LSA_EXIT_RESULT;
+        case 'j':
+            c->json = 1;
+            break;
+        case 'p':
+            c->plugin_path = optarg;
+            break;
+        case 'I':
+            c->allow_insecure = 1;
+            break;
+        default:
+            fputs(usage, stderr);
+            return LSA_EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) {
@@ -74,8 +82,7 @@ static void print_json(FILE *out, const lsa_registry *reg)
         lsa_json_string(out, path);
         fputs("}", out);
     }
-    fputs(lsa_registry_count(reg) ? "\n ],\n \"rejected\": [" : "],\n \"rejected\": [",
-          out);
+    fputs(lsa_registry_count(reg) ? "\n ],\n \"rejected\": [" : "],\n \"rejected\": [", out);
     for (size_t i = 0; i < lsa_registry_rejected_count(reg); i++) {
         const char *reason;
         const char *file = lsa_registry_rejected_at(reg, i, &reason);
@@ -99,14 +106,14 @@ static void print_text(FILE *out, const lsa_registry *reg)
     }
     fprintf(out, "%zu component%s:\n", n, n == 1 ? "" : "s");
     fprintf(out, "  %-7s %-*s %-*s %-5s %s\n", "kind", name_width, "name", version_width, "version",
-           "abi", "file");
+            "abi", "file");
     for (size_t i = 0; i < n; i++) {
         const char *path;
         const lamsa_component *c = lsa_registry_at(reg, i, &path);
         char abi[24];
         snprintf(abi, sizeof abi, "%u.%u", c->abi_major, c->abi_minor);
-        fprintf(out, "  %-7s %-*s %-*s %-5s %s\n", lsa_kind_name(c->kind), name_width, c->name, version_width,
-               c->version, abi, path);
+        fprintf(out, "  %-7s %-*s %-*s %-5s %s\n", lsa_kind_name(c->kind), name_width, c->name,
+                version_width, c->version, abi, path);
     }
     fprintf(out, "%zu rejected:\n", nrejected);
     for (size_t i = 0; i < nrejected; i++) {
@@ -131,8 +138,10 @@ int lsa_cmd_plugins(int argc, char **argv)
     }
     /* The rejected files are this command's result (on stdout); messages
      * not about a file (none at present) still go to stderr. */
-    if (c.json) print_json(lsa_cli_stdout(), reg);
-    else print_text(lsa_cli_stdout(), reg);
+    if (c.json)
+        print_json(lsa_cli_stdout(), reg);
+    else
+        print_text(lsa_cli_stdout(), reg);
     if (lsa_registry_rejected_count(reg) != d.count) lsa_cli_print_diag(&d);
     lsa_registry_close(reg);
     lsa_diag_free(&d);

@@ -15,8 +15,11 @@
 #include "sensitivity/report.h"
 #include "sensitivity/sensitivity.h"
 
-enum { EXIT_RESULT = LSA_EXIT_RESULT, EXIT_INTERNAL = LSA_EXIT_INTERNAL,
-       EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT };
+enum {
+    EXIT_RESULT = LSA_EXIT_RESULT,
+    EXIT_INTERNAL = LSA_EXIT_INTERNAL,
+    EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT
+};
 
 static const char usage[] =
     "usage: lamsa sensitivity MODEL.yaml [options]\n"
@@ -33,9 +36,8 @@ static const char usage[] =
     "                         [1e-5, 1e-2]: 1e-3 at rtol 1e-10, 4.6e-3 at 1e-8)\n"
     "  --json                 print one JSON object instead of the table\n"
     "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), also solver.rtol\n"
-    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
-    LSA_CLI_INSECURE_HELP
-    "  -h, --help             this text\n"
+    "  --plugin-path DIRS     ':'-separated plugin directories searched "
+    "first\n" LSA_CLI_INSECURE_HELP "  -h, --help             this text\n"
     "\n"
     "exit status: 0 a result, 2 bad input, 1 internal error\n";
 
@@ -49,26 +51,44 @@ typedef struct options {
 /* -1 to go on, else the exit status. */
 static int parse(int argc, char **argv, options *o)
 {
-    static const struct option long_options[] = {
-        {"help", no_argument, 0, 'h'},           {"json", no_argument, 0, 'j'},
-        {"param", required_argument, 0, 'P'},    {"step", required_argument, 0, 'H'},
-        {"set", required_argument, 0, 's'},      {"plugin-path", required_argument, 0, 'p'},
-        {"allow-insecure-plugins", no_argument, 0, 'I'},
-        {0, 0, 0, 0}};
+    static const struct option long_options[] = {{"help", no_argument, 0, 'h'},
+                                                 {"json", no_argument, 0, 'j'},
+                                                 {"param", required_argument, 0, 'P'},
+                                                 {"step", required_argument, 0, 'H'},
+                                                 {"set", required_argument, 0, 's'},
+                                                 {"plugin-path", required_argument, 0, 'p'},
+                                                 {"allow-insecure-plugins", no_argument, 0, 'I'},
+                                                 {0, 0, 0, 0}};
     o->sets = calloc((size_t)argc + 1, sizeof *o->sets);
     o->params = calloc((size_t)argc + 1, sizeof *o->params);
     if (!o->sets || !o->params) return EXIT_INTERNAL;
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", long_options, NULL)) != -1;) {
         switch (opt) {
-        case 'h': fputs(usage, lsa_cli_stdout()); return EXIT_RESULT;
-        case 'j': o->json = 1; break;
-        case 'P': o->params[o->nparams++] = optarg; break;
-        case 'H': o->step_text = optarg; break;
-        case 's': o->sets[o->nsets++] = optarg; break;
-        case 'p': o->plugin_path = optarg; break;
-        case 'I': o->allow_insecure = 1; break;
-        default: fputs(usage, stderr); return EXIT_BAD_INPUT;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            return EXIT_RESULT;
+        case 'j':
+            o->json = 1;
+            break;
+        case 'P':
+            o->params[o->nparams++] = optarg;
+            break;
+        case 'H':
+            o->step_text = optarg;
+            break;
+        case 's':
+            o->sets[o->nsets++] = optarg;
+            break;
+        case 'p':
+            o->plugin_path = optarg;
+            break;
+        case 'I':
+            o->allow_insecure = 1;
+            break;
+        default:
+            fputs(usage, stderr);
+            return EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) o->model_path = argv[optind++];
@@ -156,8 +176,10 @@ static int analyse(const lsa_model *model, void *ctx, lsa_diag *d)
     free(refs);
     if (r == LSA_SENS_DONE) {
         FILE *out = lsa_cli_stdout();
-        if (o->json) lsa_sensitivity_write_json(out, model, &s);
-        else lsa_sensitivity_write_table(out, model, &s);
+        if (o->json)
+            lsa_sensitivity_write_json(out, model, &s);
+        else
+            lsa_sensitivity_write_table(out, model, &s);
         rc = fflush(out) == 0 && !ferror(out) ? EXIT_RESULT : EXIT_INTERNAL;
     } else {
         rc = r == LSA_SENS_BAD_INPUT ? EXIT_BAD_INPUT : EXIT_INTERNAL;

@@ -22,11 +22,10 @@ static const char usage[] =
     "  --force                overwrite FILE if it exists\n"
     "  --threads N            threads, or worker processes with --isolate\n"
     "                         (default: all cores)\n"
-    "  --quiet                no progress line on a terminal\n"
-    LSA_CLI_ISOLATE_HELP
+    "  --quiet                no progress line on a terminal\n" LSA_CLI_ISOLATE_HELP
     "  --set ROLE.PARAM=VALUE override a parameter (repeatable)\n"
-    "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
-    LSA_CLI_INSECURE_HELP;
+    "  --plugin-path DIRS     ':'-separated plugin directories searched "
+    "first\n" LSA_CLI_INSECURE_HELP;
 
 typedef struct sweep_cli {
     const char *model, *output, *plugin_path;
@@ -38,37 +37,63 @@ typedef struct sweep_cli {
 
 static int parse(int argc, char **argv, sweep_cli *c)
 {
-    static const struct option options[] = {
-        {"output", required_argument, 0, 'o'}, {"resume", no_argument, 0, 'r'},
-        {"force", no_argument, 0, 'f'},        {"threads", required_argument, 0, 't'},
-        {"quiet", no_argument, 0, 'q'},        {"set", required_argument, 0, 's'},
-        {"plugin-path", required_argument, 0, 'p'}, {"help", no_argument, 0, 'h'},
-        {"allow-insecure-plugins", no_argument, 0, 'I'},
-        {"isolate", no_argument, 0, 'i'},     {"point-timeout", required_argument, 0, 'T'},
-        {0, 0, 0, 0}};
+    static const struct option options[] = {{"output", required_argument, 0, 'o'},
+                                            {"resume", no_argument, 0, 'r'},
+                                            {"force", no_argument, 0, 'f'},
+                                            {"threads", required_argument, 0, 't'},
+                                            {"quiet", no_argument, 0, 'q'},
+                                            {"set", required_argument, 0, 's'},
+                                            {"plugin-path", required_argument, 0, 'p'},
+                                            {"help", no_argument, 0, 'h'},
+                                            {"allow-insecure-plugins", no_argument, 0, 'I'},
+                                            {"isolate", no_argument, 0, 'i'},
+                                            {"point-timeout", required_argument, 0, 'T'},
+                                            {0, 0, 0, 0}};
     for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
         char *end;
         switch (opt) {
-        case 'o': c->output = optarg; break;
-        case 'r': c->resume = 1; break;
-        case 'f': c->force = 1; break;
-        case 'q': c->quiet = 1; break;
-        case 's': c->sets[c->nsets++] = optarg; break;
-        case 'p': c->plugin_path = optarg; break;
-        case 'I': c->allow_insecure = 1; break;
-        case 'i': c->isolate = 1; break;
+        case 'o':
+            c->output = optarg;
+            break;
+        case 'r':
+            c->resume = 1;
+            break;
+        case 'f':
+            c->force = 1;
+            break;
+        case 'q':
+            c->quiet = 1;
+            break;
+        case 's':
+            c->sets[c->nsets++] = optarg;
+            break;
+        case 'p':
+            c->plugin_path = optarg;
+            break;
+        case 'I':
+            c->allow_insecure = 1;
+            break;
+        case 'i':
+            c->isolate = 1;
+            break;
         case 'T':
             if (lsa_cli_parse_timeout(optarg, &c->point_timeout) != 0) return -1;
             break;
         case 't':
             c->threads = (int)strtol(optarg, &end, 10);
             if (*end || c->threads < 1 || c->threads > 4096) {
-                fprintf(stderr, "lamsa: --threads expects a whole number from 1 to 4096, got '%s'\n", optarg);
+                fprintf(stderr,
+                        "lamsa: --threads expects a whole number from 1 to 4096, got '%s'\n",
+                        optarg);
                 return -1;
             }
             break;
-        case 'h': fputs(usage, lsa_cli_stdout()); exit(LSA_EXIT_RESULT);
-        default: fputs(usage, stderr); return -1;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            exit(LSA_EXIT_RESULT);
+        default:
+            fputs(usage, stderr);
+            return -1;
         }
     }
     if (optind != argc - 1) {
@@ -94,8 +119,7 @@ static FILE *open_output(const sweep_cli *c, const lsa_model *m, size_t *first, 
 {
     *first = 0;
     if (!c->output) return lsa_cli_stdout();
-    lsa_sweep_mode mode = c->resume ? LSA_SWEEP_RESUME : c->force ? LSA_SWEEP_FORCE
-                                                                  : LSA_SWEEP_NEW;
+    lsa_sweep_mode mode = c->resume ? LSA_SWEEP_RESUME : c->force ? LSA_SWEEP_FORCE : LSA_SWEEP_NEW;
     return lsa_sweep_open_file(c->output, m, mode, first, d);
 }
 

@@ -20,8 +20,11 @@
 #include "sweep/isolate.h"
 #include "system/system.h"
 
-enum { EXIT_RESULT = LSA_EXIT_RESULT, EXIT_INTERNAL = LSA_EXIT_INTERNAL,
-       EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT };
+enum {
+    EXIT_RESULT = LSA_EXIT_RESULT,
+    EXIT_INTERNAL = LSA_EXIT_INTERNAL,
+    EXIT_BAD_INPUT = LSA_EXIT_BAD_INPUT
+};
 
 static const char usage[] =
     "usage: lamsa run MODEL.yaml [options]   simulate a model (LaMSA and direct actuation)\n"
@@ -29,7 +32,8 @@ static const char usage[] =
     "       lamsa plugins [--json]            every component's file and ABI, and rejected files\n"
     "       lamsa describe NAME               a component's parameters, kind, version, citation\n"
     "       lamsa describe --markdown         every component, as docs/components.md\n"
-    "       lamsa sweep MODEL.yaml [-o OUT.csv]  run the model's sweep: section (see --help there)\n"
+    "       lamsa sweep MODEL.yaml [-o OUT.csv]  run the model's sweep: section (see --help "
+    "there)\n"
     "       lamsa sensitivity MODEL.yaml      elasticities of every metric (see --help there)\n"
     "       lamsa plot DIR | SWEEP.csv        figures through gnuplot (see --help there)\n"
     "       lamsa new-plugin KIND NAME [DIR]  scaffold a plugin project (see --help there)\n"
@@ -41,10 +45,8 @@ static const char usage[] =
     "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), e.g. --set latch.mu=0.1\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
     "                         (then $LAMSA_PLUGIN_PATH, then the built-in directory)\n"
-    "  --require-ok           exit 3 unless both systems end with status ok (for tests)\n"
-    LSA_CLI_ISOLATE_HELP
-    LSA_CLI_INSECURE_HELP
-    "\n"
+    "  --require-ok           exit 3 unless both systems end with status ok (for "
+    "tests)\n" LSA_CLI_ISOLATE_HELP LSA_CLI_INSECURE_HELP "\n"
     "exit status: 0 a result (any physical status), 2 bad input, 1 internal error;\n"
     "             3 with --require-ok when a status is not ok\n";
 
@@ -60,34 +62,59 @@ static void print_diag(const lsa_diag *d) { lsa_cli_print_diag(d); }
 
 static int parse_args(int argc, char **argv, cli *c)
 {
-    static const struct option options[] = {
-        {"help", no_argument, 0, 'h'},       {"version", no_argument, 0, 'V'},
-        {"json", no_argument, 0, 'j'},       {"output", required_argument, 0, 'o'},
-        {"set", required_argument, 0, 's'},  {"plugin-path", required_argument, 0, 'p'},
-        {"markdown", no_argument, 0, 'm'},
-        {"allow-insecure-plugins", no_argument, 0, 'I'},
-        {"require-ok", no_argument, 0, 'R'},
-        {"isolate", no_argument, 0, 'i'},    {"point-timeout", required_argument, 0, 'T'},
-        {0, 0, 0, 0}};
+    static const struct option options[] = {{"help", no_argument, 0, 'h'},
+                                            {"version", no_argument, 0, 'V'},
+                                            {"json", no_argument, 0, 'j'},
+                                            {"output", required_argument, 0, 'o'},
+                                            {"set", required_argument, 0, 's'},
+                                            {"plugin-path", required_argument, 0, 'p'},
+                                            {"markdown", no_argument, 0, 'm'},
+                                            {"allow-insecure-plugins", no_argument, 0, 'I'},
+                                            {"require-ok", no_argument, 0, 'R'},
+                                            {"isolate", no_argument, 0, 'i'},
+                                            {"point-timeout", required_argument, 0, 'T'},
+                                            {0, 0, 0, 0}};
     c->sets = calloc((size_t)argc, sizeof *c->sets);
     if (!c->sets) return EXIT_INTERNAL;
     for (int opt; (opt = getopt_long(argc, argv, "ho:", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h': fputs(usage, lsa_cli_stdout()); exit(EXIT_RESULT);
-        case 'V': fprintf(lsa_cli_stdout(), "lamsa %s (plugin ABI %u.%u)\n", LAMSA_VERSION,
-                          LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR); exit(EXIT_RESULT);
-        case 'j': c->json = 1; break;
-        case 'o': c->output_dir = optarg; break;
-        case 's': c->sets[c->nsets++] = optarg; break;
-        case 'p': c->plugin_path = optarg; break;
-        case 'm': c->markdown = 1; break;
-        case 'I': c->allow_insecure = 1; break;
-        case 'R': c->require_ok = 1; break;
-        case 'i': c->isolate = 1; break;
+        case 'h':
+            fputs(usage, lsa_cli_stdout());
+            exit(EXIT_RESULT);
+        case 'V':
+            fprintf(lsa_cli_stdout(), "lamsa %s (plugin ABI %u.%u)\n", LAMSA_VERSION,
+                    LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+            exit(EXIT_RESULT);
+        case 'j':
+            c->json = 1;
+            break;
+        case 'o':
+            c->output_dir = optarg;
+            break;
+        case 's':
+            c->sets[c->nsets++] = optarg;
+            break;
+        case 'p':
+            c->plugin_path = optarg;
+            break;
+        case 'm':
+            c->markdown = 1;
+            break;
+        case 'I':
+            c->allow_insecure = 1;
+            break;
+        case 'R':
+            c->require_ok = 1;
+            break;
+        case 'i':
+            c->isolate = 1;
+            break;
         case 'T':
             if (lsa_cli_parse_timeout(optarg, &c->point_timeout) != 0) return EXIT_BAD_INPUT;
             break;
-        default: fputs(usage, stderr); return EXIT_BAD_INPUT;
+        default:
+            fputs(usage, stderr);
+            return EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) c->command = argv[optind++];
@@ -121,8 +148,8 @@ static int list_components(const cli *c)
     for (size_t i = 0; reg && i < lsa_registry_count(reg); i++) {
         const char *path;
         const lamsa_component *cp = lsa_registry_at(reg, i, &path);
-        fprintf(lsa_cli_stdout(), "%-28s %-7s %-8s %s\n", cp->name,
-                lsa_kind_name(cp->kind), cp->version, cp->summary);
+        fprintf(lsa_cli_stdout(), "%-28s %-7s %-8s %s\n", cp->name, lsa_kind_name(cp->kind),
+                cp->version, cp->summary);
     }
     int rc = reg && d.errors == 0 ? EXIT_RESULT : EXIT_BAD_INPUT;
     lsa_registry_close(reg);
@@ -137,8 +164,8 @@ static int describe(const cli *c)
     lsa_registry *reg = open_registry(c, &d);
     int rc = EXIT_BAD_INPUT;
     const char *path = NULL;
-    const lamsa_component *cp = reg && c->model_path ? lsa_registry_find(reg, c->model_path, &path)
-                                                     : NULL;
+    const lamsa_component *cp =
+        reg && c->model_path ? lsa_registry_find(reg, c->model_path, &path) : NULL;
     if (reg && c->markdown && !c->model_path)
         rc = lsa_describe_markdown(lsa_cli_stdout(), reg) == 0 ? EXIT_RESULT : EXIT_INTERNAL;
     else if (cp) {
@@ -198,8 +225,7 @@ static int write_metrics(lsa_atomic_file *a, const char *dir, const lsa_model *m
  * failure (a write, or !ok: the simulation failed) every temporary is
  * removed. */
 static void close_outputs(run_outputs *o, int ok, const char *dir, const lsa_model *model,
-                          const lsa_result *lamsa, const lsa_result *direct, lsa_diag *d,
-                          int *rc)
+                          const lsa_result *lamsa, const lsa_result *direct, lsa_diag *d, int *rc)
 {
     if (!o->open) return;
     lsa_atomic_file metrics = {0};
@@ -296,10 +322,11 @@ static int run_loaded(const lsa_model *model, void *ctx, lsa_diag *d)
                  : EXIT_INTERNAL;
     close_outputs(&out, rc == EXIT_RESULT, c->output_dir, model, &lamsa, &direct, d, &rc);
     if (rc == EXIT_RESULT) {
-        if (c->json) lsa_write_json(lsa_cli_stdout(), model, &lamsa, &direct);
-        else lsa_write_table(lsa_cli_stdout(), model->name, &lamsa, &direct);
-        if (c->require_ok &&
-            (lamsa.status != LAMSA_STATUS_OK || direct.status != LAMSA_STATUS_OK))
+        if (c->json)
+            lsa_write_json(lsa_cli_stdout(), model, &lamsa, &direct);
+        else
+            lsa_write_table(lsa_cli_stdout(), model->name, &lamsa, &direct);
+        if (c->require_ok && (lamsa.status != LAMSA_STATUS_OK || direct.status != LAMSA_STATUS_OK))
             rc = LSA_EXIT_NOT_OK;
     }
     return rc;
@@ -311,8 +338,8 @@ static int run_model(const cli *c)
         fputs("lamsa: run needs a model file\n", stderr);
         return EXIT_BAD_INPUT;
     }
-    return lsa_cli_with_model(c->plugin_path, c->allow_insecure, c->model_path, c->sets,
-                              c->nsets, run_loaded, (void *)(uintptr_t)c);
+    return lsa_cli_with_model(c->plugin_path, c->allow_insecure, c->model_path, c->sets, c->nsets,
+                              run_loaded, (void *)(uintptr_t)c);
 }
 
 /* Subcommands with options of their own (commands.h). */
@@ -320,24 +347,25 @@ static const struct {
     const char *name;
     int (*run)(int argc, char **argv);
 } subcommands[] = {
-    {"sweep", lsa_cmd_sweep},
-    {"sensitivity", lsa_cmd_sensitivity},
-    {"plot", lsa_cmd_plot},
-    {"plugins", lsa_cmd_plugins},
-    {"new-plugin", lsa_cmd_new_plugin},
+    {"sweep", lsa_cmd_sweep},     {"sensitivity", lsa_cmd_sensitivity}, {"plot", lsa_cmd_plot},
+    {"plugins", lsa_cmd_plugins}, {"new-plugin", lsa_cmd_new_plugin},
 };
 
 int main(int argc, char **argv)
 {
     lsa_cli_stdout_claim();
     for (size_t i = 0; argc > 1 && i < sizeof subcommands / sizeof *subcommands; i++)
-        if (strcmp(argv[1], subcommands[i].name) == 0) return subcommands[i].run(argc - 1, argv + 1);
+        if (strcmp(argv[1], subcommands[i].name) == 0)
+            return subcommands[i].run(argc - 1, argv + 1);
     cli c = {0};
     int rc = parse_args(argc, argv, &c);
     if (rc < 0) {
-        if (strcmp(c.command, "run") == 0) rc = run_model(&c);
-        else if (strcmp(c.command, "list") == 0) rc = list_components(&c);
-        else if (strcmp(c.command, "describe") == 0) rc = describe(&c);
+        if (strcmp(c.command, "run") == 0)
+            rc = run_model(&c);
+        else if (strcmp(c.command, "list") == 0)
+            rc = list_components(&c);
+        else if (strcmp(c.command, "describe") == 0)
+            rc = describe(&c);
         else {
             fprintf(stderr, "lamsa: unknown command '%s' (try 'lamsa --help')\n", c.command);
             rc = EXIT_BAD_INPUT;

@@ -12,9 +12,9 @@
 #include "cli/cli_common.h"
 
 static FILE *stream;
-static int real_fd = -1;   /* the real standard output; -1: it was closed */
-static int first_errno;    /* why the first failed write failed           */
-static pid_t owner;        /* the process that claimed it (not a worker)  */
+static int real_fd = -1; /* the real standard output; -1: it was closed */
+static int first_errno;  /* why the first failed write failed           */
+static pid_t owner;      /* the process that claimed it (not a worker)  */
 
 static ssize_t write_real(void *cookie, const char *buf, size_t size)
 {

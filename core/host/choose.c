@@ -12,8 +12,7 @@ static void available(const lsa_registry *r, lsa_role role, lsa_names *names)
     size_t n = lsa_registry_count(r);
     for (size_t i = 0; i < n; i++) {
         const lamsa_component *c = lsa_registry_at(r, i, NULL);
-        if (c && lsa_role_accepts(role, c))
-            lsa_names_add(names, c->name);
+        if (c && lsa_role_accepts(role, c)) lsa_names_add(names, c->name);
     }
 }
 
@@ -35,10 +34,8 @@ static const char *describe(const lamsa_component *c)
     case LAMSA_KIND_MOTOR:
         if ((roles & LAMSA_ROLE_LOADING) && (roles & LAMSA_ROLE_UNLATCHING))
             return "a loading and unlatching motor";
-        if (roles & LAMSA_ROLE_LOADING)
-            return "a loading motor (it cannot unlatch)";
-        if (roles & LAMSA_ROLE_UNLATCHING)
-            return "an unlatching motor (it cannot load)";
+        if (roles & LAMSA_ROLE_LOADING) return "a loading motor (it cannot unlatch)";
+        if (roles & LAMSA_ROLE_UNLATCHING) return "an unlatching motor (it cannot load)";
         return "a motor with no role";
     case LAMSA_KIND_SPRING:
         return "a spring";
@@ -54,9 +51,9 @@ static const char *describe(const lamsa_component *c)
 /* What a role needs. */
 static const char *needs(lsa_role role)
 {
-    static const char *const need[LSA_ROLE_COUNT] = {
-        "a motor that can load the spring", "a motor that can unlatch",
-        "a spring", "a latch", "a load mass"};
+    static const char *const need[LSA_ROLE_COUNT] = {"a motor that can load the spring",
+                                                     "a motor that can unlatch", "a spring",
+                                                     "a latch", "a load mass"};
     return (unsigned)role < LSA_ROLE_COUNT ? need[role] : "a component";
 }
 
@@ -73,34 +70,29 @@ static const lamsa_component *unknown(const lsa_registry *r, lsa_role role, cons
     lsa_text_addf(&t, "unknown plugin ");
     lsa_text_quote(&t, name, strlen(name));
     lsa_text_addf(&t, " for %s; ", lsa_role_name(role));
-    if (near)
-        lsa_text_addf(&t, "did you mean '%s'? ", near);
+    if (near) lsa_text_addf(&t, "did you mean '%s'? ", near);
     lsa_text_available(&t, r, role);
     lsa_diag_error(diag, pos, "%s", lsa_text_str(&t));
     return NULL;
 }
 
 static const lamsa_component *wrong_kind(const lsa_registry *r, lsa_role role,
-                                         const lamsa_component *c, lsa_pos pos,
-                                         lsa_diag *diag)
+                                         const lamsa_component *c, lsa_pos pos, lsa_diag *diag)
 {
     lsa_text t;
     lsa_text_init(&t);
-    lsa_text_addf(&t, "plugin '%s' is %s; %s needs %s; ", c->name,
-                  describe(c), lsa_role_name(role), needs(role));
+    lsa_text_addf(&t, "plugin '%s' is %s; %s needs %s; ", c->name, describe(c), lsa_role_name(role),
+                  needs(role));
     lsa_text_available(&t, r, role);
     lsa_diag_error(diag, pos, "%s", lsa_text_str(&t));
     return NULL;
 }
 
-const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role,
-                                           const char *name, lsa_pos pos, lsa_diag *diag,
-                                           const char **path)
+const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role, const char *name,
+                                           lsa_pos pos, lsa_diag *diag, const char **path)
 {
     const lamsa_component *c = lsa_registry_find(r, name, path);
-    if (!c)
-        return unknown(r, role, name, pos, diag);
-    if (!lsa_role_accepts(role, c))
-        return wrong_kind(r, role, c, pos, diag);
+    if (!c) return unknown(r, role, name, pos, diag);
+    if (!lsa_role_accepts(role, c)) return wrong_kind(r, role, c, pos, diag);
     return c;
 }

@@ -48,12 +48,13 @@ static void reject(lsa_registry *r, lsa_diag *diag, int is_error, const char *pa
     va_start(ap, format);
     vsnprintf(reason, sizeof reason, format, ap);
     va_end(ap);
-    if (is_error) lsa_diag_error(diag, (lsa_pos){path, 0, 0}, "%s", reason);
-    else lsa_diag_warning(diag, (lsa_pos){path, 0, 0}, "%s", reason);
+    if (is_error)
+        lsa_diag_error(diag, (lsa_pos){path, 0, 0}, "%s", reason);
+    else
+        lsa_diag_warning(diag, (lsa_pos){path, 0, 0}, "%s", reason);
     lsa_entry *grown = realloc(r->rejected, (r->nrejected + 1) * sizeof *grown);
     if (grown) r->rejected = grown;
-    char **grown_reasons =
-        realloc(r->rejected_reasons, (r->nrejected + 1) * sizeof *grown_reasons);
+    char **grown_reasons = realloc(r->rejected_reasons, (r->nrejected + 1) * sizeof *grown_reasons);
     if (grown_reasons) r->rejected_reasons = grown_reasons;
     if (!grown || !grown_reasons) return;
     char *p = strdup(path), *why = strdup(reason);
@@ -87,24 +88,26 @@ int lsa_role_accepts(lsa_role role, const lamsa_component *c)
         return c->kind == LAMSA_KIND_MOTOR && (c->motor->roles & LAMSA_ROLE_LOADING);
     case LSA_ROLE_UNLATCHING_MOTOR:
         return c->kind == LAMSA_KIND_MOTOR && (c->motor->roles & LAMSA_ROLE_UNLATCHING);
-    case LSA_ROLE_SPRING: return c->kind == LAMSA_KIND_SPRING;
-    case LSA_ROLE_LATCH: return c->kind == LAMSA_KIND_LATCH;
-    case LSA_ROLE_LOAD: return c->kind == LAMSA_KIND_LOAD;
-    default: return 0;
+    case LSA_ROLE_SPRING:
+        return c->kind == LAMSA_KIND_SPRING;
+    case LSA_ROLE_LATCH:
+        return c->kind == LAMSA_KIND_LATCH;
+    case LSA_ROLE_LOAD:
+        return c->kind == LAMSA_KIND_LOAD;
+    default:
+        return 0;
     }
 }
 
 const lamsa_param *lsa_param_at(const lamsa_component *c, uint32_t i)
 {
-    return (const lamsa_param *)(const void *)((const char *)c->params +
-                                               (size_t)i * c->param_size);
+    return (const lamsa_param *)(const void *)((const char *)c->params + (size_t)i * c->param_size);
 }
 
 int lsa_param_index(const lamsa_component *c, const char *name)
 {
     for (uint32_t i = 0; i < c->param_count; i++)
-        if (strcmp(lsa_param_at(c, i)->name, name) == 0)
-            return (int)i;
+        if (strcmp(lsa_param_at(c, i)->name, name) == 0) return (int)i;
     return -1;
 }
 
@@ -154,9 +157,9 @@ static const char *kind_problem(const lamsa_component *c)
     }
 }
 
-#define KNOWN_PARAM_FLAGS                                                              \
-    (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_INF_OK | LAMSA_PARAM_BOOLEAN |                   \
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE | LAMSA_PARAM_DERIVED)
+#define KNOWN_PARAM_FLAGS                                                                          \
+    (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_INF_OK | LAMSA_PARAM_BOOLEAN | LAMSA_PARAM_MIN_EXCLUSIVE | \
+     LAMSA_PARAM_MAX_EXCLUSIVE | LAMSA_PARAM_DERIVED)
 
 /* Is a default inside the parameter's own declared range? */
 static int default_in_range(const lamsa_param *p)
@@ -243,13 +246,12 @@ static const char *descriptor_problem(const lamsa_component *c)
 
 /* ---- indexing ---- */
 
-static int add_entry(lsa_registry *r, const lamsa_component *c, const char *path,
-                     lsa_diag *diag)
+static int add_entry(lsa_registry *r, const lamsa_component *c, const char *path, lsa_diag *diag)
 {
     for (size_t i = 0; i < r->count; i++)
         if (strcmp(r->entries[i].desc->name, c->name) == 0) {
-            reject(r, diag, 1, path, "component '%s' is defined twice: in %s and in %s",
-                   c->name, r->entries[i].path, path);
+            reject(r, diag, 1, path, "component '%s' is defined twice: in %s and in %s", c->name,
+                   r->entries[i].path, path);
             return -1;
         }
     if (r->count == r->capacity) {
@@ -277,8 +279,8 @@ static const char *name_if_present(const lamsa_component *c)
 
 /* Adds every valid descriptor an entry function enumerates; returns how
  * many were added. */
-static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
-                           const char *path, lsa_diag *diag)
+static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry, const char *path,
+                           lsa_diag *diag)
 {
     size_t added = 0;
     const lamsa_component *first = NULL;
@@ -289,7 +291,8 @@ static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
         if (c == first) { /* an entry point that ignores its index */
             reject(r, diag, 0, path,
                    "plugin's entry point returns its first descriptor again for "
-                   "index %u: it must return NULL past the last", i);
+                   "index %u: it must return NULL past the last",
+                   i);
             break;
         }
         if (!first) first = c;
@@ -298,8 +301,8 @@ static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
             reject(r, diag, 0, path,
                    "plugin rejected: component %u ('%s', ABI %u.%u, "
                    "struct_size %u): %s (host ABI %u.%u)",
-                   i, name_if_present(c), c->abi_major, c->abi_minor, c->struct_size,
-                   problem, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+                   i, name_if_present(c), c->abi_major, c->abi_minor, c->struct_size, problem,
+                   LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
             continue;
         }
         if (add_entry(r, c, path, diag) == 0) added++;
@@ -311,8 +314,8 @@ static size_t add_entry_fn(lsa_registry *r, lamsa_plugin_entry_fn entry,
     return added;
 }
 
-int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry,
-                     const char *label, lsa_diag *diag)
+int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry, const char *label,
+                     lsa_diag *diag)
 {
     return add_entry_fn(r, entry, label, diag) > 0 ? 0 : -1;
 }
@@ -364,7 +367,7 @@ static void load_file(lsa_registry *r, const char *path, lsa_diag *diag)
     }
     lamsa_plugin_entry_fn entry;
     memcpy(&entry, &sym, sizeof entry); /* object → function pointer (POSIX) */
-    if (keep_handle(r, handle) != 0) { /* before any descriptor points into it */
+    if (keep_handle(r, handle) != 0) {  /* before any descriptor points into it */
         dlclose(handle);
         return;
     }
@@ -481,7 +484,8 @@ static int relative_refused(lsa_registry *r, const char *dir, int is_explicit, l
         reject(r, diag, 0, dir,
                "plugin search path entry refused: '%s' is relative, so it would be searched "
                "under the current directory; give an absolute path (or name it in "
-               "--plugin-path) " OVERRIDE_DIR, dir);
+               "--plugin-path) " OVERRIDE_DIR,
+               dir);
     return 1;
 }
 
@@ -499,21 +503,19 @@ static void load_path_list(lsa_registry *r, const char *spec, int is_explicit, l
     free(copy);
 }
 
-lsa_registry *lsa_registry_new(void)
-{
-    return calloc(1, sizeof(lsa_registry));
-}
+lsa_registry *lsa_registry_new(void) { return calloc(1, sizeof(lsa_registry)); }
 
 lsa_registry *lsa_registry_open_with(const char *const *dirs, size_t ndirs,
                                      const lsa_registry_options *options, lsa_diag *diag)
 {
     lsa_registry *r = lsa_registry_new();
     if (!r) return NULL;
-    if (options) r->options = *options;
-    else r->options.nexplicit = ndirs;
+    if (options)
+        r->options = *options;
+    else
+        r->options.nexplicit = ndirs;
     for (size_t i = 0; i < ndirs; i++)
-        if (dirs[i] && *dirs[i])
-            load_path_list(r, dirs[i], i < r->options.nexplicit, diag);
+        if (dirs[i] && *dirs[i]) load_path_list(r, dirs[i], i < r->options.nexplicit, diag);
     return r;
 }
 
@@ -525,14 +527,11 @@ lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs, lsa_diag 
 void lsa_registry_close(lsa_registry *r)
 {
     if (!r) return;
-    for (size_t i = 0; i < r->count; i++)
-        free(r->entries[i].path);
+    for (size_t i = 0; i < r->count; i++) free(r->entries[i].path);
     free(r->entries);
-    for (size_t i = 0; i < r->nhandles; i++)
-        dlclose(r->handles[i]);
+    for (size_t i = 0; i < r->nhandles; i++) dlclose(r->handles[i]);
     free(r->handles);
-    for (size_t i = 0; i < r->ndirs; i++)
-        free(r->dirs[i]);
+    for (size_t i = 0; i < r->ndirs; i++) free(r->dirs[i]);
     free(r->dirs);
     for (size_t i = 0; i < r->nrejected; i++) {
         free(r->rejected[i].path);
@@ -543,8 +542,7 @@ void lsa_registry_close(lsa_registry *r)
     free(r);
 }
 
-const lamsa_component *lsa_registry_find(const lsa_registry *r, const char *name,
-                                         const char **path)
+const lamsa_component *lsa_registry_find(const lsa_registry *r, const char *name, const char **path)
 {
     for (size_t i = 0; i < r->count; i++)
         if (strcmp(r->entries[i].desc->name, name) == 0) {
@@ -556,8 +554,7 @@ const lamsa_component *lsa_registry_find(const lsa_registry *r, const char *name
 
 size_t lsa_registry_count(const lsa_registry *r) { return r->count; }
 
-const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i,
-                                       const char **path)
+const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i, const char **path)
 {
     if (i >= r->count) return NULL;
     if (path) *path = r->entries[i].path;

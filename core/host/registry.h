@@ -23,8 +23,7 @@ typedef struct lsa_registry lsa_registry;
 /* Loads every plugin found in `dirs` (each may itself be a ':'-separated
  * list; NULL entries are skipped).  Never returns NULL except on memory
  * exhaustion; problems go to `diag`. */
-lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs,
-                                lsa_diag *diag);
+lsa_registry *lsa_registry_open(const char *const *dirs, size_t ndirs, lsa_diag *diag);
 void lsa_registry_close(lsa_registry *r);
 
 /* How lsa_registry_open_with loads (docs/plugin-abi.md, section 17).  By
@@ -54,8 +53,8 @@ const char *lsa_registry_rejected_at(const lsa_registry *r, size_t i, const char
  * linked into the program (benchmarks, embedding); `label` stands for the
  * file name in messages.  Returns 0 if at least one component was added. */
 lsa_registry *lsa_registry_new(void);
-int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry,
-                     const char *label, lsa_diag *diag);
+int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry, const char *label,
+                     lsa_diag *diag);
 
 /* The search path of spec'd precedence: `cli_path` (--plugin-path, may be
  * NULL), then $LAMSA_PLUGIN_PATH, then the built-in directory (the build
@@ -64,12 +63,11 @@ int lsa_registry_add(lsa_registry *r, lamsa_plugin_entry_fn entry,
 size_t lsa_plugin_search_path(const char *cli_path, const char *dirs[3]);
 
 /* Component by name, or NULL.  *path (if non-NULL) receives its file. */
-const lamsa_component *lsa_registry_find(const lsa_registry *r,
-                                         const char *name, const char **path);
+const lamsa_component *lsa_registry_find(const lsa_registry *r, const char *name,
+                                         const char **path);
 
 size_t lsa_registry_count(const lsa_registry *r);
-const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i,
-                                       const char **path);
+const lamsa_component *lsa_registry_at(const lsa_registry *r, size_t i, const char **path);
 
 /* Parameter i of c, honouring the descriptor's param_size stride (a
  * plugin built against another minor may have a different lamsa_param). */
@@ -85,9 +83,8 @@ int lsa_role_accepts(lsa_role role, const lamsa_component *c);
  * at `pos` why not (unknown, with a suggestion; or of a kind the role
  * cannot take) and what is available.  *path (if non-NULL) receives its
  * file. */
-const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role,
-                                           const char *name, lsa_pos pos, lsa_diag *diag,
-                                           const char **path);
+const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role, const char *name,
+                                           lsa_pos pos, lsa_diag *diag, const char **path);
 
 /* Appends "available: NAME, NAME" (the components that can fill role). */
 void lsa_text_available(lsa_text *t, const lsa_registry *r, lsa_role role);

@@ -37,8 +37,7 @@ size_t lsa_plugin_search_path(const char *cli_path, const char *dirs[3])
      * into a test). */
     const char *builtin = getenv("LAMSA_BUILTIN_PLUGIN_DIR");
     if (!builtin)
-        builtin = running_from_build_tree() ? LAMSA_PLUGIN_BUILD_DIR
-                                            : LAMSA_PLUGIN_INSTALL_DIR;
+        builtin = running_from_build_tree() ? LAMSA_PLUGIN_BUILD_DIR : LAMSA_PLUGIN_INSTALL_DIR;
     if (*builtin) dirs[n++] = builtin;
     return n;
 }

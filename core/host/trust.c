@@ -16,18 +16,18 @@
 
 /* Could only root or the effective user have changed the file or
  * directory `st` (named `what` in the message)?  0, or -1 with an error. */
-static int owner_and_mode_trusted(const struct stat *st, const char *what,
-                                  lsa_diag *diag)
+static int owner_and_mode_trusted(const struct stat *st, const char *what, lsa_diag *diag)
 {
     uid_t me = geteuid();
     if (st->st_uid != 0 && st->st_uid != me) {
-        lsa_diag_error(diag, (lsa_pos){0}, "%s is owned by uid %u, neither root nor the current user (uid %u)",
-                 what, (unsigned)st->st_uid, (unsigned)me);
+        lsa_diag_error(diag, (lsa_pos){0},
+                       "%s is owned by uid %u, neither root nor the current user (uid %u)", what,
+                       (unsigned)st->st_uid, (unsigned)me);
         return -1;
     }
     if (st->st_mode & WRITABLE_BY_OTHERS) {
         lsa_diag_error(diag, (lsa_pos){0}, "%s is writable by other users (mode %04o)", what,
-                 (unsigned)(st->st_mode & 07777));
+                       (unsigned)(st->st_mode & 07777));
         return -1;
     }
     return 0;
@@ -102,8 +102,8 @@ int lsa_trust_open(const char *path, int check_trust, char **real, lsa_diag *dia
         lsa_diag_error(diag, (lsa_pos){0}, "cannot open it: %s", strerror(errno));
         return fail(-1, real, failure, LSA_TRUST_UNREADABLE);
     }
-    if (fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode) ||
-        opened.st_dev != checked.st_dev || opened.st_ino != checked.st_ino) {
+    if (fstat(fd, &opened) != 0 || !S_ISREG(opened.st_mode) || opened.st_dev != checked.st_dev ||
+        opened.st_ino != checked.st_ino) {
         lsa_diag_error(diag, (lsa_pos){0}, "the file changed while it was checked");
         return fail(fd, real, failure, LSA_TRUST_REFUSED);
     }

@@ -24,11 +24,9 @@ struct lsa_evaluators {
 static int bind(evaluator *ev, const lsa_expression *e)
 {
     ev->parser = lsa_expr_parser_new();
-    if (!ev->parser)
-        return -1;
+    if (!ev->parser) return -1;
     ev->ninputs = e->nnames;
-    for (size_t j = 0; j < e->nnames; j++)
-        mupDefineVar(ev->parser, e->names[j], &ev->inputs[j]);
+    for (size_t j = 0; j < e->nnames; j++) mupDefineVar(ev->parser, e->names[j], &ev->inputs[j]);
     mupSetExpr(ev->parser, e->text);
     return mupError(ev->parser) ? -1 : 0;
 }
@@ -36,12 +34,11 @@ static int bind(evaluator *ev, const lsa_expression *e)
 lsa_evaluators *lsa_evaluators_create(const lsa_sweep *s)
 {
     lsa_evaluators *set = calloc(1, sizeof *set + s->nexpressions * sizeof set->e[0]);
-    if (!set)
-        return NULL;
+    if (!set) return NULL;
     set->n = s->nexpressions;
     for (size_t i = 0; i < s->nexpressions; i++) {
-        if (s->expressions[i].nnames > LSA_EXPR_MAX_NAMES
-            || bind(&set->e[i], &s->expressions[i]) != 0) {
+        if (s->expressions[i].nnames > LSA_EXPR_MAX_NAMES ||
+            bind(&set->e[i], &s->expressions[i]) != 0) {
             lsa_evaluators_destroy(set);
             return NULL;
         }
@@ -51,14 +48,11 @@ lsa_evaluators *lsa_evaluators_create(const lsa_sweep *s)
 
 /* NaN if muParser fails (it cannot, for a text it parsed at load: then
  * only running out of memory while compiling it at the first call). */
-double lsa_evaluators_evaluate(lsa_evaluators *set, size_t i,
-                               const double *inputs)
+double lsa_evaluators_evaluate(lsa_evaluators *set, size_t i, const double *inputs)
 {
     evaluator *ev = &set->e[i];
-    if (ev->failed)
-        return NAN;
-    for (size_t j = 0; j < ev->ninputs; j++)
-        ev->inputs[j] = inputs[j];
+    if (ev->failed) return NAN;
+    for (size_t j = 0; j < ev->ninputs; j++) ev->inputs[j] = inputs[j];
     double v = mupEval(ev->parser);
     ev->failed = mupError(ev->parser);
     return ev->failed ? NAN : v;
@@ -66,10 +60,8 @@ double lsa_evaluators_evaluate(lsa_evaluators *set, size_t i,
 
 void lsa_evaluators_destroy(lsa_evaluators *set)
 {
-    if (!set)
-        return;
+    if (!set) return;
     for (size_t i = 0; i < set->n; i++)
-        if (set->e[i].parser)
-            mupRelease(set->e[i].parser);
+        if (set->e[i].parser) mupRelease(set->e[i].parser);
     free(set);
 }

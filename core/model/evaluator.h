@@ -23,8 +23,7 @@ lsa_evaluators *lsa_evaluators_create(const lsa_sweep *s);
 
 /* The value of expression i of the sweep the set was made for, with its
  * names[j] = inputs[j]. */
-double lsa_evaluators_evaluate(lsa_evaluators *set, size_t i,
-                               const double *inputs);
+double lsa_evaluators_evaluate(lsa_evaluators *set, size_t i, const double *inputs);
 
 void lsa_evaluators_destroy(lsa_evaluators *set); /* NULL is ignored */
 

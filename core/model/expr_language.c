@@ -36,15 +36,13 @@ typedef struct function {
 } function;
 
 static const function functions[] = {
-    {"exp", exp},     {"log", log},     {"sqrt", sqrt},   {"sin", sin},
-    {"cos", cos},     {"tan", tan},     {"cot", cot},     {"sec", sec},
-    {"csc", csc},     {"asin", asin},   {"acos", acos},   {"atan", atan},
-    {"acot", acot},   {"asec", asec},   {"acsc", acsc},   {"sinh", sinh},
-    {"cosh", cosh},   {"tanh", tanh},   {"coth", coth},   {"sech", sech},
-    {"csch", csch},   {"asinh", asinh}, {"acosh", acosh}, {"atanh", atanh},
-    {"acoth", acoth}, {"asech", asech}, {"acsch", acsch}, {"abs", fabs},
-    {"step", step},   {"delta", delta}, {"nandelta", nandelta},
-    {"erf", erf},
+    {"exp", exp},           {"log", log},     {"sqrt", sqrt},   {"sin", sin},     {"cos", cos},
+    {"tan", tan},           {"cot", cot},     {"sec", sec},     {"csc", csc},     {"asin", asin},
+    {"acos", acos},         {"atan", atan},   {"acot", acot},   {"asec", asec},   {"acsc", acsc},
+    {"sinh", sinh},         {"cosh", cosh},   {"tanh", tanh},   {"coth", coth},   {"sech", sech},
+    {"csch", csch},         {"asinh", asinh}, {"acosh", acosh}, {"atanh", atanh}, {"acoth", acoth},
+    {"asech", asech},       {"acsch", acsch}, {"abs", fabs},    {"step", step},   {"delta", delta},
+    {"nandelta", nandelta}, {"erf", erf},
 };
 
 typedef struct constant {
@@ -72,8 +70,7 @@ static const constant constants[] = {
 #define COUNT(a) (sizeof a / sizeof a[0])
 
 /* Names: letters, digits, "_" and "." (checked further in expr_syntax.c). */
-static const char name_chars[] =
-    "0123456789_.abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+static const char name_chars[] = "0123456789_.abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
 
 static int name_char(char c) { return c && strchr(name_chars, c) != NULL; }
 
@@ -85,16 +82,15 @@ static int read_value(const char *s, int *pos, double *value)
 {
     for (size_t i = 0; i < COUNT(constants); i++) {
         size_t n = strlen(constants[i].name);
-        if (isdigit((unsigned char)constants[i].name[0])
-            && strncmp(s, constants[i].name, n) == 0 && !name_char(s[n])) {
+        if (isdigit((unsigned char)constants[i].name[0]) && strncmp(s, constants[i].name, n) == 0 &&
+            !name_char(s[n])) {
             *value = constants[i].value;
             *pos += (int)n;
             return 1;
         }
     }
     size_t n = lsa_number_prefix(s);
-    if (n == 0 || s[0] == '-' || s[0] == '+')
-        return 0; /* a sign is an operator */
+    if (n == 0 || s[0] == '-' || s[0] == '+') return 0; /* a sign is an operator */
     *value = strtod(s, NULL);
     *pos += (int)n;
     return 1;
@@ -103,8 +99,7 @@ static int read_value(const char *s, int *pos, double *value)
 void *lsa_expr_parser_new(void)
 {
     muParserHandle_t h = mupCreate(muBASETYPE_FLOAT);
-    if (!h)
-        return NULL;
+    if (!h) return NULL;
     mupDefineNameChars(h, name_chars);
     mupClearFun(h);
     mupClearConst(h);
@@ -124,30 +119,25 @@ void *lsa_expr_parser_new(void)
 int lsa_expr_is_function(const char *word)
 {
     for (size_t i = 0; i < COUNT(functions); i++)
-        if (strcmp(functions[i].name, word) == 0)
-            return 1;
+        if (strcmp(functions[i].name, word) == 0) return 1;
     return 0;
 }
 
 int lsa_expr_is_keyword(const char *word)
 {
     for (size_t i = 0; i < COUNT(constants); i++)
-        if (strcmp(constants[i].name, word) == 0)
-            return 1;
+        if (strcmp(constants[i].name, word) == 0) return 1;
     return lsa_expr_is_function(word);
 }
 
 void lsa_expr_function_names(lsa_names *out)
 {
-    for (size_t i = 0; i < COUNT(functions); i++)
-        lsa_names_add(out, functions[i].name);
+    for (size_t i = 0; i < COUNT(functions); i++) lsa_names_add(out, functions[i].name);
 }
 
 int lsa_expr_is_identifier(const char *word)
 {
-    if (!isalpha((unsigned char)*word) && *word != '_')
-        return 0;
-    while (isalnum((unsigned char)*word) || *word == '_')
-        word++;
+    if (!isalpha((unsigned char)*word) && *word != '_') return 0;
+    while (isalnum((unsigned char)*word) || *word == '_') word++;
     return *word == '\0';
 }

@@ -26,8 +26,7 @@ typedef struct order {
 static long producer(const lsa_sweep *s, int role, int param)
 {
     for (size_t i = 0; i < s->nexpressions; i++)
-        if (s->expressions[i].role == role && s->expressions[i].param == param)
-            return (long)i;
+        if (s->expressions[i].role == role && s->expressions[i].param == param) return (long)i;
     return -1;
 }
 
@@ -46,12 +45,12 @@ static void check_axes(lsa_loader *ld)
     for (size_t k = 0; k < s->naxes; k++) {
         const lsa_sweep_axis *a = &s->axes[k];
         long i = a->role >= 0 ? producer(s, a->role, a->param) : -1;
-        if (i < 0)
-            continue;
+        if (i < 0) continue;
         lsa_text t;
         lsa_text_init(&t);
-        lsa_text_addf(&t, "sweep axis '%s': the parameter is also given by "
-                          "an expression",
+        lsa_text_addf(&t,
+                      "sweep axis '%s': the parameter is also given by "
+                      "an expression",
                       a->name);
         add_pos(&t, s->expressions[i].pos);
         lsa_text_addf(&t, "; a parameter is either swept or computed, not "
@@ -79,11 +78,9 @@ static void report_cycle(order *o, size_t from)
 
 static void back_edge(order *o, size_t k)
 {
-    if (o->cyclic[k])
-        return;
+    if (o->cyclic[k]) return;
     size_t from = 0;
-    while (o->path[from] != k)
-        from++;
+    while (o->path[from] != k) from++;
     report_cycle(o, from);
 }
 
@@ -94,11 +91,8 @@ static void visit(order *o, size_t i)
     const lsa_expression *e = &o->ex[i];
     for (size_t j = 0; e->inputs && j < e->nnames; j++) {
         const lsa_expression_input *in = &e->inputs[j];
-        long k = in->role >= 0
-                     ? producer(&o->ld->model->sweep, in->role, in->param)
-                     : -1;
-        if (k < 0)
-            continue;
+        long k = in->role >= 0 ? producer(&o->ld->model->sweep, in->role, in->param) : -1;
+        if (k < 0) continue;
         if (o->state[k] == NEW)
             visit(o, (size_t)k);
         else if (o->state[k] == ON_PATH)
@@ -112,10 +106,8 @@ static void visit(order *o, size_t i)
 static int reorder(order *o)
 {
     lsa_expression *copy = malloc(o->n * sizeof *copy);
-    if (!copy)
-        return -1;
-    for (size_t k = 0; k < o->n; k++)
-        copy[k] = o->ex[o->sorted[k]];
+    if (!copy) return -1;
+    for (size_t k = 0; k < o->n; k++) copy[k] = o->ex[o->sorted[k]];
     memcpy(o->ex, copy, o->n * sizeof *copy);
     free(copy);
     return 0;
@@ -125,13 +117,19 @@ static int sort(lsa_loader *ld)
 {
     lsa_sweep *s = &ld->model->sweep;
     size_t n = s->nexpressions;
-    order o = {ld, s->expressions, n, calloc(n, 1), calloc(n, 1),
-               calloc(n, sizeof(size_t)), 0, calloc(n, sizeof(size_t)), 0};
+    order o = {ld,
+               s->expressions,
+               n,
+               calloc(n, 1),
+               calloc(n, 1),
+               calloc(n, sizeof(size_t)),
+               0,
+               calloc(n, sizeof(size_t)),
+               0};
     int status = -1;
     if (o.state && o.cyclic && o.path && o.sorted) {
         for (size_t i = 0; i < n; i++)
-            if (o.state[i] == NEW)
-                visit(&o, i);
+            if (o.state[i] == NEW) visit(&o, i);
         status = reorder(&o);
     }
     free(o.state);
@@ -143,10 +141,8 @@ static int sort(lsa_loader *ld)
 
 void lsa_expressions_order(lsa_loader *ld)
 {
-    if (ld->model->sweep.nexpressions == 0)
-        return;
+    if (ld->model->sweep.nexpressions == 0) return;
     check_axes(ld);
     if (sort(ld) != 0)
-        lsa_diag_error(ld->diag, ld->model->sweep.expressions[0].pos,
-                       "out of memory");
+        lsa_diag_error(ld->diag, ld->model->sweep.expressions[0].pos, "out of memory");
 }

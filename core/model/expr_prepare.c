@@ -22,8 +22,7 @@ typedef struct prepare {
 static lsa_pos text_pos(const lsa_expression *e, size_t offset)
 {
     lsa_pos pos = e->pos;
-    if (e->text_column <= 0)
-        return pos;
+    if (e->text_column <= 0) return pos;
     pos.column = e->text_column;
     for (size_t i = 0; i < offset && e->text[i]; i++)
         pos.column += ((unsigned char)e->text[i] & 0xC0u) != 0x80u;
@@ -42,14 +41,10 @@ static int report_at(const prepare *p, size_t offset, const lsa_text *message)
 }
 
 /* ... at the expression's start. */
-static int report(const prepare *p, const lsa_text *message)
-{
-    return report_at(p, 0, message);
-}
+static int report(const prepare *p, const lsa_text *message) { return report_at(p, 0, message); }
 
 /* ... at the name's first occurrence. */
-static int report_name(const prepare *p, const char *name,
-                       const lsa_text *message)
+static int report_name(const prepare *p, const char *name, const lsa_text *message)
 {
     return report_at(p, lsa_expr_name_offset(p->e->text, name), message);
 }
@@ -68,8 +63,7 @@ static int syntax_error(const prepare *p, size_t offset, const char *why)
 
 /* The component parameters called `name` ("mass": "'spring.mass',
  * 'latch.mass' or 'load.mass'") appended to `refs`; how many. */
-static int params_called(const lsa_loader *ld, const char *name,
-                         lsa_text *refs)
+static int params_called(const lsa_loader *ld, const char *name, lsa_text *refs)
 {
     int found[LSA_ROLE_COUNT], n = 0;
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
@@ -78,8 +72,7 @@ static int params_called(const lsa_loader *ld, const char *name,
         n += found[r] >= 0;
     }
     for (int r = 0, k = 0; r < LSA_ROLE_COUNT; r++) {
-        if (found[r] < 0)
-            continue;
+        if (found[r] < 0) continue;
         lsa_text_addf(refs, "%s'", k == 0 ? "" : k == n - 1 ? " or " : ", ");
         lsa_text_ref(refs, ld->model, r, found[r]);
         lsa_text_addf(refs, "'");
@@ -96,8 +89,9 @@ static void plain_hint(const prepare *p, const char *name, lsa_text *t)
     if (near) {
         lsa_text_addf(t, "; did you mean '%s'?", near);
     } else if (params_called(p->ld, name, &refs) > 0) {
-        lsa_text_addf(t, "; a parameter is written SECTION.PARAMETER: did "
-                         "you mean %s?",
+        lsa_text_addf(t,
+                      "; a parameter is written SECTION.PARAMETER: did "
+                      "you mean %s?",
                       lsa_text_str(&refs));
     } else if (p->free_variables.count == 0) {
         lsa_text_addf(t, "; a name without a dot must be a free variable of "
@@ -108,8 +102,7 @@ static void plain_hint(const prepare *p, const char *name, lsa_text *t)
     }
 }
 
-static int resolve_plain(prepare *p, const char *name,
-                         lsa_expression_input *in)
+static int resolve_plain(prepare *p, const char *name, lsa_expression_input *in)
 {
     int axis = lsa_sweep_free_variable(&p->ld->model->sweep, name);
     if (axis >= 0) {
@@ -135,17 +128,14 @@ static int self_reference(const prepare *p, const char *name)
     return report_name(p, name, &t);
 }
 
-static int resolve_dotted(prepare *p, const char *name,
-                          lsa_expression_input *in)
+static int resolve_dotted(prepare *p, const char *name, lsa_expression_input *in)
 {
     lsa_text hint;
     lsa_text_init(&hint);
     int role = -1, param = -1;
-    switch (lsa_ref_find(p->ld, name, &p->free_variables, &role, &param,
-                         &hint)) {
+    switch (lsa_ref_find(p->ld, name, &p->free_variables, &role, &param, &hint)) {
     case LSA_REF_FOUND:
-        if (role == p->e->role && param == p->e->param)
-            return self_reference(p, name);
+        if (role == p->e->role && param == p->e->param) return self_reference(p, name);
         *in = (lsa_expression_input){role, param, -1};
         return 0;
     case LSA_REF_SKIP:
@@ -168,8 +158,7 @@ static int resolve_names(prepare *p, lsa_expression_input *inputs)
         const char *name = p->parse.names[i];
         int s = strchr(name, '.') ? resolve_dotted(p, name, &inputs[i])
                                   : resolve_plain(p, name, &inputs[i]);
-        if (s != 0)
-            status = -1;
+        if (s != 0) status = -1;
     }
     return status;
 }
@@ -180,8 +169,9 @@ static int too_many_names(const prepare *p)
 {
     lsa_text t;
     lsa_text_init(&t);
-    lsa_text_addf(&t, "the expression uses %zu different names; at most %d "
-                      "are supported",
+    lsa_text_addf(&t,
+                  "the expression uses %zu different names; at most %d "
+                  "are supported",
                   p->parse.nnames, LSA_EXPR_MAX_NAMES);
     return report(p, &t);
 }
@@ -233,8 +223,7 @@ static int uses_axis(const lsa_sweep *s, size_t k)
 {
     for (size_t i = 0; i < s->nexpressions; i++)
         for (size_t j = 0; s->expressions[i].inputs && j < s->expressions[i].nnames; j++)
-            if (s->expressions[i].inputs[j].axis == (int)k)
-                return 1;
+            if (s->expressions[i].inputs[j].axis == (int)k) return 1;
     return 0;
 }
 
@@ -259,14 +248,12 @@ void lsa_expressions_prepare(lsa_loader *ld)
     p.ld = ld;
     lsa_names_init(&p.free_variables);
     for (size_t k = 0; k < s->naxes; k++)
-        if (!strchr(s->axes[k].name, '.'))
-            lsa_names_add(&p.free_variables, s->axes[k].name);
+        if (!strchr(s->axes[k].name, '.')) lsa_names_add(&p.free_variables, s->axes[k].name);
     for (size_t i = 0; i < s->nexpressions; i++) {
         p.e = &s->expressions[i];
         if (p.e->text) /* NULL only after running out of memory */
             prepare_one(&p);
     }
     lsa_names_free(&p.free_variables);
-    if (lsa_loader_clean(ld))
-        warn_unused(ld);
+    if (lsa_loader_clean(ld)) warn_unused(ld);
 }

@@ -40,8 +40,7 @@ static int unexpected_character(parse *p, size_t offset)
 {
     const char *s = p->text + offset;
     size_t n = 1;
-    while (((unsigned char)s[n] & 0xC0u) == 0x80u)
-        n++; /* the whole UTF-8 character */
+    while (((unsigned char)s[n] & 0xC0u) == 0x80u) n++; /* the whole UTF-8 character */
     lsa_text_addf(p->why, "unexpected character ");
     lsa_text_quote(p->why, s, n);
     *p->where = offset;
@@ -70,10 +69,8 @@ static int check_characters(parse *p)
     int operand = 0;
     for (size_t i = 0; p->text[i]; i++) {
         char c = p->text[i];
-        size_t number = i == 0 || !name_char(p->text[i - 1])
-                            ? lsa_number_prefix(p->text + i) : 0;
-        if (!syntax_char(c))
-            return unexpected_character(p, i);
+        size_t number = i == 0 || !name_char(p->text[i - 1]) ? lsa_number_prefix(p->text + i) : 0;
+        if (!syntax_char(c)) return unexpected_character(p, i);
         if (number > 0 && c != '-' && c != '+') {
             i += number - 1; /* its exponent's sign is no operator */
             operand = 1;
@@ -84,8 +81,7 @@ static int check_characters(parse *p)
             depth -= depth > 0;
             operand = 1;
         } else if (c == '^') {
-            if (chain[depth])
-                return power_chain(p, i);
+            if (chain[depth]) return power_chain(p, i);
             chain[depth] = 1;
             operand = 0;
         } else if (strchr("+-*/", c)) {
@@ -132,8 +128,7 @@ size_t lsa_expr_name_offset(const char *text, const char *name)
 {
     size_t n = strlen(name);
     for (const char *s = strstr(text, name); s; s = strstr(s + 1, name))
-        if ((s == text || !name_char(s[-1])) && !name_char(s[n]))
-            return (size_t)(s - text);
+        if ((s == text || !name_char(s[-1])) && !name_char(s[n])) return (size_t)(s - text);
     return 0;
 }
 
@@ -141,8 +136,7 @@ size_t lsa_expr_name_offset(const char *text, const char *name)
 static int well_formed(const char *name)
 {
     const char *dot = strchr(name, '.');
-    if (!dot)
-        return lsa_expr_is_identifier(name);
+    if (!dot) return lsa_expr_is_identifier(name);
     char head[LSA_EXPR_MAX_LEN + 1];
     size_t n = (size_t)(dot - name);
     memcpy(head, name, n);
@@ -156,8 +150,10 @@ static int check_names(parse *p)
         const char *name = p->out->names[i];
         size_t offset = lsa_expr_name_offset(p->text, name);
         if (lsa_expr_is_function(name)) {
-            lsa_text_addf(p->why, "expected '(' after the function '%s' "
-                                  "(write %s(x))", name, name);
+            lsa_text_addf(p->why,
+                          "expected '(' after the function '%s' "
+                          "(write %s(x))",
+                          name, name);
             *p->where = offset + strlen(name);
             return -1;
         }
@@ -213,10 +209,8 @@ static int unknown_function(parse *p, size_t start, size_t len)
 static int parenthesis(parse *p, size_t offset)
 {
     size_t end = offset; /* of what comes before it */
-    while (end > 0 && isspace((unsigned char)p->text[end - 1]))
-        end--;
-    int after_operand = end > 0 && (name_char(p->text[end - 1])
-                                    || p->text[end - 1] == ')');
+    while (end > 0 && isspace((unsigned char)p->text[end - 1])) end--;
+    int after_operand = end > 0 && (name_char(p->text[end - 1]) || p->text[end - 1] == ')');
     if (p->text[offset] == ')') {
         if (after_operand)
             lsa_text_addf(p->why, "unmatched ')'");
@@ -225,10 +219,8 @@ static int parenthesis(parse *p, size_t offset)
         return at(p, offset);
     }
     size_t start = end;
-    while (start > 0 && name_char(p->text[start - 1]))
-        start--;
-    if (start < end && !isdigit((unsigned char)p->text[start])
-        && p->text[start] != '.')
+    while (start > 0 && name_char(p->text[start - 1])) start--;
+    if (start < end && !isdigit((unsigned char)p->text[start]) && p->text[start] != '.')
         return unknown_function(p, start, end - start);
     lsa_text_addf(p->why, "expected %s", OPERATOR);
     return at(p, offset);
@@ -257,8 +249,7 @@ static int muparser_error(parse *p, int code, int pos)
         lsa_text_addf(p->why, "expected %s", OPERATOR);
         return at(p, offset);
     case ecUNEXPECTED_OPERATOR: /* an infix one's position is after it */
-        if (offset > 0 && !strchr("+-*/^", p->text[offset])
-            && strchr("+-*/^", p->text[offset - 1]))
+        if (offset > 0 && !strchr("+-*/^", p->text[offset]) && strchr("+-*/^", p->text[offset - 1]))
             offset--;
         lsa_text_addf(p->why, "expected %s", OPERAND);
         return at(p, offset);
@@ -276,8 +267,7 @@ static int muparser_error(parse *p, int code, int pos)
 static int run_muparser(parse *p, int *code, int *pos)
 {
     muParserHandle_t h = lsa_expr_parser_new();
-    if (!h)
-        return -1;
+    if (!h) return -1;
     mupSetVarFactory(h, new_name, p);
     mupSetExpr(h, p->text);
     int failed = mupError(h);
@@ -293,33 +283,28 @@ static int run_muparser(parse *p, int *code, int *pos)
 
 void lsa_expr_parse_free(lsa_expr_parse *p)
 {
-    for (size_t i = 0; i < p->nnames; i++)
-        free(p->names[i]);
+    for (size_t i = 0; i < p->nnames; i++) free(p->names[i]);
     free(p->names);
     memset(p, 0, sizeof *p);
 }
 
 static int parse_all(parse *p)
 {
-    if (check_characters(p) != 0)
-        return -1;
+    if (check_characters(p) != 0) return -1;
     int code = -1, pos = -1;
     if (run_muparser(p, &code, &pos) != 0 || p->out_of_memory) {
         lsa_text_addf(p->why, "out of memory");
         *p->where = 0;
         return -1;
     }
-    if (check_names(p) != 0)
-        return -1;
+    if (check_names(p) != 0) return -1;
     return code < 0 ? 0 : muparser_error(p, code, pos);
 }
 
-static int parse_within_limits(const char *text, lsa_expr_parse *out, lsa_text *why,
-                               size_t *where)
+static int parse_within_limits(const char *text, lsa_expr_parse *out, lsa_text *why, size_t *where)
 {
     if (strlen(text) > LSA_EXPR_MAX_LEN) {
-        lsa_text_addf(why, "the expression is longer than %d characters",
-                      LSA_EXPR_MAX_LEN);
+        lsa_text_addf(why, "the expression is longer than %d characters", LSA_EXPR_MAX_LEN);
         return -1;
     }
     parse *p = calloc(1, sizeof *p);
@@ -333,15 +318,13 @@ static int parse_within_limits(const char *text, lsa_expr_parse *out, lsa_text *
     return status;
 }
 
-int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag,
-                        size_t *where)
+int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag, size_t *where)
 {
     memset(out, 0, sizeof *out);
     *where = 0;
     lsa_text why;
     lsa_text_init(&why);
-    if (parse_within_limits(text, out, &why, where) == 0)
-        return 0;
+    if (parse_within_limits(text, out, &why, where) == 0) return 0;
     lsa_expr_parse_free(out);
     lsa_diag_error(diag, (lsa_pos){0}, "%s", lsa_text_str(&why));
     return -1;

@@ -32,8 +32,7 @@ typedef struct lsa_expr_parse {
  * "out of memory"; no position: the caller's message places it) and
  * *where the byte offset in `text` of the problem (strlen(text): at the
  * end); `out` is then empty. */
-int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag,
-                        size_t *where);
+int lsa_expr_parse_text(const char *text, lsa_expr_parse *out, lsa_diag *diag, size_t *where);
 void lsa_expr_parse_free(lsa_expr_parse *p);
 
 /* The byte offset in `text` of the first occurrence of the name `name`

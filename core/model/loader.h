@@ -38,7 +38,7 @@ typedef struct lsa_loader {
      * YAML sequence of its values (a list, or linspace's [a, b, n]). */
     size_t axis_capacity;
     yaml_node_t **axis_lists;
-    int too_many_points; /* reported */
+    int too_many_points;        /* reported */
     size_t expression_capacity; /* room in model->sweep.expressions */
 } lsa_loader;
 
@@ -47,33 +47,28 @@ typedef struct lsa_loader {
 void lsa_toplevel_read(lsa_loader *ld);
 
 /* role_section.c */
-void lsa_role_section_read(lsa_loader *ld, int role, yaml_node_t *key,
-                           yaml_node_t *value);
+void lsa_role_section_read(lsa_loader *ld, int role, yaml_node_t *key, yaml_node_t *value);
 /* "latch (rounded_latch)", or just "latch" before the plugin is known. */
 void lsa_role_where(lsa_text *t, const lsa_loader *ld, lsa_role role);
 /* Index of parameter `name` of the role's plugin, or -1 after reporting it
  * unknown at `pos` (with a suggestion). */
-int lsa_role_param_find(lsa_loader *ld, lsa_role role, const char *name,
-                        lsa_pos pos);
+int lsa_role_param_find(lsa_loader *ld, lsa_role role, const char *name, lsa_pos pos);
 /* Reads and stores the value of parameter `index` (its position is
  * recorded even when the value is rejected). */
-void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index,
-                           const lsa_value_src *src);
+void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index, const lsa_value_src *src);
 /* Fills absent parameters with defaults (NaN if DERIVED) and reports
  * absent REQUIRED ones. */
 void lsa_role_finish(lsa_loader *ld, lsa_role role);
 
 /* plugin_choice.c: the component the value of "plugin:" names, checked to
  * fit the role; NULL after reporting why not. */
-const lamsa_component *lsa_plugin_choose(lsa_loader *ld, lsa_role role,
-                                         yaml_node_t *node,
+const lamsa_component *lsa_plugin_choose(lsa_loader *ld, lsa_role role, yaml_node_t *node,
                                          const char **path);
 /* Reports a section without "plugin:" at `pos`. */
 void lsa_plugin_missing(lsa_loader *ld, lsa_role role, lsa_pos pos);
 
 /* solver_section.c */
-void lsa_solver_section_read(lsa_loader *ld, int unused, yaml_node_t *key,
-                             yaml_node_t *value);
+void lsa_solver_section_read(lsa_loader *ld, int unused, yaml_node_t *key, yaml_node_t *value);
 /* Reads setting `name` from src; reports an unknown name at name_pos. */
 void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos,
                        const lsa_value_src *src);
@@ -85,8 +80,7 @@ void lsa_sets_apply(lsa_loader *ld, const char *const *sets, size_t nsets);
 int lsa_loader_clean(const lsa_loader *ld);
 
 /* sweep_section.c */
-void lsa_sweep_section_read(lsa_loader *ld, int unused, yaml_node_t *key,
-                            yaml_node_t *value);
+void lsa_sweep_section_read(lsa_loader *ld, int unused, yaml_node_t *key, yaml_node_t *value);
 
 /* sweep_resolve.c: the parameter of each "role.param" axis (its value then
  * counts as given); before lsa_role_finish. */
@@ -102,8 +96,7 @@ int lsa_sweep_free_variable(const lsa_sweep *s, const char *name);
 int lsa_expression_given(const lsa_value_src *src);
 /* Records (or, from a later --set, replaces) the expression of a
  * parameter; its value is NaN until evaluated. */
-void lsa_expression_record(lsa_loader *ld, lsa_role role, int param,
-                           const lsa_value_src *src);
+void lsa_expression_record(lsa_loader *ld, lsa_role role, int param, const lsa_value_src *src);
 /* Drops the parameter's expression, if any (a later plain value). */
 void lsa_expression_forget(lsa_loader *ld, lsa_role role, int param);
 /* Parses every expression and resolves its names. */
@@ -112,8 +105,7 @@ void lsa_expressions_prepare(lsa_loader *ld);
  * the model's values and checks them. */
 void lsa_expressions_evaluate(lsa_loader *ld);
 /* "radius in latch (rounded_latch)": how messages name the parameter. */
-void lsa_expression_where(lsa_text *t, const lsa_loader *ld,
-                          const lsa_expression *e);
+void lsa_expression_where(lsa_text *t, const lsa_loader *ld, const lsa_expression *e);
 
 /* expr_order.c: reports axes over computed parameters and cycles among
  * expressions, and sorts the expressions so that each one's inputs come
@@ -130,9 +122,8 @@ typedef enum lsa_ref_status {
  * candidates for a suggestion (the free variables).  `hint` is not a
  * message: the caller's error ("unknown parameter 'x' in sweep") ends
  * with it. */
-lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
-                            const lsa_names *extra, int *role, int *param,
-                            lsa_text *hint);
+lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name, const lsa_names *extra,
+                            int *role, int *param, lsa_text *hint);
 /* "latch.radius" */
 void lsa_text_ref(lsa_text *t, const lsa_model *m, int role, int param);
 

@@ -9,8 +9,7 @@
 
 static void free_strings(char **strings, size_t n)
 {
-    for (size_t i = 0; strings && i < n; i++)
-        free(strings[i]);
+    for (size_t i = 0; strings && i < n; i++) free(strings[i]);
     free(strings);
 }
 
@@ -38,8 +37,7 @@ void lsa_model_free(lsa_model *model)
         free(model->component[r].values);
         free(model->component[r].value_pos);
     }
-    for (size_t i = 0; i < model->set_label_count; i++)
-        free(model->set_labels[i]);
+    for (size_t i = 0; i < model->set_label_count; i++) free(model->set_labels[i]);
     free(model->set_labels);
     sweep_free(&model->sweep);
     memset(model, 0, sizeof *model);
@@ -72,32 +70,24 @@ static void finish(lsa_loader *ld)
     lsa_model *m = ld->model;
     if (!m->name) {
         m->name = base_name(m->file);
-        if (!m->name)
-            lsa_diag_error(ld->diag, (lsa_pos){m->file, 0, 0},
-                           "out of memory");
+        if (!m->name) lsa_diag_error(ld->diag, (lsa_pos){m->file, 0, 0}, "out of memory");
     }
     lsa_sweep_resolve(ld);
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        lsa_role_finish(ld, (lsa_role)r);
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) lsa_role_finish(ld, (lsa_role)r);
     lsa_sweep_values_read(ld);
     lsa_expressions_prepare(ld);
     lsa_expressions_order(ld);
     lsa_expressions_evaluate(ld);
-    if (m->sweep.points == 0)
-        m->sweep.points = 1;
+    if (m->sweep.points == 0) m->sweep.points = 1;
 }
 
-int lsa_loader_clean(const lsa_loader *ld)
-{
-    return ld->diag->errors == ld->errors_before;
-}
+int lsa_loader_clean(const lsa_loader *ld) { return ld->diag->errors == ld->errors_before; }
 
-static void load_document(lsa_loader *ld, const char *text, size_t len,
-                          const char *const *sets, size_t nsets)
+static void load_document(lsa_loader *ld, const char *text, size_t len, const char *const *sets,
+                          size_t nsets)
 {
     lsa_ydoc ydoc;
-    if (lsa_ydoc_parse(&ydoc, ld->model->file, text, len, ld->diag) != 0)
-        return;
+    if (lsa_ydoc_parse(&ydoc, ld->model->file, text, len, ld->diag) != 0) return;
     ld->ydoc = &ydoc; /* the sweep's values are read from it in finish */
     lsa_toplevel_read(ld);
     lsa_sets_apply(ld, sets, nsets);
@@ -107,8 +97,8 @@ static void load_document(lsa_loader *ld, const char *text, size_t len,
 }
 
 int lsa_model_load_text(const char *file, const char *text, size_t len,
-                        const lsa_registry *registry, const char *const *sets,
-                        size_t nsets, lsa_model *model, lsa_diag *diag)
+                        const lsa_registry *registry, const char *const *sets, size_t nsets,
+                        lsa_model *model, lsa_diag *diag)
 {
     size_t errors = diag->errors;
     memset(model, 0, sizeof *model);
@@ -121,23 +111,19 @@ int lsa_model_load_text(const char *file, const char *text, size_t len,
         load_document(&ld, text, len, sets, nsets);
         free(ld.axis_lists);
     }
-    if (diag->errors == errors)
-        return 0;
+    if (diag->errors == errors) return 0;
     lsa_model_free(model);
     return -1;
 }
 
-int lsa_model_load(const char *path, const lsa_registry *registry,
-                   const char *const *sets, size_t nsets, lsa_model *model,
-                   lsa_diag *diag)
+int lsa_model_load(const char *path, const lsa_registry *registry, const char *const *sets,
+                   size_t nsets, lsa_model *model, lsa_diag *diag)
 {
     memset(model, 0, sizeof *model);
     char *text;
     size_t len;
-    if (lsa_source_read(path, &text, &len, diag) != 0)
-        return -1;
-    int status = lsa_model_load_text(path, text, len, registry, sets, nsets,
-                                     model, diag);
+    if (lsa_source_read(path, &text, &len, diag) != 0) return -1;
+    int status = lsa_model_load_text(path, text, len, registry, sets, nsets, model, diag);
     free(text);
     return status;
 }

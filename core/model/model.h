@@ -15,7 +15,6 @@
 #include "solver/settings.h"
 #include "system/system.h"
 
-
 typedef struct lsa_model_component {
     const lamsa_component *desc; /* borrowed from the registry          */
     const char *plugin_path;     /* borrowed from the registry          */
@@ -27,8 +26,8 @@ typedef struct lsa_model_component {
 } lsa_model_component;
 
 typedef struct lsa_model {
-    char *name;   /* "name:" or the file's base name                    */
-    char *file;   /* path as given                                      */
+    char *name; /* "name:" or the file's base name                    */
+    char *file; /* path as given                                      */
     lsa_model_component component[LSA_ROLE_COUNT];
     lsa_solver_settings solver;
     /* Owned by the model: the "--set '...'" labels value_pos may point at. */
@@ -68,15 +67,13 @@ int lsa_model_system_create(lsa_system *sys, const lsa_model *m, const lsa_point
  * point is then not simulated (a sweep records it with status
  * "bad_parameter" and goes on).  Thread-safe for distinct `out` (each from
  * lsa_point_values_alloc) and distinct `diag`: no lock is taken. */
-int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
-                    lsa_diag *diag);
+int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out, lsa_diag *diag);
 
 /* Re-evaluates every expression parameter in `values` (in order) from the
  * other values in it — after a caller changed one, e.g. a sensitivity's
  * perturbation — and checks the results as lsa_model_point does.  The
  * free sweep variables take their point-0 values.  Returns 0 or -1 (diag). */
-int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
-                                lsa_diag *diag);
+int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values, lsa_diag *diag);
 
 /* Copies the model's values into freshly allocated buffers (free with
  * lsa_point_values_free); returns 0 or -1 (out of memory). */
@@ -88,15 +85,14 @@ void lsa_point_values_free(lsa_point_values *v);
  * plugin's parameter table.  Returns 0 on success; on failure returns -1
  * with every problem found in `diag` (file:line:column: error: ...), and
  * *model is left empty (safe to free). */
-int lsa_model_load(const char *path, const lsa_registry *registry,
-                   const char *const *sets, size_t nsets, lsa_model *model,
-                   lsa_diag *diag);
+int lsa_model_load(const char *path, const lsa_registry *registry, const char *const *sets,
+                   size_t nsets, lsa_model *model, lsa_diag *diag);
 void lsa_model_free(lsa_model *model);
 
 /* As lsa_model_load, with the YAML given as `text` (len bytes); `file`
  * names it in messages (and is the model's file and default name). */
 int lsa_model_load_text(const char *file, const char *text, size_t len,
-                        const lsa_registry *registry, const char *const *sets,
-                        size_t nsets, lsa_model *model, lsa_diag *diag);
+                        const lsa_registry *registry, const char *const *sets, size_t nsets,
+                        lsa_model *model, lsa_diag *diag);
 
 #endif

@@ -42,7 +42,7 @@ API_EXPORT lamsa_simulation *lamsa_simulation_load_text(lamsa_context *ctx, cons
     lsa_diag diag;
     lsa_diag_init(&diag);
     lsa_model model;
-    int loaded = lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets, &model,
-                                     &diag);
+    int loaded =
+        lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets, &model, &diag);
     return simulation_of(ctx, loaded, &model, &diag);
 }

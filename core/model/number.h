@@ -12,10 +12,10 @@
 #include <stddef.h>
 
 typedef enum lsa_scalar_kind {
-    LSA_SCALAR_NUMBER,   /* a finite number                            */
-    LSA_SCALAR_INF,      /* .inf, +.inf                                */
-    LSA_SCALAR_NEG_INF,  /* -.inf                                      */
-    LSA_SCALAR_NAN,      /* .nan                                       */
+    LSA_SCALAR_NUMBER,  /* a finite number                            */
+    LSA_SCALAR_INF,     /* .inf, +.inf                                */
+    LSA_SCALAR_NEG_INF, /* -.inf                                      */
+    LSA_SCALAR_NAN,     /* .nan                                       */
     LSA_SCALAR_TRUE,
     LSA_SCALAR_FALSE,
     LSA_SCALAR_NULL,

@@ -14,8 +14,7 @@
 /* Index into axis k's values of point `index` (the last axis fastest). */
 static size_t axis_index(const lsa_sweep *s, size_t index, size_t k)
 {
-    for (size_t j = s->naxes; j-- > k + 1;)
-        index /= s->axes[j].count;
+    for (size_t j = s->naxes; j-- > k + 1;) index /= s->axes[j].count;
     return index % s->axes[k].count;
 }
 
@@ -34,8 +33,8 @@ static lsa_param_rule rule_of(const lsa_model *m, int role, int param)
     return (lsa_param_rule){lsa_param_at(c, (uint32_t)param), 0};
 }
 
-static double input_value(const lsa_model *m, const lsa_expression *e,
-                          size_t j, size_t index, const lsa_point_values *v)
+static double input_value(const lsa_model *m, const lsa_expression *e, size_t j, size_t index,
+                          const lsa_point_values *v)
 {
     const lsa_expression_input *in = &e->inputs[j];
     if (in->axis >= 0) {
@@ -45,8 +44,8 @@ static double input_value(const lsa_model *m, const lsa_expression *e,
     return v->values[in->role][in->param];
 }
 
-static double evaluate(const lsa_model *m, lsa_evaluators *set, size_t i,
-                       size_t index, const lsa_point_values *v)
+static double evaluate(const lsa_model *m, lsa_evaluators *set, size_t i, size_t index,
+                       const lsa_point_values *v)
 {
     const lsa_expression *e = &m->sweep.expressions[i];
     double inputs[LSA_EXPR_MAX_NAMES];
@@ -55,8 +54,8 @@ static double evaluate(const lsa_model *m, lsa_evaluators *set, size_t i,
     return lsa_evaluators_evaluate(set, i, inputs);
 }
 
-static int unusable(const lsa_model *m, lsa_point_values *v, size_t i,
-                    size_t *failed, lsa_diag *diag, const char *problem)
+static int unusable(const lsa_model *m, lsa_point_values *v, size_t i, size_t *failed,
+                    lsa_diag *diag, const char *problem)
 {
     const lsa_expression *e = &m->sweep.expressions[i];
     v->values[e->role][e->param] = NAN;
@@ -65,14 +64,13 @@ static int unusable(const lsa_model *m, lsa_point_values *v, size_t i,
     return -1;
 }
 
-static int evaluate_all(const lsa_model *m, lsa_evaluators *set, size_t index,
-                        lsa_point_values *v, size_t *failed, lsa_diag *diag)
+static int evaluate_all(const lsa_model *m, lsa_evaluators *set, size_t index, lsa_point_values *v,
+                        size_t *failed, lsa_diag *diag)
 {
     for (size_t i = 0; i < m->sweep.nexpressions; i++) {
         const lsa_expression *e = &m->sweep.expressions[i];
         double *slot = &v->values[e->role][e->param];
-        if (!e->parsed)
-            return unusable(m, v, i, failed, diag, "has no usable expression");
+        if (!e->parsed) return unusable(m, v, i, failed, diag, "has no usable expression");
         *slot = evaluate(m, set, i, index, v);
         if (lsa_value_check(*slot, rule_of(m, e->role, e->param), diag) != 0) {
             *failed = i;
@@ -85,32 +83,28 @@ static int evaluate_all(const lsa_model *m, lsa_evaluators *set, size_t index,
 static int all_parsed(const lsa_sweep *s)
 {
     for (size_t i = 0; i < s->nexpressions; i++)
-        if (!s->expressions[i].parsed)
-            return 0;
+        if (!s->expressions[i].parsed) return 0;
     return 1;
 }
 
-int lsa_point_expressions(const lsa_model *m, size_t index,
-                          lsa_point_values *v, size_t *failed, lsa_diag *diag)
+int lsa_point_expressions(const lsa_model *m, size_t index, lsa_point_values *v, size_t *failed,
+                          lsa_diag *diag)
 {
-    if (m->sweep.nexpressions == 0)
-        return 0;
+    if (m->sweep.nexpressions == 0) return 0;
     lsa_evaluators *own = NULL, *set = v->evaluators;
-    if (!set && all_parsed(&m->sweep))
-        set = own = lsa_evaluators_create(&m->sweep);
+    if (!set && all_parsed(&m->sweep)) set = own = lsa_evaluators_create(&m->sweep);
     int status = set ? evaluate_all(m, set, index, v, failed, diag)
                      : unusable(m, v, 0, failed, diag,
-                                all_parsed(&m->sweep)
-                                    ? "cannot be evaluated (out of memory)"
-                                    : "has no usable expression");
+                                all_parsed(&m->sweep) ? "cannot be evaluated (out of memory)"
+                                                      : "has no usable expression");
     lsa_evaluators_destroy(own);
     return status;
 }
 
 /* "MODEL: error: latch.radius = -0.001 is out of range; expected a value
  * > 0 m" */
-static void bad_value(const lsa_model *m, int role, int param, double v,
-                      const char *problem, lsa_diag *diag)
+static void bad_value(const lsa_model *m, int role, int param, double v, const char *problem,
+                      lsa_diag *diag)
 {
     lsa_text t;
     lsa_text_init(&t);
@@ -121,14 +115,12 @@ static void bad_value(const lsa_model *m, int role, int param, double v,
     lsa_diag_error(diag, (lsa_pos){m->file, 0, 0}, "%s", lsa_text_str(&t));
 }
 
-static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
-                      lsa_diag *diag)
+static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v, lsa_diag *diag)
 {
     const lsa_sweep *s = &m->sweep;
     for (size_t k = 0; k < s->naxes; k++) {
         const lsa_sweep_axis *a = &s->axes[k];
-        if (a->role < 0)
-            continue;
+        if (a->role < 0) continue;
         double x = a->values[axis_index(s, index, k)];
         v->values[a->role][a->param] = x;
         lsa_diag problem;
@@ -142,17 +134,15 @@ static int apply_axes(const lsa_model *m, size_t index, lsa_point_values *v,
     return 0;
 }
 
-static int expressions_at(const lsa_model *m, size_t index,
-                          lsa_point_values *v, lsa_diag *diag)
+static int expressions_at(const lsa_model *m, size_t index, lsa_point_values *v, lsa_diag *diag)
 {
     size_t failed = 0;
     lsa_diag problem;
     lsa_diag_init(&problem);
-    if (lsa_point_expressions(m, index, v, &failed, &problem) == 0)
-        return 0;
+    if (lsa_point_expressions(m, index, v, &failed, &problem) == 0) return 0;
     const lsa_expression *e = &m->sweep.expressions[failed];
-    bad_value(m, e->role, e->param, v->values[e->role][e->param],
-              lsa_diag_last_error(&problem), diag);
+    bad_value(m, e->role, e->param, v->values[e->role][e->param], lsa_diag_last_error(&problem),
+              diag);
     lsa_diag_free(&problem);
     return -1;
 }
@@ -162,13 +152,11 @@ static void copy_values(const lsa_model *m, lsa_point_values *out)
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
         const lsa_model_component *mc = &m->component[r];
         if (mc->desc && mc->desc->param_count)
-            memcpy(out->values[r], mc->values,
-                   mc->desc->param_count * sizeof *mc->values);
+            memcpy(out->values[r], mc->values, mc->desc->param_count * sizeof *mc->values);
     }
 }
 
-int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
-                    lsa_diag *diag)
+int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out, lsa_diag *diag)
 {
     size_t points = model->sweep.points ? model->sweep.points : 1;
     if (index >= points) {
@@ -177,13 +165,11 @@ int lsa_model_point(const lsa_model *model, size_t index, lsa_point_values *out,
         return -1;
     }
     copy_values(model, out);
-    if (apply_axes(model, index, out, diag) != 0)
-        return -1;
+    if (apply_axes(model, index, out, diag) != 0) return -1;
     return expressions_at(model, index, out, diag);
 }
 
-int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values,
-                                lsa_diag *diag)
+int lsa_model_apply_expressions(const lsa_model *model, lsa_point_values *values, lsa_diag *diag)
 {
     return expressions_at(model, 0, values, diag);
 }
@@ -213,8 +199,7 @@ int lsa_point_values_alloc(const lsa_model *model, lsa_point_values *out)
 
 void lsa_point_values_free(lsa_point_values *v)
 {
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        free(v->values[r]);
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) free(v->values[r]);
     lsa_evaluators_destroy(v->evaluators);
     memset(v, 0, sizeof *v);
 }

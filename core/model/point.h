@@ -14,7 +14,7 @@
  * (left in v) is bad and what is wrong with it as an error in `diag`
  * without a position, to follow the value in the caller's message ("is out
  * of range; expected a value > 0 m"). */
-int lsa_point_expressions(const lsa_model *m, size_t index,
-                          lsa_point_values *v, size_t *failed, lsa_diag *diag);
+int lsa_point_expressions(const lsa_model *m, size_t index, lsa_point_values *v, size_t *failed,
+                          lsa_diag *diag);
 
 #endif

@@ -27,8 +27,7 @@ static size_t pool_size(const lsa_model *m)
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
         const lamsa_component *c = m->component[r].desc;
         for (uint32_t i = 0; c && i < c->param_count; i++)
-            n += strlen(lsa_role_name((lsa_role)r)) + 2
-                 + strlen(lsa_param_at(c, i)->name);
+            n += strlen(lsa_role_name((lsa_role)r)) + 2 + strlen(lsa_param_at(c, i)->name);
     }
     return n;
 }
@@ -56,10 +55,8 @@ static void pool_init(ref_pool *p, const lsa_model *m, const lsa_names *extra)
 {
     lsa_names_init(&p->names);
     p->buf = malloc(pool_size(m) + 1);
-    if (p->buf)
-        pool_fill(p, m);
-    for (size_t i = 0; extra && i < extra->count; i++)
-        lsa_names_add(&p->names, extra->items[i]);
+    if (p->buf) pool_fill(p, m);
+    for (size_t i = 0; extra && i < extra->count; i++) lsa_names_add(&p->names, extra->items[i]);
 }
 
 static void pool_free(ref_pool *p)
@@ -69,14 +66,13 @@ static void pool_free(ref_pool *p)
 }
 
 /* "; did you mean 'load.mass'?" for a near miss of the whole name. */
-static int suggest_whole(const lsa_loader *ld, const char *name,
-                         const lsa_names *extra, lsa_text *hint)
+static int suggest_whole(const lsa_loader *ld, const char *name, const lsa_names *extra,
+                         lsa_text *hint)
 {
     ref_pool pool;
     pool_init(&pool, ld->model, extra);
     const char *near = lsa_suggest(name, &pool.names);
-    if (near)
-        lsa_text_addf(hint, "; did you mean '%s'?", near);
+    if (near) lsa_text_addf(hint, "; did you mean '%s'?", near);
     pool_free(&pool);
     return near != NULL;
 }
@@ -85,8 +81,7 @@ static void unknown_section(const char *section, lsa_text *hint)
 {
     lsa_names names;
     lsa_names_init(&names);
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        lsa_names_add(&names, lsa_role_name((lsa_role)r));
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) lsa_names_add(&names, lsa_role_name((lsa_role)r));
     lsa_text_addf(hint, "; there is no section ");
     lsa_text_quote(hint, section, strlen(section));
     lsa_text_suggestion(hint, section, &names, "sections");
@@ -103,17 +98,15 @@ static void list_params(const lsa_loader *ld, int role, lsa_text *hint)
         lsa_text_addf(hint, "%s%s", i ? ", " : "", lsa_param_at(c, i)->name);
 }
 
-static lsa_ref_status unknown(const lsa_loader *ld, const char *name,
-                              const char *section, int role,
+static lsa_ref_status unknown(const lsa_loader *ld, const char *name, const char *section, int role,
                               const lsa_names *extra, lsa_text *hint)
 {
     if (strcmp(section, "solver") == 0) {
         lsa_text_addf(hint, "; solver settings cannot be swept or computed, "
-                           "only component parameters");
+                            "only component parameters");
         return LSA_REF_UNKNOWN;
     }
-    if (suggest_whole(ld, name, extra, hint))
-        return LSA_REF_UNKNOWN;
+    if (suggest_whole(ld, name, extra, hint)) return LSA_REF_UNKNOWN;
     if (role < 0)
         unknown_section(section, hint);
     else
@@ -121,31 +114,26 @@ static lsa_ref_status unknown(const lsa_loader *ld, const char *name,
     return LSA_REF_UNKNOWN;
 }
 
-lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name,
-                            const lsa_names *extra, int *role, int *param,
-                            lsa_text *hint)
+lsa_ref_status lsa_ref_find(const lsa_loader *ld, const char *name, const lsa_names *extra,
+                            int *role, int *param, lsa_text *hint)
 {
     const char *dot = strchr(name, '.');
     size_t n = dot ? (size_t)(dot - name) : strlen(name);
     char section[SECTION_MAX];
-    if (n >= SECTION_MAX)
-        n = SECTION_MAX - 1; /* too long for any section: unknown anyway */
+    if (n >= SECTION_MAX) n = SECTION_MAX - 1; /* too long for any section: unknown anyway */
     memcpy(section, name, n);
     section[n] = '\0';
     int r = lsa_role_of_name(section);
-    if (r < 0 || !dot)
-        return unknown(ld, name, section, r, extra, hint);
+    if (r < 0 || !dot) return unknown(ld, name, section, r, extra, hint);
     const lsa_model_component *mc = &ld->model->component[r];
-    if (!mc->desc || !mc->values)
-        return LSA_REF_SKIP;
+    if (!mc->desc || !mc->values) return LSA_REF_SKIP;
     if (strcmp(dot + 1, "plugin") == 0) {
         lsa_text_addf(hint, "; a component's plugin cannot be swept or "
-                           "computed");
+                            "computed");
         return LSA_REF_UNKNOWN;
     }
     int p = lsa_param_index(mc->desc, dot + 1);
-    if (p < 0)
-        return unknown(ld, name, section, r, extra, hint);
+    if (p < 0) return unknown(ld, name, section, r, extra, hint);
     *role = r;
     *param = p;
     return LSA_REF_FOUND;

@@ -29,21 +29,17 @@ void lsa_role_where(lsa_text *t, const lsa_loader *ld, lsa_role role)
 
 /* A misspelt parameter counts as given (at the misspelling), so that the
  * "unknown parameter" error is not followed by a "missing" one for it. */
-static void claim_near_miss(lsa_model_component *mc, const char *near,
-                            lsa_pos pos)
+static void claim_near_miss(lsa_model_component *mc, const char *near, lsa_pos pos)
 {
     int index = near ? lsa_param_index(mc->desc, near) : -1;
-    if (index >= 0 && !mc->value_pos[index].file)
-        mc->value_pos[index] = pos;
+    if (index >= 0 && !mc->value_pos[index].file) mc->value_pos[index] = pos;
 }
 
-int lsa_role_param_find(lsa_loader *ld, lsa_role role, const char *name,
-                        lsa_pos pos)
+int lsa_role_param_find(lsa_loader *ld, lsa_role role, const char *name, lsa_pos pos)
 {
     lsa_model_component *mc = component(ld, role);
     int index = lsa_param_index(mc->desc, name);
-    if (index >= 0)
-        return index;
+    if (index >= 0) return index;
     lsa_names names;
     lsa_names_init(&names);
     lsa_names_add(&names, "plugin");
@@ -62,8 +58,7 @@ int lsa_role_param_find(lsa_loader *ld, lsa_role role, const char *name,
     return -1;
 }
 
-void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index,
-                           const lsa_value_src *src)
+void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index, const lsa_value_src *src)
 {
     lsa_model_component *mc = component(ld, role);
     mc->value_pos[index] = src->pos;
@@ -77,20 +72,16 @@ void lsa_role_param_assign(lsa_loader *ld, lsa_role role, int index,
     lsa_text where;
     lsa_text_init(&where);
     lsa_role_where(&where, ld, role);
-    lsa_value_read(ld->diag, src, lsa_text_str(&where), rule,
-                   &mc->values[index]);
+    lsa_value_read(ld->diag, src, lsa_text_str(&where), rule, &mc->values[index]);
 }
 
-static void read_param(void *context, const char *name, yaml_node_t *key,
-                       yaml_node_t *value)
+static void read_param(void *context, const char *name, yaml_node_t *key, yaml_node_t *value)
 {
     section_walk *w = context;
-    if (strcmp(name, "plugin") == 0)
-        return;
+    if (strcmp(name, "plugin") == 0) return;
     lsa_pos pos = lsa_ydoc_pos(w->ld->ydoc, key);
     int index = lsa_role_param_find(w->ld, w->role, name, pos);
-    if (index < 0)
-        return;
+    if (index < 0) return;
     lsa_value_src src = lsa_ydoc_value(w->ld->ydoc, value);
     lsa_role_param_assign(w->ld, w->role, index, &src);
 }
@@ -100,8 +91,7 @@ static int allocate_values(lsa_loader *ld, lsa_model_component *mc)
     size_t n = mc->desc->param_count ? mc->desc->param_count : 1;
     mc->values = calloc(n, sizeof *mc->values);
     mc->value_pos = calloc(n, sizeof *mc->value_pos);
-    if (mc->values && mc->value_pos)
-        return 0;
+    if (mc->values && mc->value_pos) return 0;
     free(mc->values);
     free(mc->value_pos);
     mc->values = NULL;
@@ -117,12 +107,10 @@ static void not_a_section(lsa_loader *ld, lsa_role role, yaml_node_t *value)
     lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value),
                    "section '%s' must be a mapping ({plugin: NAME, "
                    "parameter: value, ...}), got %s",
-                   lsa_role_name(role),
-                   empty ? "no value" : lsa_ydoc_kind(value));
+                   lsa_role_name(role), empty ? "no value" : lsa_ydoc_kind(value));
 }
 
-void lsa_role_section_read(lsa_loader *ld, int role_arg, yaml_node_t *key,
-                           yaml_node_t *value)
+void lsa_role_section_read(lsa_loader *ld, int role_arg, yaml_node_t *key, yaml_node_t *value)
 {
     lsa_role role = (lsa_role)role_arg;
     lsa_model_component *mc = component(ld, role);
@@ -137,8 +125,7 @@ void lsa_role_section_read(lsa_loader *ld, int role_arg, yaml_node_t *key,
         return;
     }
     mc->desc = lsa_plugin_choose(ld, role, plugin, &mc->plugin_path);
-    if (!mc->desc || allocate_values(ld, mc) != 0)
-        return;
+    if (!mc->desc || allocate_values(ld, mc) != 0) return;
     lsa_text where;
     lsa_text_init(&where);
     lsa_role_where(&where, ld, role);
@@ -151,15 +138,12 @@ static void add_doc(lsa_text *t, const lamsa_param *p)
 {
     const char *doc = p->doc ? p->doc : "";
     size_t n = strlen(doc);
-    if (n > 0 && doc[n - 1] == '.')
-        n--;
+    if (n > 0 && doc[n - 1] == '.') n--;
     lsa_text_addf(t, "%.*s", (int)n, doc);
-    if (p->unit && p->unit[0])
-        lsa_text_addf(t, "%s(%s)", n ? " " : "", p->unit);
+    if (p->unit && p->unit[0]) lsa_text_addf(t, "%s(%s)", n ? " " : "", p->unit);
 }
 
-static void missing_required(lsa_loader *ld, lsa_role role,
-                             const lamsa_param *p)
+static void missing_required(lsa_loader *ld, lsa_role role, const lamsa_param *p)
 {
     lsa_text t;
     lsa_text_init(&t);
@@ -173,16 +157,12 @@ static void missing_required(lsa_loader *ld, lsa_role role,
 void lsa_role_finish(lsa_loader *ld, lsa_role role)
 {
     lsa_model_component *mc = component(ld, role);
-    if (!mc->desc || !mc->values)
-        return;
+    if (!mc->desc || !mc->values) return;
     for (uint32_t i = 0; i < mc->desc->param_count; i++) {
-        if (mc->value_pos[i].file)
-            continue;
+        if (mc->value_pos[i].file) continue;
         const lamsa_param *p = lsa_param_at(mc->desc, i);
-        if (p->flags & LAMSA_PARAM_REQUIRED)
-            missing_required(ld, role, p);
-        mc->values[i] = (p->flags & (LAMSA_PARAM_DERIVED | LAMSA_PARAM_REQUIRED))
-                            ? NAN
-                            : p->default_value;
+        if (p->flags & LAMSA_PARAM_REQUIRED) missing_required(ld, role, p);
+        mc->values[i] =
+            (p->flags & (LAMSA_PARAM_DERIVED | LAMSA_PARAM_REQUIRED)) ? NAN : p->default_value;
     }
 }

@@ -20,11 +20,9 @@ typedef struct set_parts {
 
 static char *trim(char *s)
 {
-    while (isspace((unsigned char)*s))
-        s++;
+    while (isspace((unsigned char)*s)) s++;
     size_t n = strlen(s);
-    while (n > 0 && isspace((unsigned char)s[n - 1]))
-        s[--n] = '\0';
+    while (n > 0 && isspace((unsigned char)s[n - 1])) s[--n] = '\0';
     return s;
 }
 
@@ -32,12 +30,10 @@ static char *trim(char *s)
 static int split(char *buf, set_parts *parts)
 {
     char *eq = strchr(buf, '=');
-    if (!eq)
-        return -1;
+    if (!eq) return -1;
     *eq = '\0';
     char *dot = strchr(buf, '.');
-    if (!dot)
-        return -1;
+    if (!dot) return -1;
     *dot = '\0';
     parts->section = trim(buf);
     parts->param = trim(dot + 1);
@@ -55,10 +51,8 @@ static const char *make_label(lsa_loader *ld, const char *option)
     lsa_model *m = ld->model;
     size_t n = LABEL_OPTION_MAX + sizeof "--set '...'";
     char *label = malloc(n);
-    char **grown = realloc(m->set_labels,
-                           (m->set_label_count + 1) * sizeof *grown);
-    if (grown)
-        m->set_labels = grown;
+    char **grown = realloc(m->set_labels, (m->set_label_count + 1) * sizeof *grown);
+    if (grown) m->set_labels = grown;
     if (!label || !grown) {
         free(label);
         return NULL;
@@ -75,8 +69,7 @@ static void unknown_section(lsa_loader *ld, const char *name, lsa_pos pos)
 {
     lsa_names names;
     lsa_names_init(&names);
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        lsa_names_add(&names, lsa_role_name((lsa_role)r));
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) lsa_names_add(&names, lsa_role_name((lsa_role)r));
     lsa_names_add(&names, SOLVER);
     lsa_text t;
     lsa_text_init(&t);
@@ -87,8 +80,7 @@ static void unknown_section(lsa_loader *ld, const char *name, lsa_pos pos)
     lsa_diag_error(ld->diag, pos, "%s", lsa_text_str(&t));
 }
 
-static void set_role_param(lsa_loader *ld, lsa_role role,
-                           const set_parts *parts, lsa_pos pos)
+static void set_role_param(lsa_loader *ld, lsa_role role, const set_parts *parts, lsa_pos pos)
 {
     const lsa_model_component *mc = &ld->model->component[role];
     if (strcmp(parts->param, "plugin") == 0) {
@@ -99,11 +91,9 @@ static void set_role_param(lsa_loader *ld, lsa_role role,
                        lsa_role_name(role));
         return;
     }
-    if (!mc->desc || !mc->values)
-        return; /* the section's own error has been reported */
+    if (!mc->desc || !mc->values) return; /* the section's own error has been reported */
     int index = lsa_role_param_find(ld, role, parts->param, pos);
-    if (index < 0)
-        return;
+    if (index < 0) return;
     lsa_value_src src = {pos, parts->value, NULL, 0, 0};
     lsa_role_param_assign(ld, role, index, &src);
 }
@@ -145,6 +135,5 @@ static void apply_one(lsa_loader *ld, const char *option)
 void lsa_sets_apply(lsa_loader *ld, const char *const *sets, size_t nsets)
 {
     for (size_t i = 0; i < nsets; i++)
-        if (sets && sets[i])
-            apply_one(ld, sets[i]);
+        if (sets && sets[i]) apply_one(ld, sets[i]);
 }

@@ -11,8 +11,7 @@ static void assign_name(lsa_loader *ld, int index, const lsa_value_src *src)
         lsa_solver_setting_bad_name(ld->diag, src->pos, index, src->text, src->kind);
 }
 
-void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos,
-                       const lsa_value_src *src)
+void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos, const lsa_value_src *src)
 {
     int index = lsa_solver_setting_find(name);
     if (index < 0) {
@@ -28,26 +27,22 @@ void lsa_solver_assign(lsa_loader *ld, const char *name, lsa_pos name_pos,
         lsa_solver_setting_store(&ld->model->solver, index, v);
 }
 
-static void read_setting(void *context, const char *name, yaml_node_t *key,
-                         yaml_node_t *value)
+static void read_setting(void *context, const char *name, yaml_node_t *key, yaml_node_t *value)
 {
     lsa_loader *ld = context;
     lsa_value_src src = lsa_ydoc_value(ld->ydoc, value);
     lsa_solver_assign(ld, name, lsa_ydoc_pos(ld->ydoc, key), &src);
 }
 
-void lsa_solver_section_read(lsa_loader *ld, int unused, yaml_node_t *key,
-                             yaml_node_t *value)
+void lsa_solver_section_read(lsa_loader *ld, int unused, yaml_node_t *key, yaml_node_t *value)
 {
     (void)unused;
     (void)key;
     if (value->type == YAML_MAPPING_NODE) {
-        lsa_ydoc_each_pair(ld->ydoc, value, "solver", ld->diag, read_setting,
-                           ld);
+        lsa_ydoc_each_pair(ld->ydoc, value, "solver", ld->diag, read_setting, ld);
         return;
     }
-    if (lsa_ydoc_is_null(value))
-        return; /* "solver:" with nothing in it: all defaults */
+    if (lsa_ydoc_is_null(value)) return; /* "solver:" with nothing in it: all defaults */
     lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value),
                    "section 'solver' must be a mapping ({rtol: value, ...}), "
                    "got %s",

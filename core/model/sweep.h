@@ -25,10 +25,10 @@ typedef enum lsa_axis_spacing {
 } lsa_axis_spacing;
 
 typedef struct lsa_sweep_axis {
-    char *name;      /* as written: "load.mass" or a free variable "s"       */
-    int role;        /* lsa_role of the parameter, or -1 for a free variable */
-    int param;       /* index in that component's parameter table, or -1     */
-    double *values;  /* count values, in the order written / generated       */
+    char *name;     /* as written: "load.mass" or a free variable "s"       */
+    int role;       /* lsa_role of the parameter, or -1 for a free variable */
+    int param;      /* index in that component's parameter table, or -1     */
+    double *values; /* count values, in the order written / generated       */
     size_t count;
     lsa_pos pos;
     lsa_axis_spacing spacing;
@@ -50,10 +50,10 @@ typedef struct lsa_expression {
     size_t nnames;
     lsa_pos pos;
     /* Set by the loader: */
-    int text_column;               /* the file column of text[0] on pos's
-                                      line, 0 if unknown (a --set, or a
-                                      scalar not written as read)         */
-    lsa_expression_input *inputs;  /* where each name's value comes from    */
+    int text_column;              /* the file column of text[0] on pos's
+                                     line, 0 if unknown (a --set, or a
+                                     scalar not written as read)         */
+    lsa_expression_input *inputs; /* where each name's value comes from    */
 } lsa_expression;
 
 typedef struct lsa_sweep {
@@ -63,7 +63,7 @@ typedef struct lsa_sweep {
                                     inputs come before it (cycles are a
                                     load error)                          */
     size_t nexpressions;
-    size_t points;               /* product of the axes' counts; 1 if none */
+    size_t points; /* product of the axes' counts; 1 if none */
 } lsa_sweep;
 
 /* Coordinates of point `index`: coord[k] = axes[k].values[i_k]. */

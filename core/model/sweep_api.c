@@ -39,15 +39,15 @@ API_EXPORT lamsa_sweep *lamsa_sweep_load(lamsa_context *ctx, const char *model_p
 }
 
 API_EXPORT lamsa_sweep *lamsa_sweep_load_text(lamsa_context *ctx, const char *name,
-                                              const char *text, size_t len,
-                                              const char *const *sets, size_t nsets)
+                                              const char *text, size_t len, const char *const *sets,
+                                              size_t nsets)
 {
     lamsa_sweep *sw = calloc(1, sizeof *sw);
     if (!sw) return NULL;
     lsa_diag diag;
     lsa_diag_init(&diag);
-    int loaded = lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets,
-                                     &sw->model, &diag);
+    int loaded =
+        lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets, &sw->model, &diag);
     return sweep_of(ctx, sw, loaded, &diag);
 }
 

@@ -10,8 +10,7 @@
 int lsa_sweep_free_variable(const lsa_sweep *s, const char *name)
 {
     for (size_t k = 0; k < s->naxes; k++)
-        if (!strchr(s->axes[k].name, '.') && strcmp(s->axes[k].name, name) == 0)
-            return (int)k;
+        if (!strchr(s->axes[k].name, '.') && strcmp(s->axes[k].name, name) == 0) return (int)k;
     return -1;
 }
 
@@ -20,8 +19,7 @@ static void resolve_axis(lsa_loader *ld, lsa_sweep_axis *a)
     lsa_text hint;
     lsa_text_init(&hint);
     int role = -1, param = -1;
-    lsa_ref_status status = lsa_ref_find(ld, a->name, NULL, &role, &param,
-                                         &hint);
+    lsa_ref_status status = lsa_ref_find(ld, a->name, NULL, &role, &param, &hint);
     if (status == LSA_REF_FOUND) {
         a->role = role;
         a->param = param;
@@ -48,26 +46,23 @@ void lsa_sweep_resolve(lsa_loader *ld)
 {
     lsa_sweep *s = &ld->model->sweep;
     for (size_t k = 0; k < s->naxes; k++)
-        if (strchr(s->axes[k].name, '.'))
-            resolve_axis(ld, &s->axes[k]);
+        if (strchr(s->axes[k].name, '.')) resolve_axis(ld, &s->axes[k]);
 }
 
 /* ---- values ---- */
 
 typedef struct axis_rule {
     lsa_param_rule rule;
-    lamsa_param free;  /* the rule of a free variable: any number, +.inf */
-    lsa_text where;    /* "the sweep of load (point_mass)", "the sweep" */
+    lamsa_param free; /* the rule of a free variable: any number, +.inf */
+    lsa_text where;   /* "the sweep of load (point_mass)", "the sweep" */
 } axis_rule;
 
-static void rule_of(const lsa_loader *ld, const lsa_sweep_axis *a,
-                    axis_rule *r)
+static void rule_of(const lsa_loader *ld, const lsa_sweep_axis *a, axis_rule *r)
 {
     lsa_text_init(&r->where);
     lsa_text_addf(&r->where, "the sweep");
     if (a->role < 0) {
-        r->free = (lamsa_param){a->name, "", 0.0, -INFINITY, INFINITY,
-                                LAMSA_PARAM_INF_OK, ""};
+        r->free = (lamsa_param){a->name, "", 0.0, -INFINITY, INFINITY, LAMSA_PARAM_INF_OK, ""};
         r->rule = (lsa_param_rule){&r->free, 0};
         return;
     }
@@ -77,82 +72,70 @@ static void rule_of(const lsa_loader *ld, const lsa_sweep_axis *a,
     lsa_role_where(&r->where, ld, (lsa_role)a->role);
 }
 
-static yaml_node_t *list_item(const lsa_loader *ld, yaml_node_t *list,
-                              size_t i)
+static yaml_node_t *list_item(const lsa_loader *ld, yaml_node_t *list, size_t i)
 {
-    return yaml_document_get_node(&ld->ydoc->doc,
-                                  list->data.sequence.items.start[i]);
+    return yaml_document_get_node(&ld->ydoc->doc, list->data.sequence.items.start[i]);
 }
 
-static void read_list(lsa_loader *ld, lsa_sweep_axis *a, yaml_node_t *list,
-                      const axis_rule *r)
+static void read_list(lsa_loader *ld, lsa_sweep_axis *a, yaml_node_t *list, const axis_rule *r)
 {
     for (size_t i = 0; i < a->count; i++) {
         yaml_node_t *node = list_item(ld, list, i);
         lsa_value_src src = lsa_ydoc_value(ld->ydoc, node);
-        lsa_value_read(ld->diag, &src, lsa_text_str(&r->where), r->rule,
-                       &a->values[i]);
+        lsa_value_read(ld->diag, &src, lsa_text_str(&r->where), r->rule, &a->values[i]);
     }
 }
 
 /* A generated value between the ends that does not fit (a boolean
  * parameter's linspace, say): reported once, at the [a, b, n]. */
-static void check_between(lsa_loader *ld, const lsa_sweep_axis *a,
-                          yaml_node_t *list, const axis_rule *r)
+static void check_between(lsa_loader *ld, const lsa_sweep_axis *a, yaml_node_t *list,
+                          const axis_rule *r)
 {
     for (size_t k = 1; k + 1 < a->count; k++) {
         lsa_diag why;
         lsa_diag_init(&why);
-        if (lsa_value_check(a->values[k], r->rule, &why) == 0)
-            continue;
+        if (lsa_value_check(a->values[k], r->rule, &why) == 0) continue;
         lsa_text t;
         lsa_text_init(&t);
-        lsa_text_addf(&t, "%s in %s: value %zu of the %s, ",
-                      r->rule.param->name, lsa_text_str(&r->where), k + 1,
-                      a->spacing == LSA_AXIS_LOGSPACE ? "logspace"
-                                                      : "linspace");
+        lsa_text_addf(&t, "%s in %s: value %zu of the %s, ", r->rule.param->name,
+                      lsa_text_str(&r->where), k + 1,
+                      a->spacing == LSA_AXIS_LOGSPACE ? "logspace" : "linspace");
         lsa_text_number(&t, a->values[k]);
         lsa_text_addf(&t, ", %s", lsa_diag_last_error(&why));
         lsa_diag_free(&why);
-        lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, list), "%s",
-                       lsa_text_str(&t));
+        lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, list), "%s", lsa_text_str(&t));
         return;
     }
 }
 
 /* The ends are read again as the parameter's values, for its messages. */
-static void check_spaced(lsa_loader *ld, const lsa_sweep_axis *a,
-                         yaml_node_t *list, const axis_rule *r)
+static void check_spaced(lsa_loader *ld, const lsa_sweep_axis *a, yaml_node_t *list,
+                         const axis_rule *r)
 {
     size_t errors = ld->diag->errors;
     for (size_t i = 0; i < 2; i++) {
         lsa_value_src src = lsa_ydoc_value(ld->ydoc, list_item(ld, list, i));
         double ignored;
-        lsa_value_read(ld->diag, &src, lsa_text_str(&r->where), r->rule,
-                       &ignored);
+        lsa_value_read(ld->diag, &src, lsa_text_str(&r->where), r->rule, &ignored);
     }
-    if (ld->diag->errors == errors)
-        check_between(ld, a, list, r);
+    if (ld->diag->errors == errors) check_between(ld, a, list, r);
 }
 
 static void read_axis_values(lsa_loader *ld, size_t k)
 {
     lsa_sweep_axis *a = &ld->model->sweep.axes[k];
     yaml_node_t *list = ld->axis_lists[k];
-    if (strchr(a->name, '.') && a->role < 0)
-        return; /* its name has been reported */
+    if (strchr(a->name, '.') && a->role < 0) return; /* its name has been reported */
     axis_rule r;
     rule_of(ld, a, &r);
     if (a->spacing == LSA_AXIS_LIST)
         read_list(ld, a, list, &r);
     else
         check_spaced(ld, a, list, &r);
-    if (a->role >= 0)
-        ld->model->component[a->role].values[a->param] = a->values[0];
+    if (a->role >= 0) ld->model->component[a->role].values[a->param] = a->values[0];
 }
 
 void lsa_sweep_values_read(lsa_loader *ld)
 {
-    for (size_t k = 0; k < ld->model->sweep.naxes; k++)
-        read_axis_values(ld, k);
+    for (size_t k = 0; k < ld->model->sweep.naxes; k++) read_axis_values(ld, k);
 }

@@ -9,8 +9,7 @@
 #include "loader.h"
 #include "base/suggest.h"
 
-typedef void (*section_reader)(lsa_loader *ld, int arg, yaml_node_t *key,
-                               yaml_node_t *value);
+typedef void (*section_reader)(lsa_loader *ld, int arg, yaml_node_t *key, yaml_node_t *value);
 
 typedef struct top_key {
     const char *name;
@@ -19,8 +18,7 @@ typedef struct top_key {
     int arg; /* passed to read: the role of a component section */
 } top_key;
 
-static void read_name(lsa_loader *ld, int arg, yaml_node_t *key,
-                      yaml_node_t *value);
+static void read_name(lsa_loader *ld, int arg, yaml_node_t *key, yaml_node_t *value);
 
 static const top_key keys[] = {
     {"name", 0, read_name, 0},
@@ -40,45 +38,37 @@ typedef struct walk {
     int seen[KEY_COUNT];
 } walk;
 
-static void read_name(lsa_loader *ld, int arg, yaml_node_t *key,
-                      yaml_node_t *value)
+static void read_name(lsa_loader *ld, int arg, yaml_node_t *key, yaml_node_t *value)
 {
     (void)arg;
     (void)key;
     const char *text = lsa_ydoc_text(value);
     if (!text) {
-        lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value),
-                       "name: expected a string, got %s",
+        lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value), "name: expected a string, got %s",
                        lsa_ydoc_kind(value));
         return;
     }
-    if (lsa_ydoc_is_null(value))
-        return; /* "name:" with no value: the default */
+    if (lsa_ydoc_is_null(value)) return; /* "name:" with no value: the default */
     free(ld->model->name);
     ld->model->name = lsa_copy_string(text);
-    if (!ld->model->name)
-        lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value),
-                       "out of memory");
+    if (!ld->model->name) lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, value), "out of memory");
 }
 
 static void unknown_key(lsa_loader *ld, const char *name, yaml_node_t *key)
 {
     lsa_names names;
     lsa_names_init(&names);
-    for (size_t i = 0; i < KEY_COUNT; i++)
-        lsa_names_add(&names, keys[i].name);
+    for (size_t i = 0; i < KEY_COUNT; i++) lsa_names_add(&names, keys[i].name);
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_addf(&t, "unknown top-level key ");
     lsa_text_quote(&t, name, strlen(name));
     lsa_text_suggestion(&t, name, &names, "top-level keys");
     lsa_names_free(&names);
-    lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, key), "%s",
-                   lsa_text_str(&t));
+    lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, key), "%s", lsa_text_str(&t));
 }
 
-static void read_pair(void *context, const char *name, yaml_node_t *key,
-                      yaml_node_t *value)
+static void read_pair(void *context, const char *name, yaml_node_t *key, yaml_node_t *value)
 {
     walk *w = context;
     for (size_t i = 0; i < KEY_COUNT; i++) {
@@ -127,8 +117,7 @@ static void not_a_mapping(lsa_loader *ld, yaml_node_t *root)
         lsa_text_addf(&t, "), got %s", lsa_ydoc_kind(root));
     else
         lsa_text_addf(&t, ")");
-    lsa_pos pos = root ? lsa_ydoc_pos(ld->ydoc, root)
-                       : (lsa_pos){ld->model->file, 1, 1};
+    lsa_pos pos = root ? lsa_ydoc_pos(ld->ydoc, root) : (lsa_pos){ld->model->file, 1, 1};
     lsa_diag_error(ld->diag, pos, "%s", lsa_text_str(&t));
 }
 

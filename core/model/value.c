@@ -26,10 +26,7 @@ static void add_expected_got(lsa_text *t, lsa_param_rule rule)
     lsa_text_addf(t, ", got ");
 }
 
-static void add_text(lsa_text *t, const char *s)
-{
-    lsa_text_quote(t, s, strlen(s));
-}
+static void add_text(lsa_text *t, const char *s) { lsa_text_quote(t, s, strlen(s)); }
 
 /* A number's spelling, shortened if long (the message stays whole). */
 static void add_number_text(lsa_text *t, const char *s)
@@ -45,26 +42,25 @@ static void add_number_text(lsa_text *t, const char *s)
 static void add_spelling_hint(lsa_text *t, const char *s, lsa_param_rule rule)
 {
     size_t prefix = lsa_number_prefix(s);
-    if (lsa_equal_nocase(s, "inf") || lsa_equal_nocase(s, "+inf")
-        || lsa_equal_nocase(s, "infinity"))
+    if (lsa_equal_nocase(s, "inf") || lsa_equal_nocase(s, "+inf") ||
+        lsa_equal_nocase(s, "infinity"))
         lsa_text_addf(t, " (YAML spells infinity .inf)");
     else if (lsa_equal_nocase(s, "nan"))
         lsa_text_addf(t, " (and NaN is never allowed)");
-    else if (prefix > 0 && (s[prefix] == ' ' || s[prefix] == '\t')
-             && rule.param->unit && rule.param->unit[0])
+    else if (prefix > 0 && (s[prefix] == ' ' || s[prefix] == '\t') && rule.param->unit &&
+             rule.param->unit[0])
         lsa_text_addf(t, " (write %.*s: the unit is implied)", (int)prefix, s);
 }
 
-static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t,
-                  double *out)
+static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t, double *out)
 {
     lsa_diag_error(diag, src->pos, "%s", lsa_text_str(t));
     *out = NAN;
     return -1;
 }
 
-static int wrong_type(lsa_diag *diag, const lsa_value_src *src,
-                      const char *where, lsa_param_rule rule, double *out)
+static int wrong_type(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                      lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -89,9 +85,8 @@ static int wrong_type(lsa_diag *diag, const lsa_value_src *src,
 }
 
 /* A value of a special spelling that is never or not here allowed. */
-static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
-                       const char *where, lsa_param_rule rule,
-                       const char *why, double *out)
+static int not_allowed(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                       lsa_param_rule rule, const char *why, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -101,8 +96,8 @@ static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule, double *out)
+static int out_of_range(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -112,8 +107,8 @@ static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int not_integer(lsa_diag *diag, const lsa_value_src *src,
-                       const char *where, lsa_param_rule rule, double *out)
+static int not_integer(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                       lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -124,8 +119,8 @@ static int not_integer(lsa_diag *diag, const lsa_value_src *src,
 
 /* A number that is, or converted to, a subnormal or 0 without spelling
  * 0: the solver's arithmetic would lose it. */
-static int subnormal(lsa_diag *diag, const lsa_value_src *src,
-                     const char *where, lsa_param_rule rule, double *out)
+static int subnormal(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                     lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -135,9 +130,8 @@ static int subnormal(lsa_diag *diag, const lsa_value_src *src,
 }
 
 /* A finite number, or +inf where allowed. */
-static int check_number(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule, double v,
-                        double *out)
+static int check_number(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, double v, double *out)
 {
     const lamsa_param *p = rule.param;
     if (isinf(v) && (p->flags & LAMSA_PARAM_INF_OK)) {
@@ -148,29 +142,25 @@ static int check_number(lsa_diag *diag, const lsa_value_src *src,
         return subnormal(diag, src, where, rule, out);
     if (lsa_param_below_min(p, v) || lsa_param_above_max(p, v))
         return out_of_range(diag, src, where, rule, out);
-    if (rule.integer && floor(v) != v)
-        return not_integer(diag, src, where, rule, out);
+    if (rule.integer && floor(v) != v) return not_integer(diag, src, where, rule, out);
     *out = v;
     return 0;
 }
 
-static int read_boolean(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule,
-                        lsa_scalar_kind kind, double v, double *out)
+static int read_boolean(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, lsa_scalar_kind kind, double v, double *out)
 {
-    int ok = kind == LSA_SCALAR_TRUE || kind == LSA_SCALAR_FALSE
-             || (kind == LSA_SCALAR_NUMBER && (v == 0.0 || v == 1.0));
-    if (!ok)
-        return wrong_type(diag, src, where, rule, out);
+    int ok = kind == LSA_SCALAR_TRUE || kind == LSA_SCALAR_FALSE ||
+             (kind == LSA_SCALAR_NUMBER && (v == 0.0 || v == 1.0));
+    if (!ok) return wrong_type(diag, src, where, rule, out);
     *out = v;
     return 0;
 }
 
-int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
-                   lsa_param_rule rule, double *out)
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, lsa_param_rule rule,
+                   double *out)
 {
-    if (!src->text || src->quoted)
-        return wrong_type(diag, src, where, rule, out);
+    if (!src->text || src->quoted) return wrong_type(diag, src, where, rule, out);
     double v;
     lsa_scalar_kind kind = lsa_scalar_classify(src->text, &v);
     if (rule.param->flags & LAMSA_PARAM_BOOLEAN)
@@ -184,17 +174,14 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
         return check_number(diag, src, where, rule, v, out);
     case LSA_SCALAR_NEG_INF:
         return not_allowed(diag, src, where, rule,
-                           (rule.param->flags & LAMSA_PARAM_INF_OK)
-                               ? " (only +.inf is)"
-                               : LSA_MUST_BE_FINITE,
+                           (rule.param->flags & LAMSA_PARAM_INF_OK) ? " (only +.inf is)"
+                                                                    : LSA_MUST_BE_FINITE,
                            out);
     case LSA_SCALAR_NAN:
         return not_allowed(diag, src, where, rule, "", out);
     case LSA_SCALAR_OVERFLOW:
-        return not_allowed(diag, src, where, rule,
-                           " (beyond the range of a double)", out);
+        return not_allowed(diag, src, where, rule, " (beyond the range of a double)", out);
     default:
         return wrong_type(diag, src, where, rule, out);
     }
 }
-

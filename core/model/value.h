@@ -24,7 +24,7 @@ typedef struct lsa_value_src {
 
 /* Reads src as a value of `rule`.  Returns 0 with *out set, or -1 after
  * reporting why to `diag` at src->pos (*out is then NaN). */
-int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
-                   lsa_param_rule rule, double *out);
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, lsa_param_rule rule,
+                   double *out);
 
 #endif

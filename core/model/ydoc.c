@@ -15,8 +15,7 @@ static lsa_pos mark_pos(const char *file, yaml_mark_t mark)
 }
 
 /* Reader errors carry a byte offset instead of a mark. */
-static lsa_pos offset_pos(const char *file, const char *text, size_t len,
-                          size_t offset)
+static lsa_pos offset_pos(const char *file, const char *text, size_t len, size_t offset)
 {
     lsa_pos pos = {file, 1, 1};
     for (size_t i = 0; i < offset && i < len; i++) {
@@ -30,21 +29,19 @@ static lsa_pos offset_pos(const char *file, const char *text, size_t len,
     return pos;
 }
 
-static void report_reader_error(const yaml_parser_t *p, const char *file,
-                                const char *text, size_t len, lsa_diag *diag)
+static void report_reader_error(const yaml_parser_t *p, const char *file, const char *text,
+                                size_t len, lsa_diag *diag)
 {
     lsa_pos pos = offset_pos(file, text, len, p->problem_offset);
     if (p->problem_value >= 0)
-        lsa_diag_error(diag, pos,
-                       "invalid YAML: %s (byte 0x%02x); expected UTF-8 text",
-                       p->problem, (unsigned)p->problem_value);
+        lsa_diag_error(diag, pos, "invalid YAML: %s (byte 0x%02x); expected UTF-8 text", p->problem,
+                       (unsigned)p->problem_value);
     else
-        lsa_diag_error(diag, pos, "invalid YAML: %s; expected UTF-8 text",
-                       p->problem);
+        lsa_diag_error(diag, pos, "invalid YAML: %s; expected UTF-8 text", p->problem);
 }
 
-static void report_syntax_error(const yaml_parser_t *p, const char *file,
-                                const char *text, size_t len, lsa_diag *diag)
+static void report_syntax_error(const yaml_parser_t *p, const char *file, const char *text,
+                                size_t len, lsa_diag *diag)
 {
     if (p->error == YAML_MEMORY_ERROR) {
         lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");
@@ -58,16 +55,14 @@ static void report_syntax_error(const yaml_parser_t *p, const char *file,
     lsa_text_init(&t);
     lsa_text_addf(&t, "invalid YAML: %s", p->problem ? p->problem : "error");
     if (p->context)
-        lsa_text_addf(&t, " (%s at line %d, column %d)", p->context,
-                      (int)p->context_mark.line + 1,
+        lsa_text_addf(&t, " (%s at line %d, column %d)", p->context, (int)p->context_mark.line + 1,
                       (int)p->context_mark.column + 1);
-    lsa_diag_error(diag, mark_pos(file, p->problem_mark), "%s",
-                   lsa_text_str(&t));
+    lsa_diag_error(diag, mark_pos(file, p->problem_mark), "%s", lsa_text_str(&t));
 }
 
 /* A second document in the stream is an error (at its start). */
-static int check_single_document(yaml_parser_t *parser, const char *file,
-                                 const char *text, size_t len, lsa_diag *diag)
+static int check_single_document(yaml_parser_t *parser, const char *file, const char *text,
+                                 size_t len, lsa_diag *diag)
 {
     yaml_document_t next;
     if (!yaml_parser_load(parser, &next)) {
@@ -85,13 +80,11 @@ static int check_single_document(yaml_parser_t *parser, const char *file,
     return status;
 }
 
-int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
-                   lsa_diag *diag)
+int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len, lsa_diag *diag)
 {
     memset(y, 0, sizeof *y);
     y->file = file;
-    if (lsa_ylimits_check(file, text, len, diag) != 0)
-        return -1;
+    if (lsa_ylimits_check(file, text, len, diag) != 0) return -1;
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser)) {
         lsa_diag_error(diag, (lsa_pos){file, 0, 0}, "out of memory");
@@ -103,20 +96,16 @@ int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
         report_syntax_error(&parser, file, text, len, diag);
     } else {
         y->loaded = 1;
-        status = lsa_ydoc_root(y)
-                     ? check_single_document(&parser, file, text, len, diag)
-                     : 0;
+        status = lsa_ydoc_root(y) ? check_single_document(&parser, file, text, len, diag) : 0;
     }
     yaml_parser_delete(&parser);
-    if (status != 0)
-        lsa_ydoc_free(y);
+    if (status != 0) lsa_ydoc_free(y);
     return status;
 }
 
 void lsa_ydoc_free(lsa_ydoc *y)
 {
-    if (y->loaded)
-        yaml_document_delete(&y->doc);
+    if (y->loaded) yaml_document_delete(&y->doc);
     y->loaded = 0;
 }
 
@@ -146,24 +135,20 @@ const char *lsa_ydoc_kind(const yaml_node_t *node)
 
 const char *lsa_ydoc_text(const yaml_node_t *node)
 {
-    if (node->type != YAML_SCALAR_NODE)
-        return NULL;
+    if (node->type != YAML_SCALAR_NODE) return NULL;
     return (const char *)node->data.scalar.value;
 }
 
 int lsa_ydoc_quoted(const yaml_node_t *node)
 {
-    return node->type == YAML_SCALAR_NODE
-           && node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+    return node->type == YAML_SCALAR_NODE && node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
 }
 
 /* A one-line scalar is its text as written, between quotes if it is
  * quoted (a flow scalar), when its length in the file says so. */
 static int text_column(const yaml_node_t *node)
 {
-    if (node->type != YAML_SCALAR_NODE
-        || node->start_mark.line != node->end_mark.line)
-        return 0;
+    if (node->type != YAML_SCALAR_NODE || node->start_mark.line != node->end_mark.line) return 0;
     size_t written = node->end_mark.index - node->start_mark.index;
     size_t n = node->data.scalar.length;
     switch (node->data.scalar.style) {
@@ -179,17 +164,15 @@ static int text_column(const yaml_node_t *node)
 
 lsa_value_src lsa_ydoc_value(const lsa_ydoc *y, const yaml_node_t *node)
 {
-    return (lsa_value_src){lsa_ydoc_pos(y, node), lsa_ydoc_text(node),
-                           lsa_ydoc_kind(node), lsa_ydoc_quoted(node),
-                           text_column(node)};
+    return (lsa_value_src){lsa_ydoc_pos(y, node), lsa_ydoc_text(node), lsa_ydoc_kind(node),
+                           lsa_ydoc_quoted(node), text_column(node)};
 }
 
 int lsa_ydoc_is_null(const yaml_node_t *node)
 {
     double ignored;
-    return node->type == YAML_SCALAR_NODE && !lsa_ydoc_quoted(node)
-           && lsa_scalar_classify(lsa_ydoc_text(node), &ignored)
-                  == LSA_SCALAR_NULL;
+    return node->type == YAML_SCALAR_NODE && !lsa_ydoc_quoted(node) &&
+           lsa_scalar_classify(lsa_ydoc_text(node), &ignored) == LSA_SCALAR_NULL;
 }
 
 /* A scalar key of a mapping, for finding repeated keys by sorting. */
@@ -202,25 +185,21 @@ static int key_ref_compare(const void *a, const void *b)
 {
     const key_ref *x = a, *y = b;
     int c = strcmp(x->name, y->name);
-    if (c != 0)
-        return c;
+    if (c != 0) return c;
     return (x->index > y->index) - (x->index < y->index);
 }
 
 /* The scalar keys of `mapping`'s n pairs, sorted by name, then position
  * (*count of them); NULL only if out of memory. */
-static key_ref *sorted_keys(lsa_ydoc *y, yaml_node_pair_t *pairs, size_t n,
-                            size_t *count)
+static key_ref *sorted_keys(lsa_ydoc *y, yaml_node_pair_t *pairs, size_t n, size_t *count)
 {
     key_ref *keys = malloc((n ? n : 1) * sizeof *keys);
-    if (!keys)
-        return NULL;
+    if (!keys) return NULL;
     *count = 0;
     for (size_t i = 0; i < n; i++) {
         yaml_node_t *key = yaml_document_get_node(&y->doc, pairs[i].key);
         const char *text = key ? lsa_ydoc_text(key) : NULL;
-        if (text)
-            keys[(*count)++] = (key_ref){text, i};
+        if (text) keys[(*count)++] = (key_ref){text, i};
     }
     qsort(keys, *count, sizeof *keys, key_ref_compare);
     return keys;
@@ -235,8 +214,7 @@ static size_t *first_keys(lsa_ydoc *y, yaml_node_pair_t *pairs, size_t n)
     size_t count;
     key_ref *keys = sorted_keys(y, pairs, n, &count);
     size_t *first = keys ? malloc((n ? n : 1) * sizeof *first) : NULL;
-    for (size_t i = 0; first && i < n; i++)
-        first[i] = i;
+    for (size_t i = 0; first && i < n; i++) first[i] = i;
     for (size_t k = 1; first && k < count; k++)
         if (strcmp(keys[k].name, keys[k - 1].name) == 0)
             first[keys[k].index] = first[keys[k - 1].index];
@@ -244,21 +222,20 @@ static size_t *first_keys(lsa_ydoc *y, yaml_node_pair_t *pairs, size_t n)
     return first;
 }
 
-static void report_duplicate(lsa_ydoc *y, yaml_node_t *key, yaml_node_t *first,
-                             const char *where, lsa_diag *diag)
+static void report_duplicate(lsa_ydoc *y, yaml_node_t *key, yaml_node_t *first, const char *where,
+                             lsa_diag *diag)
 {
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_addf(&t, "duplicate key ");
     lsa_text_quote(&t, lsa_ydoc_text(key), key->data.scalar.length);
     lsa_text_addf(&t, " in %s; first given at line %d, column %d", where,
-                  (int)first->start_mark.line + 1,
-                  (int)first->start_mark.column + 1);
+                  (int)first->start_mark.line + 1, (int)first->start_mark.column + 1);
     lsa_diag_error(diag, lsa_ydoc_pos(y, key), "%s", lsa_text_str(&t));
 }
 
-void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where,
-                        lsa_diag *diag, lsa_ydoc_pair_fn fn, void *context)
+void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where, lsa_diag *diag,
+                        lsa_ydoc_pair_fn fn, void *context)
 {
     yaml_node_pair_t *pairs = mapping->data.mapping.pairs.start;
     size_t n = (size_t)(mapping->data.mapping.pairs.top - pairs);
@@ -270,35 +247,29 @@ void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where,
     for (size_t i = 0; i < n; i++) {
         yaml_node_t *key = yaml_document_get_node(&y->doc, pairs[i].key);
         yaml_node_t *value = yaml_document_get_node(&y->doc, pairs[i].value);
-        if (!key || !value)
-            continue;
+        if (!key || !value) continue;
         const char *name = lsa_ydoc_text(key);
         if (!name)
-            lsa_diag_error(diag, lsa_ydoc_pos(y, key),
-                           "expected a key name in %s, got %s", where,
+            lsa_diag_error(diag, lsa_ydoc_pos(y, key), "expected a key name in %s, got %s", where,
                            lsa_ydoc_kind(key));
         else if (first[i] != i)
-            report_duplicate(y, key,
-                             yaml_document_get_node(&y->doc,
-                                                    pairs[first[i]].key),
-                             where, diag);
+            report_duplicate(y, key, yaml_document_get_node(&y->doc, pairs[first[i]].key), where,
+                             diag);
         else
             fn(context, name, key, value);
     }
     free(first);
 }
 
-yaml_node_t *lsa_ydoc_lookup(lsa_ydoc *y, yaml_node_t *mapping,
-                             const char *name, yaml_node_t **key_node)
+yaml_node_t *lsa_ydoc_lookup(lsa_ydoc *y, yaml_node_t *mapping, const char *name,
+                             yaml_node_t **key_node)
 {
     yaml_node_pair_t *end = mapping->data.mapping.pairs.top;
-    for (yaml_node_pair_t *p = mapping->data.mapping.pairs.start; p < end;
-         p++) {
+    for (yaml_node_pair_t *p = mapping->data.mapping.pairs.start; p < end; p++) {
         yaml_node_t *key = yaml_document_get_node(&y->doc, p->key);
         const char *text = key ? lsa_ydoc_text(key) : NULL;
         if (text && strcmp(text, name) == 0) {
-            if (key_node)
-                *key_node = key;
+            if (key_node) *key_node = key;
             return yaml_document_get_node(&y->doc, p->value);
         }
     }

@@ -23,8 +23,7 @@ typedef struct lsa_ydoc {
 
 /* Parses `text` (len bytes) as YAML.  Returns 0, or -1 after reporting the
  * syntax error or the limit exceeded (the ydoc is then empty, still safe to free). */
-int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len,
-                   lsa_diag *diag);
+int lsa_ydoc_parse(lsa_ydoc *y, const char *file, const char *text, size_t len, lsa_diag *diag);
 void lsa_ydoc_free(lsa_ydoc *y);
 
 yaml_node_t *lsa_ydoc_root(lsa_ydoc *y); /* NULL: empty stream */
@@ -44,16 +43,16 @@ lsa_value_src lsa_ydoc_value(const lsa_ydoc *y, const yaml_node_t *node);
 
 /* Called for each pair of a mapping whose key is a scalar seen for the
  * first time in it. */
-typedef void (*lsa_ydoc_pair_fn)(void *context, const char *key,
-                                 yaml_node_t *key_node, yaml_node_t *value);
+typedef void (*lsa_ydoc_pair_fn)(void *context, const char *key, yaml_node_t *key_node,
+                                 yaml_node_t *value);
 
 /* Walks `mapping`; reports (as in "... in <where>") keys that are not
  * scalars and keys given twice, skipping those pairs. */
-void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where,
-                        lsa_diag *diag, lsa_ydoc_pair_fn fn, void *context);
+void lsa_ydoc_each_pair(lsa_ydoc *y, yaml_node_t *mapping, const char *where, lsa_diag *diag,
+                        lsa_ydoc_pair_fn fn, void *context);
 
 /* The value of key `name` in `mapping`, or NULL (first occurrence). */
-yaml_node_t *lsa_ydoc_lookup(lsa_ydoc *y, yaml_node_t *mapping,
-                             const char *name, yaml_node_t **key_node);
+yaml_node_t *lsa_ydoc_lookup(lsa_ydoc *y, yaml_node_t *mapping, const char *name,
+                             yaml_node_t **key_node);
 
 #endif

@@ -30,35 +30,29 @@ enum { GO_ON = 0, STOP = 1, REFUSED = -1 };
 
 static lsa_pos event_pos(const walk *w, const yaml_event_t *e)
 {
-    return (lsa_pos){w->file, (int)e->start_mark.line + 1,
-                     (int)e->start_mark.column + 1};
+    return (lsa_pos){w->file, (int)e->start_mark.line + 1, (int)e->start_mark.column + 1};
 }
 
 static void free_anchors(walk *w)
 {
-    for (int i = 0; i < w->nanchors; i++)
-        free(w->anchors[i].name);
+    for (int i = 0; i < w->nanchors; i++) free(w->anchors[i].name);
     w->nanchors = 0;
 }
 
 static int find_anchor(const walk *w, const char *name)
 {
     for (int i = w->nanchors - 1; i >= 0; i--)
-        if (strcmp(w->anchors[i].name, name) == 0)
-            return i;
+        if (strcmp(w->anchors[i].name, name) == 0) return i;
     return -1;
 }
 
 /* Registers `name` (NULL: no anchor), the anchor of the node starting at
  * event e; *index is its slot, or -1. */
-static int add_anchor(walk *w, const yaml_event_t *e, const char *name,
-                      int *index)
+static int add_anchor(walk *w, const yaml_event_t *e, const char *name, int *index)
 {
     *index = -1;
-    if (!name)
-        return GO_ON;
-    if (find_anchor(w, name) >= 0)
-        return STOP; /* the loader reports the duplicate anchor */
+    if (!name) return GO_ON;
+    if (find_anchor(w, name) >= 0) return STOP; /* the loader reports the duplicate anchor */
     if (w->nanchors == LSA_MODEL_MAX_ANCHORS) {
         lsa_diag_error(w->diag, event_pos(w, e),
                        "too many YAML anchors (more than %d in one model "
@@ -68,8 +62,7 @@ static int add_anchor(walk *w, const yaml_event_t *e, const char *name,
     }
     size_t n = strlen(name);
     char *copy = malloc(n + 1);
-    if (!copy)
-        return STOP; /* the loader runs out of memory too, and says so */
+    if (!copy) return STOP; /* the loader runs out of memory too, and says so */
     memcpy(copy, name, n + 1);
     w->anchors[w->nanchors] = (anchor){copy, 0};
     *index = w->nanchors++;
@@ -77,12 +70,10 @@ static int add_anchor(walk *w, const yaml_event_t *e, const char *name,
 }
 
 /* Adds n nodes (one node, or an alias's expansion) at event e. */
-static int add_nodes(walk *w, const yaml_event_t *e, size_t n,
-                     const char *alias)
+static int add_nodes(walk *w, const yaml_event_t *e, size_t n, const char *alias)
 {
     w->total += n;
-    if (w->total <= LSA_MODEL_MAX_NODES)
-        return GO_ON;
+    if (w->total <= LSA_MODEL_MAX_NODES) return GO_ON;
     if (alias)
         lsa_diag_error(w->diag, event_pos(w, e),
                        "model file too large: alias '*%s' repeats %zu YAML "
@@ -90,8 +81,7 @@ static int add_nodes(walk *w, const yaml_event_t *e, size_t n,
                        "node it repeats)",
                        alias, n, LSA_MODEL_MAX_NODES);
     else
-        lsa_diag_error(w->diag, event_pos(w, e),
-                       "model file too large: more than %d YAML nodes",
+        lsa_diag_error(w->diag, event_pos(w, e), "model file too large: more than %d YAML nodes",
                        LSA_MODEL_MAX_NODES);
     return REFUSED;
 }
@@ -100,8 +90,7 @@ static int on_alias(walk *w, const yaml_event_t *e)
 {
     const char *name = (const char *)e->data.alias.anchor;
     int i = find_anchor(w, name);
-    if (i < 0)
-        return STOP; /* the loader reports the undefined alias */
+    if (i < 0) return STOP; /* the loader reports the undefined alias */
     if (w->anchors[i].nodes == 0) {
         lsa_diag_error(w->diag, event_pos(w, e),
                        "recursive alias '*%s' (inside the node anchored "
@@ -116,10 +105,8 @@ static int on_scalar(walk *w, const yaml_event_t *e)
 {
     int index;
     int status = add_anchor(w, e, (const char *)e->data.scalar.anchor, &index);
-    if (status == GO_ON)
-        status = add_nodes(w, e, 1, NULL);
-    if (status == GO_ON && index >= 0)
-        w->anchors[index].nodes = 1;
+    if (status == GO_ON) status = add_nodes(w, e, 1, NULL);
+    if (status == GO_ON && index >= 0) w->anchors[index].nodes = 1;
     return status;
 }
 
@@ -135,20 +122,16 @@ static int on_start(walk *w, const yaml_event_t *e, const yaml_char_t *name)
     frame *f = &w->stack[w->depth];
     f->total_at_start = w->total;
     int status = add_anchor(w, e, (const char *)name, &f->anchor);
-    if (status == GO_ON)
-        status = add_nodes(w, e, 1, NULL);
-    if (status == GO_ON)
-        w->depth++;
+    if (status == GO_ON) status = add_nodes(w, e, 1, NULL);
+    if (status == GO_ON) w->depth++;
     return status;
 }
 
 static int on_end(walk *w)
 {
-    if (w->depth == 0)
-        return STOP; /* cannot happen: libyaml pairs them */
+    if (w->depth == 0) return STOP; /* cannot happen: libyaml pairs them */
     frame *f = &w->stack[--w->depth];
-    if (f->anchor >= 0)
-        w->anchors[f->anchor].nodes = w->total - f->total_at_start;
+    if (f->anchor >= 0) w->anchors[f->anchor].nodes = w->total - f->total_at_start;
     return GO_ON;
 }
 
@@ -178,8 +161,7 @@ static int on_event(walk *w, const yaml_event_t *e)
     }
 }
 
-int lsa_ylimits_check(const char *file, const char *text, size_t len,
-                      lsa_diag *diag)
+int lsa_ylimits_check(const char *file, const char *text, size_t len, lsa_diag *diag)
 {
     if (len > LSA_MODEL_MAX_BYTES) {
         lsa_diag_error(diag, (lsa_pos){file, 0, 0},
@@ -200,8 +182,7 @@ int lsa_ylimits_check(const char *file, const char *text, size_t len,
     int status = GO_ON;
     while (status == GO_ON) {
         yaml_event_t event;
-        if (!yaml_parser_parse(&parser, &event))
-            break; /* the loader reports the syntax error */
+        if (!yaml_parser_parse(&parser, &event)) break; /* the loader reports the syntax error */
         status = on_event(w, &event);
         yaml_event_delete(&event);
     }

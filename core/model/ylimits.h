@@ -27,7 +27,6 @@
  * over, and a recursive alias (one inside the node it names); returns 0 if
  * there is none, else -1.  YAML syntax errors are left to the loader (this
  * returns 0 when it meets one). */
-int lsa_ylimits_check(const char *file, const char *text, size_t len,
-                      lsa_diag *diag);
+int lsa_ylimits_check(const char *file, const char *text, size_t len, lsa_diag *diag);
 
 #endif

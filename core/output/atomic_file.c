@@ -146,7 +146,6 @@ int lsa_dir_lock(const char *dir, lsa_diag *d)
         fd = -1;
         errno = e;
     }
-    if (fd < 0)
-        lsa_diag_error(d, (lsa_pos){dir, 0, 0}, "cannot be locked: %s", strerror(errno));
+    if (fd < 0) lsa_diag_error(d, (lsa_pos){dir, 0, 0}, "cannot be locked: %s", strerror(errno));
     return fd;
 }

@@ -11,9 +11,9 @@
 #include "base/diag.h"
 
 typedef struct lsa_atomic_file {
-    FILE *f;         /* the temporary, open for writing; NULL once closed */
-    char *path;      /* the final name                                    */
-    char *tmp_path;  /* DIR/.tmp-NAME.XXXXXX beside it                    */
+    FILE *f;        /* the temporary, open for writing; NULL once closed */
+    char *path;     /* the final name                                    */
+    char *tmp_path; /* DIR/.tmp-NAME.XXXXXX beside it                    */
 } lsa_atomic_file;
 
 /* A new file named `tmp` beside `path` (its directory, a hidden name made

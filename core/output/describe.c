@@ -22,16 +22,22 @@ static void kind_label(const lamsa_component *c, char *buf, size_t n)
 
 static void format_number(char *buf, size_t n, double v)
 {
-    if (isinf(v)) snprintf(buf, n, "%s", v > 0 ? "inf" : "-inf");
-    else snprintf(buf, n, "%.6g", v);
+    if (isinf(v))
+        snprintf(buf, n, "%s", v > 0 ? "inf" : "-inf");
+    else
+        snprintf(buf, n, "%.6g", v);
 }
 
 static void format_default(const lamsa_param *p, char *buf, size_t n)
 {
-    if (p->flags & LAMSA_PARAM_REQUIRED) snprintf(buf, n, "required");
-    else if (p->flags & LAMSA_PARAM_DERIVED) snprintf(buf, n, "derived");
-    else if (p->flags & LAMSA_PARAM_BOOLEAN) snprintf(buf, n, "%s", p->default_value ? "true" : "false");
-    else format_number(buf, n, p->default_value);
+    if (p->flags & LAMSA_PARAM_REQUIRED)
+        snprintf(buf, n, "required");
+    else if (p->flags & LAMSA_PARAM_DERIVED)
+        snprintf(buf, n, "derived");
+    else if (p->flags & LAMSA_PARAM_BOOLEAN)
+        snprintf(buf, n, "%s", p->default_value ? "true" : "false");
+    else
+        format_number(buf, n, p->default_value);
 }
 
 /* "(0, inf]" — brackets say whether each bound is included; ∞ is included

@@ -34,8 +34,7 @@ int lsa_provenance_fingerprint(const lsa_model *model, lsa_json_extra *extra, ch
 void lsa_write_json(FILE *f, const lsa_model *model, const lsa_result *lamsa,
                     const lsa_result *direct);
 /* The readable table of both systems. */
-void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
-                     const lsa_result *direct);
+void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa, const lsa_result *direct);
 
 /* `lamsa describe NAME`: kind, version, citation, file, parameters. */
 void lsa_describe_text(FILE *f, const lamsa_component *c, const char *path);

@@ -16,9 +16,12 @@
  * plugin computed it); the strings "inf"/"-inf" (JSON has no ∞). */
 void lsa_json_value(FILE *f, double v)
 {
-    if (isnan(v)) fputs("null", f);
-    else if (isinf(v)) fputs(v > 0 ? "\"inf\"" : "\"-inf\"", f);
-    else fprintf(f, "%.17g", v);
+    if (isnan(v))
+        fputs("null", f);
+    else if (isinf(v))
+        fputs(v > 0 ? "\"inf\"" : "\"-inf\"", f);
+    else
+        fprintf(f, "%.17g", v);
 }
 
 static void json_component(FILE *f, const lsa_model_component *c, int with_paths)
@@ -45,8 +48,9 @@ static void json_component(FILE *f, const lsa_model_component *c, int with_paths
 /* The solver settings and the components ("file" only with_paths). */
 static void json_settings(FILE *f, const lsa_model *model, int with_paths)
 {
-    fprintf(f, "\"solver\": {\"method\": \"%s\", \"rtol\": %.17g, \"atol\": %.17g, "
-               "\"max_steps\": %ld, \"max_evaluations\": %ld}",
+    fprintf(f,
+            "\"solver\": {\"method\": \"%s\", \"rtol\": %.17g, \"atol\": %.17g, "
+            "\"max_steps\": %ld, \"max_evaluations\": %ld}",
             model->solver.method->name, model->solver.rtol, model->solver.atol,
             model->solver.max_steps, model->solver.max_evaluations);
     fputs(", \"components\": {", f);
@@ -54,8 +58,10 @@ static void json_settings(FILE *f, const lsa_model *model, int with_paths)
         fputs(r ? ", " : "", f);
         lsa_json_string(f, lsa_role_name((lsa_role)r));
         fputs(": ", f);
-        if (model->component[r].desc) json_component(f, &model->component[r], with_paths);
-        else fputs("null", f);
+        if (model->component[r].desc)
+            json_component(f, &model->component[r], with_paths);
+        else
+            fputs("null", f);
     }
     fputc('}', f);
 }
@@ -87,8 +93,10 @@ void lsa_json_provenance(FILE *f, const lsa_model *model, lsa_json_extra *extra)
 {
     char fingerprint[17];
     if (lsa_provenance_fingerprint(model, extra, fingerprint) != 0) fingerprint[0] = '\0';
-    fprintf(f, "{\"lamsa\": \"%s\", \"abi\": \"%u.%u\", \"fingerprint\": \"%s\", "
-            "\"model_file\": ", LAMSA_VERSION, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, fingerprint);
+    fprintf(f,
+            "{\"lamsa\": \"%s\", \"abi\": \"%u.%u\", \"fingerprint\": \"%s\", "
+            "\"model_file\": ",
+            LAMSA_VERSION, LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, fingerprint);
     lsa_json_string(f, model->file ? model->file : "");
     fputs(", ", f);
     json_settings(f, model, 1);

@@ -5,12 +5,13 @@
 
 static void write_cell(FILE *f, const lsa_result *r, lsa_metric m)
 {
-    if (lsa_result_has(r, m) && isfinite(r->value[m])) fprintf(f, "  %16.9g", r->value[m]);
-    else fprintf(f, "  %16s", "-");
+    if (lsa_result_has(r, m) && isfinite(r->value[m]))
+        fprintf(f, "  %16.9g", r->value[m]);
+    else
+        fprintf(f, "  %16s", "-");
 }
 
-void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa,
-                     const lsa_result *direct)
+void lsa_write_table(FILE *f, const char *model, const lsa_result *lamsa, const lsa_result *direct)
 {
     fprintf(f, "model: %s\n\n", model);
     fprintf(f, "%-10s %-6s  %16s  %16s\n", "metric", "unit", "LaMSA", "direct");

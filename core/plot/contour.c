@@ -26,8 +26,8 @@ static void segment(FILE *f, point a, point b)
     fprintf(f, "%.10g,%.10g\n%.10g,%.10g\n\n", a.x, a.y, b.x, b.y);
 }
 
-size_t lsa_contour_zero(FILE *f, const double *x, size_t nx, int xlog, const double *y,
-                        size_t ny, int ylog, const double *z)
+size_t lsa_contour_zero(FILE *f, const double *x, size_t nx, int xlog, const double *y, size_t ny,
+                        int ylog, const double *z)
 {
     size_t count = 0;
     for (size_t i = 0; i + 1 < nx; i++)

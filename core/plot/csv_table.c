@@ -108,8 +108,10 @@ int lsa_table_read(lsa_table *t, const char *path, lsa_text *err)
         int bad;
         long n = split_record(line, &cells, &bad);
         if (n < 0) {
-            if (bad) lsa_text_addf(err, "%s:%d: unterminated quoted cell", path, lineno);
-            else lsa_text_addf(err, "out of memory reading '%s'", path);
+            if (bad)
+                lsa_text_addf(err, "%s:%d: unterminated quoted cell", path, lineno);
+            else
+                lsa_text_addf(err, "out of memory reading '%s'", path);
             rc = bad ? LSA_PLOT_BAD_INPUT : LSA_PLOT_INTERNAL;
             break;
         }
@@ -118,8 +120,8 @@ int lsa_table_read(lsa_table *t, const char *path, lsa_text *err)
             continue;
         }
         if (n != ncols) {
-            lsa_text_addf(err, "%s:%d: %ld cells, but the header has %ld columns", path, lineno,
-                          n, ncols);
+            lsa_text_addf(err, "%s:%d: %ld cells, but the header has %ld columns", path, lineno, n,
+                          ncols);
             rc = LSA_PLOT_BAD_INPUT;
             break;
         }
@@ -201,8 +203,7 @@ int lsa_table_number(const lsa_table *t, size_t row, size_t col, double *v)
     return 1;
 }
 
-int lsa_table_numbers(const lsa_table *t, size_t col, double **out, size_t *finite,
-                      lsa_text *err)
+int lsa_table_numbers(const lsa_table *t, size_t col, double **out, size_t *finite, lsa_text *err)
 {
     double *v = *out = malloc((t->nrows + 1) * sizeof *v);
     *finite = 0;

@@ -111,8 +111,8 @@ static int make_temporary(const char *final, char **tmp, const char *script, siz
     return rc;
 }
 
-int lsa_gnuplot_render(const char *dir, const char *stem, const char *script, size_t len,
-                       int png, int svg, FILE *listing, lsa_text *err)
+int lsa_gnuplot_render(const char *dir, const char *stem, const char *script, size_t len, int png,
+                       int svg, FILE *listing, lsa_text *err)
 {
     const char *formats[2];
     size_t nf = 0;

@@ -37,18 +37,17 @@ static void skip_space(reader *r)
         advance(r);
 }
 
-static int at(const reader *r, char c)
-{
-    return r->s < r->end && *r->s == c;
-}
+static int at(const reader *r, char c) { return r->s < r->end && *r->s == c; }
 
 static int hex4(const char *s, unsigned *v)
 {
     *v = 0;
     for (int i = 0; i < 4; i++) {
         char c = s[i];
-        int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10
-              : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+        int d = c >= '0' && c <= '9'   ? c - '0'
+                : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                       : -1;
         if (d < 0) return -1;
         *v = *v * 16 + (unsigned)d;
     }
@@ -59,7 +58,8 @@ static int hex4(const char *s, unsigned *v)
 static char *put_utf8(char *w, unsigned u)
 {
     if (u >= 0xD800 && u <= 0xDFFF) u = 0xFFFD;
-    if (u < 0x80) *w++ = (char)u;
+    if (u < 0x80)
+        *w++ = (char)u;
     else if (u < 0x800) {
         *w++ = (char)(0xC0 | u >> 6);
         *w++ = (char)(0x80 | (u & 0x3F));
@@ -109,7 +109,8 @@ static int read_string(reader *r, char **out)
     while (!at(r, '"')) {
         int rc = LSA_PLOT_OK;
         if (r->s >= r->end || (unsigned char)*r->s < 0x20)
-            rc = fail(r, r->s >= r->end ? "an unterminated string" : "a control character in a string");
+            rc = fail(r, r->s >= r->end ? "an unterminated string"
+                                        : "a control character in a string");
         else if (*r->s == '\\') {
             advance(r);
             rc = escape(r, &w);

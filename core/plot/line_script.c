@@ -14,8 +14,8 @@
 
 typedef struct line_series {
     long col;
-    const char *var;    /* the script variable naming its column */
-    const char *label;  /* "LaMSA" */
+    const char *var;   /* the script variable naming its column */
+    const char *label; /* "LaMSA" */
     const char *colour;
 } line_series;
 
@@ -50,9 +50,12 @@ static int progression(const lsa_sweep_layout *l, size_t nrows, size_t c, size_t
     *s = 1;
     for (size_t r = 0; r < nrows; r++) {
         if (l->curve[r] != c) continue;
-        if (n == 0) *r0 = r;
-        else if (n == 1) *s = r - prev;
-        else if (r - prev != *s) return 0;
+        if (n == 0)
+            *r0 = r;
+        else if (n == 1)
+            *s = r - prev;
+        else if (r - prev != *s)
+            return 0;
         prev = r;
         n++;
     }
@@ -125,8 +128,10 @@ static void curve_label(char *buf, size_t n, const lsa_table *t, const lsa_sweep
         double v;
         lsa_parameter_value(t, row, (size_t)l->family[k], &v);
         char value[64];
-        if (isfinite(v)) snprintf(value, sizeof value, "%g", v);
-        else snprintf(value, sizeof value, "%s", v < 0 ? "-inf" : "inf");
+        if (isfinite(v))
+            snprintf(value, sizeof value, "%g", v);
+        else
+            snprintf(value, sizeof value, "%s", v < 0 ? "-inf" : "inf");
         len += (size_t)snprintf(buf + len, n - len, "%s %.*s = %s", k ? "," : ":", name_len, name,
                                 value);
     }
@@ -138,7 +143,8 @@ static void write_filter(FILE *f, const lsa_table *t, const lsa_sweep_layout *l,
     for (size_t k = 0; k < l->nfamily; k++) {
         double v;
         lsa_parameter_value(t, row, (size_t)l->family[k], &v);
-        if (isfinite(v)) fprintf(f, "%sis(F%zu, %.17g)", k ? " && " : "", k + 1, v);
+        if (isfinite(v))
+            fprintf(f, "%sis(F%zu, %.17g)", k ? " && " : "", k + 1, v);
         else {
             fprintf(f, "%sstrcol(F%zu) eq ", k ? " && " : "", k + 1);
             lsa_gp_quote(f, lsa_table_cell(t, row, (size_t)l->family[k]));
@@ -158,10 +164,12 @@ static void write_curves(FILE *f, const lsa_sweep_plot *p, const line_series *s,
     }
     if (l->nfamily)
         fputs("# one curve per combination of the F columns' values: the rows from\n"
-              "# `every STEP::FIRST::LAST` (rows counted from 0 after the header)\n", f);
+              "# `every STEP::FIRST::LAST` (rows counted from 0 after the header)\n",
+              f);
     if (filtered)
         fputs("# or picked by a filter (NaN elsewhere, skipped as missing)\n"
-              "set datafile missing NaN\n", f);
+              "set datafile missing NaN\n",
+              f);
     for (size_t c = 0; c < l->ncurves; c++)
         for (size_t i = 0; i < ns; i++) {
             size_t st, r0, r1, row = first_row(t, l, c);
@@ -174,8 +182,8 @@ static void write_curves(FILE *f, const lsa_sweep_plot *p, const line_series *s,
                 fprintf(f, " ? num(%s) : NaN", s[i].var);
             } else
                 fprintf(f, "num(%s)", s[i].var);
-            fprintf(f, ") with linespoints lw 2 dt %zu pt %d ps 0.6 lc rgb '%s' title ",
-                    c % 5 + 1, (int[]){7, 5, 9, 11, 13}[c % 5], s[i].colour);
+            fprintf(f, ") with linespoints lw 2 dt %zu pt %d ps 0.6 lc rgb '%s' title ", c % 5 + 1,
+                    (int[]){7, 5, 9, 11, 13}[c % 5], s[i].colour);
             char label[512];
             curve_label(label, sizeof label, t, l, row, s[i].label);
             lsa_gp_quote(f, label);
@@ -191,21 +199,24 @@ int lsa_plot_lines_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
     line_series s[2];
     size_t ns = 0;
     if (p->zone)
-        s[ns++] = (line_series){lsa_plot_metric_column(t, "ratio", p->metric), "R",
-                                strcmp(p->metric, "t_to") == 0 ? "direct / LaMSA" : "LaMSA / direct",
-                                RATIO_COLOUR};
+        s[ns++] = (line_series){
+            lsa_plot_metric_column(t, "ratio", p->metric), "R",
+            strcmp(p->metric, "t_to") == 0 ? "direct / LaMSA" : "LaMSA / direct", RATIO_COLOUR};
     else {
         if (p->lamsa)
             s[ns++] = (line_series){lsa_plot_metric_column(t, "lamsa", p->metric), "L", "LaMSA",
                                     LAMSA_COLOUR};
         if (p->direct)
-            s[ns++] = (line_series){lsa_plot_metric_column(t, "direct", p->metric), "D",
-                                    "direct", DIRECT_COLOUR};
+            s[ns++] = (line_series){lsa_plot_metric_column(t, "direct", p->metric), "D", "direct",
+                                    DIRECT_COLOUR};
     }
     for (size_t i = 0; i < ns; i++)
         if (s[i].col < 0) {
             lsa_text_addf(err, "%s: no column '%s.%s'", t->path,
-                          p->zone ? "ratio" : i == 0 && p->lamsa ? "lamsa" : "direct", p->metric);
+                          p->zone              ? "ratio"
+                          : i == 0 && p->lamsa ? "lamsa"
+                                               : "direct",
+                          p->metric);
             return LSA_PLOT_BAD_INPUT;
         }
     /* All the values drawn: log y only if all are positive. */
@@ -242,7 +253,8 @@ int lsa_plot_lines_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
     const char *doc = lsa_plot_metric_doc(p->metric, NULL);
     snprintf(what, sizeof what, "%s%s against %s, from the sweep result %s",
              p->zone ? "the LaMSA/direct ratio of " : "", p->metric, xname, p->csv_name);
-    lsa_gp_preamble(f, p->stem, what, 900, l->nfamily ? 600 + 20 * (int)(l->ncurves < 12 ? l->ncurves : 12) : 600);
+    lsa_gp_preamble(f, p->stem, what, 900,
+                    l->nfamily ? 600 + 20 * (int)(l->ncurves < 12 ? l->ncurves : 12) : 600);
     fputs("file = dir . ", f);
     lsa_gp_quote(f, p->csv_name);
     fputc('\n', f);
@@ -255,26 +267,32 @@ int lsa_plot_lines_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
     }
     if (l->nfamily) fputs("is(c, v) = abs(column(c) - v) <= 1e-9 * abs(v)  # column c is v\n", f);
     fputc('\n', f);
-    if (l->x.log) fputs("set logscale x; set format x '%g'\n", f);
-    else if (!p->linear) fputs("# linear x: the axis has values <= 0\n", f);
-    if (ylog) fputs("set logscale y; set format y '%g'\n", f);
-    else if (!p->linear) fputs("# linear y: some values are <= 0\n", f);
+    if (l->x.log)
+        fputs("set logscale x; set format x '%g'\n", f);
+    else if (!p->linear)
+        fputs("# linear x: the axis has values <= 0\n", f);
+    if (ylog)
+        fputs("set logscale y; set format y '%g'\n", f);
+    else if (!p->linear)
+        fputs("# linear y: some values are <= 0\n", f);
     fputs("set xlabel X\n", f);
     if (p->zone) {
         char ylabel[128];
         snprintf(ylabel, sizeof ylabel, "%s %s", p->metric, s[0].label);
         fputs("set ylabel ", f);
         lsa_gp_quote(f, ylabel);
-        fprintf(f, "\n# a range symmetric around 1 (in log): above 1 LaMSA does better\n"
-                   "r = %.6g\n"
-                   "set yrange [1/r:r]\n"
-                   "set object 1 rectangle from graph 0, first 1 to graph 1, graph 1 behind "
-                   "fc rgb '#d1e5f0' fs solid 1.0 noborder\n"
-                   "set object 2 rectangle from graph 0, graph 0 to graph 1, first 1 behind "
-                   "fc rgb '#fddbc7' fs solid 1.0 noborder\n"
-                   "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lw 1.5 lc rgb 'black' front\n"
-                   "set label 1 'LaMSA does better' at graph 0.02, graph 0.95 front\n"
-                   "set label 2 'direct actuation does better' at graph 0.02, graph 0.05 front\n",
+        fprintf(f,
+                "\n# a range symmetric around 1 (in log): above 1 LaMSA does better\n"
+                "r = %.6g\n"
+                "set yrange [1/r:r]\n"
+                "set object 1 rectangle from graph 0, first 1 to graph 1, graph 1 behind "
+                "fc rgb '#d1e5f0' fs solid 1.0 noborder\n"
+                "set object 2 rectangle from graph 0, graph 0 to graph 1, first 1 behind "
+                "fc rgb '#fddbc7' fs solid 1.0 noborder\n"
+                "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lw 1.5 lc rgb "
+                "'black' front\n"
+                "set label 1 'LaMSA does better' at graph 0.02, graph 0.95 front\n"
+                "set label 2 'direct actuation does better' at graph 0.02, graph 0.05 front\n",
                 r);
         snprintf(title, sizeof title, "LaMSA zone: %s, %s", p->metric, s[0].label);
     } else {

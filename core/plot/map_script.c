@@ -28,8 +28,7 @@ static int uniform(const double *v, size_t n, int log_axis, double *step)
 /* Defines NAMElo(v), NAMEhi(v): the edges of the cell around an axis
  * value (halfway to its neighbours, geometrically on a log axis), and
  * returns the outer edges in *first, *last. */
-static void write_edges(FILE *f, const char *name, const lsa_axis *a, double *first,
-                        double *last)
+static void write_edges(FILE *f, const char *name, const lsa_axis *a, double *first, double *last)
 {
     const double *v = a->values;
     size_t n = a->count;
@@ -56,13 +55,13 @@ static void write_edges(FILE *f, const char *name, const lsa_axis *a, double *fi
     }
     double *mid = malloc(n * sizeof *mid);
     if (!mid) return;
-    for (size_t k = 1; k < n; k++)
-        mid[k] = a->log ? sqrt(v[k - 1] * v[k]) : (v[k - 1] + v[k]) / 2;
+    for (size_t k = 1; k < n; k++) mid[k] = a->log ? sqrt(v[k - 1] * v[k]) : (v[k - 1] + v[k]) / 2;
     *first = a->log ? v[0] * v[0] / mid[1] : 2 * v[0] - mid[1];
     *last = a->log ? v[n - 1] * v[n - 1] / mid[n - 1] : 2 * v[n - 1] - mid[n - 1];
     fprintf(f, "# the axis is not uniformly spaced: edges halfway between the values\n%slo(v) = ",
             name);
-    for (size_t k = 1; k < n; k++) fprintf(f, "v < %.17g ? %.17g : ", mid[k], k == 1 ? *first : mid[k - 1]);
+    for (size_t k = 1; k < n; k++)
+        fprintf(f, "v < %.17g ? %.17g : ", mid[k], k == 1 ? *first : mid[k - 1]);
     fprintf(f, "%.17g\n%shi(v) = ", mid[n - 1], name);
     for (size_t k = 1; k < n; k++) fprintf(f, "v < %.17g ? %.17g : ", mid[k], mid[k]);
     fprintf(f, "%.17g\n", *last);
@@ -120,14 +119,16 @@ static size_t write_contour(FILE *f, const lsa_sweep_layout *l, const grid *g)
     FILE *mem = lz ? open_memstream(&text, &len) : NULL;
     if (mem) {
         for (size_t k = 0; k < n; k++) lz[k] = g->z[k] > 0 ? log(g->z[k]) : NAN;
-        segments = lsa_contour_zero(mem, l->x.values, l->x.count, l->x.log, l->y.values,
-                                    l->y.count, l->y.log, lz);
+        segments = lsa_contour_zero(mem, l->x.values, l->x.count, l->x.log, l->y.values, l->y.count,
+                                    l->y.log, lz);
         fclose(mem);
     }
     if (segments > 0)
-        fprintf(f, "# the ratio = 1 contour, computed by `lamsa plot --zone` from the grid\n"
-                   "# (marching squares on log(ratio)); rerun it after changing the CSV\n"
-                   "$ratio_one << EOD\nx,y\n%sEOD\n", text);
+        fprintf(f,
+                "# the ratio = 1 contour, computed by `lamsa plot --zone` from the grid\n"
+                "# (marching squares on log(ratio)); rerun it after changing the CSV\n"
+                "$ratio_one << EOD\nx,y\n%sEOD\n",
+                text);
     else
         fputs("# the ratio is on one side of 1 everywhere: no ratio = 1 contour\n", f);
     free(text);
@@ -140,16 +141,16 @@ static void write_zone_colours(FILE *f, const grid *g)
     double m = 0;
     if (isfinite(g->zmin) && g->zmin > 0) m = fmax(fabs(log(g->zmin)), fabs(log(g->zmax)));
     double r = m > 0 ? exp(m * 1.02) : 2.0;
-    fprintf(f, "# a diverging palette centred at ratio = 1 on a log scale symmetric around 1:\n"
-               "# red where direct actuation does better, blue where LaMSA does\n"
-               "r = %.6g\n"
-               "set logscale cb\n"
-               "set cbrange [1/r:r]\n"
-               "set palette defined (0 '#b2182b', 0.25 '#ef8a62', 0.5 '#f7f7f7', "
-               "0.75 '#67a9cf', 1 '#2166ac')\n",
+    fprintf(f,
+            "# a diverging palette centred at ratio = 1 on a log scale symmetric around 1:\n"
+            "# red where direct actuation does better, blue where LaMSA does\n"
+            "r = %.6g\n"
+            "set logscale cb\n"
+            "set cbrange [1/r:r]\n"
+            "set palette defined (0 '#b2182b', 0.25 '#ef8a62', 0.5 '#f7f7f7', "
+            "0.75 '#67a9cf', 1 '#2166ac')\n",
             r);
-    if (r < 10)
-        fputs("set cbtics (1/r, 1/sqrt(r), 1, sqrt(r), r)\nset format cb '%.3g'\n", f);
+    if (r < 10) fputs("set cbtics (1/r, 1/sqrt(r), 1, sqrt(r), r)\nset format cb '%.3g'\n", f);
 }
 
 int lsa_plot_map_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
@@ -189,8 +190,8 @@ int lsa_plot_map_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
         snprintf(cblabel, sizeof cblabel, "%s %s", p->metric, ratio_label);
     } else {
         char *unit = lsa_plot_column_unit(t->header[col]);
-        snprintf(title, sizeof title, "%s (%s)%s%s", p->metric, p->lamsa ? "LaMSA" : "direct actuation",
-                 doc ? ": " : "", doc ? doc : "");
+        snprintf(title, sizeof title, "%s (%s)%s%s", p->metric,
+                 p->lamsa ? "LaMSA" : "direct actuation", doc ? ": " : "", doc ? doc : "");
         snprintf(cblabel, sizeof cblabel, "%s %s", p->metric, unit ? unit : "");
         free(unit);
     }
@@ -216,28 +217,35 @@ int lsa_plot_map_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err)
     lsa_gp_quote(f, title);
     fputs("\nset tics out\n"
           "set bmargin at screen 0.15; set rmargin at screen 0.82\n"
-          "set key at screen 0.45, screen 0.01 center bottom horizontal\n", f);
+          "set key at screen 0.45, screen 0.01 center bottom horizontal\n",
+          f);
     size_t segments = 0;
     if (p->zone) {
         write_zone_colours(f, &g);
         segments = write_contour(f, l, &g);
     } else {
         if (!p->linear && g.positive && g.zmax >= 30 * g.zmin)
-            fputs("set logscale cb; set format cb '%g'  # the values span 1.5 decades or more\n", f);
+            fputs("set logscale cb; set format cb '%g'  # the values span 1.5 decades or more\n",
+                  f);
         fputs("set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', "
-              "0.75 '#5ec962', 1 '#fde725')  # viridis\n", f);
+              "0.75 '#5ec962', 1 '#fde725')  # viridis\n",
+              f);
     }
     fputs("# grey behind the cells shows where a point has no value (its status)\n"
           "set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind "
-          "fc rgb '" MISSING_COLOUR "' fs solid 1.0 noborder\n", f);
+          "fc rgb '" MISSING_COLOUR "' fs solid 1.0 noborder\n",
+          f);
     if (!g.missing && segments == 0) fputs("unset key\n", f);
     fputs("\nplot file using (column(X)):(has(Z) ? column(Y) : NaN):(xlo(column(X))):"
           "(xhi(column(X))):(ylo(column(Y))):(yhi(column(Y))):(num(Z)) \\\n"
-          "     with boxxyerror fs solid 1.0 noborder lc palette notitle", f);
+          "     with boxxyerror fs solid 1.0 noborder lc palette notitle",
+          f);
     if (g.missing)
         fputs(", \\\n     keyentry with boxes fs solid 1.0 fc rgb '" MISSING_COLOUR
-              "' title 'no value'", f);
-    if (segments > 0) fputs(", \\\n     $ratio_one with lines lw 2 lc rgb 'black' title 'ratio = 1'", f);
+              "' title 'no value'",
+              f);
+    if (segments > 0)
+        fputs(", \\\n     $ratio_one with lines lw 2 lc rgb 'black' title 'ratio = 1'", f);
     fputs("\nunset output\n", f);
     free(g.z);
     return LSA_PLOT_OK;

@@ -22,10 +22,13 @@ void lsa_plot_unknown_metric(lsa_text *err, const char *metric, int ratios_only)
     lsa_names names;
     lsa_names_init(&names);
     for (int m = 0; m < LSA_METRIC_COUNT; m++)
-        if (!ratios_only || lsa_metric_table[m].direct) lsa_names_add(&names, lsa_metric_table[m].name);
+        if (!ratios_only || lsa_metric_table[m].direct)
+            lsa_names_add(&names, lsa_metric_table[m].name);
     if (ratios_only && lsa_plot_metric_doc(metric, NULL)) {
-        lsa_text_addf(err, "metric '%s' has no LaMSA/direct ratio (direct actuation has no %s); "
-                      "ratio metrics: ", metric, metric);
+        lsa_text_addf(err,
+                      "metric '%s' has no LaMSA/direct ratio (direct actuation has no %s); "
+                      "ratio metrics: ",
+                      metric, metric);
         lsa_text_names(err, &names);
     } else {
         lsa_text_addf(err, "unknown metric '%s'", metric);

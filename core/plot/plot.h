@@ -22,12 +22,12 @@ enum { LSA_PLOT_OK = 0, LSA_PLOT_INTERNAL = 1, LSA_PLOT_BAD_INPUT = 2 };
 /* ---- csv_table.c: a CSV file as text cells ---- */
 
 typedef struct lsa_table {
-    char *path;     /* as given                                           */
-    size_t ncols;   /* header columns                                      */
-    size_t nrows;   /* data rows (blank lines skipped)                     */
-    char **header;  /* ncols names                                         */
-    char **cells;   /* nrows * ncols, row-major; "" for an empty cell      */
-    int *lines;     /* each data row's line in the file (1-based)          */
+    char *path;    /* as given                                           */
+    size_t ncols;  /* header columns                                      */
+    size_t nrows;  /* data rows (blank lines skipped)                     */
+    char **header; /* ncols names                                         */
+    char **cells;  /* nrows * ncols, row-major; "" for an empty cell      */
+    int *lines;    /* each data row's line in the file (1-based)          */
 } lsa_table;
 
 /* Reads `path` (RFC 4180 quoting, LF or CRLF).  A row with a different
@@ -41,8 +41,7 @@ const char *lsa_table_cell(const lsa_table *t, size_t row, size_t col);
 int lsa_table_number(const lsa_table *t, size_t row, size_t col, double *v);
 /* Column `col` as numbers in a malloc'd *out (NaN for empty cells), of
  * which *finite are numbers; a cell that is not a number is bad input. */
-int lsa_table_numbers(const lsa_table *t, size_t col, double **out, size_t *finite,
-                      lsa_text *err);
+int lsa_table_numbers(const lsa_table *t, size_t col, double **out, size_t *finite, lsa_text *err);
 
 /* ---- metric_names.c: the metrics of a sweep result ---- */
 
@@ -63,7 +62,8 @@ char *lsa_plot_column_unit(const char *column);
 void lsa_gp_quote(FILE *f, const char *s);
 /* The script preamble: comment lines, `fmt`, `dir` (the script's own
  * directory, from ARG0), `out` (default dir.<stem>.<fmt>), the terminal
- * (pngcairo or svg of width x height pixels), CSV input, num(c) (NaN for an empty cell) and has(c). */
+ * (pngcairo or svg of width x height pixels), CSV input, num(c) (NaN for an empty cell) and has(c).
+ */
 void lsa_gp_preamble(FILE *f, const char *stem, const char *what, int width, int height);
 /* `name = 'value'  # comment` (comment may be NULL). */
 void lsa_gp_string_var(FILE *f, const char *name, const char *value, const char *comment);
@@ -80,7 +80,11 @@ int lsa_plot_run_script(FILE *f, const char *dir, lsa_text *err);
 /* ---- json_read.c: a JSON document as a tree ---- */
 
 typedef enum lsa_json_kind {
-    LSA_JSON_NULL, LSA_JSON_BOOL, LSA_JSON_NUMBER, LSA_JSON_STRING, LSA_JSON_ARRAY,
+    LSA_JSON_NULL,
+    LSA_JSON_BOOL,
+    LSA_JSON_NUMBER,
+    LSA_JSON_STRING,
+    LSA_JSON_ARRAY,
     LSA_JSON_OBJECT
 } lsa_json_kind;
 
@@ -91,7 +95,7 @@ typedef struct lsa_json {
     struct lsa_json *items; /* ARRAY: its items; OBJECT: its members' values */
     char **keys;            /* OBJECT: its members' names                  */
     size_t count;
-    int line, column;       /* where the value starts (1-based)            */
+    int line, column; /* where the value starts (1-based)            */
 } lsa_json;
 
 /* Parses `text` (len bytes; the file `path` for messages, which name its
@@ -104,10 +108,10 @@ const lsa_json *lsa_json_member(const lsa_json *v, const char *key);
 /* ---- sweep_grid.c: a sweep's grid from its record ---- */
 
 typedef struct lsa_grid_axis {
-    char *name;      /* "load.mass"                                       */
-    char *column;    /* its CSV column, "load.mass [kg]"                  */
-    int logspace;    /* given as {logspace: ...}                          */
-    double *values;  /* count values in grid order (±inf possible)        */
+    char *name;     /* "load.mass"                                       */
+    char *column;   /* its CSV column, "load.mass [kg]"                  */
+    int logspace;   /* given as {logspace: ...}                          */
+    double *values; /* count values in grid order (±inf possible)        */
     size_t count;
 } lsa_grid_axis;
 
@@ -122,7 +126,7 @@ typedef struct lsa_sweep_grid {
     size_t naxes;
     lsa_grid_coupled *coupled;
     size_t ncoupled;
-    size_t points;       /* the product of the axes' counts               */
+    size_t points; /* the product of the axes' counts               */
 } lsa_sweep_grid;
 
 /* Reads the "sweep" member of CSV.provenance.json, the record `lamsa sweep
@@ -137,7 +141,7 @@ typedef struct lsa_axis {
     long col;       /* column in the table, -1 for none                   */
     double *values; /* its distinct finite values, ascending              */
     size_t count;
-    int log;        /* log axis (LINES: positive; MAP: log-spaced)        */
+    int log; /* log axis (LINES: positive; MAP: log-spaced)        */
 } lsa_axis;
 
 typedef enum { LSA_LAYOUT_LINES, LSA_LAYOUT_MAP } lsa_layout_kind;
@@ -149,14 +153,14 @@ typedef enum { LSA_LAYOUT_LINES, LSA_LAYOUT_MAP } lsa_layout_kind;
 typedef struct lsa_sweep_layout {
     lsa_layout_kind kind;
     lsa_axis x;
-    lsa_axis y;          /* MAP: the vertical axis                         */
+    lsa_axis y;                       /* MAP: the vertical axis                         */
     long family[LSA_PLOT_MAX_FAMILY]; /* LINES: the other axes' columns (or
                                          coupled columns standing for them) */
     size_t nfamily;
-    size_t ncurves;      /* LINES: combinations of the family's values    */
-    size_t *curve;       /* LINES: each row's curve, numbered in order of
-                            first appearance                               */
-    long first_status;   /* index of the first "*.status" column           */
+    size_t ncurves;    /* LINES: combinations of the family's values    */
+    size_t *curve;     /* LINES: each row's curve, numbered in order of
+                          first appearance                               */
+    long first_status; /* index of the first "*.status" column           */
 } lsa_sweep_layout;
 
 typedef struct lsa_layout_request {
@@ -174,8 +178,8 @@ typedef struct lsa_layout_request {
  * out over that axis, at the coupled values.  The table's parameter
  * columns must be the record's and each row's axis values its point's; an
  * infinite value ("inf") may label curves, plot axes need finite ones. */
-int lsa_sweep_layout_make(lsa_sweep_layout *l, const lsa_table *t,
-                          const lsa_layout_request *req, lsa_text *err);
+int lsa_sweep_layout_make(lsa_sweep_layout *l, const lsa_table *t, const lsa_layout_request *req,
+                          lsa_text *err);
 void lsa_sweep_layout_free(lsa_sweep_layout *l);
 /* Index of v among a's values, or -1. */
 long lsa_axis_index(const lsa_axis *a, double v);
@@ -188,12 +192,12 @@ int lsa_parameter_value(const lsa_table *t, size_t row, size_t col, double *v);
 typedef struct lsa_sweep_plot {
     const lsa_table *table;
     const lsa_sweep_layout *layout;
-    const char *csv_name;   /* the CSV's file name (the script is beside it) */
-    const char *metric;     /* "P_max"                                        */
-    int lamsa, direct;      /* systems drawn (a map draws one)               */
-    int zone;               /* ratio.<metric>                                */
-    int linear;             /* --linear                                      */
-    const char *stem;       /* output stem "<base>-<metric>[-zone]"          */
+    const char *csv_name; /* the CSV's file name (the script is beside it) */
+    const char *metric;   /* "P_max"                                        */
+    int lamsa, direct;    /* systems drawn (a map draws one)               */
+    int zone;             /* ratio.<metric>                                */
+    int linear;           /* --linear                                      */
+    const char *stem;     /* output stem "<base>-<metric>[-zone]"          */
 } lsa_sweep_plot;
 
 int lsa_plot_lines_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err);
@@ -205,8 +209,8 @@ int lsa_plot_map_script(FILE *f, const lsa_sweep_plot *p, lsa_text *err);
  * missing) for the level z = 0; writes each segment as two "x,y" lines
  * and a blank line, interpolating geometrically along a log axis.
  * Returns the number of segments. */
-size_t lsa_contour_zero(FILE *f, const double *x, size_t nx, int xlog, const double *y,
-                        size_t ny, int ylog, const double *z);
+size_t lsa_contour_zero(FILE *f, const double *x, size_t nx, int xlog, const double *y, size_t ny,
+                        int ylog, const double *z);
 
 /* ---- gnuplot.c: running gnuplot, committing the outputs ---- */
 
@@ -214,7 +218,7 @@ size_t lsa_contour_zero(FILE *f, const double *x, size_t nx, int xlog, const dou
  * format (png and/or svg) with out = DIR/.tmp-STEM.FMT, and renames every
  * file into place only when all succeeded; otherwise removes them all.
  * Prints the final paths, one a line, on `listing`. */
-int lsa_gnuplot_render(const char *dir, const char *stem, const char *script, size_t len,
-                       int png, int svg, FILE *listing, lsa_text *err);
+int lsa_gnuplot_render(const char *dir, const char *stem, const char *script, size_t len, int png,
+                       int svg, FILE *listing, lsa_text *err);
 
 #endif

@@ -15,8 +15,9 @@ enum { C_T, C_Y, C_YDOT, C_X, C_XDOT, C_LATCH_N, C_LOAD_N, C_FSP, C_FMOTOR, C_PH
 static const char *column_name(int c)
 {
     static const int sample_column[NCOLS - 1] = {
-        LSA_COL_T, LSA_COL_Y, LSA_COL_YDOT, LSA_COL_X, LSA_COL_XDOT,
-        LSA_COL_LATCH_NORMAL, LSA_COL_LOAD_NORMAL, LSA_COL_F_SP, LSA_COL_F_MOTOR};
+        LSA_COL_T,           LSA_COL_Y,    LSA_COL_YDOT,
+        LSA_COL_X,           LSA_COL_XDOT, LSA_COL_LATCH_NORMAL,
+        LSA_COL_LOAD_NORMAL, LSA_COL_F_SP, LSA_COL_F_MOTOR};
     return c == C_PHASE ? LSA_PHASE_COLUMN : lsa_sample_columns[sample_column[c]].header;
 }
 
@@ -167,8 +168,8 @@ static char *figure_title(const char *dir)
 }
 
 /* `file using (column('t [s]')*ts):(EXPR) with lines STYLE title 'T'` */
-static void curve(FILE *f, const char **sep, const char *file, const char *expr,
-                  const char *style, const char *title)
+static void curve(FILE *f, const char **sep, const char *file, const char *expr, const char *style,
+                  const char *title)
 {
     fprintf(f, "%s%s using (column('t [s]')*ts):(%s) with lines %s title ", *sep, file, expr,
             style);
@@ -178,10 +179,14 @@ static void curve(FILE *f, const char **sep, const char *file, const char *expr,
 
 static void panel(FILE *f, double top, double bottom, int last, const char *ylabel)
 {
-    fprintf(f, "set tmargin at screen %.3f; set bmargin at screen %.3f\n"
-               "set key at screen 0.70, screen %.3f left top\n", top, bottom, top);
-    if (last) fputs("set format x '%g'; set xlabel sprintf('t [%s]', t_unit)\n", f);
-    else fputs("set format x ''; unset xlabel\n", f);
+    fprintf(f,
+            "set tmargin at screen %.3f; set bmargin at screen %.3f\n"
+            "set key at screen 0.70, screen %.3f left top\n",
+            top, bottom, top);
+    if (last)
+        fputs("set format x '%g'; set xlabel sprintf('t [%s]', t_unit)\n", f);
+    else
+        fputs("set format x ''; unset xlabel\n", f);
     fputs("set ylabel ", f);
     lsa_gp_quote(f, ylabel);
     fputc('\n', f);
@@ -200,7 +205,8 @@ static void write_script(FILE *f, const series *ls, const series *ds, const char
     double t_L = have_l ? unlatching_end(ls) : NAN;
     double tmax = fmax(max_abs(ls, C_T, 0), max_abs(ds, C_T, 0));
     double pmax = fmax(fmax(max_abs(ls, C_X, 0), max_abs(ls, C_Y, 0)), max_abs(ds, C_Y, 0));
-    double vmax = fmax(fmax(max_abs(ls, C_XDOT, 0), max_abs(ls, C_YDOT, 0)), max_abs(ds, C_YDOT, 0));
+    double vmax =
+        fmax(fmax(max_abs(ls, C_XDOT, 0), max_abs(ls, C_YDOT, 0)), max_abs(ds, C_YDOT, 0));
     double fmax_ = fmax(fmax(max_normal(ls, 0), max_abs(ls, C_FSP, 0)), max_abs(ds, C_FMOTOR, 0));
     char tu[16], pu[16], vu[16], fu[16];
     double ts = lsa_gp_scale(tmax, "s", tu), ps = lsa_gp_scale(pmax, "m", pu);
@@ -208,28 +214,34 @@ static void write_script(FILE *f, const series *ls, const series *ds, const char
 
     lsa_gp_preamble(f, "plot-run",
                     "the time series of `lamsa run -o DIR` against time, after Fig. 2 of "
-                    "Cook et al. 2022", 900, 1050);
+                    "Cook et al. 2022",
+                    900, 1050);
     fputs("lamsa = dir . 'timeseries-lamsa.csv'\n"
-          "direct = dir . 'timeseries-direct.csv'\n", f);
+          "direct = dir . 'timeseries-direct.csv'\n",
+          f);
     if (isfinite(t_L))
-        fprintf(f, "# the end of unlatching [s]: the last row with phase 'unlatching'\n"
-                   "t_L = %.17g\n", t_L);
-    fprintf(f, "# display units: the values are multiplied by these factors\n"
-               "ts = %g; t_unit = '%s'\n"
-               "ps = %g; p_unit = '%s'\n"
-               "vs = %g; v_unit = '%s'\n"
-               "fs = %g; f_unit = '%s'\n"
-               "# the magnitude of the latch-load contact force from its components\n"
-               "normal(a, b) = sqrt(a**2 + b**2)\n\n",
+        fprintf(f,
+                "# the end of unlatching [s]: the last row with phase 'unlatching'\n"
+                "t_L = %.17g\n",
+                t_L);
+    fprintf(f,
+            "# display units: the values are multiplied by these factors\n"
+            "ts = %g; t_unit = '%s'\n"
+            "ps = %g; p_unit = '%s'\n"
+            "vs = %g; v_unit = '%s'\n"
+            "fs = %g; f_unit = '%s'\n"
+            "# the magnitude of the latch-load contact force from its components\n"
+            "normal(a, b) = sqrt(a**2 + b**2)\n\n",
             ts, tu, ps, pu, vs, vu, fs, fu);
     fprintf(f, "set xrange [0:%.17g]\n", tmax * ts);
     fputs("set grid\n"
           "set key reverse Left samplen 3\n"
           "set lmargin at screen 0.12; set rmargin at screen 0.68\n"
-          "set mytics 2\n", f);
+          "set mytics 2\n",
+          f);
     if (isfinite(t_L))
-        fputs("set arrow 1 from first t_L*ts, graph 0 to first t_L*ts, graph 1 nohead "
-              TL_STYLE " front\n"
+        fputs("set arrow 1 from first t_L*ts, graph 0 to first t_L*ts, graph 1 nohead " TL_STYLE
+              " front\n"
               "set label 1 't_L' at first t_L*ts, graph 0.92 offset 0.5,0 tc rgb '#e7298a' front\n",
               f);
     fputs("set multiplot", f);
@@ -264,18 +276,19 @@ static void write_script(FILE *f, const series *ls, const series *ds, const char
     }
     if (have_d) curve(f, &sep, "direct", "column('ydot [m/s]')*vs", DIRECT, "load ydot (direct)");
     fputs("\n\n# (C) forces: the contact normal force N (0 after unlatching), the spring\n"
-          "# force, and direct actuation's motor force\n", f);
+          "# force, and direct actuation's motor force\n",
+          f);
     snprintf(ylabel, sizeof ylabel, "force [%s]", fu);
     panel(f, 0.35, 0.08, 1, ylabel);
     fputs("plot ", f);
     sep = "";
     if (have_l) {
-        curve(f, &sep, "lamsa",
-              "normal(column('latch_normal [N]'), column('load_normal [N]'))*fs", NORMAL,
-              "contact normal N");
+        curve(f, &sep, "lamsa", "normal(column('latch_normal [N]'), column('load_normal [N]'))*fs",
+              NORMAL, "contact normal N");
         curve(f, &sep, "lamsa", "column('F_sp [N]')*fs", SPRING, "spring F_sp (LaMSA)");
     }
-    if (have_d) curve(f, &sep, "direct", "column('F_motor [N]')*fs", DIRECT, "motor force (direct)");
+    if (have_d)
+        curve(f, &sep, "direct", "column('F_motor [N]')*fs", DIRECT, "motor force (direct)");
     fputs("\n\nunset multiplot\nunset output\n", f);
 }
 

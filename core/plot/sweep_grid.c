@@ -37,10 +37,14 @@ static int string_member(const record *r, const lsa_json *v, const char *key, ch
 /* A value as the record writes it: a number, or "inf" / "-inf". */
 static int axis_value(const record *r, const lsa_json *v, double *out)
 {
-    if (v->kind == LSA_JSON_NUMBER) *out = v->number;
-    else if (v->kind == LSA_JSON_STRING && strcmp(v->string, "inf") == 0) *out = INFINITY;
-    else if (v->kind == LSA_JSON_STRING && strcmp(v->string, "-inf") == 0) *out = -INFINITY;
-    else return bad(r, v, "an axis value must be a number, \"inf\" or \"-inf\"");
+    if (v->kind == LSA_JSON_NUMBER)
+        *out = v->number;
+    else if (v->kind == LSA_JSON_STRING && strcmp(v->string, "inf") == 0)
+        *out = INFINITY;
+    else if (v->kind == LSA_JSON_STRING && strcmp(v->string, "-inf") == 0)
+        *out = -INFINITY;
+    else
+        return bad(r, v, "an axis value must be a number, \"inf\" or \"-inf\"");
     return LSA_PLOT_OK;
 }
 
@@ -74,8 +78,8 @@ static const lsa_json *array_member(const record *r, const lsa_json *sweep, cons
 {
     const lsa_json *m = lsa_json_member(sweep, key);
     if (!m || m->kind != LSA_JSON_ARRAY) {
-        lsa_text_addf(r->err, "%s:%d:%d: not a sweep record: no array \"%s\"", r->path,
-                      sweep->line, sweep->column, key);
+        lsa_text_addf(r->err, "%s:%d:%d: not a sweep record: no array \"%s\"", r->path, sweep->line,
+                      sweep->column, key);
         return NULL;
     }
     return m;
@@ -85,8 +89,10 @@ static int read_sweep(const record *r, const lsa_json *sweep, lsa_sweep_grid *g)
 {
     const lsa_json *kind = lsa_json_member(sweep, "grid");
     if (!kind || kind->kind != LSA_JSON_STRING || strcmp(kind->string, "product") != 0)
-        return bad(r, kind ? kind : sweep, "lamsa plot draws a product grid (\"grid\": \"product\")");
-    const lsa_json *axes = array_member(r, sweep, "axes"), *coupled = array_member(r, sweep, "coupled");
+        return bad(r, kind ? kind : sweep,
+                   "lamsa plot draws a product grid (\"grid\": \"product\")");
+    const lsa_json *axes = array_member(r, sweep, "axes"),
+                   *coupled = array_member(r, sweep, "coupled");
     if (!axes || !coupled) return LSA_PLOT_BAD_INPUT;
     if (axes->count == 0) return bad(r, axes, "no axes");
     g->axes = calloc(axes->count, sizeof *g->axes);
@@ -128,8 +134,10 @@ static int parse_record(const record *r, const char *text, size_t len, lsa_sweep
     if (rc != LSA_PLOT_OK) return rc;
     const lsa_json *sweep = lsa_json_member(&doc, "sweep");
     if (!sweep || sweep->kind != LSA_JSON_OBJECT) {
-        lsa_text_addf(r->err, "%s: no \"sweep\" member naming the axes (a record of an older "
-                      "lamsa?): run the sweep again with this lamsa", r->path);
+        lsa_text_addf(r->err,
+                      "%s: no \"sweep\" member naming the axes (a record of an older "
+                      "lamsa?): run the sweep again with this lamsa",
+                      r->path);
         rc = LSA_PLOT_BAD_INPUT;
     } else
         rc = read_sweep(r, sweep, g);
@@ -148,16 +156,19 @@ int lsa_sweep_grid_read(lsa_sweep_grid *g, const char *csv, lsa_text *err)
     int error, rc;
     char *text = read_file(path, &len, &error);
     if (!text && error == ENOENT) {
-        lsa_text_addf(err, "%s: no record %s beside it: lamsa plot takes the sweep's axes from "
+        lsa_text_addf(err,
+                      "%s: no record %s beside it: lamsa plot takes the sweep's axes from "
                       "the record `lamsa sweep -o FILE` writes (a sweep written to standard "
-                      "output has none); run the sweep with -o", csv, path);
+                      "output has none); run the sweep with -o",
+                      csv, path);
         rc = LSA_PLOT_BAD_INPUT;
     } else if (!text) {
         lsa_text_addf(err, "cannot read '%s': %s", path, strerror(error));
         rc = error == ENOMEM ? LSA_PLOT_INTERNAL : LSA_PLOT_BAD_INPUT;
     } else
         rc = parse_record(&r, text, len, g);
-    if (rc == LSA_PLOT_INTERNAL && err->len == 0) lsa_text_addf(err, "out of memory reading '%s'", path);
+    if (rc == LSA_PLOT_INTERNAL && err->len == 0)
+        lsa_text_addf(err, "out of memory reading '%s'", path);
     free(text);
     free(path);
     if (rc != LSA_PLOT_OK) lsa_sweep_grid_free(g);

@@ -90,11 +90,13 @@ static int check_columns(const lsa_table *t, const lsa_sweep_grid *g, long first
 {
     size_t n = (size_t)first_status - 1;
     for (size_t c = 0; c < n || c < g->naxes + g->ncoupled; c++) {
-        const char *want = c < g->naxes ? g->axes[c].column
-                         : c < g->naxes + g->ncoupled ? g->coupled[c - g->naxes].column : NULL;
+        const char *want = c < g->naxes                 ? g->axes[c].column
+                           : c < g->naxes + g->ncoupled ? g->coupled[c - g->naxes].column
+                                                        : NULL;
         const char *got = c < n ? t->header[c + 1] : NULL;
         if (want && got && strcmp(want, got) == 0) continue;
-        lsa_text_addf(err, "%s: its parameter columns do not match its record (%s.provenance.json): "
+        lsa_text_addf(err,
+                      "%s: its parameter columns do not match its record (%s.provenance.json): "
                       "column %zu is %s%s%s, the record names %s%s%s (was one of them replaced?)",
                       t->path, t->path, c + 2, got ? "'" : "", got ? got : "a status",
                       got ? "'" : "", want ? "'" : "", want ? want : "no more", want ? "'" : "");
@@ -124,9 +126,11 @@ static int grid_indices(const lsa_table *t, const lsa_sweep_grid *g, size_t *ind
             index[r * g->naxes + k] = i;
             double v;
             if (lsa_parameter_value(t, r, k + 1, &v) != 0 || v != a->values[i]) {
-                lsa_text_addf(err, "%s:%d: column '%s': '%s' is not point %llu's value in the "
-                              "record (%s.provenance.json)", t->path, t->lines[r], a->column,
-                              lsa_table_cell(t, r, k + 1), point, t->path);
+                lsa_text_addf(err,
+                              "%s:%d: column '%s': '%s' is not point %llu's value in the "
+                              "record (%s.provenance.json)",
+                              t->path, t->lines[r], a->column, lsa_table_cell(t, r, k + 1), point,
+                              t->path);
                 return LSA_PLOT_BAD_INPUT;
             }
         }
@@ -163,8 +167,8 @@ enum { NOT_A_FUNCTION = -1, NO_VALUE, ONE_VALUE, VARIES };
 /* The values v (of the rows) at each index along axis k, f[i] (NaN where
  * no row has one): NOT_A_FUNCTION if two rows at the same index differ,
  * else how many values f takes. */
-static int along_axis(const lsa_sweep_grid *g, const size_t *index, size_t nrows,
-                      const double *v, size_t k, double *f)
+static int along_axis(const lsa_sweep_grid *g, const size_t *index, size_t nrows, const double *v,
+                      size_t k, double *f)
 {
     for (size_t i = 0; i < g->axes[k].count; i++) f[i] = NAN;
     int seen = NO_VALUE;
@@ -227,13 +231,16 @@ static void no_axis(const lsa_sweep_grid *g, const int *follows, size_t nfollow,
     for (size_t k = 0; k < g->naxes; k++)
         if (!nfollow || follows[k] == VARIES) lsa_names_add(&names, g->axes[k].name);
     if (nfollow)
-        lsa_text_addf(err, "%s stands for no one axis: on the rows present it is a function of "
-                      "each of ", what);
+        lsa_text_addf(err,
+                      "%s stands for no one axis: on the rows present it is a function of "
+                      "each of ",
+                      what);
     else
         lsa_text_addf(err, "%s depends on several axes: it is a function of none of ", what);
     lsa_text_names(err, &names);
-    lsa_text_addf(err, "%s", nfollow ? " (more rows of the sweep tell them apart)"
-                                     : " alone, so it stands for no axis of the plot");
+    lsa_text_addf(err, "%s",
+                  nfollow ? " (more rows of the sweep tell them apart)"
+                          : " alone, so it stands for no axis of the plot");
     lsa_names_free(&names);
 }
 
@@ -332,8 +339,7 @@ static int too_few(const lsa_table *t, const lsa_axis *a, const char *option, ls
 {
     if (a->count >= 2) return 0;
     lsa_text_addf(err, "%s: axis '%s' has %s finite value%s: not a plot axis (choose one with %s)",
-                  t->path, t->header[a->col], a->count ? "one" : "no", a->count ? "" : "s",
-                  option);
+                  t->path, t->header[a->col], a->count ? "one" : "no", a->count ? "" : "s", option);
     return 1;
 }
 
@@ -373,7 +379,8 @@ static int number_curves(lsa_sweep_layout *l, const lsa_sweep_grid *g, const pic
     for (size_t i = 0; i < nrows; i++)
         first[kr[i].row] = i > 0 && kr[i].key == kr[i - 1].key ? first[kr[i - 1].row] : kr[i].row;
     l->ncurves = 0;
-    for (size_t r = 0; r < nrows; r++) l->curve[r] = first[r] == r ? l->ncurves++ : l->curve[first[r]];
+    for (size_t r = 0; r < nrows; r++)
+        l->curve[r] = first[r] == r ? l->ncurves++ : l->curve[first[r]];
     free(kr);
     free(first);
     return 0;
@@ -382,7 +389,7 @@ static int number_curves(lsa_sweep_layout *l, const lsa_sweep_grid *g, const pic
 typedef struct choice {
     pick x, second;
     pick others[LSA_PLOT_MAX_FAMILY + 1];
-    size_t nothers;                  /* besides x: second first        */
+    size_t nothers; /* besides x: second first        */
 } choice;
 
 /* "; --y 'spring.mass [kg]' (= load.mass / 500) stands for 'load.mass'"
@@ -427,17 +434,20 @@ static int choose(const lsa_table *t, const lsa_sweep_grid *g, const lsa_layout_
     for (size_t k = 0; k < g->naxes; k++) {
         if ((long)k == c->x.axis || (long)k == c->second.axis || g->axes[k].count < 2) continue;
         if (c->nothers == LSA_PLOT_MAX_FAMILY) {
-            lsa_text_addf(err, "%s: the sweep has more than %d axes besides '%s': lamsa plot "
-                          "draws at most %d", t->path, LSA_PLOT_MAX_FAMILY,
-                          t->header[c->x.col], LSA_PLOT_MAX_FAMILY + 1);
+            lsa_text_addf(err,
+                          "%s: the sweep has more than %d axes besides '%s': lamsa plot "
+                          "draws at most %d",
+                          t->path, LSA_PLOT_MAX_FAMILY, t->header[c->x.col],
+                          LSA_PLOT_MAX_FAMILY + 1);
             return LSA_PLOT_BAD_INPUT;
         }
         c->others[c->nothers++] = (pick){(long)k, (long)k + 1, -1};
     }
     if (req->y && c->nothers > 1) {
-        lsa_text_addf(err, "%s: besides '%s' and '%s' the sweep has the axis '%s': a heatmap "
-                      "has two axes (draw curves with --by instead)", t->path,
-                      t->header[c->x.col], t->header[c->others[0].col],
+        lsa_text_addf(err,
+                      "%s: besides '%s' and '%s' the sweep has the axis '%s': a heatmap "
+                      "has two axes (draw curves with --by instead)",
+                      t->path, t->header[c->x.col], t->header[c->others[0].col],
                       t->header[c->others[1].col]);
         return LSA_PLOT_BAD_INPUT;
     }
@@ -455,8 +465,8 @@ static void choose_scales(lsa_sweep_layout *l, const lsa_sweep_grid *g, const ch
                log_spaced(l->x.values, l->x.count) ||
                (!map && spans_decades(l->x.values, l->x.count));
     if (map)
-        l->y.log = (y->coupled < 0 && g->axes[y->axis].logspace) ||
-                   log_spaced(l->y.values, l->y.count);
+        l->y.log =
+            (y->coupled < 0 && g->axes[y->axis].logspace) || log_spaced(l->y.values, l->y.count);
 }
 
 static int lay_out(lsa_sweep_layout *l, const lsa_table *t, const lsa_sweep_grid *g,
@@ -502,8 +512,8 @@ static int lay_out_grid(lsa_sweep_layout *l, const lsa_table *t, const lsa_sweep
     return rc;
 }
 
-int lsa_sweep_layout_make(lsa_sweep_layout *l, const lsa_table *t,
-                          const lsa_layout_request *req, lsa_text *err)
+int lsa_sweep_layout_make(lsa_sweep_layout *l, const lsa_table *t, const lsa_layout_request *req,
+                          lsa_text *err)
 {
     memset(l, 0, sizeof *l);
     l->x.col = l->y.col = -1;
@@ -532,8 +542,10 @@ long lsa_axis_index(const lsa_axis *a, double v)
     size_t lo = 0, hi = a->count;
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
-        if (a->values[mid] < v) lo = mid + 1;
-        else hi = mid;
+        if (a->values[mid] < v)
+            lo = mid + 1;
+        else
+            hi = mid;
     }
     return lo < a->count && a->values[lo] == v ? (long)lo : -1;
 }

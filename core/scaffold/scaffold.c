@@ -16,15 +16,9 @@
 #include "base/names.h"
 #include "scaffold/templates.h"
 
-int lsa_scaffold_kind(const char *kind)
-{
-    return (int)lsa_kind_of_name(kind);
-}
+int lsa_scaffold_kind(const char *kind) { return (int)lsa_kind_of_name(kind); }
 
-int lsa_scaffold_name_ok(const char *name)
-{
-    return lsa_is_identifier(name) && strlen(name) <= 64;
-}
+int lsa_scaffold_name_ok(const char *name) { return lsa_is_identifier(name) && strlen(name) <= 64; }
 
 /* One file of the project: a template and where it goes ("%s": the name). */
 typedef struct scaffold_file {
@@ -46,15 +40,13 @@ static const scaffold_file project_files[] = {
 static const lsa_scaffold_template *find_template(const char *name)
 {
     for (unsigned i = 0; i < lsa_scaffold_template_count; i++)
-        if (strcmp(lsa_scaffold_templates[i].name, name) == 0)
-            return &lsa_scaffold_templates[i];
+        if (strcmp(lsa_scaffold_templates[i].name, name) == 0) return &lsa_scaffold_templates[i];
     return NULL;
 }
 
 /* The template's text with every placeholder replaced: "my_component" and
  * "my_<kind>" by the name, "@KIND@" by the kind.  Malloc'd. */
-static char *instantiate(const lsa_scaffold_template *t, const char *kind,
-                         const char *name)
+static char *instantiate(const lsa_scaffold_template *t, const char *kind, const char *name)
 {
     char kind_placeholder[16];
     snprintf(kind_placeholder, sizeof kind_placeholder, "my_%s", kind);
@@ -62,12 +54,10 @@ static char *instantiate(const lsa_scaffold_template *t, const char *kind,
     const char *to[] = {name, name, kind};
     /* A placeholder (≥ 6 bytes) becomes ≤ 64 bytes: at most 11 times longer. */
     char *out = malloc(t->size * 12 + 1), *o = out;
-    if (!out)
-        return NULL;
+    if (!out) return NULL;
     for (const char *s = t->text; *s;) {
         size_t k = 0;
-        while (k < 3 && strncmp(s, from[k], strlen(from[k])) != 0)
-            k++;
+        while (k < 3 && strncmp(s, from[k], strlen(from[k])) != 0) k++;
         if (k < 3) {
             o = stpcpy(o, to[k]);
             s += strlen(from[k]);
@@ -88,8 +78,7 @@ static int path_join(char *out, size_t size, const char *a, const char *b)
 static int write_text(const char *path, const char *text)
 {
     FILE *f = fopen(path, "w");
-    if (!f)
-        return -1;
+    if (!f) return -1;
     size_t n = strlen(text);
     int ok = fwrite(text, 1, n, f) == n;
     return fclose(f) == 0 && ok ? 0 : -1;
@@ -113,8 +102,7 @@ static int write_file(const scaffold_file *file, const char *root, const char *d
     }
     int rc = path_join(path, sizeof path, root, relative) == 0 ? write_text(path, text) : -1;
     if (rc != 0)
-        lsa_diag_error(d, (lsa_pos){0}, "cannot write %s/%s: %s", dir, relative,
-                       strerror(errno));
+        lsa_diag_error(d, (lsa_pos){0}, "cannot write %s/%s: %s", dir, relative, strerror(errno));
     free(text);
     return rc;
 }
@@ -126,20 +114,16 @@ static void remove_project(const char *root, const char *name, int remove_root)
     char path[4096], relative[128];
     for (size_t i = 0; i < sizeof project_files / sizeof project_files[0]; i++) {
         snprintf(relative, sizeof relative, project_files[i].path, name);
-        if (path_join(path, sizeof path, root, relative) == 0)
-            unlink(path);
+        if (path_join(path, sizeof path, root, relative) == 0) unlink(path);
     }
-    if (path_join(path, sizeof path, root, "tests") == 0)
-        rmdir(path);
-    if (remove_root)
-        rmdir(root);
+    if (path_join(path, sizeof path, root, "tests") == 0) rmdir(path);
+    if (remove_root) rmdir(root);
 }
 /* Whether the directory at dir has no entries but . and .. */
 static int directory_empty(const char *dir)
 {
     DIR *dp = opendir(dir);
-    if (!dp)
-        return 0;
+    if (!dp) return 0;
     const struct dirent *e;
     int empty = 1;
     while (empty && (e = readdir(dp)))
@@ -154,20 +138,20 @@ static int check_target(const char *dir, lsa_diag *d)
 {
     struct stat st;
     if (stat(dir, &st) != 0) {
-        if (errno == ENOENT)
-            return 0;
+        if (errno == ENOENT) return 0;
         lsa_diag_error(d, (lsa_pos){0}, "%s: %s", dir, strerror(errno));
         return -1;
     }
-    if (S_ISDIR(st.st_mode) && directory_empty(dir))
-        return 1;
-    lsa_diag_error(d, (lsa_pos){0}, "%s already exists and is not an empty directory; "
-                   "choose another DIR", dir);
+    if (S_ISDIR(st.st_mode) && directory_empty(dir)) return 1;
+    lsa_diag_error(d, (lsa_pos){0},
+                   "%s already exists and is not an empty directory; "
+                   "choose another DIR",
+                   dir);
     return -1;
 }
 
-static int write_project(const char *root, const char *dir, const char *kind,
-                         const char *name, lsa_diag *d)
+static int write_project(const char *root, const char *dir, const char *kind, const char *name,
+                         lsa_diag *d)
 {
     char tests[4096];
     if (path_join(tests, sizeof tests, root, "tests") != 0 || mkdir(tests, 0777) != 0) {
@@ -176,8 +160,7 @@ static int write_project(const char *root, const char *dir, const char *kind,
     }
     for (size_t i = 0; i < sizeof project_files / sizeof project_files[0]; i++) {
         int rc = write_file(&project_files[i], root, dir, kind, name, d);
-        if (rc != 0)
-            return rc;
+        if (rc != 0) return rc;
     }
     return 0;
 }
@@ -211,10 +194,8 @@ static int move_into(const char *staging, const char *dir, const char *name, lsa
 static int normalise_dir(const char *dir, char *out, size_t size)
 {
     size_t n = strlen(dir);
-    while (n > 1 && dir[n - 1] == '/')
-        n--;
-    if (n == 0 || n >= size)
-        return -1;
+    while (n > 1 && dir[n - 1] == '/') n--;
+    if (n == 0 || n >= size) return -1;
     memcpy(out, dir, n);
     out[n] = '\0';
     return 0;
@@ -228,8 +209,10 @@ int lsa_scaffold(const char *kind, const char *name, const char *dir_arg, lsa_di
         return -1;
     }
     if (!lsa_scaffold_name_ok(name)) {
-        lsa_diag_error(d, (lsa_pos){0}, "'%s' cannot name a component: use letters, digits "
-                       "and _, not starting with a digit, at most 64", name ? name : "");
+        lsa_diag_error(d, (lsa_pos){0},
+                       "'%s' cannot name a component: use letters, digits "
+                       "and _, not starting with a digit, at most 64",
+                       name ? name : "");
         return -1;
     }
     char dir[3000], staging[4096];
@@ -238,8 +221,7 @@ int lsa_scaffold(const char *kind, const char *name, const char *dir_arg, lsa_di
         return -1;
     }
     int exists = check_target(dir, d);
-    if (exists < 0)
-        return -1;
+    if (exists < 0) return -1;
     /* A new dir is staged beside it and renamed into place; an existing
      * empty one (".", say) is staged inside it, the entries moved up. */
     snprintf(staging, sizeof staging, exists ? "%s/.new-XXXXXX" : "%s.new-XXXXXX", dir);
@@ -252,8 +234,7 @@ int lsa_scaffold(const char *kind, const char *name, const char *dir_arg, lsa_di
     }
     int rc = write_project(staging, dir, kind, name, d);
     if (rc == 0 && (exists ? move_into(staging, dir, name, d) : rename(staging, dir)) != 0) {
-        if (!exists)
-            lsa_diag_error(d, (lsa_pos){0}, "cannot create %s: %s", dir, strerror(errno));
+        if (!exists) lsa_diag_error(d, (lsa_pos){0}, "cannot create %s: %s", dir, strerror(errno));
         rc = -1;
     }
     remove_project(staging, name, 1); /* empty after success */

@@ -23,17 +23,19 @@ static void write_no_effect(FILE *f, const lsa_sensitivity *s, const size_t *ord
         const lsa_sens_cell *c = &sp->cell[sys][m];
         if (c->state != LSA_SENS_OK || c->elasticity != 0) continue;
         int len = (int)strlen(sp->name);
-        if (!any) col = fprintf(f, "    %13s  ", "0 (no effect)");
-        else if (col + len + 2 > 100) col = fprintf(f, ",\n    %13s  ", "");
-        else col += fprintf(f, ", ");
+        if (!any)
+            col = fprintf(f, "    %13s  ", "0 (no effect)");
+        else if (col + len + 2 > 100)
+            col = fprintf(f, ",\n    %13s  ", "");
+        else
+            col += fprintf(f, ", ");
         col += fprintf(f, "%s", sp->name);
         any = 1;
     }
     if (any) fputc('\n', f);
 }
 
-static void write_metric(FILE *f, const lsa_sensitivity *s, size_t *order, int sys,
-                         lsa_metric m)
+static void write_metric(FILE *f, const lsa_sensitivity *s, size_t *order, int sys, lsa_metric m)
 {
     const lsa_metric_info *info = &lsa_metric_table[m];
     double m0 = s->base[sys].value[m];
@@ -88,8 +90,9 @@ static void write_status_changes(FILE *f, const lsa_sensitivity *s)
 void lsa_sensitivity_write_table(FILE *f, const lsa_model *model, const lsa_sensitivity *s)
 {
     fprintf(f, "model: %s\n", model->name);
-    fprintf(f, "elasticity (p/M) dM/dp by central differences, relative step h = %.3g "
-               "(solver.rtol = %.3g)\n",
+    fprintf(f,
+            "elasticity (p/M) dM/dp by central differences, relative step h = %.3g "
+            "(solver.rtol = %.3g)\n",
             s->step, model->solver.rtol);
     size_t *order = malloc((s->nparams ? s->nparams : 1) * sizeof *order);
     if (!order) return;
@@ -137,8 +140,7 @@ static void json_number(FILE *f, double v)
     fputs(buf, f);
 }
 
-static void json_metric(FILE *f, const lsa_sensitivity *s, size_t *order, int sys,
-                        lsa_metric m)
+static void json_metric(FILE *f, const lsa_sensitivity *s, size_t *order, int sys, lsa_metric m)
 {
     lsa_sensitivity_rank(s, sys, m, order);
     fputc('[', f);

@@ -15,11 +15,16 @@
 const char *lsa_sens_method_name(lsa_sens_method m)
 {
     switch (m) {
-    case LSA_SENS_CENTRAL: return "central";
-    case LSA_SENS_FORWARD: return "forward";
-    case LSA_SENS_BACKWARD: return "backward";
-    case LSA_SENS_FORWARD1: return "forward_first_order";
-    case LSA_SENS_BACKWARD1: return "backward_first_order";
+    case LSA_SENS_CENTRAL:
+        return "central";
+    case LSA_SENS_FORWARD:
+        return "forward";
+    case LSA_SENS_BACKWARD:
+        return "backward";
+    case LSA_SENS_FORWARD1:
+        return "forward_first_order";
+    case LSA_SENS_BACKWARD1:
+        return "backward_first_order";
     }
     return "?";
 }
@@ -31,14 +36,15 @@ static const lamsa_param *param_of(const lsa_model *model, lsa_param_ref ref)
 
 static void param_name(const lsa_model *model, lsa_param_ref ref, char *buf, size_t size)
 {
-    snprintf(buf, size, "%s.%s", lsa_role_name((lsa_role)ref.role),
-             param_of(model, ref)->name);
+    snprintf(buf, size, "%s.%s", lsa_role_name((lsa_role)ref.role), param_of(model, ref)->name);
 }
 
 static void format_bound(char *buf, size_t n, double v)
 {
-    if (isinf(v)) snprintf(buf, n, "%s", v > 0 ? "inf" : "-inf");
-    else snprintf(buf, n, "%.6g", v);
+    if (isinf(v))
+        snprintf(buf, n, "%s", v > 0 ? "inf" : "-inf");
+    else
+        snprintf(buf, n, "%.6g", v);
 }
 
 /* "(0, 1]", as `lamsa describe` writes a range. */
@@ -113,8 +119,8 @@ int lsa_sensitivity_check_step(double step, double rtol, lsa_diag *diag)
 
 /* ---- resolving --param ---- */
 
-int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
-                               lsa_param_ref *out, lsa_diag *diag)
+int lsa_sensitivity_find_param(const lsa_model *model, const char *spec, lsa_param_ref *out,
+                               lsa_diag *diag)
 {
     const char *dot = strchr(spec, '.');
     for (int r = 0; dot && r < LSA_ROLE_COUNT; r++) {
@@ -129,7 +135,7 @@ int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
     }
     /* Not found: the nearest "role.param", or a bare parameter name that
      * exactly one component has. */
-    char (*full)[96] = NULL;
+    char(*full)[96] = NULL;
     size_t total = 0, n = 0;
     for (int r = 0; r < LSA_ROLE_COUNT; r++) total += model->component[r].desc->param_count;
     full = malloc((total ? total : 1) * sizeof *full);
@@ -153,8 +159,10 @@ int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
     lsa_text_addf(&t, "--param ");
     lsa_text_quote(&t, spec, strlen(spec));
     lsa_text_addf(&t, ": no such parameter (write ROLE.PARAM)");
-    if (bare_count == 1) lsa_text_addf(&t, "; did you mean '%s'?", bare);
-    else lsa_text_suggestion(&t, spec, &names, "parameters");
+    if (bare_count == 1)
+        lsa_text_addf(&t, "; did you mean '%s'?", bare);
+    else
+        lsa_text_suggestion(&t, spec, &names, "parameters");
     lsa_diag_error(diag, (lsa_pos){0}, "%s", lsa_text_str(&t));
     lsa_names_free(&names);
     free(full);
@@ -166,9 +174,8 @@ int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
 /* Simulates both systems with `values`.  Returns 0 (results filled), 1
  * when the point cannot be simulated (a component rejected it: why), or
  * -1 (out of memory). */
-static int evaluate(const lsa_model *model, const lsa_point_values *values,
-                    lsa_workspace *w, lsa_result result[LSA_SENS_SYSTEMS], lsa_diag *diag,
-                    char *why, size_t why_size)
+static int evaluate(const lsa_model *model, const lsa_point_values *values, lsa_workspace *w,
+                    lsa_result result[LSA_SENS_SYSTEMS], lsa_diag *diag, char *why, size_t why_size)
 {
     lsa_system sys;
     if (lsa_model_system_create(&sys, model, values, diag) != 0) {
@@ -178,8 +185,8 @@ static int evaluate(const lsa_model *model, const lsa_point_values *values,
     }
     memset(result, 0, LSA_SENS_SYSTEMS * sizeof *result);
     int a = lsa_simulate_lamsa(&sys, &model->solver, w, &result[LSA_SENS_LAMSA], NULL);
-    int b = a == 0 ? lsa_simulate_direct(&sys, &model->solver, w, &result[LSA_SENS_DIRECT], NULL)
-                   : 0;
+    int b =
+        a == 0 ? lsa_simulate_direct(&sys, &model->solver, w, &result[LSA_SENS_DIRECT], NULL) : 0;
     lsa_system_destroy(&sys);
     if (a == 0 && b == 0) return 0;
     if (!diag->errors) return -1;
@@ -216,8 +223,7 @@ static const lsa_expression *expression_of(const lsa_model *model, lsa_param_ref
 }
 
 /* Why parameter `ref` is not differentiated, or NULL. */
-static const char *skip_reason(const lsa_model *model, lsa_param_ref ref, char *buf,
-                               size_t size)
+static const char *skip_reason(const lsa_model *model, lsa_param_ref ref, char *buf, size_t size)
 {
     const lamsa_param *p = param_of(model, ref);
     double v = model->component[ref.role].values[ref.param];
@@ -228,14 +234,16 @@ static const char *skip_reason(const lsa_model *model, lsa_param_ref ref, char *
         snprintf(buf, size, "given by the expression '= %s': perturb the parameters it uses",
                  e->text);
     else if (isnan(v))
-        snprintf(buf, size, "absent: %s derives it from other parameters (set it in the "
-                            "model to include it)",
+        snprintf(buf, size,
+                 "absent: %s derives it from other parameters (set it in the "
+                 "model to include it)",
                  model->component[ref.role].desc->name);
     else if (isinf(v))
         snprintf(buf, size, "at %sinf: a relative step cannot move it", v < 0 ? "-" : "");
     else if (v == 0)
-        snprintf(buf, size, "at 0: a relative step cannot move it (the elasticity "
-                            "(p/M) dM/dp is 0 there)");
+        snprintf(buf, size,
+                 "at 0: a relative step cannot move it (the elasticity "
+                 "(p/M) dM/dp is 0 there)");
     else
         return NULL;
     return buf;
@@ -243,8 +251,8 @@ static const char *skip_reason(const lsa_model *model, lsa_param_ref ref, char *
 
 /* Evaluates the model with parameter `ref` at value * factor: 0 with
  * pt->result filled, 1 unusable (why), -1 out of memory. */
-static int perturb(const lsa_model *model, lsa_param_ref ref, const char *name,
-                   double factor, int label, lsa_point_values *values, lsa_workspace *w, lsa_sens_point *pt,
+static int perturb(const lsa_model *model, lsa_param_ref ref, const char *name, double factor,
+                   int label, lsa_point_values *values, lsa_workspace *w, lsa_sens_point *pt,
                    char *why, size_t why_size)
 {
     const lamsa_param *p = param_of(model, ref);
@@ -312,12 +320,22 @@ static void fill_cells(lsa_sensitivity *s, lsa_sens_param *sp)
             if (c->state != LSA_SENS_OK) continue;
             double d; /* g'(0), the derivative in the relative step */
             switch (sp->method) {
-            case LSA_SENS_CENTRAL: d = (g[0] - g[1]) / (2 * h); break;
+            case LSA_SENS_CENTRAL:
+                d = (g[0] - g[1]) / (2 * h);
+                break;
             /* differences from M0 first: bit-identical values give 0 */
-            case LSA_SENS_FORWARD: d = (4 * (g[0] - m0) - (g[1] - m0)) / (2 * h); break;
-            case LSA_SENS_BACKWARD: d = (-4 * (g[0] - m0) + (g[1] - m0)) / (2 * h); break;
-            case LSA_SENS_FORWARD1: d = (g[0] - m0) / h; break;
-            default: d = (m0 - g[0]) / h; break;
+            case LSA_SENS_FORWARD:
+                d = (4 * (g[0] - m0) - (g[1] - m0)) / (2 * h);
+                break;
+            case LSA_SENS_BACKWARD:
+                d = (-4 * (g[0] - m0) + (g[1] - m0)) / (2 * h);
+                break;
+            case LSA_SENS_FORWARD1:
+                d = (g[0] - m0) / h;
+                break;
+            default:
+                d = (m0 - g[0]) / h;
+                break;
             }
             c->elasticity = d / m0;
         }
@@ -341,7 +359,8 @@ static int differentiate(const lsa_model *model, lsa_param_ref ref, lsa_sensitiv
     char why[4][1280];
     int rc[4];
     for (int k = 0; k < 2; k++) {
-        rc[k] = perturb(model, ref, sp->name, factor[k], k, values, w, &pts[k], why[k], sizeof why[k]);
+        rc[k] =
+            perturb(model, ref, sp->name, factor[k], k, values, w, &pts[k], why[k], sizeof why[k]);
         if (rc[k] < 0) goto oom;
     }
     if (rc[0] == 0 && rc[1] == 0) {
@@ -393,14 +412,12 @@ static int select_param(const lsa_model *model, lsa_param_ref ref, lsa_sensitivi
         if (s->params[i].ref.role == ref.role && s->params[i].ref.param == ref.param) return 0;
     for (size_t i = 0; i < s->nskipped; i++)
         if (strcmp(s->skipped[i].name, name) == 0) return 0;
-    if (skip_reason(model, ref, reason, sizeof reason))
-        return add_skip(s, name, "%s", reason);
+    if (skip_reason(model, ref, reason, sizeof reason)) return add_skip(s, name, "%s", reason);
     return differentiate(model, ref, s, values, w);
 }
 
-int lsa_sensitivity_compute(const lsa_model *model, const lsa_param_ref *refs,
-                            size_t nrefs, double step, lsa_sensitivity *out,
-                            lsa_diag *diag)
+int lsa_sensitivity_compute(const lsa_model *model, const lsa_param_ref *refs, size_t nrefs,
+                            double step, lsa_sensitivity *out, lsa_diag *diag)
 {
     memset(out, 0, sizeof *out);
     out->step = step;
@@ -428,8 +445,9 @@ int lsa_sensitivity_compute(const lsa_model *model, const lsa_param_ref *refs,
     rc = LSA_SENS_DONE;
 done:
     if (rc == LSA_SENS_INTERNAL && !diag->errors)
-        lsa_diag_error(diag, (lsa_pos){0}, "sensitivity: out of memory or a simulation "
-                                           "failed without a reason");
+        lsa_diag_error(diag, (lsa_pos){0},
+                       "sensitivity: out of memory or a simulation "
+                       "failed without a reason");
     lsa_workspace_free(w);
     lsa_point_values_free(&values);
     return rc;
@@ -462,8 +480,7 @@ static int rank_before(const rank_key *a, const rank_key *b)
     return a->index < b->index;
 }
 
-void lsa_sensitivity_rank(const lsa_sensitivity *s, int system, lsa_metric m,
-                          size_t *order)
+void lsa_sensitivity_rank(const lsa_sensitivity *s, int system, lsa_metric m, size_t *order)
 {
     /* Insertion sort: a few dozen parameters, and stable. */
     for (size_t i = 0; i < s->nparams; i++) {
@@ -481,8 +498,8 @@ void lsa_sensitivity_rank(const lsa_sensitivity *s, int system, lsa_metric m,
     }
 }
 
-void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int system,
-                                 lsa_metric m, char *buf, size_t size)
+void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int system, lsa_metric m,
+                                 char *buf, size_t size)
 {
     const lsa_sens_param *sp = &s->params[param];
     const lsa_sens_cell *c = &sp->cell[system][m];
@@ -490,7 +507,8 @@ void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int sys
     const char *name = lsa_metric_table[m].name;
     buf[0] = '\0';
     switch (c->state) {
-    case LSA_SENS_OK: break;
+    case LSA_SENS_OK:
+        break;
     case LSA_SENS_ZERO_BASE:
         snprintf(buf, size, "%s = 0 at the base point: elasticity undefined", name);
         break;

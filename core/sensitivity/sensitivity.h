@@ -33,11 +33,11 @@ typedef struct lsa_param_ref {
 } lsa_param_ref;
 
 typedef enum lsa_sens_method {
-    LSA_SENS_CENTRAL = 0,  /* p(1+h), p(1-h)                        */
-    LSA_SENS_FORWARD,      /* p, p(1+h), p(1+2h): second order       */
-    LSA_SENS_BACKWARD,     /* p, p(1-h), p(1-2h): second order       */
-    LSA_SENS_FORWARD1,     /* p, p(1+h): first order                 */
-    LSA_SENS_BACKWARD1     /* p, p(1-h): first order                 */
+    LSA_SENS_CENTRAL = 0, /* p(1+h), p(1-h)                        */
+    LSA_SENS_FORWARD,     /* p, p(1+h), p(1+2h): second order       */
+    LSA_SENS_BACKWARD,    /* p, p(1-h), p(1-2h): second order       */
+    LSA_SENS_FORWARD1,    /* p, p(1+h): first order                 */
+    LSA_SENS_BACKWARD1    /* p, p(1-h): first order                 */
 } lsa_sens_method;
 
 /* "central", "forward", "backward", "forward_first_order", ... */
@@ -45,31 +45,31 @@ const char *lsa_sens_method_name(lsa_sens_method m);
 
 /* The state of one elasticity (parameter, system, metric). */
 typedef enum lsa_sens_state {
-    LSA_SENS_OK = 0,       /* computed                                */
-    LSA_SENS_ZERO_BASE,    /* M = 0 at the base point: undefined      */
-    LSA_SENS_STATUS,       /* a perturbed point has another status    */
-    LSA_SENS_ABSENT        /* the metric is missing (or not finite) at
-                              a perturbed point                       */
+    LSA_SENS_OK = 0,    /* computed                                */
+    LSA_SENS_ZERO_BASE, /* M = 0 at the base point: undefined      */
+    LSA_SENS_STATUS,    /* a perturbed point has another status    */
+    LSA_SENS_ABSENT     /* the metric is missing (or not finite) at
+                           a perturbed point                       */
 } lsa_sens_state;
 
 typedef struct lsa_sens_cell {
     lsa_sens_state state;
-    double elasticity;     /* when state is LSA_SENS_OK               */
-    int point;             /* STATUS / ABSENT: which perturbed point  */
+    double elasticity; /* when state is LSA_SENS_OK               */
+    int point;         /* STATUS / ABSENT: which perturbed point  */
 } lsa_sens_cell;
 
 /* A perturbed evaluation: the parameter at value * factor. */
 typedef struct lsa_sens_point {
-    double factor;                        /* 1 + h, 1 - h, 1 ± 2h */
+    double factor; /* 1 + h, 1 - h, 1 ± 2h */
     lsa_result result[LSA_SENS_SYSTEMS];
 } lsa_sens_point;
 
 typedef struct lsa_sens_param {
     lsa_param_ref ref;
-    char name[96];          /* "spring.k0"                            */
-    double value;           /* at the base point                      */
+    char name[96]; /* "spring.k0"                            */
+    double value;  /* at the base point                      */
     lsa_sens_method method;
-    char note[640];         /* why one-sided; empty for central       */
+    char note[640]; /* why one-sided; empty for central       */
     size_t npoints;
     lsa_sens_point point[2];
     /* Meaningful for the metrics the base point reports (finite). */
@@ -82,11 +82,11 @@ typedef struct lsa_sens_skip {
 } lsa_sens_skip;
 
 typedef struct lsa_sensitivity {
-    double step;                             /* relative step h       */
+    double step; /* relative step h       */
     lsa_result base[LSA_SENS_SYSTEMS];
-    lsa_sens_param *params;                  /* evaluated, in order   */
+    lsa_sens_param *params; /* evaluated, in order   */
     size_t nparams;
-    lsa_sens_skip *skipped;                  /* in order of selection */
+    lsa_sens_skip *skipped; /* in order of selection */
     size_t nskipped;
 } lsa_sensitivity;
 
@@ -112,8 +112,8 @@ int lsa_sensitivity_check_step(double step, double rtol, lsa_diag *diag);
 /* Resolves "role.param" against the model's components.  Returns 0, or
  * -1 with an error in diag (an unknown role or parameter, with a "did you
  * mean"). */
-int lsa_sensitivity_find_param(const lsa_model *model, const char *spec,
-                               lsa_param_ref *out, lsa_diag *diag);
+int lsa_sensitivity_find_param(const lsa_model *model, const char *spec, lsa_param_ref *out,
+                               lsa_diag *diag);
 
 /* Return values of lsa_sensitivity_compute. */
 enum { LSA_SENS_DONE = 0, LSA_SENS_BAD_INPUT = -1, LSA_SENS_INTERNAL = -2 };
@@ -127,9 +127,8 @@ enum { LSA_SENS_DONE = 0, LSA_SENS_BAD_INPUT = -1, LSA_SENS_INTERNAL = -2 };
  * the base point cannot be simulated (errors in diag), LSA_SENS_INTERNAL
  * (out of memory, or a run that failed without a reason).  *out is safe
  * to free in every case. */
-int lsa_sensitivity_compute(const lsa_model *model, const lsa_param_ref *refs,
-                            size_t nrefs, double step, lsa_sensitivity *out,
-                            lsa_diag *diag);
+int lsa_sensitivity_compute(const lsa_model *model, const lsa_param_ref *refs, size_t nrefs,
+                            double step, lsa_sensitivity *out, lsa_diag *diag);
 void lsa_sensitivity_free(lsa_sensitivity *s);
 
 /* Does the base point report metric m of `system` (finite)? */
@@ -138,12 +137,11 @@ int lsa_sensitivity_has_metric(const lsa_sensitivity *s, int system, lsa_metric 
 /* Fills order[0..nparams) with parameter indices ranked for (system, m):
  * computed elasticities by decreasing magnitude (ties in selection
  * order), then the unavailable ones in selection order. */
-void lsa_sensitivity_rank(const lsa_sensitivity *s, int system, lsa_metric m,
-                          size_t *order);
+void lsa_sensitivity_rank(const lsa_sensitivity *s, int system, lsa_metric m, size_t *order);
 
 /* Why the elasticity of cell (param, system, m) is unavailable (empty
  * when it was computed). */
-void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int system,
-                                 lsa_metric m, char *buf, size_t size);
+void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int system, lsa_metric m,
+                                 char *buf, size_t size);
 
 #endif

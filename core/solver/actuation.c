@@ -6,8 +6,8 @@
 #include <math.h>
 #include <string.h>
 
-void lsa_spring_actuation_init(lsa_free_motion *c, const lsa_system *sys,
-                               double latch_x, double latch_xdot)
+void lsa_spring_actuation_init(lsa_free_motion *c, const lsa_system *sys, double latch_x,
+                               double latch_xdot)
 {
     memset(c, 0, sizeof *c);
     c->sys = sys;
@@ -17,8 +17,7 @@ void lsa_spring_actuation_init(lsa_free_motion *c, const lsa_system *sys,
     c->latch_xdot = latch_xdot;
 }
 
-void lsa_direct_actuation_init(lsa_free_motion *c, const lsa_system *sys, double rtol,
-                               double atol)
+void lsa_direct_actuation_init(lsa_free_motion *c, const lsa_system *sys, double rtol, double atol)
 {
     memset(c, 0, sizeof *c);
     c->sys = sys;
@@ -67,8 +66,7 @@ static double load_acceleration(lsa_free_motion *c, double t, const double *u, d
 }
 
 /* du/dt at (t, u) given ÿ = a. */
-static void free_rates(const lsa_free_motion *c, double t, const double *u, double a,
-                       double *dudt)
+static void free_rates(const lsa_free_motion *c, double t, const double *u, double a, double *dudt)
 {
     dudt[LSA_U_Y] = u[LSA_U_YDOT];
     dudt[LSA_U_YDOT] = a;
@@ -110,19 +108,24 @@ static int force_ended(void *ctx, double t, const double *u)
     return !(lsa_free_force(ctx, t, slower) > 0);
 }
 
-static int free_observe(void *ctx, double t, const double *u, lsa_observation *o,
-                        double *dudt)
+static int free_observe(void *ctx, double t, const double *u, lsa_observation *o, double *dudt)
 {
     lsa_free_motion *c = ctx;
     double F, a = load_acceleration(c, t, u, &F);
     /* take-off: the spring's force reaches 0; the motor reaches its range */
-    if (c->direct) o->event[0] = c->range - u[LSA_U_Y];
-    else o->event[0] = isfinite(F) ? F : 1.0;
+    if (c->direct)
+        o->event[0] = c->range - u[LSA_U_Y];
+    else
+        o->event[0] = isfinite(F) ? F : 1.0;
     if (!isfinite(a)) return 1;
     if (dudt) free_rates(c, t, u, a, dudt);
     double y = u[LSA_U_Y], ydot = u[LSA_U_YDOT];
-    o->row = (lsa_sample){.t = t, .y = y, .ydot = ydot, .yddot = a,
-                          .x = c->latch_x, .xdot = c->latch_xdot,
+    o->row = (lsa_sample){.t = t,
+                          .y = y,
+                          .ydot = ydot,
+                          .yddot = a,
+                          .x = c->latch_x,
+                          .xdot = c->latch_xdot,
                           .spring_force = c->direct ? 0.0 : F,
                           .motor_force = c->direct ? F : 0.0,
                           .phase = c->direct ? LSA_PHASE_DIRECT : LSA_PHASE_ACTUATION};
@@ -132,7 +135,7 @@ static int free_observe(void *ctx, double t, const double *u, lsa_observation *o
     o->track[LSA_TRACK_A] = fabs(end.acceleration);
     o->track[LSA_TRACK_KE] = lsa_load_kinetic_energy(c->sys, y, ydot);
     o->track[LSA_TRACK_P] = fabs(lsa_load_power(c->sys, y, ydot, a)); /* model.md §7 P */
-    o->track[LSA_TRACK_F_UM] = INFINITY; /* no unlatching motor here */
+    o->track[LSA_TRACK_F_UM] = INFINITY;                              /* no unlatching motor here */
     return 0;
 }
 

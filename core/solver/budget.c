@@ -10,10 +10,7 @@
 
 /* Steps of a 5th-order method grow as rtol^(-1/5); so does the allowance
  * below the default tolerance. */
-static double tolerance_factor(double rtol)
-{
-    return fmax(1.0, pow(REFERENCE_RTOL / rtol, 0.2));
-}
+static double tolerance_factor(double rtol) { return fmax(1.0, pow(REFERENCE_RTOL / rtol, 0.2)); }
 
 /* Each breakpoint restarts the integration, and the latch's start search
  * and the phases are one start each. */
@@ -30,6 +27,6 @@ void lsa_budget_init(lsa_budget *b, const lsa_system *sys, const lsa_solver_sett
     b->max_steps = s->max_steps;
     b->max_evaluations = s->max_evaluations;
     if (b->max_evaluations <= 0)
-        b->max_evaluations = (long)(EVALUATIONS_PER_START * integration_starts(sys) *
-                                    tolerance_factor(s->rtol));
+        b->max_evaluations =
+            (long)(EVALUATIONS_PER_START * integration_starts(sys) * tolerance_factor(s->rtol));
 }

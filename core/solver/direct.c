@@ -7,7 +7,6 @@
 #include "solver/report.h"
 #include "solver/workspace.h"
 
-
 /* sqrt(m L / F): time to cross its range (≤ 1 m) at its isometric force. */
 static double direct_time_scale(const lsa_system *sys, double F0)
 {
@@ -15,9 +14,8 @@ static double direct_time_scale(const lsa_system *sys, double F0)
     return sqrt(lsa_load_mass(sys, 0.0) * fmax(L, 1e-12) / F0);
 }
 
-static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
-                      lsa_integrator *it, lsa_result *r, const lsa_series *series,
-                      double *t_to)
+static int run_direct(const lsa_system *sys, const lsa_solver_settings *s, lsa_integrator *it,
+                      lsa_result *r, const lsa_series *series, double *t_to)
 {
     if (lsa_check_load_properties(sys, r) != 0) return 0;
     const lsa_part *motor = lsa_loading_motor(sys);
@@ -32,7 +30,8 @@ static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
     if (!(range > 0)) {
         lsa_result_status(r, LAMSA_STATUS_NO_FORCE,
                           "the loading motor (%s) has no range to move the load in "
-                          "(range = %g m)", motor->desc->name, range);
+                          "(range = %g m)",
+                          motor->desc->name, range);
         return 0;
     }
     lsa_free_motion fm;
@@ -65,8 +64,8 @@ static int run_direct(const lsa_system *sys, const lsa_solver_settings *s,
     return 0;
 }
 
-int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s,
-                        lsa_workspace *w, lsa_result *result, const lsa_series *series)
+int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s, lsa_workspace *w,
+                        lsa_result *result, const lsa_series *series)
 {
     double t_to = 0.0;
     lsa_integrator *it = lsa_workspace_integrator(w, s->method);

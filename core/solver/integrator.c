@@ -42,8 +42,8 @@ void lsa_integrator_free(lsa_integrator *it)
 
 const lsa_integrator_type *lsa_integrator_type_of(const lsa_integrator *it) { return it->type; }
 
-int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
-                         const double *u0, double rtol, double atol)
+int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0, const double *u0,
+                         double rtol, double atol)
 {
     return it->type->start(it->state, p, t0, u0, rtol, atol);
 }
@@ -70,10 +70,7 @@ double lsa_integrator_step_start(const lsa_integrator *it)
     return it->type->step_start(it->state);
 }
 
-double lsa_integrator_last_step(const lsa_integrator *it)
-{
-    return it->type->last_step(it->state);
-}
+double lsa_integrator_last_step(const lsa_integrator *it) { return it->type->last_step(it->state); }
 
 long lsa_integrator_rhs_evals(const lsa_integrator *it) { return it->type->rhs_evals(it->state); }
 

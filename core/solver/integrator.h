@@ -23,11 +23,11 @@ typedef struct lsa_problem {
     size_t dim;
     lsa_rhs_fn rhs;
     size_t nevents;
-    lsa_event_fn events;     /* may be NULL when nevents == 0 */
-    const int *directions;   /* per event: +1 rising only, -1 falling only,
-                                0 both; NULL: all 0 */
+    lsa_event_fn events;   /* may be NULL when nevents == 0 */
+    const int *directions; /* per event: +1 rising only, -1 falling only,
+                              0 both; NULL: all 0 */
     void *ctx;
-    double time_scale;       /* rough duration: sets the first step */
+    double time_scale;         /* rough duration: sets the first step */
     const double *atol_factor; /* per component: its absolute tolerance
                                   is atol times this (NULL: atol for all) */
 } lsa_problem;
@@ -42,11 +42,11 @@ typedef enum lsa_step_result {
 /* A backend: what each function of lsa_integrator_* below does, on its
  * own state (made by alloc, released by free). */
 typedef struct lsa_integrator_type {
-    const char *name;        /* its solver.method value */
+    const char *name; /* its solver.method value */
     void *(*alloc)(void);
     void (*free)(void *state);
-    int (*start)(void *state, const lsa_problem *p, double t0, const double *u0,
-                 double rtol, double atol);
+    int (*start)(void *state, const lsa_problem *p, double t0, const double *u0, double rtol,
+                 double atol);
     lsa_step_result (*step)(void *state, double t_stop, double *t, double *u);
     const int *(*events)(const void *state);
     int (*set_max_step)(void *state, double h_max);
@@ -76,11 +76,10 @@ const lsa_integrator_type *lsa_integrator_type_of(const lsa_integrator *it);
  * over (step size, controller history): a run's result must not depend on
  * what the integrator did before it (the same simulation after another, in
  * a sweep's thread or after a LaMSA run, gives the same bits). */
-int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0,
-                         const double *u0, double rtol, double atol);
+int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0, const double *u0,
+                         double rtol, double atol);
 /* One step, never past t_stop.  *t and u receive the new state. */
-lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop,
-                                    double *t, double *u);
+lsa_step_result lsa_integrator_step(lsa_integrator *it, double t_stop, double *t, double *u);
 /* After LSA_STEP_EVENT: flags[k] != 0 for the events that fired (the
  * backend's sign of the crossing). */
 const int *lsa_integrator_events(const lsa_integrator *it);

@@ -23,15 +23,14 @@ typedef struct arkode_state {
     int *fired;
     size_t events_cap;
     double t_prev, t_now;
-    double t_stop; /* stop time set in ARKODE (NAN: none yet) */
-    long rhs_done; /* evaluations of freed ARKODE memories */
+    double t_stop;   /* stop time set in ARKODE (NAN: none yet) */
+    long rhs_done;   /* evaluations of freed ARKODE memories */
     int left_domain; /* the last step failed outside the domain */
     char error[160];
 } arkode_state;
 
 /* ARKODE's messages go into it->error, not to stderr. */
-static void error_handler(int code, const char *module, const char *function, char *msg,
-                          void *data)
+static void error_handler(int code, const char *module, const char *function, char *msg, void *data)
 {
     arkode_state *it = data;
     snprintf(it->error, sizeof it->error, "%s %s (%d): %s", module, function, code, msg);
@@ -40,8 +39,7 @@ static void error_handler(int code, const char *module, const char *function, ch
 static int rhs_adapter(sunrealtype t, N_Vector u, N_Vector dudt, void *data)
 {
     arkode_state *it = data;
-    return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt),
-                           it->problem.ctx);
+    return it->problem.rhs(t, N_VGetArrayPointer(u), N_VGetArrayPointer(dudt), it->problem.ctx);
 }
 
 static int event_adapter(sunrealtype t, N_Vector u, sunrealtype *g, void *data)
@@ -146,8 +144,8 @@ static int set_tolerances(arkode_state *it, const lsa_problem *p, double rtol, d
     return ERKStepSVtolerances(it->mem, rtol, it->abstol);
 }
 
-static int arkode_start(void *state, const lsa_problem *p, double t0, const double *u0,
-                        double rtol, double atol)
+static int arkode_start(void *state, const lsa_problem *p, double t0, const double *u0, double rtol,
+                        double atol)
 {
     arkode_state *it = state;
     it->problem = *p;

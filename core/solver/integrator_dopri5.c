@@ -28,9 +28,9 @@
 
 /* Step-size control (DOPRI5's defaults, HNW §II.4 and vol. II §IV.2). */
 #define SAFETY 0.9
-#define FAC_MIN 0.2  /* smallest step ratio after a step */
-#define FAC_MAX 10.0 /* largest step ratio after a step  */
-#define PI_BETA 0.04 /* β of the PI controller (Lund stabilisation) */
+#define FAC_MIN 0.2                     /* smallest step ratio after a step */
+#define FAC_MAX 10.0                    /* largest step ratio after a step  */
+#define PI_BETA 0.04                    /* β of the PI controller (Lund stabilisation) */
 #define PI_ALPHA (0.2 - 0.75 * PI_BETA) /* 1/5 - 0.75 β, DOPRI5's expo1 */
 #define FACOLD_MIN 1e-4
 #define MAX_REJECTIONS 40 /* consecutive error-test failures of one step */
@@ -53,12 +53,12 @@ static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
 static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
 static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                     a54 = -212.0 / 729;
-static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                    a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                    a65 = -5103.0 / 18656;
 static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
                     b6 = 11.0 / 84;
-static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                    e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                    e6 = 22.0 / 525, e7 = -1.0 / 40;
 /* The continuous extension of order 4 (HNW §II.6, DOPRI5's D coefficients). */
 static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
@@ -67,15 +67,15 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
 typedef struct dopri5_state {
     lsa_problem p;
     double rtol, atol[LSA_MAX_DIM];
-    double h_max;           /* 0: none                                   */
-    double h;               /* the next step to try (0: not chosen yet)  */
-    double facold;          /* the PI controller's last error            */
-    int rejected;           /* the last attempt was rejected             */
-    int domain_retries;     /* steps retried outside the domain since
-                               the start                                 */
+    double h_max;       /* 0: none                                   */
+    double h;           /* the next step to try (0: not chosen yet)  */
+    double facold;      /* the PI controller's last error            */
+    int rejected;       /* the last attempt was rejected             */
+    int domain_retries; /* steps retried outside the domain since
+                           the start                                 */
     /* the current state: the end of the last accepted step */
     double t, u[LSA_MAX_DIM], f[LSA_MAX_DIM];
-    int have_f;             /* f = f(t, u) (FSAL)                         */
+    int have_f; /* f = f(t, u) (FSAL)                         */
     /* the last accepted step [t_old, t] and its dense output */
     double t_old, h_step;
     double cont[5][LSA_MAX_DIM];
@@ -83,10 +83,10 @@ typedef struct dopri5_state {
     double g_lo[MAX_EVENTS], g_end[MAX_EVENTS];
     int sign_lo[MAX_EVENTS];
     int fired[MAX_EVENTS];
-    int have_g;             /* g_lo holds the values at t_report          */
-    int pending;            /* (t_report, t] of the step not yet returned */
-    double t_report;        /* where the next piece starts                */
-    double t_piece;         /* where the last returned piece started      */
+    int have_g;      /* g_lo holds the values at t_report          */
+    int pending;     /* (t_report, t] of the step not yet returned */
+    double t_report; /* where the next piece starts                */
+    double t_piece;  /* where the last returned piece started      */
     long rhs_evals;
     int left_domain;
     char error[160];
@@ -103,8 +103,8 @@ static int failure(dopri5_state *s, const char *what)
     return -1;
 }
 
-static int dopri5_start(void *state, const lsa_problem *p, double t0, const double *u0,
-                        double rtol, double atol)
+static int dopri5_start(void *state, const lsa_problem *p, double t0, const double *u0, double rtol,
+                        double atol)
 {
     dopri5_state *s = state;
     s->error[0] = '\0';
@@ -138,8 +138,8 @@ typedef struct stages {
 } stages;
 
 /* u + h Σ_j a_j k_j over the first m stages. */
-static void stage_state(const dopri5_state *s, double h, const stages *st, const double *a,
-                        int m, double *out)
+static void stage_state(const dopri5_state *s, double h, const stages *st, const double *a, int m,
+                        double *out)
 {
     for (size_t i = 0; i < s->p.dim; i++) {
         double sum = 0.0;
@@ -153,11 +153,8 @@ static void stage_state(const dopri5_state *s, double h, const stages *st, const
  * (0, > 0 outside the domain, < 0 failure). */
 static int compute_stages(dopri5_state *s, double h, double t_new, stages *st)
 {
-    static const double rows[5][6] = {{a21},
-                                      {a31, a32},
-                                      {a41, a42, a43},
-                                      {a51, a52, a53, a54},
-                                      {a61, a62, a63, a64, a65}};
+    static const double rows[5][6] = {
+        {a21}, {a31, a32}, {a41, a42, a43}, {a51, a52, a53, a54}, {a61, a62, a63, a64, a65}};
     static const double nodes[5] = {c2, c3, c4, c5, 1.0};
     static const double b[6] = {b1, 0.0, b3, b4, b5, b6};
     double y[LSA_MAX_DIM];
@@ -234,7 +231,8 @@ static double initial_step(dopri5_state *s, double room)
     for (size_t i = 0; i < n; i++) y1[i] = s->u[i] + h * s->f[i];
     if (rhs(s, s->t + h, y1, f1) != 0) return 0.01 * h; /* stay well inside */
     double der2 = 0.0;
-    for (size_t i = 0; i < n; i++) der2 += ((f1[i] - s->f[i]) / sk[i]) * ((f1[i] - s->f[i]) / sk[i]);
+    for (size_t i = 0; i < n; i++)
+        der2 += ((f1[i] - s->f[i]) / sk[i]) * ((f1[i] - s->f[i]) / sk[i]);
     double der12 = fmax(sqrt(der2) / h, sqrt(dnf));
     double h1 = der12 <= 1e-15 ? fmax(1e-6 * T, 1e-3 * h) : pow(0.01 / der12, 0.2);
     return fmin(fmin(100.0 * h, h1), h_cap);
@@ -331,18 +329,21 @@ static void interpolate(const dopri5_state *s, double t, double *u)
 {
     double theta = (t - s->t_old) / s->h_step, theta1 = 1.0 - theta;
     for (size_t i = 0; i < s->p.dim; i++)
-        u[i] = s->cont[0][i] +
-               theta * (s->cont[1][i] +
-                        theta1 * (s->cont[2][i] +
-                                  theta * (s->cont[3][i] + theta1 * s->cont[4][i])));
+        u[i] =
+            s->cont[0][i] +
+            theta * (s->cont[1][i] +
+                     theta1 * (s->cont[2][i] + theta * (s->cont[3][i] + theta1 * s->cont[4][i])));
 }
 
 /* The state at t in the last step; the ends exactly as computed. */
 static void state_at(const dopri5_state *s, double t, double *u)
 {
-    if (t == s->t) memcpy(u, s->u, s->p.dim * sizeof *u);
-    else if (t == s->t_old) memcpy(u, s->cont[0], s->p.dim * sizeof *u);
-    else interpolate(s, t, u);
+    if (t == s->t)
+        memcpy(u, s->u, s->p.dim * sizeof *u);
+    else if (t == s->t_old)
+        memcpy(u, s->cont[0], s->p.dim * sizeof *u);
+    else
+        interpolate(s, t, u);
 }
 
 static int dopri5_dense(void *state, double t, double *u)
@@ -350,8 +351,10 @@ static int dopri5_dense(void *state, double t, double *u)
     dopri5_state *s = state;
     double fuzz = DENSE_FUZZ * DBL_EPSILON * (fabs(s->t) + fabs(s->h_step));
     if (!(t >= s->t_old - fuzz && t <= s->t + fuzz)) return -1;
-    if (s->h_step > 0) state_at(s, t, u);
-    else memcpy(u, s->u, s->p.dim * sizeof *u);
+    if (s->h_step > 0)
+        state_at(s, t, u);
+    else
+        memcpy(u, s->u, s->p.dim * sizeof *u);
     return 0;
 }
 
@@ -427,8 +430,10 @@ static int bracket_done(const bracket *b)
 static int narrow(dopri5_state *s, bracket *b, double t, const double *g)
 {
     int root_below = any_crossed(s, g); /* the first crossing is in (lo, t] */
-    if (root_below) b->hi = t;
-    else b->lo = t;
+    if (root_below)
+        b->hi = t;
+    else
+        b->lo = t;
     memcpy(root_below ? b->g_hi : b->g_lo, g, s->p.nevents * sizeof *g);
     return root_below;
 }
@@ -479,8 +484,7 @@ static void deliver(const dopri5_state *s, double t_at, double *t, double *u)
 
 /* The piece (t_report, t_end] of the current step: up to its first event,
  * or to its end. */
-static lsa_step_result next_piece(dopri5_state *s, double t_end, int at_stop, double *t,
-                                  double *u)
+static lsa_step_result next_piece(dopri5_state *s, double t_end, int at_stop, double *t, double *u)
 {
     s->t_piece = s->t_report;
     if (s->p.nevents > 0 && any_crossed(s, s->g_end)) {

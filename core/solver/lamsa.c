@@ -24,8 +24,8 @@ typedef struct lsa_run {
     const lsa_solver_settings *settings;
     lsa_integrator *it;
     lsa_result *result;
-    const lsa_series *series;  /* NULL on a first run            */
-    lsa_spans *spans;          /* filled (first) or read (second) */
+    const lsa_series *series; /* NULL on a first run            */
+    lsa_spans *spans;         /* filled (first) or read (second) */
     lsa_loaded loaded;
     lamsa_loaded_state context;
     lsa_unlatching contact;
@@ -49,9 +49,13 @@ static int prepare_components(lsa_run *run)
     lamsa_latch_geometry g = {0, 0, 0};
     lsa_latch_geometry(sys, 0.0, &g);
     double m_eff = lsa_load_mass(sys, run->loaded.y0) + sys->spring_mass / 3.0;
-    run->context = (lamsa_loaded_state){sizeof(lamsa_loaded_state), run->loaded.y0,
-                                        run->loaded.spring_force, g.slope, sys->latch.mu,
-                                        m_eff, sys->latch.mass};
+    run->context = (lamsa_loaded_state){sizeof(lamsa_loaded_state),
+                                        run->loaded.y0,
+                                        run->loaded.spring_force,
+                                        g.slope,
+                                        sys->latch.mu,
+                                        m_eff,
+                                        sys->latch.mass};
     run->result->effective_mass = m_eff;
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
         const lsa_part *p = &sys->part[r];
@@ -169,8 +173,8 @@ static int latch_start_time(lsa_run *run, double *t_start)
 
 /* ---- phase 2 and 3 ---- */
 
-static const lsa_phase_series *phase_series(lsa_run *run, lsa_phase_series *ps,
-                                            double t0, double t1)
+static const lsa_phase_series *phase_series(lsa_run *run, lsa_phase_series *ps, double t0,
+                                            double t1)
 {
     if (!run->series || !(t1 > t0)) return NULL;
     *ps = (lsa_phase_series){run->series, t0, t1};
@@ -183,13 +187,12 @@ static double actuation_time_scale(const lsa_run *run)
     return sqrt(run->result->effective_mass * fabs(run->loaded.y0) / F);
 }
 
-static int run_phase(lsa_run *run, lsa_phase *ph, const lsa_phase_series *ps,
-                     lsa_phase_end *end)
+static int run_phase(lsa_run *run, lsa_phase *ph, const lsa_phase_series *ps, lsa_phase_end *end)
 {
     ph->budget = &run->budget;
     if (ph->time_scale <= 0) ph->time_scale = actuation_time_scale(run);
-    return lsa_run_phase(run->it, ph, run->settings->rtol, run->settings->atol,
-                         &run->tracker, ps, end);
+    return lsa_run_phase(run->it, ph, run->settings->rtol, run->settings->atol, &run->tracker, ps,
+                         end);
 }
 
 /* Phase 3 from the end of contact (t_L, y, ẏ, spring states). */
@@ -208,8 +211,7 @@ static int spring_actuation(lsa_run *run, double t_L, const lsa_sample *at_unlat
     ph.t_max = t_L + ACTUATION_HORIZON * ph.time_scale;
     lsa_phase_series ps;
     lsa_phase_end end;
-    if (run_phase(run, &ph, phase_series(run, &ps, t_L, run->spans->t_to), &end) != 0)
-        return -1;
+    if (run_phase(run, &ph, phase_series(run, &ps, t_L, run->spans->t_to), &end) != 0) return -1;
     if (end.reason != 0 && end.reason != LSA_END_PREDICATE) {
         lsa_result_phase_failure(run->result, run->sys, run->it, &run->budget, &end,
                                  "spring actuation", fm.nan_source);
@@ -273,12 +275,12 @@ static int unlatch_and_actuate(lsa_run *run, double t_start)
         return 0;
     case LSA_EV_LATCH_REST:
         lsa_result_status(run->result, LAMSA_STATUS_LATCH_STUCK,
-                          "the latch came to rest in contact at t = %.9g s, x = %.9g m",
-                          end.t, end.at_end.row.x);
+                          "the latch came to rest in contact at t = %.9g s, x = %.9g m", end.t,
+                          end.at_end.row.x);
         return 0;
     default:
-        lsa_result_phase_failure(run->result, run->sys, run->it, &run->budget, &end,
-                                 "unlatching", run->contact.nan_source);
+        lsa_result_phase_failure(run->result, run->sys, run->it, &run->budget, &end, "unlatching",
+                                 run->contact.nan_source);
         return 0;
     }
 }
@@ -292,7 +294,8 @@ static int unlatching(lsa_run *run)
         if (isfinite(q.denominator) && q.denominator <= 0)
             lsa_result_status(run->result, LAMSA_STATUS_FRICTION_JAM,
                               "denominator of eq. (2) is %.6g kg <= 0 at the start of "
-                              "unlatching (Painleve's paradox)", q.denominator);
+                              "unlatching (Painleve's paradox)",
+                              q.denominator);
         else
             lsa_result_status(run->result, LAMSA_STATUS_SOLVER_FAILED,
                               "unlatching cannot start: %s returned a non-finite value at x = 0",
@@ -346,12 +349,15 @@ static int simulate(lsa_run *run)
     return rc;
 }
 
-int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
-                       lsa_workspace *w, lsa_result *result, const lsa_series *series)
+int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s, lsa_workspace *w,
+                       lsa_result *result, const lsa_series *series)
 {
     lsa_spans spans = {0, 0};
-    lsa_run run = {.sys = sys, .settings = s, .it = lsa_workspace_integrator(w, s->method),
-                   .result = result, .spans = &spans};
+    lsa_run run = {.sys = sys,
+                   .settings = s,
+                   .it = lsa_workspace_integrator(w, s->method),
+                   .result = result,
+                   .spans = &spans};
     int rc = simulate(&run);
     if (rc != 0 || !series) return rc;
     run.series = series; /* second run, same trajectory, rows at uniform times */

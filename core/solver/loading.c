@@ -10,9 +10,9 @@
 
 #include "solver/roots.h"
 
-#define GRID_POINTS 120       /* log grid over GRID_DECADES below the bound */
+#define GRID_POINTS 120 /* log grid over GRID_DECADES below the bound */
 #define GRID_DECADES 12.0
-#define UNBOUNDED_SEARCH 1e3  /* m: search limit when every bound is ∞     */
+#define UNBOUNDED_SEARCH 1e3 /* m: search limit when every bound is ∞     */
 
 /* Relaxed spring force (t = ∞, ẏ = 0). */
 static double relaxed_spring_force(const lsa_system *sys, double y)
@@ -65,10 +65,7 @@ static int bracket_root(const lsa_system *sys, double bound, double *y_lo, doubl
     return 0;
 }
 
-static double integrand(double y, void *params)
-{
-    return relaxed_spring_force(params, y);
-}
+static double integrand(double y, void *params) { return relaxed_spring_force(params, y); }
 
 /* E_spring = ∫_{y0}^0 F_sp dy, relaxed (model.md §7). */
 static double stored_energy(const lsa_system *sys, double y0)
@@ -134,7 +131,8 @@ static int find_y0(const lsa_system *sys, lsa_loaded *out)
                  sys->part[LSA_ROLE_LOAD].desc->name, bound);
         return -1;
     }
-    if (found == 0) out->y0 = -bound;
+    if (found == 0)
+        out->y0 = -bound;
     else if (lsa_find_root(load_balance, (void *)(uintptr_t)sys, y_hi, y_lo, &out->y0) != 0) {
         fail(out, "loading root finder did not converge");
         return -1;
@@ -149,7 +147,8 @@ void lsa_load_spring(const lsa_system *sys, lsa_loaded *out)
     out->y0 = out->spring_force = out->E_spring = NAN;
     if (find_y0(sys, out) != 0) return;
     const char *problem = NULL;
-    if (!isfinite(out->y0) || out->y0 == 0.0) problem = "y0 = 0: nothing loaded";
+    if (!isfinite(out->y0) || out->y0 == 0.0)
+        problem = "y0 = 0: nothing loaded";
     else if (fabs(out->y0) < sys->latch.min_latching_dist)
         problem = "|y0| below the latch's min_latching_dist";
     else if (!latch_holds(sys))

@@ -22,9 +22,9 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
 };
 
-#define COLUMN(id, member, unit) \
+#define COLUMN(id, member, unit)                                                                   \
     [id] = {#member, unit, #member " [" unit "]", offsetof(lsa_sample, member)}
-#define COLUMN_NAMED(id, name, member, unit) \
+#define COLUMN_NAMED(id, name, member, unit)                                                       \
     [id] = {name, unit, name " [" unit "]", offsetof(lsa_sample, member)}
 
 const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
@@ -45,10 +45,14 @@ const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
 const char *lsa_phase_name(lsa_phase_kind phase)
 {
     switch (phase) {
-    case LSA_PHASE_UNLATCHING: return "unlatching";
-    case LSA_PHASE_ACTUATION: return "actuation";
-    case LSA_PHASE_DIRECT: return "direct";
-    default: return "?";
+    case LSA_PHASE_UNLATCHING:
+        return "unlatching";
+    case LSA_PHASE_ACTUATION:
+        return "actuation";
+    case LSA_PHASE_DIRECT:
+        return "direct";
+    default:
+        return "?";
     }
 }
 

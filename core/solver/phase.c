@@ -7,8 +7,7 @@
 
 void lsa_tracker_reset(lsa_tracker *tr)
 {
-    for (int k = 0; k < LSA_TRACK_COUNT; k++)
-        tr->value[k] = k == LSA_TRACK_F_UM ? INFINITY : 0.0;
+    for (int k = 0; k < LSA_TRACK_COUNT; k++) tr->value[k] = k == LSA_TRACK_F_UM ? INFINITY : 0.0;
     tr->seen = 0;
 }
 
@@ -30,7 +29,7 @@ typedef struct driver {
     size_t ntracked;
     double delta; /* time step of the central difference */
     double rtol, atol;
-    double t_last;               /* the last clean piece end and its state */
+    double t_last; /* the last clean piece end and its state */
     double u_last[LSA_MAX_DIM];
     /* Candidates found inside the current internal step, kept until the
      * step is known to be clean (the force did not end inside it). */
@@ -76,8 +75,8 @@ static size_t tracked_count(const lsa_phase *ph)
 
 /* Observation at (t + h, u + h·f): a point on the trajectory through (t, u)
  * to first order. */
-static int observe_shifted(const lsa_phase *ph, double t, const double *u,
-                           const double *f, double h, lsa_observation *o)
+static int observe_shifted(const lsa_phase *ph, double t, const double *u, const double *f,
+                           double h, lsa_observation *o)
 {
     double v[LSA_MAX_DIM];
     for (size_t i = 0; i < ph->dim; i++) v[i] = u[i] + h * f[i];
@@ -155,8 +154,7 @@ static void emit(sampler *s, const lsa_observation *o)
 }
 
 /* Rows at uniform times in [t_from, t_to], from the dense output. */
-static void sample_piece(sampler *s, lsa_integrator *it, const lsa_phase *ph,
-                         double t_to)
+static void sample_piece(sampler *s, lsa_integrator *it, const lsa_phase *ph, double t_to)
 {
     if (!s->ps) return;
     for (; s->next < s->ps->series->samples - 1; s->next++) {
@@ -180,8 +178,7 @@ static double next_stop(const lsa_phase *ph, double t)
 }
 
 /* One integrator step, charged to the budget's steps. */
-static lsa_step_result take_step(lsa_integrator *it, driver *d, double t_stop, double *t,
-                                 double *u)
+static lsa_step_result take_step(lsa_integrator *it, driver *d, double t_stop, double *t, double *u)
 {
     lsa_budget *b = d->ph->budget;
     if (b->steps >= b->max_steps) {
@@ -192,26 +189,28 @@ static lsa_step_result take_step(lsa_integrator *it, driver *d, double t_stop, d
     return lsa_integrator_step(it, t_stop, t, u);
 }
 
-static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol,
-                 double atol, int *dirs)
+static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol, double atol,
+                 int *dirs)
 {
     size_t nevents = ph->nterminal + d->ntracked;
     for (size_t k = 0; k < nevents; k++) dirs[k] = k < ph->nterminal ? ph->directions[k] : 0;
-    lsa_problem p = {ph->dim, driver_rhs, nevents, driver_events, dirs, d, ph->time_scale,
-                     ph->atol_factor};
+    lsa_problem p = {ph->dim, driver_rhs, nevents,        driver_events,
+                     dirs,    d,          ph->time_scale, ph->atol_factor};
     return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);
 }
 
 /* First t in (t_lo, t_hi] with ended(t): bisection on the dense output of
  * the last step (model.md §5: never take the step end). */
-static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo,
-                         double t_hi, double *u, lsa_observation *before)
+static double bisect_end(lsa_integrator *it, const lsa_phase *ph, double t_lo, double t_hi,
+                         double *u, lsa_observation *before)
 {
     for (int i = 0; i < 200 && t_hi - t_lo > 2 * DBL_EPSILON * fabs(t_hi); i++) {
         double mid = 0.5 * (t_lo + t_hi);
         if (lsa_integrator_dense(it, mid, u) != 0) break;
-        if (ph->ended(ph->ctx, mid, u)) t_hi = mid;
-        else t_lo = mid;
+        if (ph->ended(ph->ctx, mid, u))
+            t_hi = mid;
+        else
+            t_lo = mid;
     }
     /* Metrics see the force's last instant (its left limit), take-off is
      * the first instant without it. */
@@ -261,10 +260,10 @@ static int shrink_to_end(lsa_integrator *it, const lsa_phase *ph, driver *d, dou
                          double *u_a, double *t_b, double *u)
 {
     int found = 0;
-    for (int round = 0; round < END_REFINE_ROUNDS && *t_b > *t_a; round++) {
+    for (int round = 0; round<END_REFINE_ROUNDS && * t_b> * t_a; round++) {
         double window = *t_b - *t_a;
-        found = approach_end(it, ph, d, t_a, u_a, *t_b + window, window / END_REFINE_SHRINK,
-                             t_b, u);
+        found =
+            approach_end(it, ph, d, t_a, u_a, *t_b + window, window / END_REFINE_SHRINK, t_b, u);
         if (found != 1) break;
     }
     return found;
@@ -285,8 +284,7 @@ static double refine_end(lsa_integrator *it, const lsa_phase *ph, driver *d, dou
     memcpy(u_estimate, u, ph->dim * sizeof *u);
     double margin = END_APPROACH_MARGIN * (t_b - t_a);
     int found = approach_end(it, ph, d, &t_a, u_a, estimate - margin, 0.0, &t_b, u);
-    if (found == 0)
-        found = approach_end(it, ph, d, &t_a, u_a, t_b, 4 * margin, &t_b, u);
+    if (found == 0) found = approach_end(it, ph, d, &t_a, u_a, t_b, 4 * margin, &t_b, u);
     if (found == 0) found = shrink_to_end(it, ph, d, &t_a, u_a, &t_b, u);
     if (found != 1) { /* keep the estimate: no cleaner end found */
         memcpy(u, u_estimate, ph->dim * sizeof *u);
@@ -328,8 +326,7 @@ static int first_terminal(const lsa_phase *ph, const int *fired)
     return -1;
 }
 
-static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t,
-                   const double *u)
+static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t, const double *u)
 {
     end->reason = reason;
     end->t = t;
@@ -343,8 +340,8 @@ static void finish(lsa_phase_end *end, const lsa_phase *ph, int reason, double t
 
 /* One reported piece ended at (t, u) with result r.  Returns 1 when the
  * phase is over (end filled). */
-static int handle_piece(lsa_integrator *it, driver *d, lsa_step_result r, double t,
-                        double *u, lsa_tracker *tr, lsa_phase_end *end)
+static int handle_piece(lsa_integrator *it, driver *d, lsa_step_result r, double t, double *u,
+                        lsa_tracker *tr, lsa_phase_end *end)
 {
     const lsa_phase *ph = d->ph;
     if (ph->ended && ph->ended(ph->ctx, t, u)) {

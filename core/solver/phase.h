@@ -13,8 +13,7 @@
 #include "solver/integrator.h"
 #include "solver/simulate.h"
 
-enum { LSA_TRACK_V, LSA_TRACK_A, LSA_TRACK_KE, LSA_TRACK_P, LSA_TRACK_F_UM,
-       LSA_TRACK_COUNT };
+enum { LSA_TRACK_V, LSA_TRACK_A, LSA_TRACK_KE, LSA_TRACK_P, LSA_TRACK_F_UM, LSA_TRACK_COUNT };
 
 #define LSA_MAX_DIM 16 /* 3 + LSA_MAX_COMPONENT_STATES (system.h) */
 _Static_assert(3 + LSA_MAX_COMPONENT_STATES <= LSA_MAX_DIM, "state vector too small");
@@ -54,8 +53,7 @@ typedef struct lsa_phase {
     /* Fills *o at (t, u), and du/dt into `dudt` unless it is NULL: one
      * evaluation of the equations of motion.  Returns non-zero outside the
      * domain, with o->event still set (to values saying "ended"). */
-    int (*observe)(void *ctx, double t, const double *u, lsa_observation *o,
-                   double *dudt);
+    int (*observe)(void *ctx, double t, const double *u, lsa_observation *o, double *dudt);
     /* Optional: an end that is not a sign change (a force that drops to 0
      * without changing sign, model.md §5): true if (t, u) is past it. */
     int (*ended)(void *ctx, double t, const double *u);
@@ -65,25 +63,25 @@ typedef struct lsa_phase {
     /* Optional: sees every state the integration accepts (the start and
      * each step's end), in order. */
     void (*accepted)(void *ctx, double t, const double *u);
-    int track_f_um;                 /* F_um is tracked in this phase    */
-    int outside_is_past_end;        /* states outside the domain lie past
-                                       a terminal event (a step that ends
-                                       there is retried smaller), not
-                                       past a component's limits         */
+    int track_f_um;          /* F_um is tracked in this phase    */
+    int outside_is_past_end; /* states outside the domain lie past
+                                a terminal event (a step that ends
+                                there is retried smaller), not
+                                past a component's limits         */
     void *ctx;
     double t0;
     const double *u0;
-    double t_max;                   /* horizon: end as LSA_END_HORIZON  */
-    lsa_budget *budget;             /* the simulation's work budget     */
-    const double *breakpoints;      /* increasing times                 */
+    double t_max;              /* horizon: end as LSA_END_HORIZON  */
+    lsa_budget *budget;        /* the simulation's work budget     */
+    const double *breakpoints; /* increasing times                 */
     size_t nbreakpoints;
-    double time_scale;              /* rough duration, for the first
-                                       difference step                 */
-    const double *atol_factor;      /* per state: its absolute tolerance
-                                       in units of atol (NULL: 1 each)  */
-    int handover_event;             /* terminal event after which the same
-                                       physical phase continues in other
-                                       coordinates (no end row), or -1   */
+    double time_scale;         /* rough duration, for the first
+                                  difference step                 */
+    const double *atol_factor; /* per state: its absolute tolerance
+                                  in units of atol (NULL: 1 each)  */
+    int handover_event;        /* terminal event after which the same
+                                  physical phase continues in other
+                                  coordinates (no end row), or -1   */
 } lsa_phase;
 
 typedef enum lsa_end_reason {
@@ -108,14 +106,13 @@ typedef struct lsa_phase_end {
  * i = 0..samples-2 and a row at the phase's end. */
 typedef struct lsa_phase_series {
     const lsa_series *series;
-    double t_first, t_last;  /* the phase's span, from a first run */
+    double t_first, t_last; /* the phase's span, from a first run */
 } lsa_phase_series;
 /* (A phase starting after t_first continues the grid: rows at or before
  * its start were written by the part before it.) */
 
 /* Runs the phase.  Returns 0 with *end filled, or -1 if a sink failed. */
-int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol,
-                  double atol, lsa_tracker *tr, const lsa_phase_series *ps,
-                  lsa_phase_end *end);
+int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double atol,
+                  lsa_tracker *tr, const lsa_phase_series *ps, lsa_phase_end *end);
 
 #endif

@@ -46,14 +46,16 @@ void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_en
     lsa_result_set(r, LSA_V_TO, e.velocity);
     r->ydot_takeoff = row->ydot;
     r->kinetic_takeoff = lsa_load_kinetic_energy(sys, row->y, row->ydot) +
-                         0.5 * (row->phase == LSA_PHASE_DIRECT ? 0.0 : sys->spring_mass / 3.0) * row->ydot * row->ydot;
+                         0.5 * (row->phase == LSA_PHASE_DIRECT ? 0.0 : sys->spring_mass / 3.0) *
+                             row->ydot * row->ydot;
 }
 
 /* Why a phase ended without a take-off, with the limit that ran out. */
 static const char *end_reason_text(int reason, const lsa_budget *b, char *buf, size_t n)
 {
     switch (reason) {
-    case LSA_END_HORIZON: return "no take-off within the integration bound";
+    case LSA_END_HORIZON:
+        return "no take-off within the integration bound";
     case LSA_END_STEPS:
         snprintf(buf, n, "step budget exhausted (%ld integrator steps, solver.max_steps)",
                  b->max_steps);
@@ -64,15 +66,17 @@ static const char *end_reason_text(int reason, const lsa_budget *b, char *buf, s
                  "solver.max_evaluations)",
                  b->max_evaluations);
         return buf;
-    case LSA_END_NONFINITE: return "the state became non-finite";
-    case LSA_END_OUTSIDE: return "the phase ended at a state outside the model's domain";
-    default: return "integration failed";
+    case LSA_END_NONFINITE:
+        return "the state became non-finite";
+    case LSA_END_OUTSIDE:
+        return "the phase ended at a state outside the model's domain";
+    default:
+        return "integration failed";
     }
 }
 
 /* "spring (exponential_spring)" for the role named `role`. */
-static const char *component_label(const lsa_system *sys, const char *role, char *buf,
-                                   size_t n)
+static const char *component_label(const lsa_system *sys, const char *role, char *buf, size_t n)
 {
     for (int k = 0; k < LSA_ROLE_COUNT; k++)
         if (strcmp(lsa_role_name((lsa_role)k), role) == 0) {
@@ -83,8 +87,8 @@ static const char *component_label(const lsa_system *sys, const char *role, char
 }
 
 void lsa_result_phase_failure(lsa_result *r, const lsa_system *sys, const lsa_integrator *it,
-                              const lsa_budget *budget, const lsa_phase_end *end,
-                              const char *phase, const char *nan_source)
+                              const lsa_budget *budget, const lsa_phase_end *end, const char *phase,
+                              const char *nan_source)
 {
     const char *detail = end->reason == LSA_END_FAILED ? lsa_integrator_error(it) : "";
     char label[160], why[160];

@@ -40,33 +40,32 @@ typedef enum lsa_metric {
 } lsa_metric;
 
 typedef struct lsa_metric_info {
-    const char *name;  /* model.md §7 name, e.g. "v_max" */
-    const char *unit;  /* SI unit                   */
+    const char *name; /* model.md §7 name, e.g. "v_max" */
+    const char *unit; /* SI unit                   */
     const char *doc;
-    int direct;        /* reported for direct actuation too */
+    int direct; /* reported for direct actuation too */
 } lsa_metric_info;
 
 extern const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT];
 
-
 typedef struct lsa_result {
     lamsa_status status;
     double value[LSA_METRIC_COUNT];
-    uint32_t present;      /* bit m set: value[m] exists for this status */
-    char reason[512];      /* why, for a status other than ok            */
+    uint32_t present; /* bit m set: value[m] exists for this status */
+    char reason[512]; /* why, for a status other than ok            */
     /* Raw quantities for invariant checks (model.md §8), in the spring's
      * coordinate: */
-    double t_release;      /* when the latch started to slide, s (0 unless
-                              it waited for its motor, model.md §3)         */
-    double xdot_unlatch;   /* latch velocity when contact ended, m/s      */
-    double ydot_takeoff;   /* load velocity at take-off, m/s              */
-    double kinetic_takeoff;/* KE of load, lever and spring (m_s/3) at
-                              take-off, J (model.md §8's left side, less the
-                              latch's)                                  */
-    double effective_mass; /* m_eff, kg                                   */
-    long rhs_evals;        /* evaluations of the equations of motion in
-                              this run: integrator stages, event and
-                              extremum functions (3 per call)          */
+    double t_release;       /* when the latch started to slide, s (0 unless
+                               it waited for its motor, model.md §3)         */
+    double xdot_unlatch;    /* latch velocity when contact ended, m/s      */
+    double ydot_takeoff;    /* load velocity at take-off, m/s              */
+    double kinetic_takeoff; /* KE of load, lever and spring (m_s/3) at
+                               take-off, J (model.md §8's left side, less the
+                               latch's)                                  */
+    double effective_mass;  /* m_eff, kg                                   */
+    long rhs_evals;         /* evaluations of the equations of motion in
+                               this run: integrator stages, event and
+                               extremum functions (3 per call)          */
 } lsa_result;
 
 static inline int lsa_result_has(const lsa_result *r, lsa_metric m)
@@ -89,9 +88,19 @@ typedef struct lsa_sample {
  * header writes it, and where it stands in lsa_sample.  The phase follows
  * them as the last column ("phase"). */
 enum {
-    LSA_COL_T, LSA_COL_Y, LSA_COL_YDOT, LSA_COL_YDDOT, LSA_COL_X, LSA_COL_XDOT,
-    LSA_COL_LATCH_NORMAL, LSA_COL_LATCH_FRICTION, LSA_COL_LOAD_NORMAL, LSA_COL_LOAD_FRICTION,
-    LSA_COL_F_SP, LSA_COL_F_MOTOR, LSA_SAMPLE_COLUMNS
+    LSA_COL_T,
+    LSA_COL_Y,
+    LSA_COL_YDOT,
+    LSA_COL_YDDOT,
+    LSA_COL_X,
+    LSA_COL_XDOT,
+    LSA_COL_LATCH_NORMAL,
+    LSA_COL_LATCH_FRICTION,
+    LSA_COL_LOAD_NORMAL,
+    LSA_COL_LOAD_FRICTION,
+    LSA_COL_F_SP,
+    LSA_COL_F_MOTOR,
+    LSA_SAMPLE_COLUMNS
 };
 typedef struct lsa_column_info {
     const char *name;

@@ -15,8 +15,7 @@ void lsa_gsl_errors_off(void)
     pthread_once(&once, turn_gsl_handler_off);
 }
 
-int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
-                  double *root)
+int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi, double *root)
 {
     if (lo > hi) {
         double swap = lo;
@@ -36,9 +35,8 @@ int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
     int converged = 0;
     for (int i = 0; status == GSL_SUCCESS && i < MAX_ITERATIONS && !converged; i++) {
         status = gsl_root_fsolver_iterate(s);
-        converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
-                                           gsl_root_fsolver_x_upper(s), 0.0,
-                                           4 * GSL_DBL_EPSILON) == GSL_SUCCESS;
+        converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
+                                           0.0, 4 * GSL_DBL_EPSILON) == GSL_SUCCESS;
     }
     *root = gsl_root_fsolver_root(s);
     gsl_root_fsolver_free(s);

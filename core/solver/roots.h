@@ -4,8 +4,7 @@
 
 /* Root of f in [lo, hi] (f(lo), f(hi) of opposite signs, or one zero) to
  * full double precision.  Returns 0, or -1 if GSL does not converge. */
-int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi,
-                  double *root);
+int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi, double *root);
 
 /* Turns GSL's error handler (abort) off, once for the process: lamsa
  * checks every GSL status itself.  Saving and restoring it around each

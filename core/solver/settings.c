@@ -20,31 +20,33 @@ typedef struct setting {
 } setting;
 
 static const setting settings[SETTING_COUNT] = {
-    [RTOL] = {{"rtol", "", 1e-8, 0.0, 1.0,
-               LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
+    [RTOL] = {{"rtol", "", 1e-8, 0.0, 1.0, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
                "Relative tolerance of the integrator."},
-              0, NULL},
+              0,
+              NULL},
     /* The states are SI lengths and velocities (m, m/s) of millimetre
      * and m/s scale: a tolerance of a millimetre or more accepts any
      * answer. */
     [ATOL] = {{"atol", "", 1e-12, 0.0, ATOL_LIMIT,
                LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE,
                "Absolute tolerance of the integrator, in the states' SI units (m, m/s)."},
-              0, NULL},
+              0,
+              NULL},
     [MAX_STEPS] = {{"max_steps", "", 1e6, 1.0, INT_LIMIT, 0,
                     "Most integrator steps per simulation (all its phases)."},
-                   1, NULL},
+                   1,
+                   NULL},
     [MAX_EVALUATIONS] = {{"max_evaluations", "", 0.0, 0.0, 9.0e15, 0,
                           "Most evaluations of the equations of motion per simulation "
                           "(integrator stages, events, extrema); 0: scaled to the model."},
-                         1, NULL},
-    [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0,
-                  "Time-series rows per phase."},
-                 1, NULL},
+                         1,
+                         NULL},
+    [SAMPLES] = {{"samples", "", 200.0, 2.0, INT_LIMIT, 0, "Time-series rows per phase."}, 1, NULL},
     [METHOD] = {{"method", "", 0.0, 0.0, 0.0, 0,
                  "Integrator backend: arkode (SUNDIALS ARKODE) or dopri5 (lamsa's own "
                  "Dormand-Prince 5(4))."},
-                0, "arkode"},
+                0,
+                "arkode"},
 };
 
 void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
@@ -73,16 +75,17 @@ void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
 void lsa_solver_settings_default(lsa_solver_settings *s)
 {
     for (int i = 0; i < SETTING_COUNT; i++) {
-        if (settings[i].default_name) lsa_solver_setting_store_name(s, i, settings[i].default_name);
-        else lsa_solver_setting_store(s, i, settings[i].param.default_value);
+        if (settings[i].default_name)
+            lsa_solver_setting_store_name(s, i, settings[i].default_name);
+        else
+            lsa_solver_setting_store(s, i, settings[i].param.default_value);
     }
 }
 
 int lsa_solver_setting_find(const char *name)
 {
     for (int i = 0; i < SETTING_COUNT; i++)
-        if (strcmp(settings[i].param.name, name) == 0)
-            return i;
+        if (strcmp(settings[i].param.name, name) == 0) return i;
     return -1;
 }
 
@@ -90,8 +93,7 @@ void lsa_solver_setting_unknown(lsa_diag *diag, lsa_pos pos, const char *name)
 {
     lsa_names names;
     lsa_names_init(&names);
-    for (int i = 0; i < SETTING_COUNT; i++)
-        lsa_names_add(&names, settings[i].param.name);
+    for (int i = 0; i < SETTING_COUNT; i++) lsa_names_add(&names, settings[i].param.name);
     lsa_text t;
     lsa_text_init(&t);
     lsa_text_addf(&t, "unknown setting ");

@@ -9,13 +9,13 @@
 #include "solver/integrator.h"
 
 typedef struct lsa_solver_settings {
-    double rtol;     /* relative tolerance (model.md §7 default 1e-8)       */
-    double atol;     /* absolute tolerance (model.md §7 default 1e-12)      */
-    long max_steps;  /* integrator steps per simulation                 */
-    long max_evaluations; /* evaluations of the equations of motion per
-                             simulation; 0: scaled to the model
-                             (solver/budget.c)                          */
-    int samples;     /* time-series rows per phase                      */
+    double rtol;                       /* relative tolerance (model.md §7 default 1e-8)       */
+    double atol;                       /* absolute tolerance (model.md §7 default 1e-12)      */
+    long max_steps;                    /* integrator steps per simulation                 */
+    long max_evaluations;              /* evaluations of the equations of motion per
+                                          simulation; 0: scaled to the model
+                                          (solver/budget.c)                          */
+    int samples;                       /* time-series rows per phase                      */
     const lsa_integrator_type *method; /* the integrator backend        */
 } lsa_solver_settings;
 

@@ -14,12 +14,10 @@ void lsa_workspace_free(lsa_workspace *w);
 
 /* Run the LaMSA system (model.md §2–§4).  Returns 0 with *result filled (any
  * physical status), -1 if a component reported an error (in diag). */
-int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s,
-                       lsa_workspace *w, lsa_result *result,
-                       const lsa_series *series);
+int lsa_simulate_lamsa(const lsa_system *sys, const lsa_solver_settings *s, lsa_workspace *w,
+                       lsa_result *result, const lsa_series *series);
 /* Direct actuation by the loading motor (model.md §5). */
-int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s,
-                        lsa_workspace *w, lsa_result *result,
-                        const lsa_series *series);
+int lsa_simulate_direct(const lsa_system *sys, const lsa_solver_settings *s, lsa_workspace *w,
+                        lsa_result *result, const lsa_series *series);
 
 #endif

@@ -89,9 +89,9 @@ static int shallow_surface(const lsa_unlatching *c, double x, lamsa_latch_geomet
     double past = x - c->sys->latch.max_width;
     if (!(past >= 0) || !c->edge_known) return lsa_latch_geometry(c->sys, x, g);
     if (!isfinite(c->edge.slope) || !isfinite(c->edge.curvature)) return 1;
-    *g = (lamsa_latch_geometry){
-        c->edge.height + past * (c->edge.slope + 0.5 * past * c->edge.curvature),
-        c->edge.slope + past * c->edge.curvature, c->edge.curvature};
+    *g = (lamsa_latch_geometry){c->edge.height +
+                                    past * (c->edge.slope + 0.5 * past * c->edge.curvature),
+                                c->edge.slope + past * c->edge.curvature, c->edge.curvature};
     return 0;
 }
 
@@ -123,7 +123,7 @@ static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contac
     q->denominator = m_L + m * s1 * s1 + mu * (m_L * s1 - m * s1);
     q->xddot = numerator / q->denominator;
     q->yddot = k * q->xdot * q->xdot + s1 * q->xddot; /* eq. (3) */
-    q->normal_y = F - m * q->yddot;                  /* eq. (4) */
+    q->normal_y = F - m * q->yddot;                   /* eq. (4) */
     return q->denominator > 0 && isfinite(q->xddot) ? 0 : 1;
 }
 
@@ -131,8 +131,7 @@ static int shallow_eval(lsa_unlatching *c, double t, const double *u, lsa_contac
  * edge (reached by the edge event, trial stages and root bracketing) p and
  * κ keep their values at the edge, so ẋ = p ẏ stays continuous there (for
  * a vertical edge p is ~0 and κ ~ 1/R, its limits). */
-static int steep_surface(const lsa_unlatching *c, double rise, double *x, double *p,
-                         double *kappa)
+static int steep_surface(const lsa_unlatching *c, double rise, double *x, double *p, double *kappa)
 {
     const lsa_part *latch = &c->sys->part[LSA_ROLE_LATCH];
     lamsa_latch_geometry g;
@@ -157,8 +156,8 @@ static int steep_surface(const lsa_unlatching *c, double rise, double *x, double
  *   D = m + m_L p² + μ p (m_L - m),
  * finite at a vertical tangent (p → 0). */
 /* Steep form, kinematics: the latch's x, ẋ = p ẏ from the load's y, ẏ. */
-static int steep_kinematics(const lsa_unlatching *c, const double *u, lsa_contact *q,
-                            double *p, double *kappa)
+static int steep_kinematics(const lsa_unlatching *c, const double *u, lsa_contact *q, double *p,
+                            double *kappa)
 {
     q->y = u[LSA_U_Q];
     q->ydot = u[LSA_U_QDOT];
@@ -173,14 +172,13 @@ static int steep_kinematics(const lsa_unlatching *c, const double *u, lsa_contac
 static int steep_eval(lsa_unlatching *c, double t, const double *u, lsa_contact *q)
 {
     double p, kappa;
-    if (steep_kinematics(c, u, q, &p, &kappa) != 0 || contact_forces_at(c, t, u, q) != 0)
-        return 1;
+    if (steep_kinematics(c, u, q, &p, &kappa) != 0 || contact_forces_at(c, t, u, q) != 0) return 1;
     const double mu = c->sys->latch.mu, m_L = c->sys->latch.mass, m = q->mass;
     const double F = q->drive_force, F_um = q->motor_force;
     double D = m + m_L * p * p + mu * p * (m_L - m);
     q->denominator = D * q->slope * q->slope; /* eq. (2)'s, where finite */
-    q->yddot = (F_um * p + F + mu * F_um - mu * F * p +
-                kappa * q->ydot * q->ydot * m_L * (p + mu)) / D;
+    q->yddot =
+        (F_um * p + F + mu * F_um - mu * F * p + kappa * q->ydot * q->ydot * m_L * (p + mu)) / D;
     q->xddot = p * q->yddot - kappa * q->ydot * q->ydot;
     q->normal_y = F - m * q->yddot; /* eq. (4) */
     return D > 0 && isfinite(q->yddot) ? 0 : 1;
@@ -209,8 +207,8 @@ void lsa_contact_to_steep(lsa_unlatching *c, double t, double *u)
 }
 
 /* du/dt from the contact quantities q at (t, u). */
-static void contact_rates(const lsa_unlatching *c, double t, const double *u,
-                          const lsa_contact *q, double *dudt)
+static void contact_rates(const lsa_unlatching *c, double t, const double *u, const lsa_contact *q,
+                          double *dudt)
 {
     dudt[LSA_U_Q] = u[LSA_U_QDOT];
     dudt[LSA_U_QDOT] = c->steep ? q->yddot : q->xddot;
@@ -270,8 +268,10 @@ static void contact_events(const lsa_unlatching *c, const double *u, const lsa_c
 {
     double width = c->sys->latch.max_width;
     g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : q->normal_y;
-    if (c->steep) g[LSA_EV_EDGE] = c->edge_known ? (u[LSA_U_Q] - c->y0) - c->rise_edge : -1.0;
-    else g[LSA_EV_EDGE] = isfinite(width) ? u[LSA_U_Q] - width : -1.0;
+    if (c->steep)
+        g[LSA_EV_EDGE] = c->edge_known ? (u[LSA_U_Q] - c->y0) - c->rise_edge : -1.0;
+    else
+        g[LSA_EV_EDGE] = isfinite(width) ? u[LSA_U_Q] - width : -1.0;
     g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q->spring_force;
     g[LSA_EV_LATCH_REST] = outside ? u[LSA_U_QDOT] /* ẋ, or ẏ = ẋ/p with p > 0 */
                                    : sliding_speed(u, q) - REST_FRACTION * c->fastest;
@@ -289,8 +289,7 @@ static void contact_forces(const lsa_unlatching *c, const lsa_contact *q, lsa_sa
     row->load_friction = -mu * F_N * q->sin_theta;
 }
 
-static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o,
-                           double *dudt)
+static int contact_observe(void *ctx, double t, const double *u, lsa_observation *o, double *dudt)
 {
     lsa_unlatching *c = ctx;
     lsa_contact q;
@@ -299,9 +298,14 @@ static int contact_observe(void *ctx, double t, const double *u, lsa_observation
     if (outside) return 1;
     if (dudt) contact_rates(c, t, u, &q, dudt);
     lsa_sample *row = &o->row;
-    *row = (lsa_sample){.t = t, .y = q.y, .ydot = q.ydot, .yddot = q.yddot,
-                        .x = q.x, .xdot = q.xdot,
-                        .spring_force = q.spring_force, .motor_force = q.motor_force,
+    *row = (lsa_sample){.t = t,
+                        .y = q.y,
+                        .ydot = q.ydot,
+                        .yddot = q.yddot,
+                        .x = q.x,
+                        .xdot = q.xdot,
+                        .spring_force = q.spring_force,
+                        .motor_force = q.motor_force,
                         .phase = LSA_PHASE_UNLATCHING};
     contact_forces(c, &q, row);
     lamsa_end_kinematics end;

@@ -17,37 +17,43 @@
 enum { LSA_U_Q = 0, LSA_U_QDOT = 1, LSA_U_WORK = 2, LSA_U_CONTACT_STATES = 3 };
 
 /* Terminal events of the phase, in priority order. */
-enum { LSA_EV_CONTACT_LOST = 0, LSA_EV_EDGE, LSA_EV_SPRING_SLACK,
-       LSA_EV_LATCH_REST, LSA_EV_STEEP, LSA_EV_UNLATCH_COUNT };
+enum {
+    LSA_EV_CONTACT_LOST = 0,
+    LSA_EV_EDGE,
+    LSA_EV_SPRING_SLACK,
+    LSA_EV_LATCH_REST,
+    LSA_EV_STEEP,
+    LSA_EV_UNLATCH_COUNT
+};
 
 typedef struct lsa_unlatching {
     const lsa_system *sys;
-    double y0;          /* loaded displacement, m                  */
-    double height0;     /* y_L(0)                                  */
-    double rise_edge;   /* y_L(max_width) - y_L(0): the edge in y  */
+    double y0;                 /* loaded displacement, m                  */
+    double height0;            /* y_L(0)                                  */
+    double rise_edge;          /* y_L(max_width) - y_L(0): the edge in y  */
     lamsa_latch_geometry edge; /* surface at the edge, if finite     */
-    int edge_known;     /* edge holds a finite surface             */
+    int edge_known;            /* edge holds a finite surface             */
     double spring_mass;
-    uint32_t ns, nm;    /* spring and motor state counts           */
-    int steep;          /* 1: the state is (y, ẏ)                   */
-    int can_switch;     /* the latch has position_at_rise          */
-    const char *nan_source; /* first component that returned NaN   */
-    double fastest;     /* largest sliding speed so far, m/s (at the
-                           accepted states)                         */
+    uint32_t ns, nm;                 /* spring and motor state counts           */
+    int steep;                       /* 1: the state is (y, ẏ)                   */
+    int can_switch;                  /* the latch has position_at_rise          */
+    const char *nan_source;          /* first component that returned NaN   */
+    double fastest;                  /* largest sliding speed so far, m/s (at the
+                                        accepted states)                         */
     double atol_factor[LSA_MAX_DIM]; /* the states' absolute tolerances,
                                         in units of atol             */
 } lsa_unlatching;
 
 /* The contact quantities at one state. */
 typedef struct lsa_contact {
-    double x, xdot, xddot;     /* latch, eq. (2)                       */
-    double y, ydot, yddot;     /* load, eq. (3)                        */
-    double slope;              /* y_L' (may be +inf at the edge)       */
+    double x, xdot, xddot;       /* latch, eq. (2)                       */
+    double y, ydot, yddot;       /* load, eq. (3)                        */
+    double slope;                /* y_L' (may be +inf at the edge)       */
     double cos_theta, sin_theta; /* contact normal from the y axis     */
     double spring_force, drive_force, motor_force;
-    double mass;               /* m_eff = m_load(y) + m_spring/3       */
-    double denominator;        /* of eq. (2), shallow form             */
-    double normal_y;           /* N_y = F - m ÿ, eq. (4)               */
+    double mass;        /* m_eff = m_load(y) + m_spring/3       */
+    double denominator; /* of eq. (2), shallow form             */
+    double normal_y;    /* N_y = F - m ÿ, eq. (4)               */
 } lsa_contact;
 
 void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0);
@@ -59,7 +65,6 @@ int lsa_latch_is_steep(const lsa_unlatching *c, double x);
 void lsa_contact_to_steep(lsa_unlatching *c, double t, double *u);
 /* The phase description (rhs, events, observe) from (t0, u0), in the form
  * c->steep says. */
-void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0,
-                          const double *u0);
+void lsa_unlatching_phase(lsa_unlatching *c, lsa_phase *ph, double t0, const double *u0);
 
 #endif

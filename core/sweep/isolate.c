@@ -18,11 +18,11 @@
 #include "sweep/isolate.h"
 
 typedef struct worker {
-    pid_t pid;          /* 0: none (not yet forked, or dead and reaped) */
-    int fd;             /* the parent's end of its socket               */
+    pid_t pid; /* 0: none (not yet forked, or dead and reaped) */
+    int fd;    /* the parent's end of its socket               */
     int busy;
     size_t job;
-    double deadline;    /* CLOCK_MONOTONIC seconds                      */
+    double deadline; /* CLOCK_MONOTONIC seconds                      */
 } worker;
 
 struct lsa_pool {
@@ -30,7 +30,7 @@ struct lsa_pool {
     worker *workers;
     int count;
     double timeout;
-    void *scratch;      /* the workers' reply buffer (a copy each)      */
+    void *scratch; /* the workers' reply buffer (a copy each)      */
 };
 
 static double now(void)
@@ -126,8 +126,10 @@ static void reap(worker *w, char *why, size_t size)
         got = wait_for(w->pid, &status, 0);
     }
     if (why) {
-        if (got == w->pid) describe_status(status, why, size);
-        else snprintf(why, size, "lost");
+        if (got == w->pid)
+            describe_status(status, why, size);
+        else
+            snprintf(why, size, "lost");
     }
     close(w->fd);
     *w = (worker){0, -1, 0, 0, 0};
@@ -202,8 +204,10 @@ static int receive(lsa_pool *p, worker *w, void *reply, char *failure, size_t si
     char end[160];
     int sent_garbage = got > 0;
     reap(w, end, sizeof end);
-    snprintf(failure, size, sent_garbage ? "the worker process sent a malformed reply and %s"
-                                         : "the worker process %s", end);
+    snprintf(failure, size,
+             sent_garbage ? "the worker process sent a malformed reply and %s"
+                          : "the worker process %s",
+             end);
     return 1;
 }
 
@@ -222,8 +226,10 @@ static int expire(lsa_pool *p, worker *w, size_t *job, char *failure, size_t siz
 {
     *job = w->job;
     kill_and_reap(w);
-    snprintf(failure, size, "no result within the time limit of %g s (--point-timeout): the "
-                            "worker process was killed", p->timeout);
+    snprintf(failure, size,
+             "no result within the time limit of %g s (--point-timeout): the "
+             "worker process was killed",
+             p->timeout);
     return 1;
 }
 
@@ -266,7 +272,8 @@ void lsa_pool_free(lsa_pool *p)
     if (!p) return;
     for (int k = 0; p->workers && k < p->count; k++) {
         worker *w = &p->workers[k];
-        if (w->pid > 0 && w->busy) kill_and_reap(w);
+        if (w->pid > 0 && w->busy)
+            kill_and_reap(w);
         else if (w->pid > 0) { /* an idle worker ends at the end of its socket */
             shutdown(w->fd, SHUT_RDWR);
             reap(w, NULL, 0);

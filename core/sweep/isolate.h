@@ -23,7 +23,7 @@ typedef struct lsa_isolated_work {
      * bytes, zeroed).  Its writes to stdio streams are flushed before the
      * reply is sent. */
     void (*run)(void *ctx, size_t job, void *reply);
-    void *ctx;          /* the worker's copy, as it was at the fork */
+    void *ctx; /* the worker's copy, as it was at the fork */
     size_t reply_size;
 } lsa_isolated_work;
 

@@ -6,8 +6,8 @@
 
 /* A worker's reply: one system's result, and the messages of its run. */
 typedef struct run_reply {
-    int rc;                /* lsa_simulate_*'s, -1 also when create failed */
-    char messages[3072];   /* its lsa_diag, packed (lsa_diag_pack)         */
+    int rc;              /* lsa_simulate_*'s, -1 also when create failed */
+    char messages[3072]; /* its lsa_diag, packed (lsa_diag_pack)         */
     lsa_result result;
 } run_reply;
 
@@ -75,7 +75,8 @@ int lsa_run_isolated(const lsa_model *model, const lsa_series *const series[2], 
     lsa_isolated_work work = {run_system, &ctx, sizeof(run_reply)};
     lsa_pool *pool = ctx.workspace ? lsa_pool_new(&work, 2, timeout) : NULL;
     int rc = -1;
-    if (!pool) lsa_diag_error(d, (lsa_pos){0}, "out of memory");
+    if (!pool)
+        lsa_diag_error(d, (lsa_pos){0}, "out of memory");
     else if (lsa_pool_submit(pool, LSA_SWEEP_LAMSA) != 0 ||
              lsa_pool_submit(pool, LSA_SWEEP_DIRECT) != 0)
         lsa_diag_error(d, (lsa_pos){0}, "cannot start a worker process");

@@ -21,10 +21,14 @@ void lsa_progress_start(lsa_progress *p, int on, size_t first, size_t total)
 
 static void format_duration(char *buf, size_t n, double s)
 {
-    if (s < 0 || s != s) snprintf(buf, n, "?");
-    else if (s < 120) snprintf(buf, n, "%.0f s", s);
-    else if (s < 7200) snprintf(buf, n, "%.0f min", s / 60);
-    else snprintf(buf, n, "%.1f h", s / 3600);
+    if (s < 0 || s != s)
+        snprintf(buf, n, "?");
+    else if (s < 120)
+        snprintf(buf, n, "%.0f s", s);
+    else if (s < 7200)
+        snprintf(buf, n, "%.0f min", s / 60);
+    else
+        snprintf(buf, n, "%.1f h", s / 3600);
 }
 
 void lsa_progress_update(lsa_progress *p, size_t done, size_t failures)
@@ -36,8 +40,8 @@ void lsa_progress_update(lsa_progress *p, size_t done, size_t failures)
     double rate = (double)(done - p->first) / (t - p->started);
     char eta[32];
     format_duration(eta, sizeof eta, rate > 0 ? (double)(p->total - done) / rate : -1);
-    fprintf(stderr, "\r\033[Ksweep: %zu/%zu (%.1f%%), %.0f points/s, ETA %s, %zu failed",
-            done, p->total, 100.0 * (double)done / (double)p->total, rate, eta, failures);
+    fprintf(stderr, "\r\033[Ksweep: %zu/%zu (%.1f%%), %.0f points/s, ETA %s, %zu failed", done,
+            p->total, 100.0 * (double)done / (double)p->total, rate, eta, failures);
     fflush(stderr);
 }
 

@@ -21,9 +21,9 @@ typedef struct reader {
     const char *path;
     const lsa_model *model;
     lsa_diag *diag;
-    size_t fields;  /* per row, as in the header */
-    double *coord;  /* the grid's coordinates of the expected point */
-    int line;       /* of the row being read, 1-based */
+    size_t fields; /* per row, as in the header */
+    double *coord; /* the grid's coordinates of the expected point */
+    int line;      /* of the row being read, 1-based */
 } reader;
 
 static int fail(lsa_diag *d, lsa_pos pos, const char *why)
@@ -69,8 +69,7 @@ static int is_status(const char *s, size_t len)
 }
 
 /* What is wrong with field k (s, len) of point `index`'s row, or NULL. */
-static const char *field_problem(const reader *r, size_t k, const char *s, size_t len,
-                                 size_t index)
+static const char *field_problem(const reader *r, size_t k, const char *s, size_t len, size_t index)
 {
     const lsa_sweep *sw = &r->model->sweep;
     size_t statuses = 1 + sw->naxes + sw->nexpressions;
@@ -86,7 +85,8 @@ static const char *field_problem(const reader *r, size_t k, const char *s, size_
     }
     if (k <= sw->naxes)
         return parse_number(s, len, &v) == 0 && v == r->coord[k - 1]
-                   ? NULL : "the coordinate is not this point's in the sweep's grid";
+                   ? NULL
+                   : "the coordinate is not this point's in the sweep's grid";
     if (k >= statuses && k < statuses + STATUS_FIELDS)
         return is_status(s, len) ? NULL : "not a status name";
     return len == 0 || parse_number(s, len, &v) == 0 ? NULL : "not a number";
@@ -96,7 +96,7 @@ static const char *field_problem(const reader *r, size_t k, const char *s, size_
 static int damaged(const reader *r, lsa_pos pos, lsa_text *t)
 {
     lsa_text_addf(t, " (the file is damaged: delete this row and those after it to "
-                  "resume, or start again with --force)");
+                     "resume, or start again with --force)");
     return fail(r->diag, pos, lsa_text_str(t));
 }
 
@@ -112,8 +112,8 @@ static int check_row(reader *r, const char *line, size_t index)
     }
     size_t fields = count_fields(line);
     if (fields != r->fields) {
-        lsa_text_addf(&t, "the row of point %zu has %zu field%s, the header %zu", index,
-                      fields, fields == 1 ? "" : "s", r->fields);
+        lsa_text_addf(&t, "the row of point %zu has %zu field%s, the header %zu", index, fields,
+                      fields == 1 ? "" : "s", r->fields);
         return damaged(r, pos, &t);
     }
     lsa_sweep_coordinates(&r->model->sweep, index, r->coord);
@@ -174,10 +174,14 @@ static int read_header(reader *r, const char *header)
     ssize_t got = getline(&line, &cap, r->f);
     r->line = 1;
     int rc;
-    if (got <= 0) rc = ferror(r->f) ? -2 : 1;
-    else if (strcmp(line, header) == 0) rc = 0;
-    else if (line[got - 1] != '\n' && strncmp(line, header, (size_t)got) == 0) rc = 1;
-    else rc = -1;
+    if (got <= 0)
+        rc = ferror(r->f) ? -2 : 1;
+    else if (strcmp(line, header) == 0)
+        rc = 0;
+    else if (line[got - 1] != '\n' && strncmp(line, header, (size_t)got) == 0)
+        rc = 1;
+    else
+        rc = -1;
     free(line);
     if (rc == -2) return fail(r->diag, (lsa_pos){r->path, 0, 0}, "the file cannot be read");
     if (rc == -1)
@@ -195,14 +199,15 @@ int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *m, const 
     r.coord = calloc(m->sweep.naxes + 1, sizeof *r.coord);
     if (!r.coord) return fail(d, (lsa_pos){path, 0, 0}, "out of memory");
     int rc = read_header(&r, header);
-    if (rc == 1) rc = 0; /* keep nothing: the header is written again */
-    else if (rc == 0) rc = check_rows(&r, n, keep);
+    if (rc == 1)
+        rc = 0; /* keep nothing: the header is written again */
+    else if (rc == 0)
+        rc = check_rows(&r, n, keep);
     free(r.coord);
     return rc;
 }
 
-int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, long keep,
-                              lsa_diag *d)
+int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, long keep, lsa_diag *d)
 {
     errno = 0;
     if (ftruncate(fileno(f), keep) != 0 || fseek(f, 0, SEEK_END) != 0 ||

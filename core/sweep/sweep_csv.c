@@ -10,7 +10,7 @@
 
 /* Metrics compared with direct actuation, and which way the ratio goes:
  * LaMSA/direct, except times: direct/LaMSA. */
-static const lsa_metric compared[] = {LSA_T_TO, LSA_V_TO, LSA_V_MAX,
+static const lsa_metric compared[] = {LSA_T_TO,  LSA_V_TO,   LSA_V_MAX,
                                       LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
 #define NCOMPARED (sizeof compared / sizeof *compared)
 
@@ -63,9 +63,12 @@ char *lsa_sweep_header(const lsa_model *m)
 /* A number; "inf" for ∞ (a parameter may be), empty when absent or NaN. */
 static void cell(FILE *f, double v, int present)
 {
-    if (present && isfinite(v)) fprintf(f, ",%.17g", v);
-    else if (present && isinf(v)) fputs(v > 0 ? ",inf" : ",-inf", f);
-    else fputc(',', f);
+    if (present && isfinite(v))
+        fprintf(f, ",%.17g", v);
+    else if (present && isinf(v))
+        fputs(v > 0 ? ",inf" : ",-inf", f);
+    else
+        fputc(',', f);
 }
 
 static void metric_cell(FILE *f, const lsa_result *r, lsa_metric m, int valid)

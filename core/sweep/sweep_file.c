@@ -30,8 +30,7 @@ static char *provenance_path(const char *output)
 /* The record (lsa_json_provenance of the model: the values at point 0,
  * and the grid, lsa_json_sweep; the rows hold the axes' values) in its
  * closed, unnamed temporary. */
-static int record_prepare(lsa_atomic_file *a, const char *record, const lsa_model *m,
-                          lsa_diag *d)
+static int record_prepare(lsa_atomic_file *a, const char *record, const lsa_model *m, lsa_diag *d)
 {
     if (lsa_atomic_open(a, NULL, record, d) != 0) return -1;
     lsa_json_provenance(a->f, m, lsa_json_sweep);
@@ -71,7 +70,8 @@ static int record_check(const char *record, const lsa_model *m, lsa_diag *d)
                    "the sweep was started with other settings (a lamsa or plugin "
                    "version, a solver setting, a parameter value, or an axis or expression "
                    "of the sweep differs from this run's, fingerprint %s): resuming would "
-                   "mix them in one file; undo the change, or start again with --force", now);
+                   "mix them in one file; undo the change, or start again with --force",
+                   now);
     return -1;
 }
 
@@ -95,8 +95,7 @@ static int open_locked(const char *path, int flags, lsa_diag *d)
                                "another lamsa sweep is writing this file (it is locked); "
                                "wait for it to end, or stop it, before writing it again");
             else
-                lsa_diag_error(d, (lsa_pos){path, 0, 0}, "cannot be locked: %s",
-                               strerror(e));
+                lsa_diag_error(d, (lsa_pos){path, 0, 0}, "cannot be locked: %s", strerror(e));
             return -2;
         }
         struct stat held, named;
@@ -128,8 +127,7 @@ static FILE *start_locked(const char *path, const char *record, const char *head
         return NULL;
     }
     int rc = flock(fileno(csv.f), LOCK_EX | LOCK_NB) == 0 ? 0 : -1;
-    if (rc != 0)
-        lsa_diag_error(d, (lsa_pos){path, 0, 0}, "cannot be locked: %s", strerror(errno));
+    if (rc != 0) lsa_diag_error(d, (lsa_pos){path, 0, 0}, "cannot be locked: %s", strerror(errno));
     if (rc == 0 && (fputs(header, csv.f) == EOF || lsa_atomic_sync(&csv, d) != 0)) rc = -1;
     if (rc == 0) rc = lsa_atomic_publish(&prov, 1, d);
     if (rc == 0 && lsa_atomic_publish(&csv, replace, d) != 0) {
@@ -147,8 +145,8 @@ static FILE *start_locked(const char *path, const char *record, const char *head
 /* start_locked with path's directory locked (lsa_dir_lock): two sweeps
  * starting one file at once are one sweep and one "exists", and neither
  * replaces the other's record. */
-static FILE *start(const char *path, const char *record, const char *header,
-                   const lsa_model *m, int replace, lsa_diag *d)
+static FILE *start(const char *path, const char *record, const char *header, const lsa_model *m,
+                   int replace, lsa_diag *d)
 {
     const char *slash = strrchr(path, '/');
     int dir_len = slash ? (int)(slash - path) + (slash == path) : 1;
@@ -163,8 +161,10 @@ static FILE *start(const char *path, const char *record, const char *header,
     if (lock < 0) return NULL;
     FILE *f = NULL;
     struct stat st;
-    if (!replace && lstat(path, &st) == 0) exists(path, d);
-    else f = start_locked(path, record, header, m, replace, d);
+    if (!replace && lstat(path, &st) == 0)
+        exists(path, d);
+    else
+        f = start_locked(path, record, header, m, replace, d);
     close(lock);
     return f;
 }
@@ -189,8 +189,8 @@ static FILE *resume(int fd, const char *path, const char *record, const char *he
     return f;
 }
 
-FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_mode mode,
-                          size_t *first, lsa_diag *d)
+FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_mode mode, size_t *first,
+                          lsa_diag *d)
 {
     *first = 0;
     char *header = lsa_sweep_header(m), *record = provenance_path(path);

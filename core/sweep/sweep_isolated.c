@@ -17,7 +17,7 @@
 /* A worker's reply: one system of one point. */
 typedef struct system_reply {
     int valid;
-    char why[1024];     /* the point's lsa_point_result.why, packed */
+    char why[1024]; /* the point's lsa_point_result.why, packed */
     lsa_result result;
 } system_reply;
 
@@ -30,7 +30,7 @@ typedef struct sweep_job_context {
 
 typedef struct slot {
     lsa_point_result r;
-    int pending;        /* jobs submitted and not yet ended */
+    int pending; /* jobs submitted and not yet ended */
 } slot;
 
 typedef struct isolated_sweep {
@@ -40,7 +40,7 @@ typedef struct isolated_sweep {
     slot *slots;
     double *storage;
     size_t capacity, next_point, next_write, total;
-    int next_system;    /* of next_point: the next job to submit */
+    int next_system; /* of next_point: the next job to submit */
 } isolated_sweep;
 
 /* Job 2 i + s: system s (LSA_SWEEP_LAMSA, LSA_SWEEP_DIRECT) of point i. */
@@ -58,8 +58,7 @@ static void simulate_system(void *ctx, size_t job, void *reply)
     out->result = system == LSA_SWEEP_LAMSA ? r.lamsa : r.direct;
 }
 
-static int setup(isolated_sweep *s, const lsa_model *m, size_t first,
-                 const lsa_sweep_options *o)
+static int setup(isolated_sweep *s, const lsa_model *m, size_t first, const lsa_sweep_options *o)
 {
     memset(s, 0, sizeof *s);
     s->model = m;
@@ -74,8 +73,10 @@ static int setup(isolated_sweep *s, const lsa_model *m, size_t first,
     for (size_t k = 0; k <= s->capacity; k++) {
         double *coord = s->storage + k * per_point;
         double *coupled = coord + m->sweep.naxes + 1;
-        if (k == s->capacity) s->job.coord = coord, s->job.coupled = coupled;
-        else s->slots[k].r.coord = coord, s->slots[k].r.coupled = coupled;
+        if (k == s->capacity)
+            s->job.coord = coord, s->job.coupled = coupled;
+        else
+            s->slots[k].r.coord = coord, s->slots[k].r.coupled = coupled;
     }
     lsa_isolated_work work = {simulate_system, &s->job, sizeof(system_reply)};
     s->pool = lsa_pool_new(&work, workers, o->point_timeout);
@@ -154,8 +155,8 @@ static void record(isolated_sweep *s, size_t job, const system_reply *reply, con
     }
 }
 
-int lsa_sweep_run_isolated(const lsa_model *m, size_t first, FILE *out,
-                           const lsa_sweep_options *o, lsa_sweep_totals *totals, lsa_diag *d)
+int lsa_sweep_run_isolated(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
+                           lsa_sweep_totals *totals, lsa_diag *d)
 {
     isolated_sweep s;
     int rc = setup(&s, m, first, o);
@@ -173,7 +174,8 @@ int lsa_sweep_run_isolated(const lsa_model *m, size_t first, FILE *out,
         } else {
             size_t job;
             int got = lsa_pool_wait(s.pool, &job, &reply, failure, sizeof failure);
-            if (got == 1) record(&s, job, &reply, failure, d);
+            if (got == 1)
+                record(&s, job, &reply, failure, d);
             else { /* 0: nothing running with points left would be a bug here */
                 lsa_diag_error(d, (lsa_pos){0}, "waiting for the worker processes failed: %s",
                                got < 0 ? strerror(errno) : "no job running");

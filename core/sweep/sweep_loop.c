@@ -45,8 +45,7 @@ static int thread_count(const lsa_sweep_options *o)
 }
 
 /* Simulates points first..first+n-1 into b->results[0..n-1]. */
-static int simulate_block(lsa_sweep_worker *workers, block *b, size_t first, size_t n,
-                          int threads)
+static int simulate_block(lsa_sweep_worker *workers, block *b, size_t first, size_t n, int threads)
 {
     int failed = 0;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(| : failed)
@@ -61,8 +60,7 @@ static int simulate_block(lsa_sweep_worker *workers, block *b, size_t first, siz
     return failed ? -1 : 0;
 }
 
-int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r,
-                   lsa_sweep_totals *t)
+int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r, lsa_sweep_totals *t)
 {
     if (lsa_sweep_write_row(out, m, r) != 0) return -1;
     t->done++;
@@ -71,8 +69,7 @@ int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r,
     return 0;
 }
 
-static int write_block(FILE *out, const lsa_model *m, const block *b, size_t n,
-                       lsa_sweep_totals *t)
+static int write_block(FILE *out, const lsa_model *m, const block *b, size_t n, lsa_sweep_totals *t)
 {
     for (size_t i = 0; i < n; i++)
         if (lsa_sweep_emit(out, m, &b->results[i], t) != 0) return -1;

@@ -40,8 +40,7 @@ static void reject_from_diag(lsa_point_result *r, lsa_diag *d)
 {
     r->valid = 0;
     lsa_diag_append(&r->why, d);
-    if (!r->why.errors)
-        lsa_diag_error(&r->why, (lsa_pos){0}, "a component could not be created");
+    if (!r->why.errors) lsa_diag_error(&r->why, (lsa_pos){0}, "a component could not be created");
     forget_messages(d);
 }
 

@@ -53,8 +53,10 @@ static void json_coupled(FILE *f, const lsa_model *m, const lsa_expression *e)
 void lsa_json_sweep(FILE *f, const lsa_model *m)
 {
     const lsa_sweep *s = &m->sweep;
-    fprintf(f, ", \"sweep\": {\"grid\": \"product\", \"order\": \"row-major\", \"points\": %zu, "
-               "\"axes\": [", s->points);
+    fprintf(f,
+            ", \"sweep\": {\"grid\": \"product\", \"order\": \"row-major\", \"points\": %zu, "
+            "\"axes\": [",
+            s->points);
     for (size_t k = 0; k < s->naxes; k++) {
         fputs(k ? ", " : "", f);
         json_axis(f, m, &s->axes[k]);

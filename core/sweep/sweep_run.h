@@ -12,20 +12,20 @@
 #include "solver/simulate.h"
 
 typedef struct lsa_sweep_options {
-    int threads;        /* 0: all cores                                 */
-    size_t block;       /* points simulated between writes; 0: default  */
-    int progress;       /* print a progress line on stderr             */
+    int threads;          /* 0: all cores                                 */
+    size_t block;         /* points simulated between writes; 0: default  */
+    int progress;         /* print a progress line on stderr             */
     double point_timeout; /* --isolate: s per simulation (isolate.h)     */
 } lsa_sweep_options;
 
 /* One point's outcome. */
 typedef struct lsa_point_result {
     size_t index;
-    double *coord;             /* naxes axis values (owned by the block) */
-    double *coupled;           /* nexpressions coupled values (ditto)    */
-    int valid;                 /* 0: its parameter values were rejected */
-    lsa_diag why;              /* the reason when !valid (its errors;
-                                  free with lsa_point_result_free)      */
+    double *coord;   /* naxes axis values (owned by the block) */
+    double *coupled; /* nexpressions coupled values (ditto)    */
+    int valid;       /* 0: its parameter values were rejected */
+    lsa_diag why;    /* the reason when !valid (its errors;
+                        free with lsa_point_result_free)      */
     lsa_result lamsa, direct;
 } lsa_point_result;
 
@@ -33,7 +33,7 @@ typedef struct lsa_point_result {
 void lsa_point_result_free(lsa_point_result *r);
 
 typedef struct lsa_sweep_totals {
-    size_t done, failures;     /* failures: points not ok in a system   */
+    size_t done, failures; /* failures: points not ok in a system   */
 } lsa_sweep_totals;
 
 /* A column's unit in the CSV header: the parameter's, "-" for a free
@@ -48,9 +48,8 @@ int lsa_sweep_write_row(FILE *f, const lsa_model *model, const lsa_point_result 
 
 /* Simulates points [first, model->sweep.points) and appends their rows to
  * `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
-int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out,
-                  const lsa_sweep_options *options, lsa_sweep_totals *totals,
-                  lsa_diag *diag);
+int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out, const lsa_sweep_options *options,
+                  lsa_sweep_totals *totals, lsa_diag *diag);
 
 /* Resuming, first: checks that f (open for reading and writing at its
  * start, named `path`) holds this sweep's header and complete rows
@@ -60,8 +59,8 @@ int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out,
  * only a beginning of the header (n = 0; the header is to be written).
  * The file is not changed.  Returns 0, or -1 with a message (not this
  * sweep; a damaged row: its line and column). */
-int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *model,
-                           const char *header, size_t *n, long *keep, lsa_diag *diag);
+int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *model, const char *header,
+                           size_t *n, long *keep, lsa_diag *diag);
 /* Then: cuts f to `keep` bytes (writing the header if 0) and leaves it at
  * its end.  0, or -1 with a message. */
 int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, long keep,
@@ -74,9 +73,9 @@ void lsa_json_sweep(FILE *f, const lsa_model *model);
 
 /* How `lamsa sweep -o FILE` treats an existing FILE. */
 typedef enum lsa_sweep_mode {
-    LSA_SWEEP_NEW,    /* refused                                  */
-    LSA_SWEEP_FORCE,  /* replaced                                 */
-    LSA_SWEEP_RESUME  /* continued (lsa_sweep_resume_point)       */
+    LSA_SWEEP_NEW,   /* refused                                  */
+    LSA_SWEEP_FORCE, /* replaced                                 */
+    LSA_SWEEP_RESUME /* continued (lsa_sweep_resume_point)       */
 } lsa_sweep_mode;
 
 /* The sweep's output file `path`, locked (flock) against a second writer

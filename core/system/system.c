@@ -36,8 +36,8 @@ static void host_error(void *context, const char *parameter, const char *format,
     va_end(ap);
     hc->errors++;
     if (parameter)
-        lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): parameter '%s': %s",
-                       hc->role, hc->name, parameter, text);
+        lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): parameter '%s': %s", hc->role, hc->name,
+                       parameter, text);
     else
         lsa_diag_error(hc->diag, (lsa_pos){0}, "%s (%s): %s", hc->role, hc->name, text);
 }
@@ -66,15 +66,14 @@ static int read_breakpoints(lsa_part *p, lsa_diag *diag)
     return 0;
 }
 
-static int create_part(lsa_system *sys, lsa_role role, const lsa_system_spec *spec,
-                       lsa_diag *diag)
+static int create_part(lsa_system *sys, lsa_role role, const lsa_system_spec *spec, lsa_diag *diag)
 {
     lsa_part *p = &sys->part[role];
     p->desc = spec->component[role];
     p->file = spec->file[role];
     p->host_context = (lsa_host_context){diag, lsa_role_name(role), p->desc->name, 0};
     p->host = (lamsa_host){sizeof(lamsa_host), LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
-                           &p->host_context, host_log, host_error};
+                           &p->host_context,   host_log,        host_error};
     p->self = p->desc->create(&p->host, spec->values[role]);
     if (!p->self) {
         if (!p->host_context.errors) lsa_part_unexplained(sys, role, "create");

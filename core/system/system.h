@@ -20,28 +20,28 @@
 
 /* The host side of one instance: what its host->log/error report to. */
 typedef struct lsa_host_context {
-    lsa_diag *diag;       /* where errors go (may change per run)       */
-    const char *role;     /* "latch", ...                                */
-    const char *name;     /* component name                              */
-    int errors;           /* errors this instance reported               */
+    lsa_diag *diag;   /* where errors go (may change per run)       */
+    const char *role; /* "latch", ...                                */
+    const char *name; /* component name                              */
+    int errors;       /* errors this instance reported               */
 } lsa_host_context;
 
 typedef struct lsa_part {
     const lamsa_component *desc;
-    const char *file;                      /* the plugin's file, for messages */
+    const char *file; /* the plugin's file, for messages */
     lamsa_instance *self;
     lamsa_host host;
     lsa_host_context host_context;
-    uint32_t nstates;                      /* internal ODE states          */
+    uint32_t nstates; /* internal ODE states          */
     uint32_t nbreakpoints;
     double breakpoints[LSA_MAX_BREAKPOINTS];
 } lsa_part;
 
 typedef struct lsa_system {
     lsa_part part[LSA_ROLE_COUNT];
-    lamsa_latch_properties latch;  /* m_L, μ, v0, latching distances, width */
-    double spring_mass;            /* kg                                    */
-    double ema;                    /* load's effective mechanical advantage */
+    lamsa_latch_properties latch; /* m_L, μ, v0, latching distances, width */
+    double spring_mass;           /* kg                                    */
+    double ema;                   /* load's effective mechanical advantage */
 } lsa_system;
 
 /* What a system is made of: per role a component and its parameter values
@@ -64,32 +64,32 @@ void lsa_part_unexplained(const lsa_system *sys, lsa_role role, const char *call
 /* ---- thin, inlined accessors in physical terms ---- */
 
 static inline const lsa_part *lsa_loading_motor(const lsa_system *s)
-{ return &s->part[LSA_ROLE_LOADING_MOTOR]; }
+{
+    return &s->part[LSA_ROLE_LOADING_MOTOR];
+}
 static inline const lsa_part *lsa_unlatching_motor(const lsa_system *s)
-{ return &s->part[LSA_ROLE_UNLATCHING_MOTOR]; }
+{
+    return &s->part[LSA_ROLE_UNLATCHING_MOTOR];
+}
 
 /* F_sp(t, y, ẏ, z): spring force, positive towards y = 0 (model.md §1). */
-static inline double lsa_spring_force(const lsa_system *s, double t, double y,
-                                      double ydot, const double *z)
+static inline double lsa_spring_force(const lsa_system *s, double t, double y, double ydot,
+                                      const double *z)
 {
     const lsa_part *p = &s->part[LSA_ROLE_SPRING];
     return p->desc->spring->force(p->self, t, y, ydot, z);
 }
 
 /* F(t, x_m, ẋ_m, z) of a motor part. */
-static inline double lsa_motor_force(const lsa_part *p, double t, double x,
-                                     double xdot, const double *z)
+static inline double lsa_motor_force(const lsa_part *p, double t, double x, double xdot,
+                                     const double *z)
 {
     return p->desc->motor->force(p->self, t, x, xdot, z);
 }
 
-static inline double lsa_motor_range(const lsa_part *p)
-{
-    return p->desc->motor->range(p->self);
-}
+static inline double lsa_motor_range(const lsa_part *p) { return p->desc->motor->range(p->self); }
 
-static inline int lsa_latch_geometry(const lsa_system *s, double x,
-                                     lamsa_latch_geometry *g)
+static inline int lsa_latch_geometry(const lsa_system *s, double x, lamsa_latch_geometry *g)
 {
     const lsa_part *p = &s->part[LSA_ROLE_LATCH];
     return p->desc->latch->geometry(p->self, x, g);
@@ -104,13 +104,11 @@ static inline double lsa_load_mass(const lsa_system *s, double y)
 
 /* Velocity-dependent generalised force of the lever geometry (0 for a
  * point mass). */
-static inline double lsa_load_geometric_force(const lsa_system *s, double y,
-                                              double ydot)
+static inline double lsa_load_geometric_force(const lsa_system *s, double y, double ydot)
 {
     const lsa_part *p = &s->part[LSA_ROLE_LOAD];
     const lamsa_load_api *api = p->desc->load;
-    return api->struct_size > offsetof(lamsa_load_api, geometric_force) &&
-                   api->geometric_force
+    return api->struct_size > offsetof(lamsa_load_api, geometric_force) && api->geometric_force
                ? api->geometric_force(p->self, y, ydot)
                : 0.0;
 }
@@ -120,15 +118,13 @@ static inline double lsa_load_range(const lsa_system *s)
 {
     const lsa_part *p = &s->part[LSA_ROLE_LOAD];
     const lamsa_load_api *api = p->desc->load;
-    return api->struct_size > offsetof(lamsa_load_api, range) && api->range
-               ? api->range(p->self)
-               : (double)INFINITY;
+    return api->struct_size > offsetof(lamsa_load_api, range) && api->range ? api->range(p->self)
+                                                                            : (double)INFINITY;
 }
 
 /* Power into the load and lever, W: d(KE)/dt = ẏ (m_load(y) ÿ - F_geo)
  * (model.md §7 P = m_load ÿ ẏ for a point mass, where F_geo = 0). */
-static inline double lsa_load_power(const lsa_system *s, double y, double ydot,
-                                    double yddot)
+static inline double lsa_load_power(const lsa_system *s, double y, double ydot, double yddot)
 {
     return ydot * (lsa_load_mass(s, y) * yddot - lsa_load_geometric_force(s, y, ydot));
 }

@@ -42,14 +42,7 @@ struct lamsa_instance {
 
 /* The parameter table: the Hill muscle's eight rows (their F_max, v_max and
  * r_act are the values at T_ref), then the temperature model's. */
-enum {
-    P_T = LAMSA_HILL_PARAM_COUNT,
-    P_T_REF,
-    P_Q10_F_MAX,
-    P_Q10_V_MAX,
-    P_Q10_R_ACT,
-    P_COUNT
-};
+enum { P_T = LAMSA_HILL_PARAM_COUNT, P_T_REF, P_Q10_F_MAX, P_Q10_V_MAX, P_Q10_R_ACT, P_COUNT };
 
 /* Temperatures: -10 °C to 50 °C (263.15 K to 323.15 K), the span of
  * ectotherm muscle experiments; a Q10 is an empirical fit over a limited
@@ -85,8 +78,7 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance self;
     /* The Hill muscle at T_ref (model.md §6.1): the SDK reads its eight rows. */
-    if (!lamsa_hill_from_values(host, values, &self.muscle))
-        return NULL;
+    if (!lamsa_hill_from_values(host, values, &self.muscle)) return NULL;
     double t = values[P_T], t_ref = values[P_T_REF];
     /* p(T) = p(T_ref) · Q10_p^((T - T_ref)/10), for each of the three
      * (Bennett 1984; James 2013).  An infinite v_max or r_act stays
@@ -97,18 +89,19 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     if (!(self.muscle.f_max > 0.0 && self.muscle.f_max < INFINITY)) {
         host->error(host->context, "Q10_F_max",
                     "F_max scaled to T = %g K is %g N: not a finite positive "
-                    "force", t, self.muscle.f_max);
+                    "force",
+                    t, self.muscle.f_max);
         return NULL;
     }
     if (!(self.muscle.v_max > 0.0) || !(self.muscle.r_act > 0.0)) {
         host->error(host->context, NULL,
                     "v_max (%g m/s) or r_act (%g 1/s) scaled to T = %g K is "
-                    "not positive", self.muscle.v_max, self.muscle.r_act, t);
+                    "not positive",
+                    self.muscle.v_max, self.muscle.r_act, t);
         return NULL;
     }
-    host->log(host->context, LAMSA_LOG_DEBUG,
-              "at T = %g K: F_max %g N, v_max %g m/s, r_act %g 1/s", t,
-              self.muscle.f_max, self.muscle.v_max, self.muscle.r_act);
+    host->log(host->context, LAMSA_LOG_DEBUG, "at T = %g K: F_max %g N, v_max %g m/s, r_act %g 1/s",
+              t, self.muscle.f_max, self.muscle.v_max, self.muscle.r_act);
     return lamsa_instance_copy(host, &self, sizeof self);
 }
 

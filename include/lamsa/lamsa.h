@@ -36,8 +36,8 @@ typedef struct lamsa_simulation lamsa_simulation;
 
 /* Which of the two systems of a model. */
 typedef enum lamsa_system_kind {
-    LAMSA_SYSTEM_LAMSA = 0,  /* loading, unlatching, spring actuation */
-    LAMSA_SYSTEM_DIRECT = 1  /* the loading motor drives the load      */
+    LAMSA_SYSTEM_LAMSA = 0, /* loading, unlatching, spring actuation */
+    LAMSA_SYSTEM_DIRECT = 1 /* the loading motor drives the load      */
 } lamsa_system_kind;
 
 /* Opens the plugin registry: `plugin_path` (':'-separated, may be NULL),
@@ -90,13 +90,12 @@ int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const cha
 
 /* Runs one system.  Returns 0 with *status set (any physical status is a
  * result), -1 on an error (a message says why). */
-int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
-                         lamsa_status *status);
+int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which, lamsa_status *status);
 
 /* After a run: the value of metric `name` for that system.  Returns 0, or
  * -1 if the metric is unknown or does not exist for the run's status. */
-int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
-                            const char *name, double *value);
+int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which, const char *name,
+                            double *value);
 
 /* After a run: why its status is not ok ("" if it is). */
 const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which);
@@ -123,8 +122,8 @@ const char *lamsa_series_column_name(size_t column, const char **unit);
 size_t lamsa_simulation_rows(const lamsa_simulation *sim, lamsa_system_kind which);
 /* Copies column `column` of the run's rows into values (rows of them).
  * Returns 0, or -1 if the run was not recorded or there is no such column. */
-int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system_kind which,
-                            size_t column, double *values);
+int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system_kind which, size_t column,
+                            double *values);
 /* The phase of row `row` ("unlatching", "actuation", "direct"); NULL past
  * the end. */
 const char *lamsa_simulation_phase(const lamsa_simulation *sim, lamsa_system_kind which,

@@ -24,9 +24,8 @@ lamsa_simulation *lamsa_simulation_load(lamsa_context *ctx, const char *model_pa
 
 /* The same with the model's YAML given as `text` (len bytes); `name`
  * stands for the file in messages. */
-lamsa_simulation *lamsa_simulation_load_text(lamsa_context *ctx, const char *name,
-                                             const char *text, size_t len,
-                                             const char *const *sets, size_t nsets);
+lamsa_simulation *lamsa_simulation_load_text(lamsa_context *ctx, const char *name, const char *text,
+                                             size_t len, const char *const *sets, size_t nsets);
 
 /* ---- sweeps (docs/sweeps.md): a model file's grid, point by point ---- */
 
@@ -35,8 +34,8 @@ typedef struct lamsa_sweep lamsa_sweep;
 /* Loads a model file (or its YAML text) for its sweep: section's grid (one
  * point if it has none).  NULL on bad input (messages of ctx).  The
  * context must outlive the sweep. */
-lamsa_sweep *lamsa_sweep_load(lamsa_context *ctx, const char *model_path,
-                              const char *const *sets, size_t nsets);
+lamsa_sweep *lamsa_sweep_load(lamsa_context *ctx, const char *model_path, const char *const *sets,
+                              size_t nsets);
 lamsa_sweep *lamsa_sweep_load_text(lamsa_context *ctx, const char *name, const char *text,
                                    size_t len, const char *const *sets, size_t nsets);
 void lamsa_sweep_free(lamsa_sweep *sweep);

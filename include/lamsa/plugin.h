@@ -81,17 +81,17 @@ extern "C" {
 /* Outcome of a simulation, and of the few plugin functions that can
  * decide one (prepare).  Physical outcomes are results, not errors. */
 typedef enum lamsa_status {
-    LAMSA_STATUS_OK = 0,              /* ran to take-off                     */
-    LAMSA_STATUS_LOADING_FAILED = 1,  /* the spring could not be latched     */
-    LAMSA_STATUS_LATCH_STUCK = 2,     /* the latch cannot (or stops) moving  */
-    LAMSA_STATUS_FRICTION_JAM = 3,    /* eq. (2) has no unique solution      */
-    LAMSA_STATUS_NO_FORCE = 4,        /* direct actuation: motor never pulls */
-    LAMSA_STATUS_SOLVER_FAILED = 5,   /* integration failed / no take-off    */
-    LAMSA_STATUS_PLUGIN_FAILED = 6,   /* host-reported, never returned by a
-                                         plugin: with --isolate, the process
-                                         running a simulation crashed, exited
-                                         or timed out                        */
-    LAMSA_STATUS_ERROR = -1           /* invalid input; reported via host    */
+    LAMSA_STATUS_OK = 0,             /* ran to take-off                     */
+    LAMSA_STATUS_LOADING_FAILED = 1, /* the spring could not be latched     */
+    LAMSA_STATUS_LATCH_STUCK = 2,    /* the latch cannot (or stops) moving  */
+    LAMSA_STATUS_FRICTION_JAM = 3,   /* eq. (2) has no unique solution      */
+    LAMSA_STATUS_NO_FORCE = 4,       /* direct actuation: motor never pulls */
+    LAMSA_STATUS_SOLVER_FAILED = 5,  /* integration failed / no take-off    */
+    LAMSA_STATUS_PLUGIN_FAILED = 6,  /* host-reported, never returned by a
+                                        plugin: with --isolate, the process
+                                        running a simulation crashed, exited
+                                        or timed out                        */
+    LAMSA_STATUS_ERROR = -1          /* invalid input; reported via host    */
 } lamsa_status;
 
 /* ------------------------------------------------------------------ */
@@ -106,40 +106,38 @@ typedef enum lamsa_log_level {
 } lamsa_log_level;
 
 typedef struct lamsa_host {
-    uint32_t struct_size;   /* sizeof(lamsa_host) of the host          */
-    uint32_t abi_major;     /* the host's ABI version                  */
+    uint32_t struct_size; /* sizeof(lamsa_host) of the host          */
+    uint32_t abi_major;   /* the host's ABI version                  */
     uint32_t abi_minor;
-    void *context;          /* opaque; pass back to the functions below */
+    void *context; /* opaque; pass back to the functions below */
     /* A message for the user's log.  printf-style. */
-    void (*log)(void *context, lamsa_log_level level, const char *format, ...)
-        LAMSA_PRINTF(3, 4);
+    void (*log)(void *context, lamsa_log_level level, const char *format, ...) LAMSA_PRINTF(3, 4);
     /* Report why create/prepare failed.  `parameter` names the offending
      * parameter (as in the parameter table), or is NULL. */
-    void (*error)(void *context, const char *parameter, const char *format, ...)
-        LAMSA_PRINTF(3, 4);
+    void (*error)(void *context, const char *parameter, const char *format, ...) LAMSA_PRINTF(3, 4);
 } lamsa_host;
 
 /* ------------------------------------------------------------------ */
 /* Parameters: a static table per component (LADSPA ports / FMI vars)  */
 /* ------------------------------------------------------------------ */
 
-#define LAMSA_PARAM_REQUIRED 0x1u      /* no default: the model must set it     */
-#define LAMSA_PARAM_INF_OK 0x2u        /* +inf (YAML .inf) is accepted          */
-#define LAMSA_PARAM_BOOLEAN 0x4u       /* 0 or 1; YAML true/false               */
-#define LAMSA_PARAM_MIN_EXCLUSIVE 0x8u /* value must be > min (else ≥ min)      */
-#define LAMSA_PARAM_MAX_EXCLUSIVE 0x10u/* value must be < max (else ≤ max)      */
+#define LAMSA_PARAM_REQUIRED 0x1u       /* no default: the model must set it     */
+#define LAMSA_PARAM_INF_OK 0x2u         /* +inf (YAML .inf) is accepted          */
+#define LAMSA_PARAM_BOOLEAN 0x4u        /* 0 or 1; YAML true/false               */
+#define LAMSA_PARAM_MIN_EXCLUSIVE 0x8u  /* value must be > min (else ≥ min)      */
+#define LAMSA_PARAM_MAX_EXCLUSIVE 0x10u /* value must be < max (else ≤ max)      */
 /* optional, default derived by the plugin from others: the host passes
  * NaN when absent; doc says how */
 #define LAMSA_PARAM_DERIVED 0x20u
 
 typedef struct lamsa_param {
-    const char *name;      /* identifier: [A-Za-z_][A-Za-z0-9_]*         */
-    const char *unit;      /* SI unit, e.g. "N", "m/s", "1/s", "" (none)  */
-    double default_value;  /* used when absent (ignored if REQUIRED)      */
-    double min;            /* inclusive unless MIN_EXCLUSIVE; -inf: none  */
-    double max;            /* inclusive unless MAX_EXCLUSIVE; +inf: none  */
-    uint32_t flags;        /* LAMSA_PARAM_*                               */
-    const char *doc;       /* one sentence                                */
+    const char *name;     /* identifier: [A-Za-z_][A-Za-z0-9_]*         */
+    const char *unit;     /* SI unit, e.g. "N", "m/s", "1/s", "" (none)  */
+    double default_value; /* used when absent (ignored if REQUIRED)      */
+    double min;           /* inclusive unless MIN_EXCLUSIVE; -inf: none  */
+    double max;           /* inclusive unless MAX_EXCLUSIVE; +inf: none  */
+    uint32_t flags;       /* LAMSA_PARAM_*                               */
+    const char *doc;      /* one sentence                                */
 } lamsa_param;
 
 /* ------------------------------------------------------------------ */
@@ -179,8 +177,8 @@ typedef enum lamsa_kind {
  *         and ẏ.
  *   state the component's internal ODE states (NULL if it declares none).
  * Returns N: a motor's pull along +x_m; a spring's push towards y = 0. */
-typedef double (*lamsa_force_fn)(const lamsa_instance *self, double t,
-                                 double q, double qdot, const double *state);
+typedef double (*lamsa_force_fn)(const lamsa_instance *self, double t, double q, double qdot,
+                                 const double *state);
 
 #define LAMSA_ROLE_LOADING 0x1u    /* may load the spring / drive directly */
 #define LAMSA_ROLE_UNLATCHING 0x2u /* may pull the latch                   */
@@ -192,16 +190,16 @@ typedef double (*lamsa_force_fn)(const lamsa_instance *self, double t,
 
 typedef struct lamsa_motor_api {
     uint32_t struct_size;
-    uint32_t roles;              /* LAMSA_ROLE_* bits                       */
-    uint32_t flags;              /* LAMSA_MOTOR_* bits                      */
-    lamsa_force_fn force;        /* F(t, x_m, ẋ_m, state), N                */
+    uint32_t roles;                              /* LAMSA_ROLE_* bits                       */
+    uint32_t flags;                              /* LAMSA_MOTOR_* bits                      */
+    lamsa_force_fn force;                        /* F(t, x_m, ẋ_m, state), N                */
     double (*range)(const lamsa_instance *self); /* max contraction, m (may
                                                     be +inf)                */
 } lamsa_motor_api;
 
 typedef struct lamsa_spring_api {
     uint32_t struct_size;
-    lamsa_force_fn force;        /* F_sp(t, y, ẏ, state), N                 */
+    lamsa_force_fn force;                        /* F_sp(t, y, ẏ, state), N                 */
     double (*mass)(const lamsa_instance *self);  /* kg                      */
     double (*range)(const lamsa_instance *self); /* largest |y| it can be
                                                     loaded to, m (may be inf)*/
@@ -209,9 +207,9 @@ typedef struct lamsa_spring_api {
 
 /* Shape of the latch surface at latch coordinate x (model.md §6.3). */
 typedef struct lamsa_latch_geometry {
-    double height;     /* y_L(x), m                 */
-    double slope;      /* y_L'(x)                   */
-    double curvature;  /* y_L''(x), 1/m             */
+    double height;    /* y_L(x), m                 */
+    double slope;     /* y_L'(x)                   */
+    double curvature; /* y_L''(x), 1/m             */
 } lamsa_latch_geometry;
 
 typedef struct lamsa_latch_properties {
@@ -227,8 +225,7 @@ typedef struct lamsa_latch_properties {
 typedef struct lamsa_latch_api {
     uint32_t struct_size;
     /* Fill *g at x; return 0, or non-zero if x is outside the surface. */
-    int (*geometry)(const lamsa_instance *self, double x,
-                    lamsa_latch_geometry *g);
+    int (*geometry)(const lamsa_instance *self, double x, lamsa_latch_geometry *g);
     /* Fill *p (the host sets p->struct_size first; fill what fits). */
     void (*properties)(const lamsa_instance *self, lamsa_latch_properties *p);
     /* Optional (NULL if absent): the x at which y_L(x) - y_L(0) = rise, on
@@ -252,14 +249,12 @@ typedef struct lamsa_load_api {
     double (*ema)(const lamsa_instance *self);
     /* Optional (NULL: 0): velocity-dependent generalised force the lever
      * geometry adds along y, N (Appendix C's centripetal term). */
-    double (*geometric_force)(const lamsa_instance *self, double y,
-                              double ydot);
+    double (*geometric_force)(const lamsa_instance *self, double y, double ydot);
     /* Optional (NULL: divide by EMA): kinematics at the end mass. */
-    void (*end_kinematics)(const lamsa_instance *self, double y, double ydot,
-                           double yddot, lamsa_end_kinematics *out);
+    void (*end_kinematics)(const lamsa_instance *self, double y, double ydot, double yddot,
+                           lamsa_end_kinematics *out);
     /* Optional (NULL: ½ m_load ẏ²): kinetic energy of load and lever, J. */
-    double (*kinetic_energy)(const lamsa_instance *self, double y,
-                             double ydot);
+    double (*kinetic_energy)(const lamsa_instance *self, double y, double ydot);
     /* Since 1.1, optional (NULL or absent: +inf): the largest |y| the load's
      * geometry allows when loaded, m; it bounds the loading search (model.md
      * §2) as the spring's and motor's ranges do. */
@@ -271,18 +266,18 @@ typedef struct lamsa_load_api {
 /* ------------------------------------------------------------------ */
 
 typedef struct lamsa_component {
-    uint32_t abi_major;      /* LAMSA_ABI_MAJOR at build time             */
-    uint32_t abi_minor;      /* LAMSA_ABI_MINOR at build time             */
-    uint32_t struct_size;    /* sizeof(lamsa_component) at build time     */
-    uint32_t kind;           /* lamsa_kind                                */
-    const char *name;        /* unique component name, an identifier      */
-    const char *version;     /* the component's own version, "1.0.0"      */
-    const char *summary;     /* one line                                  */
-    const char *citation;    /* where its equations come from             */
+    uint32_t abi_major;   /* LAMSA_ABI_MAJOR at build time             */
+    uint32_t abi_minor;   /* LAMSA_ABI_MINOR at build time             */
+    uint32_t struct_size; /* sizeof(lamsa_component) at build time     */
+    uint32_t kind;        /* lamsa_kind                                */
+    const char *name;     /* unique component name, an identifier      */
+    const char *version;  /* the component's own version, "1.0.0"      */
+    const char *summary;  /* one line                                  */
+    const char *citation; /* where its equations come from             */
 
-    const lamsa_param *params;  /* static table of param_count entries    */
+    const lamsa_param *params; /* static table of param_count entries    */
     uint32_t param_count;
-    uint32_t param_size;        /* sizeof(lamsa_param) at build time      */
+    uint32_t param_size; /* sizeof(lamsa_param) at build time      */
 
     /* Mandatory.  values[i] is the value of params[i] (checked by the host
      * against min/max/flags; NaN for an absent DERIVED parameter). */
@@ -292,8 +287,7 @@ typedef struct lamsa_component {
     /* Optional: receive the loaded system at the end of loading (model.md
      * §6.1).  Returns OK, LATCH_STUCK (a physical result), or ERROR after
      * host->error. */
-    lamsa_status (*prepare)(lamsa_instance *self,
-                            const lamsa_loaded_state *loaded);
+    lamsa_status (*prepare)(lamsa_instance *self, const lamsa_loaded_state *loaded);
 
     /* Optional internal ODE states (model.md §6.2), integrated by the host with
      * the mechanical state.  state_count NULL means none.  Only springs and
@@ -302,11 +296,11 @@ typedef struct lamsa_component {
     uint32_t (*state_count)(const lamsa_instance *self);
     /* Initial states: `loaded` at the start of unlatching, NULL at the
      * start of direct actuation (from rest at q = 0). */
-    void (*state_initial)(const lamsa_instance *self,
-                          const lamsa_loaded_state *loaded, double *state);
+    void (*state_initial)(const lamsa_instance *self, const lamsa_loaded_state *loaded,
+                          double *state);
     /* d(state)/dt at (t, q, qdot, state). */
-    void (*state_derivative)(const lamsa_instance *self, double t, double q,
-                             double qdot, const double *state, double *rate);
+    void (*state_derivative)(const lamsa_instance *self, double t, double q, double qdot,
+                             const double *state, double *rate);
 
     /* Optional: times t > 0 (same clock as force) where the component's
      * force is not smooth in t, e.g. the end of an activation ramp.  Writes
@@ -314,8 +308,7 @@ typedef struct lamsa_component {
      * More than `capacity` (16) is an error the host reports naming the
      * component.  The integrator stops at each and metrics consider each
      * (model.md §7). */
-    uint32_t (*breakpoints)(const lamsa_instance *self, double *times,
-                            uint32_t capacity);
+    uint32_t (*breakpoints)(const lamsa_instance *self, double *times, uint32_t capacity);
 
     /* Exactly the table of this descriptor's kind is non-NULL. */
     const lamsa_motor_api *motor;
@@ -340,20 +333,20 @@ LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index);
 
 /* The versioned head of a descriptor initialiser:
  *   static const lamsa_component c = { LAMSA_COMPONENT_HEAD, .kind = ... }; */
-#define LAMSA_COMPONENT_HEAD                                                   \
-    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,                \
+#define LAMSA_COMPONENT_HEAD                                                                       \
+    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,                                    \
     .struct_size = sizeof(lamsa_component)
 
 /* The parameter fields of a descriptor from a static array. */
-#define LAMSA_PARAM_TABLE(table)                                               \
-    .params = (table), .param_count = (uint32_t)(sizeof(table) / sizeof((table)[0])), \
+#define LAMSA_PARAM_TABLE(table)                                                                   \
+    .params = (table), .param_count = (uint32_t)(sizeof(table) / sizeof((table)[0])),              \
     .param_size = sizeof(lamsa_param)
 
 /* The entry point of a plugin file with one component. */
-#define LAMSA_PLUGIN_SINGLE(component)                                         \
-    LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)     \
-    {                                                                          \
-        return index == 0 ? &(component) : NULL;                               \
+#define LAMSA_PLUGIN_SINGLE(component)                                                             \
+    LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)                         \
+    {                                                                                              \
+        return index == 0 ? &(component) : NULL;                                                   \
     }
 
 #ifdef __cplusplus

@@ -22,37 +22,54 @@
 
 /* The material rows of an extensional spring's parameter table, in the
  * order read by extensional_read (model.md §6.2). */
-#define EXTENSIONAL_PARAMS                                                   \
-    {"E", "Pa", NAN, 0.0, INFINITY,                                          \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                       \
-     "Young's modulus of the material."},                                    \
-    {"A", "m^2", NAN, 0.0, INFINITY,                                         \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                       \
-     "Cross-sectional area of the bar."},                                    \
-    {"L", "m", NAN, 0.0, INFINITY,                                           \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                       \
-     "Stress-free length of the bar (its rest length)."},                    \
-    {"rho", "kg/m^3", 0.0, 0.0, INFINITY, 0u,                                \
-     "Density of the material (0: a massless spring)."},                     \
-    {"sigma_f", "Pa", INFINITY, 0.0, INFINITY,                               \
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                         \
-     "Failure stress, where the force saturates (.inf: never)."}
+#define EXTENSIONAL_PARAMS                                                                         \
+    {"E",                                                                                          \
+     "Pa",                                                                                         \
+     NAN,                                                                                          \
+     0.0,                                                                                          \
+     INFINITY,                                                                                     \
+     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                                             \
+     "Young's modulus of the material."},                                                          \
+        {"A",                                                                                      \
+         "m^2",                                                                                    \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                                         \
+         "Cross-sectional area of the bar."},                                                      \
+        {"L",                                                                                      \
+         "m",                                                                                      \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                                         \
+         "Stress-free length of the bar (its rest length)."},                                      \
+        {"rho",                                                                                    \
+         "kg/m^3",                                                                                 \
+         0.0,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         0u,                                                                                       \
+         "Density of the material (0: a massless spring)."},                                       \
+    {                                                                                              \
+        "sigma_f", "Pa", INFINITY, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,  \
+            "Failure stress, where the force saturates (.inf: never)."                             \
+    }
 
 /* Map values[0 .. EXTENSIONAL_PARAM_COUNT-1] (E, A, L, rho, sigma_f) to the
  * spring a bar makes, model.md §6.2: k = E A / L (k0 of the exponential law),
  * mass = rho A L, F_max = sigma_f A; its rest length L is informational.
  * *out's l_c is left 0.  Each value is valid alone (the host checked it);
  * their products must be too.  Returns 0, or -1 after host->error. */
-static inline int extensional_read(const lamsa_host *host,
-                                   const double *values,
+static inline int extensional_read(const lamsa_host *host, const double *values,
                                    elastic_spring *out)
 {
     enum { P_E, P_A, P_L, P_RHO, P_SIGMA_F };
     double e = values[P_E], a = values[P_A], l = values[P_L];
     *out = (elastic_spring){
-        .stiffness = e * a / l,           /* k = E A / L, model.md §6.2 */
-        .mass = values[P_RHO] * a * l,    /* m = rho A L, model.md §6.2 */
-        .f_max = values[P_SIGMA_F] * a,   /* F_max = sigma_f A, §6.2    */
+        .stiffness = e * a / l,         /* k = E A / L, model.md §6.2 */
+        .mass = values[P_RHO] * a * l,  /* m = rho A L, model.md §6.2 */
+        .f_max = values[P_SIGMA_F] * a, /* F_max = sigma_f A, §6.2    */
     };
     if (!(isfinite(out->stiffness) && out->stiffness > 0.0)) {
         host->error(host->context, "E",
@@ -62,15 +79,14 @@ static inline int extensional_read(const lamsa_host *host,
         return -1;
     }
     if (!isfinite(out->mass)) {
-        host->error(host->context, "rho",
-                    "mass rho A L = %g kg is not finite", out->mass);
+        host->error(host->context, "rho", "mass rho A L = %g kg is not finite", out->mass);
         return -1;
     }
-    if (!(out->f_max > 0.0) ||
-        (isfinite(values[P_SIGMA_F]) && !isfinite(out->f_max))) {
+    if (!(out->f_max > 0.0) || (isfinite(values[P_SIGMA_F]) && !isfinite(out->f_max))) {
         host->error(host->context, "sigma_f",
                     "force limit sigma_f A = %g N (sigma_f = %g Pa) is not a "
-                    "positive number", out->f_max, values[P_SIGMA_F]);
+                    "positive number",
+                    out->f_max, values[P_SIGMA_F]);
         return -1;
     }
     return 0;

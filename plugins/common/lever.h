@@ -15,12 +15,10 @@
  * with inv_ema = 1/EMA = L2/L1: the mass the spring end feels at small
  * angles (from I = m_end L2² + m_rod(L1 + L2)²/12 + m_rod((L2 - L1)/2)²,
  * eq. B.2; paper eq. B.5 with the end mass added; model.md §6.4). */
-static inline double lever_reduced_mass(double m_end, double m_rod,
-                                        double inv_ema)
+static inline double lever_reduced_mass(double m_end, double m_rod, double inv_ema)
 {
     double g = inv_ema;
-    return m_end * g * g +
-           m_rod * ((1.0 + g) * (1.0 + g) + 3.0 * (g - 1.0) * (g - 1.0)) / 12.0;
+    return m_end * g * g + m_rod * ((1.0 + g) * (1.0 + g) + 3.0 * (g - 1.0) * (g - 1.0)) / 12.0;
 }
 
 #endif /* LAMSA_LEVER_H */

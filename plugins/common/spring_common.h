@@ -22,14 +22,19 @@
 
 /* The last rows of the parameter tables of linear_spring and
  * exponential_spring, after their law's own (model.md §6.2). */
-#define ELASTIC_SPRING_COMMON_PARAMS                                         \
-    {"mass", "kg", 0.0, 0.0, INFINITY, 0u,                                   \
-     "Spring mass (a third of it moves with the load)."},                   \
-    {"F_max", "N", INFINITY, 0.0, INFINITY,                                  \
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                         \
-     "Force at which the spring saturates (.inf: never)."},                 \
-    {"rest_length", "m", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,     \
-     "Stress-free length (informational; the model uses displacements)."}
+#define ELASTIC_SPRING_COMMON_PARAMS                                                               \
+    {"mass", "kg", 0.0, 0.0, INFINITY, 0u, "Spring mass (a third of it moves with the load)."},    \
+        {"F_max",                                                                                  \
+         "N",                                                                                      \
+         INFINITY,                                                                                 \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                                           \
+         "Force at which the spring saturates (.inf: never)."},                                    \
+    {                                                                                              \
+        "rest_length", "m", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,                        \
+            "Stress-free length (informational; the model uses displacements)."                    \
+    }
 
 /* The constants of an elastic spring. */
 struct lamsa_instance {
@@ -41,15 +46,11 @@ struct lamsa_instance {
 typedef struct lamsa_instance elastic_spring;
 
 /* The spring's own mass (a third of it moves with the load, model.md §6.2). */
-static inline double elastic_spring_mass(const lamsa_instance *self)
-{
-    return self->mass;
-}
+static inline double elastic_spring_mass(const lamsa_instance *self) { return self->mass; }
 
 /* -k y, limited to ±F_max (model.md §6.2); independent of t and ẏ. */
-static inline double linear_spring_force(const lamsa_instance *self,
-                                         double t, double y, double ydot,
-                                         const double *state)
+static inline double linear_spring_force(const lamsa_instance *self, double t, double y,
+                                         double ydot, const double *state)
 {
     (void)t;
     (void)ydot;
@@ -66,10 +67,8 @@ static inline double linear_spring_range(const lamsa_instance *self)
 
 /* l_c k0 (e^(-y/l_c) - 1), limited to F_max (model.md §6.2); independent of t
  * and ẏ. */
-static inline double exponential_spring_force(const lamsa_instance *self,
-                                              double t, double y,
-                                              double ydot,
-                                              const double *state)
+static inline double exponential_spring_force(const lamsa_instance *self, double t, double y,
+                                              double ydot, const double *state)
 {
     (void)t;
     (void)ydot;

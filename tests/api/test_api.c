@@ -84,12 +84,13 @@ static void bad_input_gives_messages(void **state)
 static void messages_in_parts(void **state)
 {
     (void)state;
-    static const char text[] = "name: t\n"
-                               "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.01, r_act: 200}\n"
-                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}\n"
-                               "spring: {plugin: linear_spring, k: 2000, mass: 0}\n"
-                               "latch: {plugin: rounded_latch, radius: -2.0e-4, mass: 0.003}\n"
-                               "load: {plugin: point_mass, mass: 0.01}\n";
+    static const char text[] =
+        "name: t\n"
+        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.01, r_act: 200}\n"
+        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}\n"
+        "spring: {plugin: linear_spring, k: 2000, mass: 0}\n"
+        "latch: {plugin: rounded_latch, radius: -2.0e-4, mass: 0.003}\n"
+        "load: {plugin: point_mass, mass: 0.01}\n";
     lamsa_context *ctx = lamsa_context_new(NULL);
     assert_null(lamsa_simulation_load_text(ctx, "inline.yaml", text, sizeof text - 1, NULL, 0));
     size_t n = lamsa_message_count(ctx);
@@ -104,8 +105,8 @@ static void messages_in_parts(void **state)
     assert_int_equal(column, (int)(strstr(text + 0, "radius: -2") - strstr(text, "latch:")) + 9);
     assert_non_null(strstr(body, "radius in latch"));
     assert_null(strstr(body, "inline.yaml"));
-    assert_string_equal(lamsa_message(ctx, n - 1) + strlen(lamsa_message(ctx, n - 1)) - strlen(body),
-                        body);
+    assert_string_equal(
+        lamsa_message(ctx, n - 1) + strlen(lamsa_message(ctx, n - 1)) - strlen(body), body);
     assert_null(lamsa_message_parts(ctx, n, NULL, NULL, NULL, NULL));
     lamsa_context_free(ctx);
 }

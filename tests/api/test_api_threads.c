@@ -44,12 +44,18 @@ static void set_values(lamsa_simulation *sim, int t)
         const char *name;
         double value;
     } values[] = {
-        {"loading_motor.F_max", 20},  {"loading_motor.v_max", 5},
-        {"loading_motor.L_opt", 0.010}, {"loading_motor.r_act", 200},
-        {"unlatching_motor.F_max", 0.25}, {"unlatching_motor.v_max", 1},
-        {"unlatching_motor.range", 0.005}, {"spring.fail_above", -0.001},
-        {"spring.prepare_status", -1}, {"latch.radius", 2.0e-4},
-        {"latch.mass", 0.003},        {"load.mass", 0.01},
+        {"loading_motor.F_max", 20},
+        {"loading_motor.v_max", 5},
+        {"loading_motor.L_opt", 0.010},
+        {"loading_motor.r_act", 200},
+        {"unlatching_motor.F_max", 0.25},
+        {"unlatching_motor.v_max", 1},
+        {"unlatching_motor.range", 0.005},
+        {"spring.fail_above", -0.001},
+        {"spring.prepare_status", -1},
+        {"latch.radius", 2.0e-4},
+        {"latch.mass", 0.003},
+        {"load.mass", 0.01},
     };
     for (size_t i = 0; i < sizeof values / sizeof *values; i++)
         assert_int_equal(lamsa_simulation_set(sim, values[i].name, values[i].value), 0);

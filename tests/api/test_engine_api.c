@@ -26,14 +26,22 @@ typedef struct setting {
 
 /* Table A1 of Cook et al. 2022 (as models/cook2022-table-a1.yaml). */
 static const setting table_a1_values[] = {
-    {"loading_motor.F_max", 20},      {"loading_motor.v_max", 5},
-    {"loading_motor.L_opt", 0.010},   {"loading_motor.L_initial", 0.010},
-    {"loading_motor.r_act", 200},     {"unlatching_motor.F_max", 0.25},
-    {"unlatching_motor.v_max", 1},    {"unlatching_motor.range", 0.005},
-    {"spring.k0", 2000},              {"spring.l_c", 0.010},
-    {"spring.F_max", 20},             {"spring.mass", 2.0e-5},
-    {"latch.radius", 2.0e-4},         {"latch.mass", 0.003},
-    {"load.mass", 0.01},              {"solver.rtol", 1e-10},
+    {"loading_motor.F_max", 20},
+    {"loading_motor.v_max", 5},
+    {"loading_motor.L_opt", 0.010},
+    {"loading_motor.L_initial", 0.010},
+    {"loading_motor.r_act", 200},
+    {"unlatching_motor.F_max", 0.25},
+    {"unlatching_motor.v_max", 1},
+    {"unlatching_motor.range", 0.005},
+    {"spring.k0", 2000},
+    {"spring.l_c", 0.010},
+    {"spring.F_max", 20},
+    {"spring.mass", 2.0e-5},
+    {"latch.radius", 2.0e-4},
+    {"latch.mass", 0.003},
+    {"load.mass", 0.01},
+    {"solver.rtol", 1e-10},
     {"solver.atol", 1e-14},
 };
 
@@ -102,8 +110,9 @@ static void unknown_or_misplaced_components_are_refused(void **state)
     lamsa_components c = table_a1;
     c.loading_motor = "hill_musle";
     assert_null(lamsa_simulation_new(ctx, &c));
-    assert_message(ctx, 0, "unknown plugin 'hill_musle' for loading_motor; did you mean "
-                           "'hill_muscle'?");
+    assert_message(ctx, 0,
+                   "unknown plugin 'hill_musle' for loading_motor; did you mean "
+                   "'hill_muscle'?");
     size_t before = lamsa_message_count(ctx);
     c = table_a1;
     c.spring = "rounded_latch";
@@ -129,8 +138,9 @@ static void required_parameters_must_be_set_before_a_run(void **state)
     lamsa_status s;
     size_t before = lamsa_message_count(ctx);
     assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), -1);
-    assert_message(ctx, before, "missing required parameter 'mass' in load (point_mass): set "
-                                "load.mass");
+    assert_message(ctx, before,
+                   "missing required parameter 'mass' in load (point_mass): set "
+                   "load.mass");
     assert_string_equal(lamsa_simulation_reason(sim, LAMSA_SYSTEM_LAMSA), "not run");
     lamsa_simulation_free(sim);
     lamsa_context_free(ctx);
@@ -148,10 +158,12 @@ static void bad_values_and_names_change_nothing(void **state)
     } bad[] = {
         {"latch.mu", -0.1, "latch.mu: -0.1 is out of range; expected a value >= 0"},
         {"latch.radius", NAN, "latch.radius: nan is not a number (NaN)"},
-        {"load.mass", INFINITY, "load.mass: inf is not allowed (this parameter must be "
-                                "finite)"},
-        {"latch.radus", 1, "unknown parameter 'latch.radus' (expected ROLE.PARAMETER or "
-                           "solver.SETTING); did you mean 'latch.radius'?"},
+        {"load.mass", INFINITY,
+         "load.mass: inf is not allowed (this parameter must be "
+         "finite)"},
+        {"latch.radus", 1,
+         "unknown parameter 'latch.radus' (expected ROLE.PARAMETER or "
+         "solver.SETTING); did you mean 'latch.radius'?"},
         {"spring", 1, "unknown parameter 'spring'"},
         {"solver.rtl", 1e-6, "unknown setting 'rtl' in solver; did you mean 'rtol'?"},
         {"solver.samples", 2.5, "solver.samples: 2.5 is not an integer"},
@@ -185,8 +197,9 @@ static void chooses_the_integrator_by_name(void **state)
     assert_close(metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), 0.9245073681887327, 1e-6);
     size_t before = lamsa_message_count(ctx);
     assert_int_equal(lamsa_simulation_set_name(sim, "solver.method", "dopri"), -1);
-    assert_message(ctx, before, "expected one of arkode, dopri5, got 'dopri'; did you mean "
-                                "'dopri5'?");
+    assert_message(ctx, before,
+                   "expected one of arkode, dopri5, got 'dopri'; did you mean "
+                   "'dopri5'?");
     double v = 0;
     assert_int_equal(lamsa_simulation_set(sim, "solver.method", 1.0), -1);
     assert_int_equal(lamsa_simulation_get(sim, "solver.method", &v), -1);
@@ -218,7 +231,8 @@ static void a_run_does_not_depend_on_the_run_before(void **state)
         assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s), 0);
         for (int m = 0; m < 6; m++) {
             double v = metric(sim, LAMSA_SYSTEM_DIRECT, metrics[m]);
-            if (before == 0) first[m] = v;
+            if (before == 0)
+                first[m] = v;
             else if (memcmp(&v, &first[m], sizeof v) != 0)
                 fail_msg("%s %.17g after %s, %.17g alone", metrics[m], v,
                          before == 1 ? "a LaMSA run" : "a direct run", first[m]);

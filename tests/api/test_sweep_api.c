@@ -58,9 +58,9 @@ static size_t read_reference(reference_row *rows)
     assert_non_null(f);
     char header[2048], line[4096];
     assert_non_null(fgets(header, sizeof header, f));
-    int c[6] = {column(header, "load_mass"), column(header, "v_max"), column(header, "r_act"),
-                column(header, "lamsa_v_to"), column(header, "direct_v_to"),
-                column(header, "direct_P_max")};
+    int c[6] = {column(header, "load_mass"),   column(header, "v_max"),
+                column(header, "r_act"),       column(header, "lamsa_v_to"),
+                column(header, "direct_v_to"), column(header, "direct_P_max")};
     size_t n = 0;
     while (n < MAX_ROWS && fgets(line, sizeof line, f))
         rows[n++] = (reference_row){field(line, c[0]), field(line, c[1]), field(line, c[2]),
@@ -172,7 +172,8 @@ static void points_on_two_threads_give_the_same_bits(void **state)
     run_points(&one);
     worker w[2] = {{sw, 0, 2, points, parallel}, {sw, 1, 2, points, parallel}};
     pthread_t thread[2];
-    for (int t = 0; t < 2; t++) assert_int_equal(pthread_create(&thread[t], NULL, run_points, &w[t]), 0);
+    for (int t = 0; t < 2; t++)
+        assert_int_equal(pthread_create(&thread[t], NULL, run_points, &w[t]), 0);
     for (int t = 0; t < 2; t++) assert_int_equal(pthread_join(thread[t], NULL), 0);
     assert_memory_equal(serial, parallel, sizeof serial);
     lamsa_sweep_free(sw);

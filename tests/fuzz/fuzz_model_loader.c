@@ -30,15 +30,9 @@ const char *__ubsan_default_options(void);
 /* Sanitizer defaults (the environment's ASAN_OPTIONS / UBSAN_OPTIONS add
  * to them): leaks and undefined behaviour are findings, never just a
  * line of output. */
-const char *__asan_default_options(void)
-{
-    return "detect_leaks=1";
-}
+const char *__asan_default_options(void) { return "detect_leaks=1"; }
 
-const char *__ubsan_default_options(void)
-{
-    return "halt_on_error=1:print_stacktrace=1";
-}
+const char *__ubsan_default_options(void) { return "halt_on_error=1:print_stacktrace=1"; }
 
 /* The name inputs are loaded under (it appears in messages). */
 #define INPUT_NAME "fuzz-input.yaml"
@@ -50,8 +44,7 @@ static lsa_registry *registry; /* alive for the whole run */
 
 static void print_messages(const lsa_diag *diag)
 {
-    for (size_t i = 0; i < diag->count; i++)
-        fprintf(stderr, "%s\n", diag->messages[i]);
+    for (size_t i = 0; i < diag->count; i++) fprintf(stderr, "%s\n", diag->messages[i]);
 }
 
 /* Opens the build tree's plugins; a run without them would not reach
@@ -66,8 +59,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     registry = lsa_registry_open(&dir, 1, &diag);
     print_messages(&diag);
     if (!registry || diag.errors > 0 || lsa_registry_count(registry) == 0) {
-        fprintf(stderr, "fuzz_model_loader: cannot use the plugins in %s\n",
-                dir);
+        fprintf(stderr, "fuzz_model_loader: cannot use the plugins in %s\n", dir);
         abort();
     }
     lsa_diag_free(&diag);
@@ -78,8 +70,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 static void use_point(const lsa_model *model, size_t i)
 {
     lsa_point_values values;
-    if (lsa_point_values_alloc(model, &values) != 0)
-        return;
+    if (lsa_point_values_alloc(model, &values) != 0) return;
     lsa_diag diag;
     lsa_diag_init(&diag);
     if (lsa_model_point(model, i, &values, &diag) == 0)
@@ -94,8 +85,7 @@ static void use_points(const lsa_model *model)
 {
     size_t n = model->sweep.points;
     size_t pick[MAX_POINTS] = {0, n - 1, n / 2, n / 3};
-    for (size_t k = 0; k < MAX_POINTS && k < n; k++)
-        use_point(model, pick[k]);
+    for (size_t k = 0; k < MAX_POINTS && k < n; k++) use_point(model, pick[k]);
 }
 
 /* The plugin instances of the model's values; failing is fine (a
@@ -105,25 +95,23 @@ static void use_system(const lsa_model *model)
     lsa_diag diag;
     lsa_diag_init(&diag);
     lsa_system sys;
-    if (lsa_model_system_create(&sys, model, NULL, &diag) == 0)
-        lsa_system_destroy(&sys);
+    if (lsa_model_system_create(&sys, model, NULL, &diag) == 0) lsa_system_destroy(&sys);
     lsa_diag_free(&diag);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     /* lsa_model_load refuses a larger file before parsing (source.c). */
-    if (size > LSA_MODEL_MAX_BYTES)
-        return -1;
+    if (size > LSA_MODEL_MAX_BYTES) return -1;
     lsa_diag diag;
     lsa_diag_init(&diag);
     lsa_model model;
-    int status = lsa_model_load_text(INPUT_NAME, (const char *)data, size,
-                                     registry, NULL, 0, &model, &diag);
+    int status =
+        lsa_model_load_text(INPUT_NAME, (const char *)data, size, registry, NULL, 0, &model, &diag);
     if ((status == 0) != (diag.errors == 0)) {
         print_messages(&diag);
-        fprintf(stderr, "fuzz_model_loader: load returned %d with %zu errors\n",
-                status, diag.errors);
+        fprintf(stderr, "fuzz_model_loader: load returned %d with %zu errors\n", status,
+                diag.errors);
         abort();
     }
     if (status == 0) {

@@ -14,12 +14,10 @@ struct lamsa_instance {
 enum { P_K, P_MASS, P_F_MAX, P_COUNT }; /* index = position in params[] */
 
 static const lamsa_param params[P_COUNT] = {
-    {"k", "N/m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE, "Stiffness."},
-    {"mass", "kg", 0.0, 0.0, INFINITY, 0u,
-     "Spring mass (a third of it moves with the load)."},
-    {"F_max", "N", INFINITY, 0.0, INFINITY,
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
+    {"k", "N/m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+     "Stiffness."},
+    {"mass", "kg", 0.0, 0.0, INFINITY, 0u, "Spring mass (a third of it moves with the load)."},
+    {"F_max", "N", INFINITY, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
      "Force at which the spring saturates (.inf: never)."},
 };
 
@@ -37,8 +35,8 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 static void destroy(lamsa_instance *self) { free(self); }
 
 /* Positive when it pushes the load towards y = 0 (the loaded y is < 0). */
-static double force(const lamsa_instance *self, double t, double y,
-                    double ydot, const double *state)
+static double force(const lamsa_instance *self, double t, double y, double ydot,
+                    const double *state)
 {
     (void)t, (void)ydot, (void)state; /* elastic: no rate or time effects */
     if (!isfinite(y)) return NAN;     /* outside the domain */
@@ -54,18 +52,25 @@ static double range(const lamsa_instance *self) /* |y| where F = F_max */
 
 static const lamsa_spring_api spring = {
     .struct_size = sizeof(lamsa_spring_api),
-    .force = force, .mass = mass, .range = range,
+    .force = force,
+    .mass = mass,
+    .range = range,
 };
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
     .struct_size = sizeof(lamsa_component),
     .kind = LAMSA_KIND_SPRING,
-    .name = "example_linear_spring", .version = "1.0.0",
+    .name = "example_linear_spring",
+    .version = "1.0.0",
     .summary = "Linear spring saturating at F_max (ABI example)",
     .citation = "Cook et al. 2022, Table A1",
-    .params = params, .param_count = P_COUNT, .param_size = sizeof(lamsa_param),
-    .create = create, .destroy = destroy,
+    .params = params,
+    .param_count = P_COUNT,
+    .param_size = sizeof(lamsa_param),
+    .create = create,
+    .destroy = destroy,
     .spring = &spring,
 };
 

@@ -10,8 +10,7 @@
 
 #define STATIC_CHECK(cond) STATIC_CHECK_AT(__LINE__, cond)
 #define STATIC_CHECK_AT(line, cond) STATIC_CHECK_AT_(line, cond)
-#define STATIC_CHECK_AT_(line, cond) \
-    typedef char static_check_line_##line[(cond) ? 1 : -1]
+#define STATIC_CHECK_AT_(line, cond) typedef char static_check_line_##line[(cond) ? 1 : -1]
 
 STATIC_CHECK(LAMSA_ABI_MAJOR == 1u);
 STATIC_CHECK(sizeof(uint32_t) == 4);
@@ -21,8 +20,7 @@ STATIC_CHECK(offsetof(lamsa_component, abi_major) == 0);
 STATIC_CHECK(offsetof(lamsa_component, abi_minor) == 4);
 STATIC_CHECK(offsetof(lamsa_component, struct_size) == 8);
 /* The 1.0 descriptor ends after the `load` pointer (no tail padding). */
-STATIC_CHECK(sizeof(lamsa_component) ==
-             offsetof(lamsa_component, load) + sizeof(void *));
+STATIC_CHECK(sizeof(lamsa_component) == offsetof(lamsa_component, load) + sizeof(void *));
 /* Versioned kind tables and contexts begin with their size. */
 STATIC_CHECK(offsetof(lamsa_host, struct_size) == 0);
 STATIC_CHECK(offsetof(lamsa_loaded_state, struct_size) == 0);
@@ -33,8 +31,8 @@ STATIC_CHECK(offsetof(lamsa_load_api, struct_size) == 0);
 STATIC_CHECK(offsetof(lamsa_latch_properties, struct_size) == 0);
 
 /* The function-pointer types a plugin fills in accept plain definitions. */
-static double force(const lamsa_instance *self, double t, double q,
-                    double qdot, const double *state)
+static double force(const lamsa_instance *self, double t, double q, double qdot,
+                    const double *state)
 {
     (void)self, (void)t, (void)q, (void)qdot, (void)state;
     return 0.0;
@@ -64,11 +62,8 @@ static const lamsa_component spelt_out = {
 
 /* ... and with the header's conveniences. */
 static const lamsa_component with_macros = {
-    LAMSA_COMPONENT_HEAD,
-    .kind = LAMSA_KIND_SPRING,
-    .name = "with_macros",
-    LAMSA_PARAM_TABLE(params),
-    .spring = &spring_api,
+    LAMSA_COMPONENT_HEAD,      .kind = LAMSA_KIND_SPRING, .name = "with_macros",
+    LAMSA_PARAM_TABLE(params), .spring = &spring_api,
 };
 
 STATIC_CHECK(sizeof(params) / sizeof(params[0]) == 1);

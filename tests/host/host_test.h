@@ -24,17 +24,14 @@ const char *find_message(const lsa_diag *d, const char *file, const char *severi
 /* Fail the test (printing all messages) unless find_message finds one.
  * The loader reports a broken plugin as a warning (the others stay
  * usable) and a duplicate component name as an error. */
-#define expect_message(d, file, severity, ...)                               \
-    expect_message_((d), (file), (severity),                                 \
-                    (const char *const[]){__VA_ARGS__},                      \
-                    sizeof((const char *const[]){__VA_ARGS__}) /             \
-                        sizeof(const char *),                                \
-                    __FILE__, __LINE__)
+#define expect_message(d, file, severity, ...)                                                     \
+    expect_message_((d), (file), (severity), (const char *const[]){__VA_ARGS__},                   \
+                    sizeof((const char *const[]){__VA_ARGS__}) / sizeof(const char *), __FILE__,   \
+                    __LINE__)
 #define expect_error(d, file, ...) expect_message(d, file, "error", __VA_ARGS__)
 #define expect_warning(d, file, ...) expect_message(d, file, "warning", __VA_ARGS__)
 void expect_message_(const lsa_diag *d, const char *file, const char *severity,
-                     const char *const *parts, size_t nparts, const char *src,
-                     int line);
+                     const char *const *parts, size_t nparts, const char *src, int line);
 
 /* Fails the test unless d has exactly `messages` messages of which
  * `errors` are errors (the rest warnings). */

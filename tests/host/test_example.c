@@ -44,8 +44,8 @@ static void record_error(void *context, const char *parameter, const char *forma
 
 static lamsa_host host_for(recorder *rec)
 {
-    return (lamsa_host){sizeof(lamsa_host), LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, rec, record_log,
-                        record_error};
+    return (lamsa_host){sizeof(lamsa_host), LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, rec,
+                        record_log,         record_error};
 }
 
 /* |got - want| <= tol, with both printed on failure */

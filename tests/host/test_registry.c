@@ -60,18 +60,18 @@ static void expect_broken_diagnostics(const char *dir, const char *prefix)
     snprintf(shorter, sizeof shorter, "component 0 ('?', ABI %u.%u, struct_size 16)",
              LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
     expect_warning(&diag, BROKEN("no_entry.so"),
-                 "not a lamsa plugin: no exported symbol 'lamsa_plugin_descriptor'");
+                   "not a lamsa plugin: no exported symbol 'lamsa_plugin_descriptor'");
     expect_warning(&diag, BROKEN("wrong_major.so"), "plugin rejected: component 0 ('?', ABI 99.",
-                 ": ABI major version mismatch ", host_abi);
+                   ": ABI major version mismatch ", host_abi);
     expect_warning(&diag, BROKEN("newer_minor.so"), newer,
-                 ": built against a newer ABI minor version ", host_abi);
+                   ": built against a newer ABI minor version ", host_abi);
     /* its name lies beyond its declared size: not read */
     expect_warning(&diag, BROKEN("short_struct.so"), shorter, ": descriptor struct_size too small");
     snprintf(detail, sizeof detail, "struct_size %zu)", sizeof(lamsa_component));
     expect_warning(&diag, BROKEN("null_create.so"), "component 0 ('null_create_spring'", detail,
-                 ": create or destroy is NULL");
+                   ": create or destroy is NULL");
     expect_warning(&diag, BROKEN("wrong_kind_table.so"), "component 0 ('wrong_kind_table_spring'",
-                 detail, ": kind spring but no spring table");
+                   detail, ": kind spring but no spring table");
 #undef BROKEN
 }
 
@@ -89,9 +89,9 @@ static void broken_files_are_named_with_their_problem(void **state)
     assert_non_null(c);
     assert_int_equal(c->kind, LAMSA_KIND_SPRING);
     assert_string_equal(path, join(BROKEN_PLUGIN_DIR, "good_extra.so"));
-    const char *rejected[] = {"no_entry_spring", "wrong_major_spring", "newer_minor_spring",
-                              "short_struct_spring", "null_create_spring",
-                              "wrong_kind_table_spring"};
+    const char *rejected[] = {"no_entry_spring",    "wrong_major_spring",
+                              "newer_minor_spring", "short_struct_spring",
+                              "null_create_spring", "wrong_kind_table_spring"};
     for (size_t i = 0; i < sizeof rejected / sizeof *rejected; i++)
         assert_null(lsa_registry_find(r, rejected[i], NULL));
     lsa_registry_close(r);
@@ -103,7 +103,7 @@ static void loading_continues_past_broken_files(void **state)
 {
     (void)state;
     char *dir = scratch_dir(SCRATCH_PARENT, "after-broken");
-    const char *broken[] = {"no_entry.so", "wrong_major.so", "newer_minor.so",
+    const char *broken[] = {"no_entry.so",     "wrong_major.so", "newer_minor.so",
                             "short_struct.so", "null_create.so", "wrong_kind_table.so"};
     for (size_t i = 0; i < sizeof broken / sizeof *broken; i++) {
         char name[64];
@@ -143,10 +143,10 @@ static void non_plugin_files(void **state)
     assert_int_equal(symlink(join(dir, "no-such-file"), join(dir, "dangling.so")), 0);
     lsa_registry *r = open_one(dir, &diag);
     expect_warning(&diag, join(dir, "garbage.so"), "cannot load plugin: ");
-    expect_warning(&diag, join(dir, "directory.so"), "cannot load plugin: ",
-                   "directory.so is not a regular file");
-    expect_warning(&diag, join(dir, "fifo.so"), "cannot load plugin: ",
-                   "fifo.so is not a regular file");
+    expect_warning(&diag, join(dir, "directory.so"),
+                   "cannot load plugin: ", "directory.so is not a regular file");
+    expect_warning(&diag, join(dir, "fifo.so"),
+                   "cannot load plugin: ", "fifo.so is not a regular file");
     expect_warning(&diag, join(dir, "dangling.so"),
                    "cannot load plugin: cannot resolve its path: ");
     expect_counts(&diag, 4, 0);
@@ -162,8 +162,8 @@ static void non_plugin_files(void **state)
     lsa_registry_close(r);
     /* a file where a directory is expected */
     r = open_one(join(dir, "notes.txt"), &diag);
-    expect_warning(&diag, join(dir, "notes.txt"), "plugin search path entry skipped: ",
-                   "(a directory is expected)");
+    expect_warning(&diag, join(dir, "notes.txt"),
+                   "plugin search path entry skipped: ", "(a directory is expected)");
     expect_counts(&diag, 1, 0);
     lsa_registry_close(r);
     remove_scratch_dir(dir);
@@ -319,7 +319,7 @@ static void descriptor_size_rule(void **state)
     snprintf(detail, sizeof detail, "component 0 ('size_short_spring', ABI %u.%u, struct_size %zu)",
              LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, sizeof(lamsa_component) - sizeof(void *));
     expect_warning(&diag, join(HOST_PLUGIN_DIR, "size_short.so"), detail,
-                 ": descriptor struct_size too small");
+                   ": descriptor struct_size too small");
     expect_counts(&diag, 1, 0);
     const lamsa_component *c = lsa_registry_find(r, "size_exact_spring", NULL);
     assert_non_null(c);
@@ -352,7 +352,8 @@ static void declared_sizes_are_capped(void **state)
     assert_non_null(c);
     assert_int_equal(c->param_count, 1000);
     assert_int_equal(lsa_registry_count(r), 1);
-    double seconds = (double)(end.tv_sec - start.tv_sec) + 1e-9 * (double)(end.tv_nsec - start.tv_nsec);
+    double seconds =
+        (double)(end.tv_sec - start.tv_sec) + 1e-9 * (double)(end.tv_nsec - start.tv_nsec);
     if (seconds > 1.0) fail_msg("loading took %.3f s", seconds);
     lsa_registry_close(r);
 }
@@ -424,8 +425,10 @@ static void writable_directory_is_refused(void **state)
     for (size_t i = 0; i < sizeof modes / sizeof *modes; i++) {
         assert_int_equal(chmod(dir, modes[i]), 0);
         char why[4200];
-        snprintf(why, sizeof why, "plugin directory refused: directory %s is writable by other "
-                 "users (mode %04o)", dir, (unsigned)modes[i]);
+        snprintf(why, sizeof why,
+                 "plugin directory refused: directory %s is writable by other "
+                 "users (mode %04o)",
+                 dir, (unsigned)modes[i]);
         lsa_registry *r = open_one(dir, &diag);
         expect_warning(&diag, dir, why, "--allow-insecure-plugins");
         expect_counts(&diag, 1, 0);
@@ -492,11 +495,12 @@ static void symlink_is_checked_at_its_target(void **state)
     copy_plugin(join(BROKEN_PLUGIN_DIR, "good_extra.so"), sticky, "planted.so", 0755);
     assert_int_equal(chmod(sticky, 01777), 0);
     assert_int_equal(symlink(join(sticky, "planted.so"), join(dir, "a_planted.so")), 0);
-    assert_int_equal(symlink(join(PLUGIN_BUILD_DIR, "point_mass.so"), join(dir, "b_mass.so")),
-                     0);
+    assert_int_equal(symlink(join(PLUGIN_BUILD_DIR, "point_mass.so"), join(dir, "b_mass.so")), 0);
     char why[4200];
-    snprintf(why, sizeof why, "plugin refused: directory %s is writable by other users "
-             "(mode 1777)", sticky);
+    snprintf(why, sizeof why,
+             "plugin refused: directory %s is writable by other users "
+             "(mode 1777)",
+             sticky);
     lsa_registry *r = open_one(dir, &diag);
     expect_warning(&diag, join(dir, "a_planted.so"), why, "--allow-insecure-plugins");
     expect_counts(&diag, 1, 0);
@@ -612,8 +616,7 @@ static void builtins_load_from_inside_their_directory(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(broken_files_are_named_with_their_problem, setup,
-                                        teardown),
+        cmocka_unit_test_setup_teardown(broken_files_are_named_with_their_problem, setup, teardown),
         cmocka_unit_test_setup_teardown(loading_continues_past_broken_files, setup, teardown),
         cmocka_unit_test_setup_teardown(non_plugin_files, setup, teardown),
         cmocka_unit_test_setup_teardown(duplicate_name_names_both_files, setup, teardown),
@@ -628,8 +631,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(symlink_is_checked_at_its_target, setup, teardown),
         cmocka_unit_test_setup_teardown(writable_file_is_refused, setup, teardown),
         cmocka_unit_test_setup_teardown(relative_entry_only_when_explicit, setup, teardown),
-        cmocka_unit_test_setup_teardown(builtins_load_from_inside_their_directory, setup,
-                                        teardown),
+        cmocka_unit_test_setup_teardown(builtins_load_from_inside_their_directory, setup, teardown),
 #ifdef CXX_PLUGIN_DIR
         cmocka_unit_test_setup_teardown(cxx_plugin_loads, setup, teardown),
 #endif

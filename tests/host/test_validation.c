@@ -27,8 +27,16 @@ static double fake_force(const lamsa_instance *self, double t, double q, double 
     (void)self, (void)t, (void)q, (void)qdot, (void)state;
     return 0.0;
 }
-static double fake_scalar(const lamsa_instance *self) { (void)self; return 1.0; }
-static double fake_of_y(const lamsa_instance *self, double y) { (void)self, (void)y; return 1.0; }
+static double fake_scalar(const lamsa_instance *self)
+{
+    (void)self;
+    return 1.0;
+}
+static double fake_of_y(const lamsa_instance *self, double y)
+{
+    (void)self, (void)y;
+    return 1.0;
+}
 static int fake_geometry(const lamsa_instance *self, double x, lamsa_latch_geometry *g)
 {
     (void)self, (void)x;
@@ -39,7 +47,11 @@ static void fake_properties(const lamsa_instance *self, lamsa_latch_properties *
 {
     (void)self, (void)p;
 }
-static uint32_t fake_state_count(const lamsa_instance *self) { (void)self; return 1; }
+static uint32_t fake_state_count(const lamsa_instance *self)
+{
+    (void)self;
+    return 1;
+}
 static void fake_state_initial(const lamsa_instance *self, const lamsa_loaded_state *loaded,
                                double *state)
 {
@@ -61,10 +73,10 @@ static const lamsa_motor_api good_motor = {sizeof(lamsa_motor_api), LAMSA_ROLE_L
                                            fake_force, fake_scalar};
 static const lamsa_spring_api good_spring = {sizeof(lamsa_spring_api), fake_force, fake_scalar,
                                              fake_scalar};
-static const lamsa_latch_api good_latch = {sizeof(lamsa_latch_api), fake_geometry,
-                                           fake_properties, NULL};
-static const lamsa_load_api good_load = {sizeof(lamsa_load_api), fake_of_y, fake_scalar, NULL,
-                                         NULL, NULL, NULL};
+static const lamsa_latch_api good_latch = {sizeof(lamsa_latch_api), fake_geometry, fake_properties,
+                                           NULL};
+static const lamsa_load_api good_load = {
+    sizeof(lamsa_load_api), fake_of_y, fake_scalar, NULL, NULL, NULL, NULL};
 
 /* The mutable copies a test case edits, and what the entry returns. */
 static lamsa_param params[2];
@@ -98,10 +110,18 @@ static lamsa_component good_component(lamsa_kind kind, const char *name)
         .destroy = fake_destroy,
     };
     switch (kind) {
-    case LAMSA_KIND_MOTOR: c.motor = &motor; break;
-    case LAMSA_KIND_SPRING: c.spring = &spring; break;
-    case LAMSA_KIND_LATCH: c.latch = &latch; break;
-    case LAMSA_KIND_LOAD: c.load = &load; break;
+    case LAMSA_KIND_MOTOR:
+        c.motor = &motor;
+        break;
+    case LAMSA_KIND_SPRING:
+        c.spring = &spring;
+        break;
+    case LAMSA_KIND_LATCH:
+        c.latch = &latch;
+        break;
+    case LAMSA_KIND_LOAD:
+        c.load = &load;
+        break;
     }
     return c;
 }
@@ -121,15 +141,19 @@ static void reset(lamsa_kind kind)
 
 typedef struct defect {
     const char *what;
-    lamsa_kind kind;             /* the valid component it starts from */
+    lamsa_kind kind; /* the valid component it starts from */
     void (*apply)(lamsa_component *c);
-    const char *problem;         /* the message's problem text         */
-    const char *shown;           /* how the message shows it, e.g.
-                                    "('tested', ABI 1.0" (NULL: default) */
+    const char *problem; /* the message's problem text         */
+    const char *shown;   /* how the message shows it, e.g.
+                            "('tested', ABI 1.0" (NULL: default) */
 } defect;
 
-#define DEFECT(id, body) \
-    static void id(lamsa_component *c) { (void)c; body; }
+#define DEFECT(id, body)                                                                           \
+    static void id(lamsa_component *c)                                                             \
+    {                                                                                              \
+        (void)c;                                                                                   \
+        body;                                                                                      \
+    }
 
 DEFECT(major_0, c->abi_major = 0)
 DEFECT(major_2, c->abi_major = 2)
@@ -147,14 +171,14 @@ DEFECT(summary_null, c->summary = NULL)
 DEFECT(citation_null, c->citation = NULL)
 DEFECT(create_null, c->create = NULL)
 DEFECT(destroy_null, c->destroy = NULL)
-DEFECT(states_no_initial,
-       c->state_count = fake_state_count; c->state_derivative = fake_state_derivative)
-DEFECT(states_no_derivative,
-       c->state_count = fake_state_count; c->state_initial = fake_state_initial)
-DEFECT(states_of_a_latch, c->state_count = fake_state_count;
-       c->state_initial = fake_state_initial; c->state_derivative = fake_state_derivative)
-DEFECT(states_of_a_load, c->state_count = fake_state_count;
-       c->state_initial = fake_state_initial; c->state_derivative = fake_state_derivative)
+DEFECT(states_no_initial, c->state_count = fake_state_count;
+       c->state_derivative = fake_state_derivative)
+DEFECT(states_no_derivative, c->state_count = fake_state_count;
+       c->state_initial = fake_state_initial)
+DEFECT(states_of_a_latch, c->state_count = fake_state_count; c->state_initial = fake_state_initial;
+       c->state_derivative = fake_state_derivative)
+DEFECT(states_of_a_load, c->state_count = fake_state_count; c->state_initial = fake_state_initial;
+       c->state_derivative = fake_state_derivative)
 DEFECT(params_null, c->params = NULL)
 DEFECT(param_size_short, c->param_size = (uint32_t)(sizeof(lamsa_param) - sizeof(char *)))
 DEFECT(param_size_0, c->param_size = 0)
@@ -176,7 +200,7 @@ DEFECT(param_name_twice, params[1].name = "k")
 DEFECT(param_unknown_flag, params[0].flags |= 0x80000000u)
 DEFECT(param_required_derived, params[0].flags |= LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)
 DEFECT(param_boolean_bounds, params[1].flags = LAMSA_PARAM_BOOLEAN; params[1].max = 2.0)
-DEFECT(param_default_below, params[0].default_value = 0.0) /* min 0 exclusive */
+DEFECT(param_default_below, params[0].default_value = 0.0)    /* min 0 exclusive */
 DEFECT(param_default_inf, params[1].default_value = INFINITY) /* ∞ not allowed */
 DEFECT(spring_and_motor_tables, c->motor = &motor)
 DEFECT(kind_0, c->kind = 0)
@@ -199,8 +223,7 @@ DEFECT(latch_table_short,
 DEFECT(latch_geometry_null, latch.geometry = NULL)
 DEFECT(latch_properties_null, latch.properties = NULL)
 DEFECT(load_table_null, c->load = NULL)
-DEFECT(load_table_short,
-       load.struct_size = (uint32_t)offsetof(lamsa_load_api, geometric_force) - 1)
+DEFECT(load_table_short, load.struct_size = (uint32_t)offsetof(lamsa_load_api, geometric_force) - 1)
 DEFECT(load_mass_null, load.effective_mass = NULL)
 DEFECT(load_ema_null, load.ema = NULL)
 
@@ -221,8 +244,7 @@ static const defect defects[] = {
      "('tested', ABI 1.2"}, /* LAMSA_ABI_MINOR + 1 */
     {"struct_size 0", LAMSA_KIND_SPRING, size_0, "descriptor struct_size too small",
      "struct_size 0)"},
-    {"struct_size - 1", LAMSA_KIND_SPRING, size_one_less, "descriptor struct_size too small",
-     NULL},
+    {"struct_size - 1", LAMSA_KIND_SPRING, size_one_less, "descriptor struct_size too small", NULL},
     {"name NULL", LAMSA_KIND_SPRING, name_null, NAME_PROBLEM, "('?'"},
     {"name empty", LAMSA_KIND_SPRING, name_empty, NAME_PROBLEM, "(''"},
     {"name digit", LAMSA_KIND_SPRING, name_digit, NAME_PROBLEM, "('2spring'"},
@@ -238,10 +260,12 @@ static const defect defects[] = {
     {"states, no state_derivative", LAMSA_KIND_MOTOR, states_no_derivative, STATE_PROBLEM, NULL},
     {"states of a latch", LAMSA_KIND_LATCH, states_of_a_latch,
      "a latch cannot declare internal states (state_count is set): the host integrates only "
-     "springs' and motors'", "('tested', "},
+     "springs' and motors'",
+     "('tested', "},
     {"states of a load", LAMSA_KIND_LOAD, states_of_a_load,
      "a load cannot declare internal states (state_count is set): the host integrates only "
-     "springs' and motors'", "('tested', "},
+     "springs' and motors'",
+     "('tested', "},
     {"params NULL", LAMSA_KIND_SPRING, params_null, TABLE_PROBLEM, NULL},
     {"param_size short", LAMSA_KIND_SPRING, param_size_short, TABLE_PROBLEM, NULL},
     {"param_size 0", LAMSA_KIND_SPRING, param_size_0, TABLE_PROBLEM, NULL},
@@ -275,8 +299,7 @@ static const defect defects[] = {
      "tables of more than one kind are set", NULL},
     {"kind 0", LAMSA_KIND_SPRING, kind_0, "unknown component kind", NULL},
     {"kind 5", LAMSA_KIND_SPRING, kind_5, "unknown component kind", NULL},
-    {"motor table NULL", LAMSA_KIND_MOTOR, motor_table_null, "kind motor but no motor table",
-     NULL},
+    {"motor table NULL", LAMSA_KIND_MOTOR, motor_table_null, "kind motor but no motor table", NULL},
     {"motor table short", LAMSA_KIND_MOTOR, motor_table_short, "motor table too short", NULL},
     {"motor force NULL", LAMSA_KIND_MOTOR, motor_force_null, "motor table lacks force or range",
      NULL},
@@ -297,8 +320,7 @@ static const defect defects[] = {
      "spring table lacks force, mass or range", NULL},
     {"spring range NULL", LAMSA_KIND_SPRING, spring_range_null,
      "spring table lacks force, mass or range", NULL},
-    {"latch table NULL", LAMSA_KIND_LATCH, latch_table_null, "kind latch but no latch table",
-     NULL},
+    {"latch table NULL", LAMSA_KIND_LATCH, latch_table_null, "kind latch but no latch table", NULL},
     {"latch table short", LAMSA_KIND_LATCH, latch_table_short, "latch table too short", NULL},
     {"latch geometry NULL", LAMSA_KIND_LATCH, latch_geometry_null,
      "latch table lacks geometry or properties", NULL},
@@ -326,15 +348,14 @@ static void each_defect_is_refused_with_its_message(void **state)
             fail_msg("defect \"%s\" passes the plugin tests' contract", d->what);
         char label[128], problem[256];
         snprintf(label, sizeof label, "<%s>", d->what);
-        snprintf(problem, sizeof problem, "): %s (host ABI %u.%u)", d->problem,
-                 LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
+        snprintf(problem, sizeof problem, "): %s (host ABI %u.%u)", d->problem, LAMSA_ABI_MAJOR,
+                 LAMSA_ABI_MINOR);
         lsa_diag diag;
         lsa_diag_init(&diag);
         lsa_registry *r = lsa_registry_new();
         assert_non_null(r);
         int rc = lsa_registry_add(r, entry, label, &diag);
-        if (rc != -1 || lsa_registry_count(r) != 0)
-            fail_msg("defect \"%s\" was accepted", d->what);
+        if (rc != -1 || lsa_registry_count(r) != 0) fail_msg("defect \"%s\" was accepted", d->what);
         print_message("%-28s -> %s\n", d->what, diag.count ? diag.messages[0] : "(nothing)");
         expect_warning(&diag, label, "plugin rejected: component 0 (", problem, d->shown);
         expect_counts(&diag, 1, 0);
@@ -501,8 +522,8 @@ static void enumeration_goes_past_a_refused_component(void **state)
         assert_int_equal(lsa_registry_count(r), 1);
         assert_non_null(lsa_registry_find(r, "good_motor", NULL));
         expect_warning(&diag, "two",
-                     bad_first ? "component 0 ('bad_spring'" : "component 1 ('bad_spring'",
-                     CREATE_PROBLEM);
+                       bad_first ? "component 0 ('bad_spring'" : "component 1 ('bad_spring'",
+                       CREATE_PROBLEM);
         expect_counts(&diag, 1, 0);
         lsa_registry_close(r);
         lsa_diag_free(&diag);

@@ -30,26 +30,23 @@ typedef struct literal {
     double value;
 } literal;
 
-static const literal *find_literal(const literal *given, size_t n,
-                                   const char *name)
+static const literal *find_literal(const literal *given, size_t n, const char *name)
 {
     for (size_t i = 0; i < n; i++)
-        if (strcmp(given[i].param, name) == 0)
-            return &given[i];
+        if (strcmp(given[i].param, name) == 0) return &given[i];
     return NULL;
 }
 
 /* The role's plugin is `plugin`, the `given` values are as written, and
  * every other parameter has its table default (NaN if DERIVED). */
-static void check_component(const test_fixture *f, lsa_role role,
-                            const char *plugin, const literal *given, size_t n)
+static void check_component(const test_fixture *f, lsa_role role, const char *plugin,
+                            const literal *given, size_t n)
 {
     const lsa_model_component *mc = &f->model.component[role];
     assert_non_null(mc->desc);
     assert_string_equal(mc->desc->name, plugin);
     assert_non_null(mc->plugin_path);
-    for (size_t i = 0; i < n; i++)
-        (void)test_param_index_of(mc->desc, given[i].param);
+    for (size_t i = 0; i < n; i++) (void)test_param_index_of(mc->desc, given[i].param);
     for (uint32_t i = 0; i < mc->desc->param_count; i++) {
         const lamsa_param *p = lsa_param_at(mc->desc, i);
         const literal *lit = find_literal(given, n, p->name);
@@ -62,18 +59,17 @@ static void check_component(const test_fixture *f, lsa_role role,
             assert_null(mc->value_pos[i].file);
         } else {
             assert_false(p->flags & LAMSA_PARAM_REQUIRED);
-            assert_true(mc->values[i] == p->default_value
-                        || (isnan(p->default_value) && isnan(mc->values[i])));
+            assert_true(mc->values[i] == p->default_value ||
+                        (isnan(p->default_value) && isnan(mc->values[i])));
             assert_null(mc->value_pos[i].file);
         }
     }
 }
 
-#define CHECK(f, role, plugin, ...)                                          \
-    do {                                                                     \
-        const literal given_[] = {__VA_ARGS__};                              \
-        check_component(f, role, plugin, given_,                            \
-                        sizeof given_ / sizeof given_[0]);                   \
+#define CHECK(f, role, plugin, ...)                                                                \
+    do {                                                                                           \
+        const literal given_[] = {__VA_ARGS__};                                                    \
+        check_component(f, role, plugin, given_, sizeof given_ / sizeof given_[0]);                \
     } while (0)
 
 static void test_table_a1(void **state)
@@ -82,15 +78,13 @@ static void test_table_a1(void **state)
     test_assert_loads(f, TABLE_A1, NULL, 0);
     assert_string_equal(f->model.name, "Cook et al. 2022, Table A1");
     assert_string_equal(f->model.file, TABLE_A1);
-    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
-          {"v_max", 5}, {"L_opt", 0.010}, {"L_initial", 0.010},
-          {"r_act", 200});
-    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25},
-          {"v_max", 1}, {"range", 0.005});
-    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000},
-          {"l_c", 0.010}, {"F_max", 20}, {"mass", 2.0e-5});
-    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4},
-          {"mass", 0.003});
+    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20}, {"v_max", 5}, {"L_opt", 0.010},
+          {"L_initial", 0.010}, {"r_act", 200});
+    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25}, {"v_max", 1},
+          {"range", 0.005});
+    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000}, {"l_c", 0.010}, {"F_max", 20},
+          {"mass", 2.0e-5});
+    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4}, {"mass", 0.003});
     CHECK(f, LSA_ROLE_LOAD, "point_mass", {"mass", 0.01});
     assert_true(f->model.solver.rtol == 1.0e-10);
     assert_true(f->model.solver.atol == 1.0e-14);
@@ -118,14 +112,12 @@ static void test_block_style_defaults(void **state)
     test_fixture *f = *state;
     test_assert_loads(f, BLOCK_STYLE, NULL, 0);
     assert_string_equal(f->model.name, "block-style");
-    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
-          {"v_max", 5}, {"L_opt", 0.010}, {"r_act", 200});
-    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25},
-          {"v_max", 1}, {"range", 0.005}, {"braking", 1});
-    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000},
-          {"l_c", 0.010}, {"mass", 2.0e-5});
-    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4},
-          {"mass", 0.003}, {"mu", 0.05});
+    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20}, {"v_max", 5}, {"L_opt", 0.010},
+          {"r_act", 200});
+    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25}, {"v_max", 1},
+          {"range", 0.005}, {"braking", 1});
+    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000}, {"l_c", 0.010}, {"mass", 2.0e-5});
+    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4}, {"mass", 0.003}, {"mu", 0.05});
     CHECK(f, LSA_ROLE_LOAD, "point_mass", {"mass", 0.01}, {"EMA", 0.5});
     /* docs/model-format.md: the solver defaults. */
     assert_true(f->model.solver.rtol == 1e-8);
@@ -149,20 +141,20 @@ static void test_infinities(void **state)
 {
     test_fixture *f = *state;
     test_assert_loads(f, INFINITIES, NULL, 0);
-    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20},
-          {"v_max", INFINITY}, {"L_opt", 0.010}, {"r_act", INFINITY});
-    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25},
-          {"v_max", INFINITY}, {"range", 0.005});
-    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000},
-          {"l_c", 0.010}, {"F_max", INFINITY});
-    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4},
-          {"mass", 0.003}, {"max_latching_dist", INFINITY});
+    CHECK(f, LSA_ROLE_LOADING_MOTOR, "hill_muscle", {"F_max", 20}, {"v_max", INFINITY},
+          {"L_opt", 0.010}, {"r_act", INFINITY});
+    CHECK(f, LSA_ROLE_UNLATCHING_MOTOR, "linear_motor", {"F_max", 0.25}, {"v_max", INFINITY},
+          {"range", 0.005});
+    CHECK(f, LSA_ROLE_SPRING, "exponential_spring", {"k0", 2000}, {"l_c", 0.010},
+          {"F_max", INFINITY});
+    CHECK(f, LSA_ROLE_LATCH, "rounded_latch", {"radius", 2.0e-4}, {"mass", 0.003},
+          {"max_latching_dist", INFINITY});
     assert_int_equal(f->model.solver.max_steps, 5000);
     assert_int_equal(f->model.solver.samples, 2);
 }
 
 static const char *const booleans[][2] = {
-    {"true", "1"}, {"True", "1"}, {"TRUE", "1"}, {"1", "1"},
+    {"true", "1"},  {"True", "1"},  {"TRUE", "1"},  {"1", "1"},
     {"false", "0"}, {"False", "0"}, {"FALSE", "0"}, {"0", "0"},
 };
 
@@ -171,13 +163,11 @@ static void test_booleans(void **state)
     test_fixture *f = *state;
     for (size_t i = 0; i < sizeof booleans / sizeof booleans[0]; i++) {
         char set[64];
-        snprintf(set, sizeof set, "unlatching_motor.braking=%s",
-                 booleans[i][0]);
+        snprintf(set, sizeof set, "unlatching_motor.braking=%s", booleans[i][0]);
         const char *sets[] = {set};
         test_assert_loads(f, TABLE_A1, sets, 1);
         double expected = strtod(booleans[i][1], NULL);
-        assert_true(test_value(f, LSA_ROLE_UNLATCHING_MOTOR, "braking")
-                    == expected);
+        assert_true(test_value(f, LSA_ROLE_UNLATCHING_MOTOR, "braking") == expected);
         test_fixture_teardown(state);
         test_fixture_setup(state);
     }
@@ -187,9 +177,8 @@ static void test_set_overrides(void **state)
 {
     test_fixture *f = *state;
     const char *sets[] = {
-        "latch.mu=0.1",       "solver.rtol=1e-6",
-        "loading_motor.F_max=30", " solver.samples = 50 ",
-        "spring.F_max=.inf",  "latch.mu=0.2", /* the last one wins */
+        "latch.mu=0.1",          "solver.rtol=1e-6",  "loading_motor.F_max=30",
+        " solver.samples = 50 ", "spring.F_max=.inf", "latch.mu=0.2", /* the last one wins */
     };
     test_assert_loads(f, TABLE_A1, sets, sizeof sets / sizeof sets[0]);
     assert_true(test_value(f, LSA_ROLE_LATCH, "mu") == 0.2);
@@ -208,17 +197,15 @@ static void test_set_overrides(void **state)
 static void test_set_supplies_required(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
-        "0.01, r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
-        "range: 0.005}\n"
-        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, mass: 0.003}\n"
-        "load: {plugin: point_mass, mass: 0.01}\n";
+    static const char text[] = "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+                               "0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+                               "range: 0.005}\n"
+                               "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, mass: 0.003}\n"
+                               "load: {plugin: point_mass, mass: 0.01}\n";
     const char *sets[] = {"latch.radius=3e-4"};
-    assert_int_equal(test_load_text(f->registry, "text.yaml", text, sets, 1,
-                                    &f->model, &f->diag),
+    assert_int_equal(test_load_text(f->registry, "text.yaml", text, sets, 1, &f->model, &f->diag),
                      0);
     assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 3e-4);
     assert_string_equal(f->model.name, "text");
@@ -276,8 +263,7 @@ static const test_set_error set_errors[] = {
 
 static void test_set_errors(void **state)
 {
-    test_assert_set_errors(state, TABLE_A1, set_errors,
-                           sizeof set_errors / sizeof set_errors[0]);
+    test_assert_set_errors(state, TABLE_A1, set_errors, sizeof set_errors / sizeof set_errors[0]);
 }
 
 /* A value of hundreds of digits: the message is whole (what is wrong,
@@ -303,17 +289,15 @@ static void test_long_set_value(void **state)
 static void test_all_problems_reported(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "loading_motor: {plugin: hill_muscle, F_max: -20, v_max: 5, L_opt: "
-        "0.01, r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motr, F_max: 0.25}\n"
-        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, "
-        "colour: red}\n"
-        "latch: {plugin: rounded_latch, mass: 0.003}\n"
-        "solver: {rtol: 2}\n";
+    static const char text[] = "loading_motor: {plugin: hill_muscle, F_max: -20, v_max: 5, L_opt: "
+                               "0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motr, F_max: 0.25}\n"
+                               "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, "
+                               "colour: red}\n"
+                               "latch: {plugin: rounded_latch, mass: 0.003}\n"
+                               "solver: {rtol: 2}\n";
     const char *sets[] = {"latch.mu=x"};
-    int status = test_load_text(f->registry, "many.yaml", text, sets, 1,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "many.yaml", text, sets, 1, &f->model, &f->diag);
     static const char *const expect[] = {
         "many.yaml:1:45: error: F_max in loading_motor (hill_muscle): -20 is "
         "out of range",
@@ -334,27 +318,21 @@ static void test_all_problems_reported(void **state)
 static void test_missing_required_describes_param(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "loading_motor: {plugin: hill_muscle, v_max: 5, L_opt: 0.01, "
-        "r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
-        "range: 0.005}\n"
-        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003}\n"
-        "load: {plugin: point_mass, mass: 0.01}\n";
-    assert_int_equal(test_load_text(f->registry, "m.yaml", text, NULL, 0,
-                                    &f->model, &f->diag),
-                     -1);
-    const lamsa_component *c = lsa_registry_find(f->registry, "hill_muscle",
-                                                 NULL);
+    static const char text[] = "loading_motor: {plugin: hill_muscle, v_max: 5, L_opt: 0.01, "
+                               "r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+                               "range: 0.005}\n"
+                               "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003}\n"
+                               "load: {plugin: point_mass, mass: 0.01}\n";
+    assert_int_equal(test_load_text(f->registry, "m.yaml", text, NULL, 0, &f->model, &f->diag), -1);
+    const lamsa_component *c = lsa_registry_find(f->registry, "hill_muscle", NULL);
     assert_non_null(c);
-    const lamsa_param *p =
-        lsa_param_at(c, (uint32_t)test_param_index_of(c, "F_max"));
+    const lamsa_param *p = lsa_param_at(c, (uint32_t)test_param_index_of(c, "F_max"));
     char doc[256];
     snprintf(doc, sizeof doc, "%s", p->doc);
     size_t n = strlen(doc);
-    if (n && doc[n - 1] == '.')
-        doc[n - 1] = '\0';
+    if (n && doc[n - 1] == '.') doc[n - 1] = '\0';
     char expect[512];
     snprintf(expect, sizeof expect,
              "m.yaml:1:1: error: missing required parameter 'F_max' in "
@@ -373,10 +351,7 @@ static void test_missing_required_describes_param(void **state)
 static void test_unknown_plugin_lists_available(void **state)
 {
     test_fixture *f = *state;
-    assert_int_equal(
-        test_load(f, GOOD_MODEL_DIR "/../bad/unknown-plugin-near.yaml", NULL,
-                  0),
-        -1);
+    assert_int_equal(test_load(f, GOOD_MODEL_DIR "/../bad/unknown-plugin-near.yaml", NULL, 0), -1);
     assert_int_equal(f->diag.count, 1);
     const char *msg = f->diag.messages[0];
     const char *list = strstr(msg, "available: ");
@@ -386,17 +361,14 @@ static void test_unknown_plugin_lists_available(void **state)
         char item[128];
         snprintf(item, sizeof item, " %s", c->name);
         int listed = strstr(list, item) != NULL;
-        assert_int_equal(listed,
-                         lsa_role_accepts(LSA_ROLE_LOADING_MOTOR, c) != 0);
+        assert_int_equal(listed, lsa_role_accepts(LSA_ROLE_LOADING_MOTOR, c) != 0);
     }
 }
 
 static void test_cannot_read(void **state)
 {
     test_fixture *f = *state;
-    assert_int_equal(test_load(f, GOOD_MODEL_DIR "/no-such-file.yaml", NULL,
-                               0),
-                     -1);
+    assert_int_equal(test_load(f, GOOD_MODEL_DIR "/no-such-file.yaml", NULL, 0), -1);
     assert_true(lsa_diag_contains(&f->diag, "no-such-file.yaml: error: cannot "
                                             "read model file: "));
     assert_true(test_model_is_empty(&f->model));
@@ -406,8 +378,7 @@ static void test_cannot_read(void **state)
 static void test_param_index(void **state)
 {
     test_fixture *f = *state;
-    const lamsa_component *c = lsa_registry_find(f->registry, "rounded_latch",
-                                                 NULL);
+    const lamsa_component *c = lsa_registry_find(f->registry, "rounded_latch", NULL);
     assert_non_null(c);
     int i = lsa_param_index(c, "radius");
     assert_true(i >= 0);
@@ -420,28 +391,24 @@ static void test_param_index(void **state)
 static void test_yaml_features(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "# comment\n"
-        "name: 'quoted: name'\n"
-        "loading_motor: &motor {plugin: linear_motor, F_max: 0.25, "
-        "v_max: 1, range: 0.005}\n"
-        "unlatching_motor: *motor\n"
-        "\"spring\": {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003}\n"
-        "load:\n"
-        "  plugin: point_mass\n"
-        "  mass: &m 1.0e-2\n"
-        "  lever_mass: *m\n"
-        "solver:\n"
-        "...\n";
-    int status = test_load_text(f->registry, "features.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
-    if (status != 0)
-        test_diag_print(&f->diag);
+    static const char text[] = "# comment\n"
+                               "name: 'quoted: name'\n"
+                               "loading_motor: &motor {plugin: linear_motor, F_max: 0.25, "
+                               "v_max: 1, range: 0.005}\n"
+                               "unlatching_motor: *motor\n"
+                               "\"spring\": {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003}\n"
+                               "load:\n"
+                               "  plugin: point_mass\n"
+                               "  mass: &m 1.0e-2\n"
+                               "  lever_mass: *m\n"
+                               "solver:\n"
+                               "...\n";
+    int status = test_load_text(f->registry, "features.yaml", text, NULL, 0, &f->model, &f->diag);
+    if (status != 0) test_diag_print(&f->diag);
     assert_int_equal(status, 0);
     assert_string_equal(f->model.name, "quoted: name");
-    assert_string_equal(f->model.component[LSA_ROLE_UNLATCHING_MOTOR].desc->name,
-                        "linear_motor");
+    assert_string_equal(f->model.component[LSA_ROLE_UNLATCHING_MOTOR].desc->name, "linear_motor");
     assert_true(test_value(f, LSA_ROLE_LOAD, "lever_mass") == 0.01);
 }
 
@@ -465,6 +432,5 @@ int main(void)
         TEST_FIXTURE_TEST(test_param_index),
         TEST_FIXTURE_TEST(test_yaml_features),
     };
-    return cmocka_run_group_tests(tests, test_fixture_group_setup,
-                                  test_fixture_group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup, test_fixture_group_teardown);
 }

@@ -48,8 +48,7 @@ static int quick_load_text(test_fixture *f, const char *name, char *text)
 }
 
 /* Asserts the load gave exactly one error, containing `expect`. */
-static void assert_one_error(const test_fixture *f, int status,
-                             const char *expect)
+static void assert_one_error(const test_fixture *f, int status, const char *expect)
 {
     test_assert_errors(f, status, &expect, 1);
     assert_true(test_model_is_empty(&f->model));
@@ -58,12 +57,10 @@ static void assert_one_error(const test_fixture *f, int status,
 /* Asserts that no message of the load mentions a limit. */
 static void assert_no_limit_error(const test_fixture *f)
 {
-    static const char *const limits[] = {"too large", "too deep",
-                                         "too many YAML anchors",
+    static const char *const limits[] = {"too large", "too deep", "too many YAML anchors",
                                          "recursive alias"};
     for (size_t i = 0; i < sizeof limits / sizeof *limits; i++) {
-        if (lsa_diag_contains(&f->diag, limits[i]))
-            test_diag_print(&f->diag);
+        if (lsa_diag_contains(&f->diag, limits[i])) test_diag_print(&f->diag);
         assert_false(lsa_diag_contains(&f->diag, limits[i]));
     }
 }
@@ -130,11 +127,9 @@ static void test_almost_big_text(void **state)
 {
     test_fixture *f = *state;
     char *text = padded_model(4 * MIB - 64);
-    int status = test_load_text(f->registry, "big.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "big.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
-    if (status != 0)
-        test_diag_print(&f->diag);
+    if (status != 0) test_diag_print(&f->diag);
     assert_int_equal(status, 0);
 }
 
@@ -156,11 +151,9 @@ static char *nested(size_t levels)
     size_t n = 0;
     memcpy(text, "name: ", 6);
     n += 6;
-    for (size_t i = 0; i < levels; i++)
-        text[n++] = '[';
+    for (size_t i = 0; i < levels; i++) text[n++] = '[';
     text[n++] = '0';
-    for (size_t i = 0; i < levels; i++)
-        text[n++] = ']';
+    for (size_t i = 0; i < levels; i++) text[n++] = ']';
     text[n++] = '\n';
     text[n] = '\0';
     return text;
@@ -178,8 +171,7 @@ static void test_32_levels(void **state)
 {
     test_fixture *f = *state;
     char *text = nested(31);
-    test_load_text(f->registry, "deep.yaml", text, NULL, 0, &f->model,
-                   &f->diag);
+    test_load_text(f->registry, "deep.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
     assert_no_limit_error(f);
 }
@@ -204,8 +196,7 @@ static void test_too_many_nodes(void **state)
 {
     test_fixture *f = *state;
     char *text = long_sequence(100000 - 2); /* 100001 nodes */
-    int status = test_load_text(f->registry, "long.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "long.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
     assert_one_error(f, status,
                      "long.yaml:1:299999: error: model file too large: more "
@@ -216,8 +207,7 @@ static void test_100000_nodes(void **state)
 {
     test_fixture *f = *state;
     char *text = long_sequence(100000 - 3);
-    test_load_text(f->registry, "long.yaml", text, NULL, 0, &f->model,
-                   &f->diag);
+    test_load_text(f->registry, "long.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
     assert_no_limit_error(f);
 }
@@ -226,8 +216,7 @@ static void test_100000_nodes(void **state)
 static char *anchors(size_t n)
 {
     char *text = malloc(16 * n + 16);
-    if (!text)
-        abort();
+    if (!text) abort();
     memcpy(text, "name: [", 7);
     size_t len = 7;
     for (size_t i = 0; i < n; i++)
@@ -240,8 +229,7 @@ static void test_too_many_anchors(void **state)
 {
     test_fixture *f = *state;
     char *text = anchors(1001);
-    int status = test_load_text(f->registry, "anchors.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "anchors.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
     assert_one_error(f, status, "error: too many YAML anchors (more than 1000");
 }
@@ -250,8 +238,7 @@ static void test_1000_anchors(void **state)
 {
     test_fixture *f = *state;
     char *text = anchors(1000);
-    test_load_text(f->registry, "anchors.yaml", text, NULL, 0, &f->model,
-                   &f->diag);
+    test_load_text(f->registry, "anchors.yaml", text, NULL, 0, &f->model, &f->diag);
     free(text);
     assert_no_limit_error(f);
 }
@@ -259,17 +246,11 @@ static void test_1000_anchors(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        TEST_FIXTURE_TEST(test_big_file),
-        TEST_FIXTURE_TEST(test_big_text),
-        TEST_FIXTURE_TEST(test_almost_big_text),
-        TEST_FIXTURE_TEST(test_billion_laughs),
-        TEST_FIXTURE_TEST(test_million_levels),
-        TEST_FIXTURE_TEST(test_32_levels),
-        TEST_FIXTURE_TEST(test_too_many_nodes),
-        TEST_FIXTURE_TEST(test_100000_nodes),
-        TEST_FIXTURE_TEST(test_too_many_anchors),
-        TEST_FIXTURE_TEST(test_1000_anchors),
+        TEST_FIXTURE_TEST(test_big_file),         TEST_FIXTURE_TEST(test_big_text),
+        TEST_FIXTURE_TEST(test_almost_big_text),  TEST_FIXTURE_TEST(test_billion_laughs),
+        TEST_FIXTURE_TEST(test_million_levels),   TEST_FIXTURE_TEST(test_32_levels),
+        TEST_FIXTURE_TEST(test_too_many_nodes),   TEST_FIXTURE_TEST(test_100000_nodes),
+        TEST_FIXTURE_TEST(test_too_many_anchors), TEST_FIXTURE_TEST(test_1000_anchors),
     };
-    return cmocka_run_group_tests(tests, test_fixture_group_setup,
-                                  test_fixture_group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup, test_fixture_group_teardown);
 }

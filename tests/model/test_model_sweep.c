@@ -34,13 +34,11 @@
 enum { N_MASS = 25, N_K0 = 7, N_RACT = 2, N_S = 4 };
 #define POINTS (N_MASS * N_K0 * N_RACT * N_S)
 
-static void assert_loads_text(test_fixture *f, const char *text,
-                              const char *const *sets, size_t nsets)
+static void assert_loads_text(test_fixture *f, const char *text, const char *const *sets,
+                              size_t nsets)
 {
-    int status = test_load_text(f->registry, "text.yaml", text, sets, nsets,
-                                &f->model, &f->diag);
-    if (status != 0 || f->diag.errors != 0)
-        test_diag_print(&f->diag);
+    int status = test_load_text(f->registry, "text.yaml", text, sets, nsets, &f->model, &f->diag);
+    if (status != 0 || f->diag.errors != 0) test_diag_print(&f->diag);
     assert_int_equal(status, 0);
 }
 
@@ -49,8 +47,8 @@ static int index_of(const test_fixture *f, lsa_role role, const char *name)
     return test_param_index_of(f->model.component[role].desc, name);
 }
 
-static double point_value(const test_fixture *f, const lsa_point_values *v,
-                          lsa_role role, const char *name)
+static double point_value(const test_fixture *f, const lsa_point_values *v, lsa_role role,
+                          const char *name)
 {
     return v->values[role][index_of(f, role, name)];
 }
@@ -58,8 +56,7 @@ static double point_value(const test_fixture *f, const lsa_point_values *v,
 /* |a - b| within a few ulps of b. */
 static void assert_close(double a, double b)
 {
-    if (!(fabs(a - b) <= 1e-15 * fabs(b)))
-        fail_msg("%.17g is not %.17g", a, b);
+    if (!(fabs(a - b) <= 1e-15 * fabs(b))) fail_msg("%.17g is not %.17g", a, b);
 }
 
 /* ---- the closed forms ---- */
@@ -94,13 +91,11 @@ static void test_axes(void **state)
     const lsa_sweep *s = &f->model.sweep;
     assert_int_equal(s->naxes, 4);
     assert_int_equal(s->points, POINTS);
-    static const char *const names[] = {"load.mass", "spring.k0",
-                                        "loading_motor.r_act", "s"};
-    static const int roles[] = {LSA_ROLE_LOAD, LSA_ROLE_SPRING,
-                                LSA_ROLE_LOADING_MOTOR, -1};
+    static const char *const names[] = {"load.mass", "spring.k0", "loading_motor.r_act", "s"};
+    static const int roles[] = {LSA_ROLE_LOAD, LSA_ROLE_SPRING, LSA_ROLE_LOADING_MOTOR, -1};
     static const size_t counts[] = {N_MASS, N_K0, N_RACT, N_S};
-    static const lsa_axis_spacing spacing[] = {
-        LSA_AXIS_LOGSPACE, LSA_AXIS_LINSPACE, LSA_AXIS_LIST, LSA_AXIS_LINSPACE};
+    static const lsa_axis_spacing spacing[] = {LSA_AXIS_LOGSPACE, LSA_AXIS_LINSPACE, LSA_AXIS_LIST,
+                                               LSA_AXIS_LINSPACE};
     for (size_t k = 0; k < 4; k++) {
         assert_string_equal(s->axes[k].name, names[k]);
         assert_int_equal(s->axes[k].role, roles[k]);
@@ -112,8 +107,7 @@ static void test_axes(void **state)
     }
     assert_int_equal(s->axes[0].param, index_of(f, LSA_ROLE_LOAD, "mass"));
     assert_int_equal(s->axes[3].param, -1);
-    for (size_t k = 0; k < N_MASS; k++)
-        assert_close(s->axes[0].values[k], logspace_value(k));
+    for (size_t k = 0; k < N_MASS; k++) assert_close(s->axes[0].values[k], logspace_value(k));
     assert_true(s->axes[0].values[0] == 1.0e-5); /* the ends exactly */
     assert_true(s->axes[0].values[N_MASS - 1] == 1.0);
     for (size_t k = 0; k < N_K0; k++)
@@ -128,8 +122,7 @@ static void test_coordinates(void **state)
 {
     test_fixture *f = *state;
     test_assert_loads(f, SWEEP, NULL, 0);
-    static const size_t points[] = {0, 1, 3, 4, 7, 8, 55, 56, 57, 700,
-                                    1001, POINTS - 1};
+    static const size_t points[] = {0, 1, 3, 4, 7, 8, 55, 56, 57, 700, 1001, POINTS - 1};
     for (size_t n = 0; n < sizeof points / sizeof points[0]; n++) {
         double coord[4];
         size_t i[4];
@@ -156,8 +149,7 @@ static void test_model_values_are_point_0(void **state)
     /* A swept value's position is its axis's; a computed one's, its
      * expression's. */
     const lsa_model_component *load = &f->model.component[LSA_ROLE_LOAD];
-    assert_int_equal(load->value_pos[index_of(f, LSA_ROLE_LOAD, "mass")].line,
-                     5);
+    assert_int_equal(load->value_pos[index_of(f, LSA_ROLE_LOAD, "mass")].line, 5);
     assert_int_equal(f->model.sweep.nexpressions, 2);
     const lsa_expression *e = &f->model.sweep.expressions[0];
     assert_int_equal(e->role, LSA_ROLE_LATCH);
@@ -187,11 +179,9 @@ static void test_points(void **state)
         assert_close(mass, logspace_value(i[0]));
         assert_close(point_value(f, &v, LSA_ROLE_SPRING, "k0"),
                      linspace_value(1000, 4000, N_K0, i[1]));
-        assert_true(point_value(f, &v, LSA_ROLE_LOADING_MOTOR, "r_act")
-                    == (i[2] ? INFINITY : 200));
+        assert_true(point_value(f, &v, LSA_ROLE_LOADING_MOTOR, "r_act") == (i[2] ? INFINITY : 200));
         /* isometric scaling: R = 2e-4 m (m / 10 g)^(1/3) */
-        assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
-                     radius_of(mass));
+        assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"), radius_of(mass));
         assert_close(point_value(f, &v, LSA_ROLE_LATCH, "mass"),
                      0.003 * linspace_value(0.5, 2, N_S, i[3]));
         assert_true(point_value(f, &v, LSA_ROLE_SPRING, "l_c") == 0.010);
@@ -199,8 +189,7 @@ static void test_points(void **state)
     assert_int_equal(d.count, 0);
     assert_int_equal(lsa_model_point(&f->model, POINTS, &v, &d), -1);
     assert_int_equal(d.errors, 1);
-    assert_string_equal(lsa_diag_last_error(&d),
-                        "point 1400 is beyond the sweep's 1400 points");
+    assert_string_equal(lsa_diag_last_error(&d), "point 1400 is beyond the sweep's 1400 points");
     lsa_diag_free(&d);
     lsa_point_values_free(&v);
     lsa_point_values_free(&v); /* freeing twice is safe */
@@ -238,23 +227,19 @@ static void test_apply_expressions(void **state)
     lsa_diag d;
     lsa_diag_init(&d);
     assert_int_equal(lsa_point_values_alloc(&f->model, &v), 0);
-    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
-                                              "F_max")] = 40;
+    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR, "F_max")] = 40;
     assert_int_equal(lsa_model_apply_expressions(&f->model, &v, &d), 0);
     assert_int_equal(d.count, 0);
     assert_true(point_value(f, &v, LSA_ROLE_SPRING, "k0") == 4000);
     assert_true(point_value(f, &v, LSA_ROLE_LOAD, "mass") == 0.02);
-    assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"),
-                 2e-4 * cbrt(2.0));
+    assert_close(point_value(f, &v, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
     /* the model itself is unchanged */
     assert_true(test_value(f, LSA_ROLE_SPRING, "k0") == 2000);
-    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR,
-                                              "F_max")] = -1;
+    v.values[LSA_ROLE_LOADING_MOTOR][index_of(f, LSA_ROLE_LOADING_MOTOR, "F_max")] = -1;
     assert_int_equal(lsa_model_apply_expressions(&f->model, &v, &d), -1);
     assert_int_equal(d.errors, 1);
-    assert_non_null(strstr(lsa_diag_last_error(&d),
-                           "spring.k0 = -100 is out of range; expected "
-                           "a value > 0"));
+    assert_non_null(strstr(lsa_diag_last_error(&d), "spring.k0 = -100 is out of range; expected "
+                                                    "a value > 0"));
     lsa_diag_free(&d);
     lsa_point_values_free(&v);
 }
@@ -343,8 +328,7 @@ static void test_bad_point_0_warns(void **state)
 static void test_set_expressions(void **state)
 {
     test_fixture *f = *state;
-    const char *sets[] = {"latch.radius== 2e-4 * (load.mass / 0.01)^(1/3)",
-                          "load.mass=0.02"};
+    const char *sets[] = {"latch.radius== 2e-4 * (load.mass / 0.01)^(1/3)", "load.mass=0.02"};
     test_assert_loads(f, TABLE_A1, sets, 2);
     assert_close(test_value(f, LSA_ROLE_LATCH, "radius"), 2e-4 * cbrt(2.0));
     const lsa_expression *e = &f->model.sweep.expressions[0];
@@ -363,9 +347,8 @@ static void test_set_expressions(void **state)
 }
 
 static const test_set_error set_errors[] = {
-    {"latch.radius== 2e-4 * s",
-     "--set 'latch.radius== 2e-4 * s': error: radius in latch "
-     "(rounded_latch): unknown name 's' in the expression"},
+    {"latch.radius== 2e-4 * s", "--set 'latch.radius== 2e-4 * s': error: radius in latch "
+                                "(rounded_latch): unknown name 's' in the expression"},
     {"latch.radius== latch.radius * 2",
      "--set 'latch.radius== latch.radius * 2': error: radius in latch "
      "(rounded_latch): the expression uses latch.radius itself"},
@@ -385,8 +368,7 @@ static const test_set_error set_errors[] = {
 
 static void test_set_expression_errors(void **state)
 {
-    test_assert_set_errors(state, TABLE_A1, set_errors,
-                           sizeof set_errors / sizeof set_errors[0]);
+    test_assert_set_errors(state, TABLE_A1, set_errors, sizeof set_errors / sizeof set_errors[0]);
 }
 
 /* Problems of several axes and expressions are all reported at once. */
@@ -406,8 +388,7 @@ static void test_all_problems_reported(void **state)
         "latch: {plugin: rounded_latch, radius: \"= spring.l_c\", mass: "
         "0.003}\n"
         "load: {plugin: point_mass, mass: \"= latch.radius * s\"}\n";
-    int status = test_load_text(f->registry, "many.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "many.yaml", text, NULL, 0, &f->model, &f->diag);
     static const char *const expect[] = {
         "many.yaml:2:3: error: unknown parameter 'load.mas' in sweep; did "
         "you mean 'load.mass'?",
@@ -428,15 +409,14 @@ static void test_all_problems_reported(void **state)
 static void test_required_from_sweep(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "sweep: {latch.radius: [1e-4, 2e-4]}\n"
-        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
-        "0.01, r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
-        "range: 0.005}\n"
-        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, mass: 0.003}\n"
-        "load: {plugin: point_mass, mass: \"= latch.radius * 50\"}\n";
+    static const char text[] = "sweep: {latch.radius: [1e-4, 2e-4]}\n"
+                               "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+                               "0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+                               "range: 0.005}\n"
+                               "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, mass: 0.003}\n"
+                               "load: {plugin: point_mass, mass: \"= latch.radius * 50\"}\n";
     assert_loads_text(f, text, NULL, 0);
     assert_true(test_value(f, LSA_ROLE_LATCH, "radius") == 1e-4);
     assert_close(test_value(f, LSA_ROLE_LOAD, "mass"), 5e-3);
@@ -445,15 +425,14 @@ static void test_required_from_sweep(void **state)
 static void test_empty_sweep(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
-        "0.01, r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
-        "range: 0.005}\n"
-        "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, radius: 2e-4, mass: 0.003}\n"
-        "load: {plugin: point_mass, mass: 0.01}\n"
-        "sweep:\n";
+    static const char text[] = "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+                               "0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+                               "range: 0.005}\n"
+                               "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, radius: 2e-4, mass: 0.003}\n"
+                               "load: {plugin: point_mass, mass: 0.01}\n"
+                               "sweep:\n";
     assert_loads_text(f, text, NULL, 0);
     assert_int_equal(f->model.sweep.naxes, 0);
     assert_int_equal(f->model.sweep.nexpressions, 0);
@@ -521,8 +500,10 @@ static const syntax_case syntax_cases[] = {
     {"sin x", "expected '(' after the function 'sin' (write sin(x))", 3},
     {"2 * sqr (x)", "unknown function 'sqr'; did you mean 'sqrt'?", 4},
     {"x $ y", "unexpected character '$'", 2},
-    {"x.y.z", "invalid name 'x.y.z' (a name is a free variable of the sweep "
-              "or SECTION.PARAMETER)", 0},
+    {"x.y.z",
+     "invalid name 'x.y.z' (a name is a free variable of the sweep "
+     "or SECTION.PARAMETER)",
+     0},
     {"x == y", "unexpected character '='", 2},
     {"x, y", "unexpected character ','", 1},
     {"x ? 1 : 2", "unexpected character '?'", 2},
@@ -543,13 +524,12 @@ static void test_syntax(void **state)
         lsa_expr_parse p;
         size_t where = 99;
         int status = lsa_expr_parse_text(c->text, &p, &why, &where);
-        for (size_t j = 0; j < p.nnames; j++)
-            lsa_text_addf(&names, "%s ", p.names[j]);
+        for (size_t j = 0; j < p.nnames; j++) lsa_text_addf(&names, "%s ", p.names[j]);
         const char *got = status == 0 ? lsa_text_str(&names) : lsa_diag_last_error(&why);
-        if (strcmp(got, c->result) != 0 || (status != 0 && where != c->where)
-            || why.count != (status == 0 ? 0u : 1u))
-            fail_msg("'%s': got \"%s\" at %zu, expected \"%s\" at %zu", c->text,
-                     got, where, c->result, c->where);
+        if (strcmp(got, c->result) != 0 || (status != 0 && where != c->where) ||
+            why.count != (status == 0 ? 0u : 1u))
+            fail_msg("'%s': got \"%s\" at %zu, expected \"%s\" at %zu", c->text, got, where,
+                     c->result, c->where);
         lsa_expr_parse_free(&p);
         lsa_diag_free(&why);
     }
@@ -559,8 +539,7 @@ static void test_syntax(void **state)
 static char *nested(size_t depth, size_t closing)
 {
     char *text = malloc(depth + closing + 2);
-    if (!text)
-        return NULL;
+    if (!text) return NULL;
     memset(text, '(', depth);
     text[depth] = 'x';
     memset(text + depth + 1, ')', closing);
@@ -591,8 +570,7 @@ static void test_syntax_limits(void **state)
     assert_non_null(text);
     assert_int_equal(lsa_expr_parse_text(text, &p, &why, &where), -1);
     assert_int_equal(why.errors, 2);
-    assert_string_equal(lsa_diag_last_error(&why),
-                        "the expression is longer than 1000 characters");
+    assert_string_equal(lsa_diag_last_error(&why), "the expression is longer than 1000 characters");
     lsa_diag_free(&why);
     free(text);
     assert_true(lsa_expr_is_keyword("pi"));
@@ -612,7 +590,7 @@ typedef struct worker {
     const test_fixture *f;
     const double *reference; /* radius and latch mass of every point */
     int mismatches;
-    lsa_diag diag;           /* the thread's own (zeroed: empty) */
+    lsa_diag diag; /* the thread's own (zeroed: empty) */
 } worker;
 
 static void *work(void *arg)
@@ -627,9 +605,9 @@ static void *work(void *arg)
     int mass = index_of(w->f, LSA_ROLE_LATCH, "mass");
     for (int round = 0; round < ROUNDS; round++) {
         for (size_t p = 0; p < POINTS; p++) {
-            if (lsa_model_point(&w->f->model, p, &v, &w->diag) != 0
-                || v.values[LSA_ROLE_LATCH][radius] != w->reference[2 * p]
-                || v.values[LSA_ROLE_LATCH][mass] != w->reference[2 * p + 1])
+            if (lsa_model_point(&w->f->model, p, &v, &w->diag) != 0 ||
+                v.values[LSA_ROLE_LATCH][radius] != w->reference[2 * p] ||
+                v.values[LSA_ROLE_LATCH][mass] != w->reference[2 * p + 1])
                 w->mismatches++;
         }
     }
@@ -651,8 +629,8 @@ static void test_own_evaluators(void **state)
     assert_ptr_not_equal(a.evaluators, b.evaluators);
     assert_int_equal(lsa_model_point(&f->model, 1, &a, &f->diag), 0);
     assert_int_equal(lsa_model_point(&f->model, 1, &b, &f->diag), 0);
-    assert_true(point_value(f, &a, LSA_ROLE_LATCH, "radius")
-                == point_value(f, &b, LSA_ROLE_LATCH, "radius"));
+    assert_true(point_value(f, &a, LSA_ROLE_LATCH, "radius") ==
+                point_value(f, &b, LSA_ROLE_LATCH, "radius"));
     lsa_point_values_free(&a);
     lsa_point_values_free(&b);
 }
@@ -676,8 +654,7 @@ static void test_threads(void **state)
     worker workers[THREADS];
     for (int i = 0; i < THREADS; i++) {
         workers[i] = (worker){.f = f, .reference = reference};
-        assert_int_equal(pthread_create(&threads[i], NULL, work, &workers[i]),
-                         0);
+        assert_int_equal(pthread_create(&threads[i], NULL, work, &workers[i]), 0);
     }
     int mismatches = 0;
     for (int i = 0; i < THREADS; i++) {
@@ -714,6 +691,5 @@ int main(void)
         TEST_FIXTURE_TEST(test_own_evaluators),
         TEST_FIXTURE_TEST(test_threads),
     };
-    return cmocka_run_group_tests(tests, test_fixture_group_setup,
-                                  test_fixture_group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup, test_fixture_group_teardown);
 }

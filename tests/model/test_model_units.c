@@ -77,12 +77,10 @@ static void test_spellings(void **state)
         double v = -1;
         lsa_scalar_kind kind = lsa_scalar_classify(spellings[i].text, &v);
         if (kind != spellings[i].kind)
-            fail_msg("'%s': kind %d, want %d", spellings[i].text, kind,
-                     spellings[i].kind);
-        if (kind == LSA_SCALAR_NUMBER && v != spellings[i].value
-            && !(spellings[i].value == 0 && fabs(v) < 1e-300))
-            fail_msg("'%s': %g, want %g", spellings[i].text, v,
-                     spellings[i].value);
+            fail_msg("'%s': kind %d, want %d", spellings[i].text, kind, spellings[i].kind);
+        if (kind == LSA_SCALAR_NUMBER && v != spellings[i].value &&
+            !(spellings[i].value == 0 && fabs(v) < 1e-300))
+            fail_msg("'%s': %g, want %g", spellings[i].text, v, spellings[i].value);
     }
 }
 
@@ -134,10 +132,8 @@ static void test_suggest(void **state)
     (void)state;
     lsa_names names;
     lsa_names_init(&names);
-    const char *const params[] = {"plugin", "mass", "mu", "v0", "radius",
-                                  "F_max"};
-    for (size_t i = 0; i < sizeof params / sizeof params[0]; i++)
-        lsa_names_add(&names, params[i]);
+    const char *const params[] = {"plugin", "mass", "mu", "v0", "radius", "F_max"};
+    for (size_t i = 0; i < sizeof params / sizeof params[0]; i++) lsa_names_add(&names, params[i]);
     assert_string_equal(lsa_suggest("radus", &names), "radius");
     assert_string_equal(lsa_suggest("f_max", &names), "F_max");
     assert_string_equal(lsa_suggest("MASS", &names), "mass");
@@ -162,8 +158,7 @@ static void test_text_bounds(void **state)
     (void)state;
     lsa_text t;
     lsa_text_init(&t);
-    for (int i = 0; i < 2000; i++)
-        lsa_text_addf(&t, "x");
+    for (int i = 0; i < 2000; i++) lsa_text_addf(&t, "x");
     assert_int_equal(strlen(lsa_text_str(&t)), LSA_TEXT_CAPACITY - 1);
     assert_string_equal(lsa_text_str(&t) + LSA_TEXT_CAPACITY - 4, "...");
     lsa_text_init(&t);
@@ -174,12 +169,9 @@ static void test_text_bounds(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_spellings),
-        cmocka_unit_test(test_special_values),
-        cmocka_unit_test(test_number_prefix),
-        cmocka_unit_test(test_edit_distance),
-        cmocka_unit_test(test_suggest),
-        cmocka_unit_test(test_text_bounds),
+        cmocka_unit_test(test_spellings),     cmocka_unit_test(test_special_values),
+        cmocka_unit_test(test_number_prefix), cmocka_unit_test(test_edit_distance),
+        cmocka_unit_test(test_suggest),       cmocka_unit_test(test_text_bounds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,8 +16,7 @@
 
 /* Writes a problem (printf-style) to why[0 .. size-1]; returns 1, "a rule
  * is broken", for `return broken_rule(...)`. */
-int broken_rule(char *why, size_t size, const char *format, ...)
-    LAMSA_PRINTF(3, 4);
+int broken_rule(char *why, size_t size, const char *format, ...) LAMSA_PRINTF(3, 4);
 
 /* Whether v satisfies p's bounds and flags (the host's check of a value:
  * NaN only for DERIVED, +inf only with INF_OK, exclusive bounds). */

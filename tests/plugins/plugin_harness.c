@@ -6,8 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why,
-                   size_t size)
+void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why, size_t size)
 {
     void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
@@ -52,8 +51,7 @@ int harness_load(harness_plugin *plugins, size_t n)
 void harness_unload(harness_plugin *plugins, size_t n)
 {
     for (size_t i = 0; i < n; i++)
-        if (plugins[i].handle)
-            dlclose(plugins[i].handle);
+        if (plugins[i].handle) dlclose(plugins[i].handle);
 }
 
 /* ---- the test program's set ---- */
@@ -90,21 +88,18 @@ const lamsa_component *component(int plugin)
 
 harness_errors harness_last_errors;
 
-static void fake_log(void *context, lamsa_log_level level, const char *format,
-                     ...)
+static void fake_log(void *context, lamsa_log_level level, const char *format, ...)
 {
     (void)context;
     (void)level;
     (void)format;
 }
 
-static void fake_error(void *context, const char *parameter,
-                       const char *format, ...)
+static void fake_error(void *context, const char *parameter, const char *format, ...)
 {
     harness_errors *e = context;
     e->count++;
-    snprintf(e->parameter, sizeof e->parameter, "%s",
-             parameter ? parameter : "");
+    snprintf(e->parameter, sizeof e->parameter, "%s", parameter ? parameter : "");
     va_list ap;
     va_start(ap, format);
     vsnprintf(e->message, sizeof e->message, format, ap);
@@ -126,33 +121,28 @@ const lamsa_host harness_host = {
 static int harness_param_index(const lamsa_component *c, const char *name)
 {
     for (uint32_t i = 0; i < c->param_count; i++)
-        if (strcmp(c->params[i].name, name) == 0)
-            return (int)i;
+        if (strcmp(c->params[i].name, name) == 0) return (int)i;
     return -1;
 }
 
 /* Defaults, overridden by `set`; NaN for absent DERIVED parameters.  Fails
  * the test on an unknown name, a missing required value or a value the host
  * would refuse: create only ever sees valid single values. */
-static void fill_values(const lamsa_component *c, const named_value *set,
-                        double *values)
+static void fill_values(const lamsa_component *c, const named_value *set, double *values)
 {
     assert_true(c->param_count <= HARNESS_MAX_PARAMS);
     for (uint32_t i = 0; i < c->param_count; i++)
-        values[i] = (c->params[i].flags &
-                     (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
+        values[i] = (c->params[i].flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED))
                         ? NAN
                         : c->params[i].default_value;
     for (const named_value *s = set; s->name; s++) {
         int i = harness_param_index(c, s->name);
-        if (i < 0)
-            fail_msg("%s has no parameter %s", c->name, s->name);
+        if (i < 0) fail_msg("%s has no parameter %s", c->name, s->name);
         values[i] = s->value;
     }
     for (uint32_t i = 0; i < c->param_count; i++)
         if (!param_value_allowed(&c->params[i], values[i]))
-            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name,
-                     values[i]);
+            fail_msg("%s: %s = %g is not allowed", c->name, c->params[i].name, values[i]);
 }
 
 lamsa_instance *make(int plugin, const named_value *set)
@@ -163,14 +153,13 @@ lamsa_instance *make(int plugin, const named_value *set)
     memset(&harness_last_errors, 0, sizeof harness_last_errors);
     lamsa_instance *self = c->create(&harness_host, values);
     if (!self)
-        fail_msg("%s: create failed: %s: %s", c->name,
-                 harness_last_errors.parameter, harness_last_errors.message);
+        fail_msg("%s: create failed: %s: %s", c->name, harness_last_errors.parameter,
+                 harness_last_errors.message);
     assert_int_equal(harness_last_errors.count, 0);
     return self;
 }
 
-void expect_rejected(int plugin, const named_value *set,
-                     const char *parameter)
+void expect_rejected(int plugin, const named_value *set, const char *parameter)
 {
     const lamsa_component *c = component(plugin);
     double values[HARNESS_MAX_PARAMS];
@@ -179,33 +168,27 @@ void expect_rejected(int plugin, const named_value *set,
     lamsa_instance *self = c->create(&harness_host, values);
     if (self) {
         c->destroy(self);
-        fail_msg("%s: create accepted an inconsistent set (%s)", c->name,
-                 parameter);
+        fail_msg("%s: create accepted an inconsistent set (%s)", c->name, parameter);
     }
     assert_true(harness_last_errors.count >= 1);
     assert_string_equal(harness_last_errors.parameter, parameter);
     assert_true(strlen(harness_last_errors.message) > 0);
 }
 
-void destroy(int plugin, lamsa_instance *self)
-{
-    component(plugin)->destroy(self);
-}
+void destroy(int plugin, lamsa_instance *self) { component(plugin)->destroy(self); }
 
 /* ---- latches ---- */
 
-lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x,
-                              int expected_status)
+lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x, int expected_status)
 {
     lamsa_latch_geometry g = {-1.0, -1.0, -1.0};
     int status = component(plugin)->latch->geometry(l, x, &g);
-    if ((status != 0) != (expected_status != 0))
-        fail_msg("geometry(%.17g) returned %d", x, status);
+    if ((status != 0) != (expected_status != 0)) fail_msg("geometry(%.17g) returned %d", x, status);
     return g;
 }
 
-void expect_geometry(int plugin, const lamsa_instance *l, double x,
-                     lamsa_latch_geometry expected, double rtol)
+void expect_geometry(int plugin, const lamsa_instance *l, double x, lamsa_latch_geometry expected,
+                     double rtol)
 {
     lamsa_latch_geometry g = latch_at(plugin, l, x, 0);
     expect_close(g.height, expected.height, rtol);
@@ -229,8 +212,7 @@ void expect_off_surface(int plugin, const lamsa_instance *l, double x)
 
 double rise_at(int plugin, const lamsa_instance *l, double x)
 {
-    return latch_at(plugin, l, x, 0).height -
-           latch_at(plugin, l, 0.0, 0).height;
+    return latch_at(plugin, l, x, 0).height - latch_at(plugin, l, 0.0, 0).height;
 }
 
 lamsa_latch_properties latch_properties(int plugin, const lamsa_instance *l)
@@ -242,9 +224,8 @@ lamsa_latch_properties latch_properties(int plugin, const lamsa_instance *l)
     return p;
 }
 
-void expect_latch_values(const lamsa_latch_properties *p, double mass,
-                         double mu, double v0, double min_latching_dist,
-                         double max_latching_dist)
+void expect_latch_values(const lamsa_latch_properties *p, double mass, double mu, double v0,
+                         double min_latching_dist, double max_latching_dist)
 {
     assert_true(p->mass == mass);
     assert_true(p->mu == mu);

@@ -29,15 +29,14 @@
 
 /* A loaded plugin module and its one descriptor. */
 typedef struct harness_plugin {
-    const char *name;          /* module and component name */
+    const char *name; /* module and component name */
     void *handle;
     const lamsa_component *component;
 } harness_plugin;
 
 /* dlopen the module at `path` as the host does (RTLD_NOW | RTLD_LOCAL) and
  * find its entry point; NULL with the reason in why[0 .. size-1]. */
-void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why,
-                   size_t size);
+void *harness_open(const char *path, lamsa_plugin_entry_fn *entry, char *why, size_t size);
 
 /* dlopen each of plugins[0 .. n-1] by name; 0, or -1 with a message on
  * stderr (each module must hold exactly one descriptor). */
@@ -66,26 +65,27 @@ typedef struct named_value {
     const char *name;
     double value;
 } named_value;
-#define END_VALUES {NULL, 0.0}
+#define END_VALUES                                                                                 \
+    {                                                                                              \
+        NULL, 0.0                                                                                  \
+    }
 
 /* create(values from defaults overridden by `set`); fails the test if a
  * value is not one the host would pass, or create fails or reports. */
 lamsa_instance *make(int plugin, const named_value *set);
 /* create must refuse `set` with an error naming `parameter`. */
-void expect_rejected(int plugin, const named_value *set,
-                     const char *parameter);
+void expect_rejected(int plugin, const named_value *set, const char *parameter);
 void destroy(int plugin, lamsa_instance *self);
 
 /* ---- latches ---- */
 
 /* geometry(l, x), which must return a status that is zero exactly when
  * expected_status is (fails the test otherwise). */
-lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x,
-                              int expected_status);
+lamsa_latch_geometry latch_at(int plugin, const lamsa_instance *l, double x, int expected_status);
 /* geometry at x on the surface equals `expected` within rtol, field by
  * field. */
-void expect_geometry(int plugin, const lamsa_instance *l, double x,
-                     lamsa_latch_geometry expected, double rtol);
+void expect_geometry(int plugin, const lamsa_instance *l, double x, lamsa_latch_geometry expected,
+                     double rtol);
 /* On the surface at x, and flat there (y_L = y_L' = y_L'' = 0). */
 void expect_flat(int plugin, const lamsa_instance *l, double x);
 /* Off the surface at x: non-zero status, every field NaN. */
@@ -95,34 +95,30 @@ double rise_at(int plugin, const lamsa_instance *l, double x);
 /* properties(l) into a zeroed, full-size struct. */
 lamsa_latch_properties latch_properties(int plugin, const lamsa_instance *l);
 /* *p carries exactly these common latch values (model.md §6.3). */
-void expect_latch_values(const lamsa_latch_properties *p, double mass,
-                         double mu, double v0, double min_latching_dist,
-                         double max_latching_dist);
+void expect_latch_values(const lamsa_latch_properties *p, double mass, double mu, double v0,
+                         double min_latching_dist, double max_latching_dist);
 
 /* ---- comparisons ---- */
 
-#define expect_close(actual, expected, rtol)                                  \
-    do {                                                                      \
-        double a_ = (actual), e_ = (expected);                                \
-        if (!(fabs(a_ - e_) <= (rtol) * fabs(e_) || a_ == e_))                \
-            fail_msg("%s = %.17g, expected %.17g (rtol %g)", #actual, a_, e_, \
-                     (double)(rtol));                                         \
+#define expect_close(actual, expected, rtol)                                                       \
+    do {                                                                                           \
+        double a_ = (actual), e_ = (expected);                                                     \
+        if (!(fabs(a_ - e_) <= (rtol)*fabs(e_) || a_ == e_))                                       \
+            fail_msg("%s = %.17g, expected %.17g (rtol %g)", #actual, a_, e_, (double)(rtol));     \
     } while (0)
 
 /* |actual - expected| ≤ tol (an absolute tolerance). */
-#define expect_near(actual, expected, tol)                                    \
-    do {                                                                      \
-        double a_ = (actual), e_ = (expected);                                \
-        if (!(fabs(a_ - e_) <= (tol)))                                        \
-            fail_msg("%s = %.17g, expected %.17g (tol %g)", #actual, a_, e_,  \
-                     (double)(tol));                                          \
+#define expect_near(actual, expected, tol)                                                         \
+    do {                                                                                           \
+        double a_ = (actual), e_ = (expected);                                                     \
+        if (!(fabs(a_ - e_) <= (tol)))                                                             \
+            fail_msg("%s = %.17g, expected %.17g (tol %g)", #actual, a_, e_, (double)(tol));       \
     } while (0)
 
-#define expect_nan(actual)                                                    \
-    do {                                                                      \
-        double a_ = (actual);                                                 \
-        if (!isnan(a_))                                                       \
-            fail_msg("%s = %.17g, expected NaN", #actual, a_);                \
+#define expect_nan(actual)                                                                         \
+    do {                                                                                           \
+        double a_ = (actual);                                                                      \
+        if (!isnan(a_)) fail_msg("%s = %.17g, expected NaN", #actual, a_);                         \
     } while (0)
 
 #endif /* LAMSA_TEST_PLUGIN_HARNESS_H */

@@ -41,9 +41,18 @@ typedef struct param_row {
     domain domain;
 } param_row;
 
-#define REQUIRED(name, unit, dom) {name, unit, LAMSA_PARAM_REQUIRED, NAN, dom}
-#define DERIVED(name, unit, dom) {name, unit, LAMSA_PARAM_DERIVED, NAN, dom}
-#define DEFAULT(name, unit, value, dom) {name, unit, 0u, value, dom}
+#define REQUIRED(name, unit, dom)                                                                  \
+    {                                                                                              \
+        name, unit, LAMSA_PARAM_REQUIRED, NAN, dom                                                 \
+    }
+#define DERIVED(name, unit, dom)                                                                   \
+    {                                                                                              \
+        name, unit, LAMSA_PARAM_DERIVED, NAN, dom                                                  \
+    }
+#define DEFAULT(name, unit, value, dom)                                                            \
+    {                                                                                              \
+        name, unit, 0u, value, dom                                                                 \
+    }
 
 /* Optional functions a component provides. */
 enum {
@@ -62,78 +71,117 @@ enum {
 typedef struct builtin_row {
     const char *name; /* of the component and of its module, <name>.so */
     uint32_t kind;
-    uint32_t roles;       /* a motor's LAMSA_ROLE_* bits        */
-    uint32_t motor_flags; /* a motor's LAMSA_MOTOR_* bits       */
-    uint32_t optional;    /* HAS_* bits                         */
+    uint32_t roles;                   /* a motor's LAMSA_ROLE_* bits        */
+    uint32_t motor_flags;             /* a motor's LAMSA_MOTOR_* bits       */
+    uint32_t optional;                /* HAS_* bits                         */
     param_row params[MAX_ROW_PARAMS]; /* in order, up to a NULL name */
 } builtin_row;
 
 #define BOTH_ROLES (LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING)
 
 /* model.md §6.2: the parameters every spring of the library shares. */
-#define SPRING_COMMON                                                         \
-    DEFAULT("mass", "kg", 0.0, NON_NEGATIVE),                                 \
-        DEFAULT("F_max", "N", INFINITY, POSITIVE),                            \
+#define SPRING_COMMON                                                                              \
+    DEFAULT("mass", "kg", 0.0, NON_NEGATIVE), DEFAULT("F_max", "N", INFINITY, POSITIVE),           \
         DEFAULT("rest_length", "m", 0.01, POSITIVE)
 /* model.md §6.2: a bar of material. */
-#define EXTENSIONAL                                                           \
-    REQUIRED("E", "Pa", POSITIVE), REQUIRED("A", "m^2", POSITIVE),            \
-        REQUIRED("L", "m", POSITIVE),                                         \
-        DEFAULT("rho", "kg/m^3", 0.0, NON_NEGATIVE),                          \
-        DEFAULT("sigma_f", "Pa", INFINITY, POSITIVE)
+#define EXTENSIONAL                                                                                \
+    REQUIRED("E", "Pa", POSITIVE), REQUIRED("A", "m^2", POSITIVE), REQUIRED("L", "m", POSITIVE),   \
+        DEFAULT("rho", "kg/m^3", 0.0, NON_NEGATIVE), DEFAULT("sigma_f", "Pa", INFINITY, POSITIVE)
 /* model.md §6.3: the common latch parameters. */
-#define LATCH_COMMON                                                          \
-    REQUIRED("mass", "kg", POSITIVE), DEFAULT("mu", "", 0.0, NON_NEGATIVE),   \
-        DEFAULT("v0", "m/s", 0.0, NON_NEGATIVE),                              \
-        DEFAULT("min_latching_dist", "m", 0.0, NON_NEGATIVE),                 \
-        DEFAULT("max_latching_dist", "m", INFINITY, POSITIVE),                \
+#define LATCH_COMMON                                                                               \
+    REQUIRED("mass", "kg", POSITIVE), DEFAULT("mu", "", 0.0, NON_NEGATIVE),                        \
+        DEFAULT("v0", "m/s", 0.0, NON_NEGATIVE),                                                   \
+        DEFAULT("min_latching_dist", "m", 0.0, NON_NEGATIVE),                                      \
+        DEFAULT("max_latching_dist", "m", INFINITY, POSITIVE),                                     \
         DEFAULT("runway", "m", 0.0, ANY_REAL)
 
 static const builtin_row rows[] = {
     /* model.md §6.1 */
-    {"linear_motor", LAMSA_KIND_MOTOR, BOTH_ROLES, 0u, 0u,
+    {"linear_motor",
+     LAMSA_KIND_MOTOR,
+     BOTH_ROLES,
+     0u,
+     0u,
      {REQUIRED("F_max", "N", POSITIVE), REQUIRED("v_max", "m/s", POSITIVE),
-      REQUIRED("range", "m", POSITIVE),
-      DEFAULT("voltage_fraction", "", 1.0, FRACTION),
+      REQUIRED("range", "m", POSITIVE), DEFAULT("voltage_fraction", "", 1.0, FRACTION),
       DEFAULT("braking", "", 0.0, SWITCH)}},
-    {"hill_muscle", LAMSA_KIND_MOTOR, BOTH_ROLES, 0u, HAS_BREAKPOINTS,
+    {"hill_muscle",
+     LAMSA_KIND_MOTOR,
+     BOTH_ROLES,
+     0u,
+     HAS_BREAKPOINTS,
      {REQUIRED("F_max", "N", POSITIVE), REQUIRED("v_max", "m/s", POSITIVE),
       REQUIRED("L_opt", "m", POSITIVE), DERIVED("L_initial", "m", POSITIVE),
       REQUIRED("r_act", "1/s", POSITIVE), DEFAULT("a_L", "", 2.08, POSITIVE),
       DEFAULT("b_L", "", -2.89, ANY_REAL), DEFAULT("s", "", -0.75, ANY_REAL)}},
-    {"two_part_muscle", LAMSA_KIND_MOTOR, BOTH_ROLES, 0u, HAS_BREAKPOINTS,
+    {"two_part_muscle",
+     LAMSA_KIND_MOTOR,
+     BOTH_ROLES,
+     0u,
+     HAS_BREAKPOINTS,
      {REQUIRED("F_max", "N", POSITIVE), REQUIRED("l_CEopt", "m", POSITIVE),
       DEFAULT("L_PEE0", "", 0.9, POSITIVE), REQUIRED("L_initial", "m", POSITIVE),
-      DEFAULT("r_act", "1/s", 200.0, POSITIVE),
-      DEFAULT("dW_des", "", 0.15, POSITIVE),
+      DEFAULT("r_act", "1/s", 200.0, POSITIVE), DEFAULT("dW_des", "", 0.15, POSITIVE),
       DEFAULT("dW_asc", "", 0.15, POSITIVE)}},
-    {"deactivating_motor", LAMSA_KIND_MOTOR, LAMSA_ROLE_UNLATCHING,
-     LAMSA_MOTOR_HOLDS_LATCH, HAS_PREPARE,
+    {"deactivating_motor",
+     LAMSA_KIND_MOTOR,
+     LAMSA_ROLE_UNLATCHING,
+     LAMSA_MOTOR_HOLDS_LATCH,
+     HAS_PREPARE,
      {REQUIRED("r_deact", "1/s", POSITIVE)}},
     /* model.md §6.2 */
-    {"linear_spring", LAMSA_KIND_SPRING, 0u, 0u, 0u,
+    {"linear_spring",
+     LAMSA_KIND_SPRING,
+     0u,
+     0u,
+     0u,
      {REQUIRED("k", "N/m", POSITIVE), SPRING_COMMON}},
-    {"exponential_spring", LAMSA_KIND_SPRING, 0u, 0u, 0u,
-     {REQUIRED("k0", "N/m", POSITIVE), REQUIRED("l_c", "m", POSITIVE),
-      SPRING_COMMON}},
+    {"exponential_spring",
+     LAMSA_KIND_SPRING,
+     0u,
+     0u,
+     0u,
+     {REQUIRED("k0", "N/m", POSITIVE), REQUIRED("l_c", "m", POSITIVE), SPRING_COMMON}},
     {"linear_elastic_extensional", LAMSA_KIND_SPRING, 0u, 0u, 0u, {EXTENSIONAL}},
-    {"exponential_elastic_extensional", LAMSA_KIND_SPRING, 0u, 0u, 0u,
+    {"exponential_elastic_extensional",
+     LAMSA_KIND_SPRING,
+     0u,
+     0u,
+     0u,
      {EXTENSIONAL, REQUIRED("l_c", "m", POSITIVE)}},
-    {"standard_linear_solid", LAMSA_KIND_SPRING, 0u, 0u, HAS_STATES,
+    {"standard_linear_solid",
+     LAMSA_KIND_SPRING,
+     0u,
+     0u,
+     HAS_STATES,
      {REQUIRED("k_0", "N/m", POSITIVE), REQUIRED("k_inf", "N/m", POSITIVE),
       REQUIRED("eta", "N s/m", POSITIVE), DEFAULT("mass", "kg", 0.0, NON_NEGATIVE),
       DEFAULT("rest_length", "m", 0.01, POSITIVE)}},
     /* model.md §6.3 */
-    {"rounded_latch", LAMSA_KIND_LATCH, 0u, 0u, HAS_POSITION_AT_RISE,
+    {"rounded_latch",
+     LAMSA_KIND_LATCH,
+     0u,
+     0u,
+     HAS_POSITION_AT_RISE,
      {LATCH_COMMON, REQUIRED("radius", "m", POSITIVE)}},
-    {"parabolic_latch", LAMSA_KIND_LATCH, 0u, 0u, HAS_POSITION_AT_RISE,
-     {LATCH_COMMON, REQUIRED("coefficient", "1/m", POSITIVE),
-      REQUIRED("width", "m", POSITIVE)}},
+    {"parabolic_latch",
+     LAMSA_KIND_LATCH,
+     0u,
+     0u,
+     HAS_POSITION_AT_RISE,
+     {LATCH_COMMON, REQUIRED("coefficient", "1/m", POSITIVE), REQUIRED("width", "m", POSITIVE)}},
     /* model.md §6.4 */
-    {"point_mass", LAMSA_KIND_LOAD, 0u, 0u, 0u,
+    {"point_mass",
+     LAMSA_KIND_LOAD,
+     0u,
+     0u,
+     0u,
      {REQUIRED("mass", "kg", POSITIVE), DEFAULT("lever_mass", "kg", 0.0, NON_NEGATIVE),
       DEFAULT("EMA", "", 1.0, POSITIVE)}},
-    {"rotating_mass", LAMSA_KIND_LOAD, 0u, 0u,
+    {"rotating_mass",
+     LAMSA_KIND_LOAD,
+     0u,
+     0u,
      HAS_GEOMETRIC_FORCE | HAS_END_KINEMATICS | HAS_KINETIC_ENERGY | HAS_LOAD_RANGE,
      {REQUIRED("mass", "kg", POSITIVE), DEFAULT("lever_mass", "kg", 0.0, NON_NEGATIVE),
       REQUIRED("L1", "m", POSITIVE), REQUIRED("L2", "m", POSITIVE),
@@ -148,10 +196,14 @@ static const builtin_row rows[] = {
 static int infinity_allowed(uint32_t kind, const char *name)
 {
     switch (kind) {
-    case LAMSA_KIND_MOTOR: return !strcmp(name, "v_max") || !strcmp(name, "r_act");
-    case LAMSA_KIND_SPRING: return !strcmp(name, "F_max") || !strcmp(name, "sigma_f");
-    case LAMSA_KIND_LATCH: return !strcmp(name, "max_latching_dist");
-    default: return 0;
+    case LAMSA_KIND_MOTOR:
+        return !strcmp(name, "v_max") || !strcmp(name, "r_act");
+    case LAMSA_KIND_SPRING:
+        return !strcmp(name, "F_max") || !strcmp(name, "sigma_f");
+    case LAMSA_KIND_LATCH:
+        return !strcmp(name, "max_latching_dist");
+    default:
+        return 0;
     }
 }
 
@@ -161,53 +213,54 @@ static lamsa_param domain_declaration(domain d)
     /* rotating-mass.md: θ ∈ (-π/2, π/2), where cos θ > 0 */
     const double half_pi = 1.5707963267948966;
     switch (d) {
-    case POSITIVE: return (lamsa_param){.min = 0.0, .max = INFINITY,
-                                        .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
-    case NON_NEGATIVE: return (lamsa_param){.min = 0.0, .max = INFINITY};
-    case ANY_REAL: return (lamsa_param){.min = -INFINITY, .max = INFINITY};
-    case FRACTION: return (lamsa_param){.min = 0.0, .max = 1.0,
-                                        .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
-    case SWITCH: return (lamsa_param){.min = 0.0, .max = 1.0,
-                                      .flags = LAMSA_PARAM_BOOLEAN};
-    default: return (lamsa_param){.min = -half_pi, .max = half_pi,
-                                  .flags = LAMSA_PARAM_MIN_EXCLUSIVE |
-                                           LAMSA_PARAM_MAX_EXCLUSIVE};
+    case POSITIVE:
+        return (lamsa_param){.min = 0.0, .max = INFINITY, .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
+    case NON_NEGATIVE:
+        return (lamsa_param){.min = 0.0, .max = INFINITY};
+    case ANY_REAL:
+        return (lamsa_param){.min = -INFINITY, .max = INFINITY};
+    case FRACTION:
+        return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
+    case SWITCH:
+        return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_BOOLEAN};
+    default:
+        return (lamsa_param){.min = -half_pi,
+                             .max = half_pi,
+                             .flags = LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_MAX_EXCLUSIVE};
     }
 }
 
 /* Parameter p of c is what `want` says: name, unit, flags, bounds, default. */
-static int param_mismatch(const lamsa_component *c, const lamsa_param *p,
-                          const param_row *want, char *why, size_t size)
+static int param_mismatch(const lamsa_component *c, const lamsa_param *p, const param_row *want,
+                          char *why, size_t size)
 {
     if (strcmp(p->name, want->name) != 0)
-        return broken_rule(why, size, "%s: parameter %s where %s is expected", c->name,
-                           p->name, want->name);
+        return broken_rule(why, size, "%s: parameter %s where %s is expected", c->name, p->name,
+                           want->name);
     if (strcmp(p->unit, want->unit) != 0)
-        return broken_rule(why, size, "%s.%s: unit '%s', expected '%s'", c->name,
-                           p->name, p->unit, want->unit);
+        return broken_rule(why, size, "%s.%s: unit '%s', expected '%s'", c->name, p->name, p->unit,
+                           want->unit);
     lamsa_param d = domain_declaration(want->domain);
-    uint32_t flags = want->presence | d.flags |
-                     (infinity_allowed(c->kind, p->name) ? LAMSA_PARAM_INF_OK : 0u);
+    uint32_t flags =
+        want->presence | d.flags | (infinity_allowed(c->kind, p->name) ? LAMSA_PARAM_INF_OK : 0u);
     if (p->flags != flags)
-        return broken_rule(why, size, "%s.%s: flags 0x%x, expected 0x%x", c->name,
-                           p->name, p->flags, flags);
+        return broken_rule(why, size, "%s.%s: flags 0x%x, expected 0x%x", c->name, p->name,
+                           p->flags, flags);
     if (p->min != d.min || p->max != d.max)
-        return broken_rule(why, size, "%s.%s: bounds [%g, %g], expected [%g, %g]",
-                           c->name, p->name, p->min, p->max, d.min, d.max);
+        return broken_rule(why, size, "%s.%s: bounds [%g, %g], expected [%g, %g]", c->name, p->name,
+                           p->min, p->max, d.min, d.max);
     if (!want->presence && p->default_value != want->default_value)
-        return broken_rule(why, size, "%s.%s: default %.17g, expected %.17g", c->name,
-                           p->name, p->default_value, want->default_value);
+        return broken_rule(why, size, "%s.%s: default %.17g, expected %.17g", c->name, p->name,
+                           p->default_value, want->default_value);
     return 0;
 }
 
 /* The HAS_* bits of what c provides. */
 static uint32_t optional_functions(const lamsa_component *c)
 {
-    uint32_t has = (c->prepare ? HAS_PREPARE : 0u) |
-                   (c->state_count ? HAS_STATES : 0u) |
+    uint32_t has = (c->prepare ? HAS_PREPARE : 0u) | (c->state_count ? HAS_STATES : 0u) |
                    (c->breakpoints ? HAS_BREAKPOINTS : 0u);
-    if (c->latch && c->latch->position_at_rise)
-        has |= HAS_POSITION_AT_RISE;
+    if (c->latch && c->latch->position_at_rise) has |= HAS_POSITION_AT_RISE;
     if (c->load)
         has |= (c->load->geometric_force ? HAS_GEOMETRIC_FORCE : 0u) |
                (c->load->end_kinematics ? HAS_END_KINEMATICS : 0u) |
@@ -217,29 +270,23 @@ static uint32_t optional_functions(const lamsa_component *c)
 }
 
 /* c, which meets the contract, is what `row` says. */
-static int row_mismatch(const builtin_row *row, const lamsa_component *c,
-                        char *why, size_t size)
+static int row_mismatch(const builtin_row *row, const lamsa_component *c, char *why, size_t size)
 {
     if (strcmp(c->name, row->name) != 0 || c->kind != row->kind)
-        return broken_rule(why, size, "%s (kind %u) where %s (kind %u) is expected",
-                           c->name, c->kind, row->name, row->kind);
-    if (c->motor &&
-        (c->motor->roles != row->roles || c->motor->flags != row->motor_flags))
-        return broken_rule(why, size, "%s: roles 0x%x, flags 0x%x, expected 0x%x, 0x%x",
-                           c->name, c->motor->roles, c->motor->flags, row->roles,
-                           row->motor_flags);
+        return broken_rule(why, size, "%s (kind %u) where %s (kind %u) is expected", c->name,
+                           c->kind, row->name, row->kind);
+    if (c->motor && (c->motor->roles != row->roles || c->motor->flags != row->motor_flags))
+        return broken_rule(why, size, "%s: roles 0x%x, flags 0x%x, expected 0x%x, 0x%x", c->name,
+                           c->motor->roles, c->motor->flags, row->roles, row->motor_flags);
     if (optional_functions(c) != row->optional)
-        return broken_rule(why, size, "%s: optional functions 0x%x, expected 0x%x",
-                           c->name, optional_functions(c), row->optional);
+        return broken_rule(why, size, "%s: optional functions 0x%x, expected 0x%x", c->name,
+                           optional_functions(c), row->optional);
     uint32_t n = 0;
-    while (n < MAX_ROW_PARAMS && row->params[n].name)
-        n++;
+    while (n < MAX_ROW_PARAMS && row->params[n].name) n++;
     if (c->param_count != n)
-        return broken_rule(why, size, "%s: %u parameters, expected %u", c->name,
-                           c->param_count, n);
+        return broken_rule(why, size, "%s: %u parameters, expected %u", c->name, c->param_count, n);
     for (uint32_t i = 0; i < n; i++)
-        if (param_mismatch(c, &c->params[i], &row->params[i], why, size))
-            return 1;
+        if (param_mismatch(c, &c->params[i], &row->params[i], why, size)) return 1;
     return 0;
 }
 
@@ -250,31 +297,25 @@ static int row_mismatch(const builtin_row *row, const lamsa_component *c,
 
 /* The descriptors `entry` enumerates meet the contract (and, given a row,
  * there is exactly one and it is the row's); 0, or 1 with why. */
-static int entry_problem(lamsa_plugin_entry_fn entry, const builtin_row *row,
-                         char *why, size_t size)
+static int entry_problem(lamsa_plugin_entry_fn entry, const builtin_row *row, char *why,
+                         size_t size)
 {
     const lamsa_component *first = entry(0);
-    if (!first)
-        return broken_rule(why, size, "no descriptor at index 0");
+    if (!first) return broken_rule(why, size, "no descriptor at index 0");
     uint32_t i = 0;
     for (const lamsa_component *c = first; c && i < MAX_DESCRIPTORS; c = entry(++i)) {
-        if (i > 0 && c == first)
-            return broken_rule(why, size, "the entry point ignores its index");
-        if (descriptor_problem(c, why, size))
-            return 1;
+        if (i > 0 && c == first) return broken_rule(why, size, "the entry point ignores its index");
+        if (descriptor_problem(c, why, size)) return 1;
     }
-    if (row && i != 1)
-        return broken_rule(why, size, "%u descriptors, a built-in has one", i);
+    if (row && i != 1) return broken_rule(why, size, "%u descriptors, a built-in has one", i);
     return row ? row_mismatch(row, first, why, size) : 0;
 }
 
-static int module_problem(const char *path, const builtin_row *row, char *why,
-                          size_t size)
+static int module_problem(const char *path, const builtin_row *row, char *why, size_t size)
 {
     lamsa_plugin_entry_fn entry;
     void *handle = harness_open(path, &entry, why, size);
-    if (!handle)
-        return 1;
+    if (!handle) return 1;
     int problem = entry_problem(entry, row, why, size);
     dlclose(handle);
     return problem;
@@ -283,8 +324,7 @@ static int module_problem(const char *path, const builtin_row *row, char *why,
 static const builtin_row *row_named(const char *name, size_t length)
 {
     for (size_t i = 0; i < NROWS; i++)
-        if (strlen(rows[i].name) == length && !strncmp(rows[i].name, name, length))
-            return &rows[i];
+        if (strlen(rows[i].name) == length && !strncmp(rows[i].name, name, length)) return &rows[i];
     return NULL;
 }
 
@@ -296,8 +336,7 @@ static void every_builtin_meets_its_row(void **state)
     for (size_t i = 0; i < NROWS; i++) {
         char path[4096], why[512];
         snprintf(path, sizeof path, "%s/%s.so", PLUGIN_BUILD_DIR, rows[i].name);
-        if (module_problem(path, &rows[i], why, sizeof why))
-            fail_msg("%s: %s", path, why);
+        if (module_problem(path, &rows[i], why, sizeof why)) fail_msg("%s: %s", path, why);
     }
 }
 
@@ -310,8 +349,7 @@ static void every_builtin_has_a_row(void **state)
     size_t modules = 0;
     for (struct dirent *e; (e = readdir(d));) {
         size_t n = strlen(e->d_name);
-        if (n < 4 || strcmp(e->d_name + n - 3, ".so") != 0)
-            continue;
+        if (n < 4 || strcmp(e->d_name + n - 3, ".so") != 0) continue;
         modules++;
         if (!row_named(e->d_name, n - 3))
             fail_msg("%s/%s has no row in the table", PLUGIN_BUILD_DIR, e->d_name);
@@ -325,9 +363,8 @@ static void every_builtin_has_a_row(void **state)
 static void broken_modules_are_rejected(void **state)
 {
     (void)state;
-    static const char *const broken[] = {"no_entry",    "wrong_major",
-                                         "newer_minor", "short_struct",
-                                         "null_create", "wrong_kind_table"};
+    static const char *const broken[] = {"no_entry",     "wrong_major", "newer_minor",
+                                         "short_struct", "null_create", "wrong_kind_table"};
     char path[4096], why[512];
     for (size_t i = 0; i < sizeof broken / sizeof *broken; i++) {
         snprintf(path, sizeof path, "%s/%s.so", BROKEN_PLUGIN_DIR, broken[i]);
@@ -336,25 +373,22 @@ static void broken_modules_are_rejected(void **state)
         print_message("%-18s -> %s\n", broken[i], why);
     }
     snprintf(path, sizeof path, "%s/good_extra.so", BROKEN_PLUGIN_DIR);
-    if (module_problem(path, NULL, why, sizeof why))
-        fail_msg("%s: %s", path, why);
+    if (module_problem(path, NULL, why, sizeof why)) fail_msg("%s: %s", path, why);
 }
 
 /* The units of plugin.h's examples and the library pass; others do not. */
 static void si_units(void **state)
 {
     (void)state;
-    static const char *const si[] = {"", "N", "m/s", "1/s", "kg", "N/m", "1/m",
-                                     "Pa", "rad", "N s/m", "m^2", "kg/m^3", "J",
-                                     "W", "1", "kg m^2", "N m/rad"};
-    static const char *const other[] = {"ft/s", "m/", "/s", "m s ", "m^", "m^x", "ms",
-                                        "m^2s", "N  m", "mm", "g", " m", "m-s"};
+    static const char *const si[] = {"",    "N",  "m/s", "1/s",    "kg",     "N/m",
+                                     "1/m", "Pa", "rad", "N s/m",  "m^2",    "kg/m^3",
+                                     "J",   "W",  "1",   "kg m^2", "N m/rad"};
+    static const char *const other[] = {"ft/s", "m/",   "/s", "m s ", "m^", "m^x", "ms",
+                                        "m^2s", "N  m", "mm", "g",    " m", "m-s"};
     for (size_t i = 0; i < sizeof si / sizeof *si; i++)
-        if (!is_si_unit(si[i]))
-            fail_msg("'%s' is refused", si[i]);
+        if (!is_si_unit(si[i])) fail_msg("'%s' is refused", si[i]);
     for (size_t i = 0; i < sizeof other / sizeof *other; i++)
-        if (is_si_unit(other[i]))
-            fail_msg("'%s' is accepted", other[i]);
+        if (is_si_unit(other[i])) fail_msg("'%s' is accepted", other[i]);
     assert_false(is_si_unit(NULL));
 }
 
@@ -366,10 +400,7 @@ static lamsa_param copy_params[MAX_ROW_PARAMS];
 static lamsa_motor_api copy_motor;
 static lamsa_load_api copy_load;
 
-static const lamsa_component *copy_entry(uint32_t index)
-{
-    return index == 0 ? &copy : NULL;
-}
+static const lamsa_component *copy_entry(uint32_t index) { return index == 0 ? &copy : NULL; }
 
 static double fake_range(const lamsa_instance *self)
 {
@@ -377,8 +408,7 @@ static double fake_range(const lamsa_instance *self)
     return 1.0;
 }
 
-static lamsa_status fake_prepare(lamsa_instance *self,
-                                 const lamsa_loaded_state *loaded)
+static lamsa_status fake_prepare(lamsa_instance *self, const lamsa_loaded_state *loaded)
 {
     (void)self, (void)loaded;
     return LAMSA_STATUS_OK;
@@ -390,7 +420,7 @@ typedef struct defect {
     void (*apply)(void);
 } defect;
 
-#define DEFECT(id, body) \
+#define DEFECT(id, body)                                                                           \
     static void id(void) { body; }
 
 DEFECT(minor_older, copy.abi_minor = 0)
@@ -486,8 +516,7 @@ static void *load_copy(const char *plugin, const builtin_row **row)
     snprintf(path, sizeof path, "%s/%s.so", PLUGIN_BUILD_DIR, plugin);
     lamsa_plugin_entry_fn entry;
     void *handle = harness_open(path, &entry, why, sizeof why);
-    if (!handle)
-        fail_msg("%s", why);
+    if (!handle) fail_msg("%s", why);
     *row = row_named(plugin, strlen(plugin));
     assert_non_null(*row);
     copy_builtin(entry(0));

@@ -36,13 +36,14 @@ typedef struct muscle_params {
     double f_max, l_opt, l_pee0, l_initial, r_act, dw_des, dw_asc;
 } muscle_params;
 
-static const muscle_params MUSCLE = {20.0, 0.010, 0.9, 0.010, 200.0, 0.15,
-                                     0.15};
+static const muscle_params MUSCLE = {20.0, 0.010, 0.9, 0.010, 200.0, 0.15, 0.15};
 
-#define MUSCLE_SET(p)                                                       \
-    {"F_max", (p).f_max}, {"l_CEopt", (p).l_opt}, {"L_PEE0", (p).l_pee0},   \
-        {"L_initial", (p).l_initial}, {"r_act", (p).r_act},                 \
-        {"dW_des", (p).dw_des}, {"dW_asc", (p).dw_asc}
+#define MUSCLE_SET(p)                                                                              \
+    {"F_max", (p).f_max}, {"l_CEopt", (p).l_opt}, {"L_PEE0", (p).l_pee0},                          \
+        {"L_initial", (p).l_initial}, {"r_act", (p).r_act}, {"dW_des", (p).dw_des},                \
+    {                                                                                              \
+        "dW_asc", (p).dw_asc                                                                       \
+    }
 
 static lamsa_instance *make_muscle(muscle_params p)
 {
@@ -52,8 +53,7 @@ static lamsa_instance *make_muscle(muscle_params p)
 
 static double ref_activation(muscle_params p, double t)
 {
-    if (t == INFINITY || p.r_act == INFINITY)
-        return 1.0;
+    if (t == INFINITY || p.r_act == INFINITY) return 1.0;
     double q = p.r_act * t < 1.0 ? p.r_act * t : 1.0;
     return q <= 0.0 ? 0.001 : q;
 }
@@ -102,37 +102,27 @@ static void test_two_part_isometric(void **state)
     lamsa_instance *m = make_muscle(MUSCLE);
     /* At l_CE = l_CEopt (x = 0): F_max from the CE, plus the PEE stretched
      * by 0.1 l_CEopt: 2 F_max (0.1/0.25)^2.5. */
-    expect_close(muscle(m, INFINITY, 0.0, 0.0),
-                 20.0 + 2.0 * 20.0 * pow(0.1 / 0.25, 2.5), RTOL);
+    expect_close(muscle(m, INFINITY, 0.0, 0.0), 20.0 + 2.0 * 20.0 * pow(0.1 / 0.25, 2.5), RTOL);
     /* Ascending limb (l_CE < l_CEopt, x > 0): ν = 3, dW_asc; the PEE pulls
      * only while l_CE ≥ 0.9 l_CEopt. */
     expect_close(muscle(m, INFINITY, 0.0005, 0.0),
-                 20.0 * exp(-pow(0.05 / 0.15, 3.0)) +
-                     2.0 * 20.0 * pow(0.05 / 0.25, 2.5),
-                 1e-12);
-    expect_close(muscle(m, INFINITY, 0.002, 0.0),
-                 20.0 * exp(-pow(0.2 / 0.15, 3.0)), 1e-12);
+                 20.0 * exp(-pow(0.05 / 0.15, 3.0)) + 2.0 * 20.0 * pow(0.05 / 0.25, 2.5), 1e-12);
+    expect_close(muscle(m, INFINITY, 0.002, 0.0), 20.0 * exp(-pow(0.2 / 0.15, 3.0)), 1e-12);
     /* Descending limb (l_CE > l_CEopt, x < 0): ν = 1.5, dW_des.  At
      * l_CE = (1 + dW_des) l_CEopt the PEE pulls exactly 2 F_max (K_PEE's
      * definition) and F_isom = e^-1. */
-    expect_close(muscle(m, INFINITY, -0.0015, 0.0),
-                 20.0 * exp(-1.0) + 40.0, 1e-12);
+    expect_close(muscle(m, INFINITY, -0.0015, 0.0), 20.0 * exp(-1.0) + 40.0, 1e-12);
     expect_close(muscle(m, INFINITY, -0.0005, 0.0),
-                 20.0 * exp(-pow(0.05 / 0.15, 1.5)) +
-                     2.0 * 20.0 * pow(0.15 / 0.25, 2.5),
-                 1e-12);
+                 20.0 * exp(-pow(0.05 / 0.15, 1.5)) + 2.0 * 20.0 * pow(0.15 / 0.25, 2.5), 1e-12);
     /* Against the written-out model at more points (its model.md form loses
      * about 1e-16 F_max to cancellation: an absolute floor). */
-    const double xs[] = {-0.004, -0.002, -1e-4, 1e-4, 0.001, 0.0015, 0.0025,
-                         0.003, 0.004, 0.009};
+    const double xs[] = {-0.004, -0.002, -1e-4, 1e-4, 0.001, 0.0015, 0.0025, 0.003, 0.004, 0.009};
     for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++) {
         double ref = ref_muscle(MUSCLE, INFINITY, xs[i], 0.0);
-        expect_near(muscle(m, INFINITY, xs[i], 0.0), ref,
-                    1e-12 * ref + 1e-14 * 20.0);
+        expect_near(muscle(m, INFINITY, xs[i], 0.0), ref, 1e-12 * ref + 1e-14 * 20.0);
     }
     /* At l_CE = 0.1 l_CEopt, isometric: exactly F_max F_isom. */
-    expect_close(muscle(m, INFINITY, 0.009, 0.0),
-                 20.0 * exp(-pow(0.9 / 0.15, 3.0)), 1e-12);
+    expect_close(muscle(m, INFINITY, 0.009, 0.0), 20.0 * exp(-pow(0.9 / 0.15, 3.0)), 1e-12);
     /* No window: far from the optimum the force is small but not cut. */
     assert_true(muscle(m, INFINITY, 0.0045, 0.0) > 0.0);
     /* range = L_initial - 0.7 l_CEopt: the loading search bound only. */
@@ -148,9 +138,7 @@ static void test_two_part_isometric(void **state)
     double pee_at_opt = 2.0 * 20.0 * pow(0.1 / 0.25, 2.5);
     expect_close(muscle(m, INFINITY, 0.002, 0.0), 20.0 + pee_at_opt, 1e-12);
     expect_close(muscle(m, INFINITY, 0.0, 0.0),
-                 20.0 * exp(-pow(0.2 / 0.15, 1.5)) +
-                     2.0 * 20.0 * pow(0.3 / 0.25, 2.5),
-                 1e-12);
+                 20.0 * exp(-pow(0.2 / 0.15, 1.5)) + 2.0 * 20.0 * pow(0.3 / 0.25, 2.5), 1e-12);
     expect_close(component(TWO_PART)->motor->range(m), 0.012 - 0.007, 1e-12);
     destroy(TWO_PART, m);
 
@@ -173,13 +161,12 @@ static void test_two_part_parallel_element(void **state)
     double ce_only = 20.0 * exp(-pow(0.1 / 0.15, 3.0));
     /* Just shorter than the PEE's rest length: no PEE force. */
     double shorter = x0 + 1e-9;
-    expect_close(muscle(m, INFINITY, shorter, 0.0),
-                 20.0 * ref_isometric(MUSCLE, 0.010 - shorter), 1e-12);
+    expect_close(muscle(m, INFINITY, shorter, 0.0), 20.0 * ref_isometric(MUSCLE, 0.010 - shorter),
+                 1e-12);
     /* Just longer: K_PEE (1e-9)^2.5, tiny but positive. */
     double longer = x0 - 1e-6;
     double k = 2.0 * 20.0 / pow(0.010 * 0.25, 2.5);
-    expect_close(muscle(m, INFINITY, longer, 0.0) -
-                     20.0 * ref_isometric(MUSCLE, 0.010 - longer),
+    expect_close(muscle(m, INFINITY, longer, 0.0) - 20.0 * ref_isometric(MUSCLE, 0.010 - longer),
                  k * pow(1e-6, 2.5), 1e-6);
     expect_close(muscle(m, INFINITY, x0, 0.0), ce_only, 1e-9);
     /* Continuous through the threshold: only the CE's force on either
@@ -197,12 +184,10 @@ static void test_two_part_parallel_element(void **state)
     double k2 = 2.0 * 5.0 / pow(0.02 * (0.3 + 1.0 - 0.95), 2.5);
     double l = 0.024 - 0.001; /* x = 1 mm */
     expect_close(muscle(m, INFINITY, 0.001, 0.0),
-                 5.0 * exp(-pow((l / 0.02 - 1.0) / 0.3, 1.5)) +
-                     k2 * pow(l - 0.95 * 0.02, 2.5),
+                 5.0 * exp(-pow((l / 0.02 - 1.0) / 0.3, 1.5)) + k2 * pow(l - 0.95 * 0.02, 2.5),
                  1e-12);
     /* At (1 + dW_des) l_CEopt = 26 mm (x = -2 mm): 2 F_max + F_max/e. */
-    expect_close(muscle(m, INFINITY, -0.002, 0.0), 10.0 + 5.0 * exp(-1.0),
-                 1e-12);
+    expect_close(muscle(m, INFINITY, -0.002, 0.0), 10.0 + 5.0 * exp(-1.0), 1e-12);
     destroy(TWO_PART, m);
 }
 
@@ -226,8 +211,7 @@ static void test_two_part_concentric(void **state)
     fi = exp(-pow(0.05 / 0.15, 1.5));
     pee = 2.0 * 20.0 * pow(0.15 / 0.25, 2.5);
     double v = 0.01;
-    double ce = 20.0 * ((fi + 0.25 * fi) / (1.0 + v / (0.010 * 2.25)) -
-                        0.25 * fi);
+    double ce = 20.0 * ((fi + 0.25 * fi) / (1.0 + v / (0.010 * 2.25)) - 0.25 * fi);
     expect_close(muscle(m, INFINITY, x, v), ce + pee, 1e-12);
     /* Max shortening speed: F_CE = 0 at ẋ = l B_rel q F_isom/A_rel; beyond,
      * the CE is clipped at 0 and only the PEE is left (here slack). */
@@ -239,11 +223,10 @@ static void test_two_part_concentric(void **state)
     assert_true(muscle(m, INFINITY, x, 1.001 * v_zero) == 0.0);
     assert_true(muscle(m, INFINITY, x, 1.0) == 0.0);
     /* Partial activation changes A_rel and B_rel (q = 0.5 at t = 2.5 ms). */
-    double q = 0.5, a = 0.25 * (1.0 + 3.0 * q) / 4.0,
-           b = 2.25 * (3.0 + 4.0 * q) / 7.0;
+    double q = 0.5, a = 0.25 * (1.0 + 3.0 * q) / 4.0, b = 2.25 * (3.0 + 4.0 * q) / 7.0;
     v = 0.003;
-    expect_close(muscle(m, 0.0025, x, v),
-                 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a), 1e-12);
+    expect_close(muscle(m, 0.0025, x, v), 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a),
+                 1e-12);
     /* Against the written-out model on a grid. */
     const double ts[] = {0.0, 1e-4, 0.0025, 0.005, INFINITY};
     const double xs[] = {-0.002, 0.0, 0.0008, 0.002};
@@ -251,8 +234,7 @@ static void test_two_part_concentric(void **state)
     for (size_t i = 0; i < 5; i++)
         for (size_t j = 0; j < 4; j++)
             for (size_t k = 0; k < 4; k++)
-                expect_near(muscle(m, ts[i], xs[j], vs[k]),
-                            ref_muscle(MUSCLE, ts[i], xs[j], vs[k]),
+                expect_near(muscle(m, ts[i], xs[j], vs[k]), ref_muscle(MUSCLE, ts[i], xs[j], vs[k]),
                             1e-12 * 20.0);
     destroy(TWO_PART, m);
 }
@@ -291,8 +273,7 @@ static void test_two_part_eccentric(void **state)
     b = q * fi * -0.5 / (q * fi + a_c) * b_c / 2.0;
     double v = 0.004;
     pee = 2.0 * 20.0 * pow(0.2 / 0.25, 2.5);
-    expect_close(muscle(m, 0.002, x, -v),
-                 20.0 * ((q * fi + a) / (1.0 - v / (0.010 * b)) - a) + pee,
+    expect_close(muscle(m, 0.002, x, -v), 20.0 * ((q * fi + a) / (1.0 - v / (0.010 * b)) - a) + pee,
                  1e-12);
     /* Against the written-out model on a grid. */
     const double ts[] = {0.0, 1e-4, 0.0025, INFINITY};
@@ -327,10 +308,8 @@ static void test_two_part_activation(void **state)
     expect_close(muscle(m, 1e-5, x, 0.0), 20.0 * 0.002 * fi, 1e-12);
     /* The activation also enters A_rel and B_rel when shortening: q floor
      * 0.001 at t = 0. */
-    double q = 0.001, a = 0.25 * (1.0 + 3.0 * q) / 4.0,
-           b = 2.25 * (3.0 + 4.0 * q) / 7.0, v = 1e-5;
-    expect_close(muscle(m, 0.0, x, v),
-                 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a), 1e-10);
+    double q = 0.001, a = 0.25 * (1.0 + 3.0 * q) / 4.0, b = 2.25 * (3.0 + 4.0 * q) / 7.0, v = 1e-5;
+    expect_close(muscle(m, 0.0, x, v), 20.0 * ((q * fi + a) / (1.0 + v / (0.010 * b)) - a), 1e-10);
     assert_true(muscle(m, 0.0, x, v) > 0.0);
     /* q leaves its floor at t = 0.001/r_act and the ramp ends at
      * t = 1/r_act: two breakpoints, as many written as fit. */
@@ -384,11 +363,10 @@ static void test_two_part_domain_and_create(void **state)
     const named_value below[] = {MUSCLE_SET(bad), END_VALUES};
     destroy(TWO_PART, make(TWO_PART, below));
     /* Only the required parameters: the defaults of model.md §6.1. */
-    const named_value minimal[] = {{"F_max", 20.0}, {"l_CEopt", 0.010},
-                                   {"L_initial", 0.010}, END_VALUES};
+    const named_value minimal[] = {
+        {"F_max", 20.0}, {"l_CEopt", 0.010}, {"L_initial", 0.010}, END_VALUES};
     m = make(TWO_PART, minimal);
-    expect_close(muscle(m, 0.001, 0.0005, 0.004),
-                 ref_muscle(MUSCLE, 0.001, 0.0005, 0.004), 1e-12);
+    expect_close(muscle(m, 0.001, 0.0005, 0.004), ref_muscle(MUSCLE, 0.001, 0.0005, 0.004), 1e-12);
     destroy(TWO_PART, m);
 }
 
@@ -396,8 +374,7 @@ static void test_two_part_domain_and_create(void **state)
 /* deactivating_motor (model.md §6.1)                                   */
 /* ------------------------------------------------------------------ */
 
-static lamsa_loaded_state loaded_state(double spring_force, double slope,
-                                       double mu)
+static lamsa_loaded_state loaded_state(double spring_force, double slope, double mu)
 {
     return (lamsa_loaded_state){
         .struct_size = sizeof(lamsa_loaded_state),
@@ -415,8 +392,7 @@ static double deact(const lamsa_instance *m, double t)
     return component(DEACT)->motor->force(m, t, 1e-5, 0.1, NULL);
 }
 
-static lamsa_status prepare(int plugin, lamsa_instance *self,
-                            const lamsa_loaded_state *s)
+static lamsa_status prepare(int plugin, lamsa_instance *self, const lamsa_loaded_state *s)
 {
     memset(&harness_last_errors, 0, sizeof harness_last_errors);
     return component(plugin)->prepare(self, s);
@@ -454,13 +430,13 @@ static void test_deactivating_hold(void **state)
     for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++)
         expect_close(deact(m, ts[i]), f_hold * exp(-500.0 * ts[i]), 1e-14);
     expect_close(deact(m, 1.0 / 500.0), f_hold / exp(1.0), 1e-14);
-    assert_true(deact(m, INFINITY) == 0.0); /* fully deactivated */
+    assert_true(deact(m, INFINITY) == 0.0);       /* fully deactivated */
     expect_close(deact(m, -1e-3), f_hold, 1e-14); /* holds before t = 0 */
     expect_nan(deact(m, NAN));
     expect_nan(component(DEACT)->motor->force(m, 0.0, NAN, 0.0, NULL));
     /* The force does not depend on the latch's x, ẋ. */
-    expect_close(component(DEACT)->motor->force(m, 1e-3, 1e-4, 2.0, NULL),
-                 f_hold * exp(-0.5), 1e-14);
+    expect_close(component(DEACT)->motor->force(m, 1e-3, 1e-4, 2.0, NULL), f_hold * exp(-0.5),
+                 1e-14);
 
     /* Re-preparing replaces F_hold: frictionless 3-4-5 latch, slope 0.75,
      * F_hold = -F tan θ0 = -0.75 F. */
@@ -508,8 +484,7 @@ static void test_deactivating_stuck(void **state)
     /* A non-finite loaded state is an error, reported. */
     s = loaded_state(NAN, 0.5, 0.2);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_ERROR);
-    assert_true(harness_last_errors.count >= 1 &&
-                strlen(harness_last_errors.message) > 0);
+    assert_true(harness_last_errors.count >= 1 && strlen(harness_last_errors.message) > 0);
     expect_nan(deact(m, 0.0));
     destroy(DEACT, m);
 }
@@ -522,9 +497,11 @@ typedef struct lever_params {
     double mass, lever_mass, l1, l2, theta0;
 } lever_params;
 
-#define LEVER_SET(p)                                                          \
-    {"mass", (p).mass}, {"lever_mass", (p).lever_mass}, {"L1", (p).l1},      \
-        {"L2", (p).l2}, {"theta0", (p).theta0}
+#define LEVER_SET(p)                                                                               \
+    {"mass", (p).mass}, {"lever_mass", (p).lever_mass}, {"L1", (p).l1}, {"L2", (p).l2},            \
+    {                                                                                              \
+        "theta0", (p).theta0                                                                       \
+    }
 
 static lamsa_instance *make_lever(lever_params p)
 {
@@ -536,17 +513,13 @@ static lamsa_instance *make_lever(lever_params p)
  * eq. B.2), not from the EMA form. */
 static double ref_m_int(lever_params p)
 {
-    double inertia = p.mass * p.l2 * p.l2 +
-                     p.lever_mass * (p.l1 + p.l2) * (p.l1 + p.l2) / 12.0 +
+    double inertia = p.mass * p.l2 * p.l2 + p.lever_mass * (p.l1 + p.l2) * (p.l1 + p.l2) / 12.0 +
                      p.lever_mass * (p.l2 - p.l1) * (p.l2 - p.l1) / 4.0;
     return inertia / (p.l1 * p.l1);
 }
 
 /* The lever angle θ at spring coordinate y: sin θ = sin θ0 + y/L1. */
-static double ref_theta(lever_params p, double y)
-{
-    return asin(sin(p.theta0) + y / p.l1);
-}
+static double ref_theta(lever_params p, double y) { return asin(sin(p.theta0) + y / p.l1); }
 
 static double ref_mass(lever_params p, double y)
 {
@@ -554,13 +527,9 @@ static double ref_mass(lever_params p, double y)
     return ref_m_int(p) / (c * c);
 }
 
-static const lamsa_load_api *lever_api(void)
-{
-    return component(ROTATING)->load;
-}
+static const lamsa_load_api *lever_api(void) { return component(ROTATING)->load; }
 
-static lamsa_end_kinematics end_at(const lamsa_instance *l, double y,
-                                   double ydot, double yddot)
+static lamsa_end_kinematics end_at(const lamsa_instance *l, double y, double ydot, double yddot)
 {
     lamsa_end_kinematics e = {-1.0, -1.0, -1.0};
     lever_api()->end_kinematics(l, y, ydot, yddot, &e);
@@ -581,12 +550,10 @@ static const lever_params LEVERS[] = {
 static double y_at(lever_params p, double fraction)
 {
     double s0 = sin(p.theta0);
-    return fraction < 0 ? fraction * p.l1 * (1.0 + s0)
-                        : fraction * p.l1 * (1.0 - s0);
+    return fraction < 0 ? fraction * p.l1 * (1.0 + s0) : fraction * p.l1 * (1.0 - s0);
 }
 
-static const double FRACTIONS[] = {-0.95, -0.6, -0.25, -1e-3, 0.0, 1e-3,
-                                   0.3, 0.8};
+static const double FRACTIONS[] = {-0.95, -0.6, -0.25, -1e-3, 0.0, 1e-3, 0.3, 0.8};
 #define N_FRACTIONS (sizeof FRACTIONS / sizeof FRACTIONS[0])
 
 static void test_rotating_mass_and_energy(void **state)
@@ -604,8 +571,7 @@ static void test_rotating_mass_and_energy(void **state)
         for (size_t k = 0; k < N_FRACTIONS; k++) {
             double y = y_at(p, FRACTIONS[k]);
             /* m(y) = m_int / cos²θ. */
-            expect_close(lever_api()->effective_mass(l, y), ref_mass(p, y),
-                         1e-12);
+            expect_close(lever_api()->effective_mass(l, y), ref_mass(p, y), 1e-12);
             /* T = ½ I θ̇² with θ̇ = ẏ/(L1 cos θ): computed through I. */
             double ydot = 0.7;
             double inertia = ref_m_int(p) * p.l1 * p.l1;
@@ -617,8 +583,7 @@ static void test_rotating_mass_and_energy(void **state)
             assert_true(lever_api()->kinetic_energy(l, y, 0.0) == 0.0);
             /* Consistent with the mass: T = ½ m(y) ẏ². */
             expect_close(lever_api()->kinetic_energy(l, y, ydot),
-                         0.5 * lever_api()->effective_mass(l, y) * ydot * ydot,
-                         1e-14);
+                         0.5 * lever_api()->effective_mass(l, y) * ydot * ydot, 1e-14);
         }
         /* At the rest angle: m(0) = m_int / cos²θ0. */
         expect_close(lever_api()->effective_mass(l, 0.0),
@@ -649,8 +614,7 @@ static void test_rotating_geometric_force(void **state)
             double scale = ref_m_int(p) / (p.l1 * pow(c, 4)) * ydot * ydot;
             expect_near(f, -0.5 * dm * ydot * ydot, 1e-6 * scale);
             /* Quadratic and even in ẏ. */
-            expect_close(lever_api()->geometric_force(l, y, -2.0 * ydot), 4.0 * f,
-                         1e-14);
+            expect_close(lever_api()->geometric_force(l, y, -2.0 * ydot), 4.0 * f, 1e-14);
             assert_true(lever_api()->geometric_force(l, y, 0.0) == 0.0);
         }
         /* At θ = 0 (y = -L1 sin θ0) the lever's inertia is stationary. */
@@ -675,19 +639,17 @@ static void test_rotating_matches_appendix_c(void **state)
             double y = y_at(p, FRACTIONS[k]), ydot = -0.9, F = 3.0;
             double th = ref_theta(p, y), s = sin(th), c = cos(th);
             double sin_alpha = sin(HALF_PI - th); /* α = π/2 - θ */
-            double paper = (F * sin_alpha -
-                            m_int * s * ydot * ydot / (p.l1 * c * c * c)) /
-                           (m_int / c);
-            double ours = (F + lever_api()->geometric_force(l, y, ydot)) /
-                          lever_api()->effective_mass(l, y);
+            double paper =
+                (F * sin_alpha - m_int * s * ydot * ydot / (p.l1 * c * c * c)) / (m_int / c);
+            double ours =
+                (F + lever_api()->geometric_force(l, y, ydot)) / lever_api()->effective_mass(l, y);
             expect_close(ours, paper, 1e-11);
             /* ... and the torque balance (C.1) F sin α L1 = I θ̈ (θ̈ sums
              * two terms that nearly cancel near the edge: tolerance on
              * their size). */
             lamsa_end_kinematics e = end_at(l, y, ydot, ours);
             double inertia = m_int * p.l1 * p.l1;
-            double centripetal = inertia * fabs(s) * ydot * ydot /
-                                 (p.l1 * p.l1 * c * c * c);
+            double centripetal = inertia * fabs(s) * ydot * ydot / (p.l1 * p.l1 * c * c * c);
             expect_near(e.acceleration / p.l2 * inertia, F * sin_alpha * p.l1,
                         1e-13 * (fabs(F * p.l1) + centripetal));
         }
@@ -696,8 +658,7 @@ static void test_rotating_matches_appendix_c(void **state)
 }
 
 /* θ(t) of a spring trajectory y(t) = y + ẏ t + ½ ÿ t². */
-static double theta_along(lever_params p, double y, double ydot, double yddot,
-                          double t)
+static double theta_along(lever_params p, double y, double ydot, double yddot, double t)
 {
     return ref_theta(p, y + ydot * t + 0.5 * yddot * t * t);
 }
@@ -718,31 +679,27 @@ static void test_rotating_end_kinematics(void **state)
                         2e-15 * p.l2 * (fabs(th) + fabs(p.theta0) + 1.0) / c);
             expect_close(e.velocity, p.l2 * ydot / (p.l1 * c), 1e-13);
             expect_close(e.acceleration,
-                         p.l2 * (yddot / (p.l1 * c) +
-                                 s * ydot * ydot / (p.l1 * p.l1 * c * c * c)),
+                         p.l2 * (yddot / (p.l1 * c) + s * ydot * ydot / (p.l1 * p.l1 * c * c * c)),
                          1e-12);
             /* Independently: differentiate θ(t) numerically. */
             double h = 1e-4 * p.l1 * c / fabs(ydot);
-            double tp = theta_along(p, y, ydot, yddot, h),
-                   tm = theta_along(p, y, ydot, yddot, -h),
+            double tp = theta_along(p, y, ydot, yddot, h), tm = theta_along(p, y, ydot, yddot, -h),
                    t0 = theta_along(p, y, ydot, yddot, 0.0);
             expect_close(e.velocity, p.l2 * (tp - tm) / (2.0 * h), 1e-5);
-            double scale = p.l2 * (fabs(yddot) / (p.l1 * c) +
-                                   ydot * ydot / (p.l1 * p.l1 * c * c * c));
-            expect_near(e.acceleration, p.l2 * (tp - 2.0 * t0 + tm) / (h * h),
-                        1e-4 * scale);
+            double scale =
+                p.l2 * (fabs(yddot) / (p.l1 * c) + ydot * ydot / (p.l1 * p.l1 * c * c * c));
+            expect_near(e.acceleration, p.l2 * (tp - 2.0 * t0 + tm) / (h * h), 1e-4 * scale);
         }
         /* Zero at rest; the displacement is odd about y = 0 only for
          * θ0 = 0. */
         lamsa_end_kinematics e = end_at(l, 0.0, 0.0, 0.0);
-        assert_true(e.displacement == 0.0 && e.velocity == 0.0 &&
-                    e.acceleration == 0.0);
+        assert_true(e.displacement == 0.0 && e.velocity == 0.0 && e.acceleration == 0.0);
         /* Loaded (y < 0): the end mass sits behind its rest position. */
         assert_true(end_at(l, y_at(p, -0.5), 0.0, 0.0).displacement < 0.0);
         /* The displacement keeps full relative precision at tiny y. */
         double tiny = 1e-12 * p.l1;
-        expect_close(end_at(l, tiny, 0.0, 0.0).displacement,
-                     p.l2 * tiny / (p.l1 * cos(p.theta0)), 1e-9);
+        expect_close(end_at(l, tiny, 0.0, 0.0).displacement, p.l2 * tiny / (p.l1 * cos(p.theta0)),
+                     1e-9);
         destroy(ROTATING, l);
     }
 }
@@ -759,20 +716,18 @@ static void test_rotating_small_angle_limit(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         lever_params p = cases[i];
         double ema = p.l1 / p.l2;
-        const named_value pm[] = {{"mass", p.mass}, {"lever_mass", p.lever_mass},
-                                  {"EMA", ema}, END_VALUES};
+        const named_value pm[] = {
+            {"mass", p.mass}, {"lever_mass", p.lever_mass}, {"EMA", ema}, END_VALUES};
         lamsa_instance *point = make(POINT, pm);
         lamsa_instance *l = make_lever(p);
         double m_point = component(POINT)->load->effective_mass(point, 0.0);
-        expect_close(lever_api()->ema(l), component(POINT)->load->ema(point),
-                     1e-15);
+        expect_close(lever_api()->ema(l), component(POINT)->load->ema(point), 1e-15);
         const double eps[] = {1e-8, 1e-6, 1e-4};
         for (size_t k = 0; k < sizeof eps / sizeof eps[0]; k++) {
             double y = -eps[k] * p.l1, ydot = 1.5, yddot = 400.0;
             double rel = 2.0 * eps[k] * eps[k] + 1e-14; /* O((y/L1)²) */
             expect_close(lever_api()->effective_mass(l, y), m_point, rel);
-            expect_close(lever_api()->kinetic_energy(l, y, ydot),
-                         0.5 * m_point * ydot * ydot, rel);
+            expect_close(lever_api()->kinetic_energy(l, y, ydot), 0.5 * m_point * ydot * ydot, rel);
             /* F_geo → 0: relative to the inertial force m ÿ. */
             double f_geo = lever_api()->geometric_force(l, y, ydot);
             assert_true(fabs(f_geo) <= 2.0 * eps[k] * m_point * ydot * ydot / p.l1);
@@ -780,8 +735,7 @@ static void test_rotating_small_angle_limit(void **state)
             expect_close(e.displacement, y / ema, rel);
             expect_close(e.velocity, ydot / ema, rel);
             expect_near(e.acceleration, yddot / ema,
-                        (rel + eps[k] * ydot * ydot / (p.l1 * yddot)) *
-                            fabs(yddot / ema) * 2.0);
+                        (rel + eps[k] * ydot * ydot / (p.l1 * yddot)) * fabs(yddot / ema) * 2.0);
         }
         expect_close(lever_api()->effective_mass(l, 0.0), m_point, 1e-14);
         assert_true(lever_api()->geometric_force(l, 0.0, 3.0) == 0.0);
@@ -801,7 +755,11 @@ static void test_rotating_outside_geometry(void **state)
                               -p.l1 * (1.0 + s0) * 1.01,
                               p.l1 * (1.0 - s0) * (1.0 + 1e-12),
                               p.l1 * (1.0 - s0) + 1e-9,
-                              -1.0, 1.0, NAN, INFINITY, -INFINITY};
+                              -1.0,
+                              1.0,
+                              NAN,
+                              INFINITY,
+                              -INFINITY};
     for (size_t k = 0; k < sizeof outside / sizeof outside[0]; k++) {
         double y = outside[k];
         expect_nan(lever_api()->effective_mass(l, y));
@@ -841,17 +799,15 @@ static void test_rotating_range_and_create(void **state)
     destroy(ROTATING, l);
 
     /* Values each allowed, together an effective mass that overflows. */
-    const named_value huge[] = {{"mass", 1e300}, {"L1", 1e-10}, {"L2", 1e10},
-                                {"theta0", 0.0}, END_VALUES};
+    const named_value huge[] = {
+        {"mass", 1e300}, {"L1", 1e-10}, {"L2", 1e10}, {"theta0", 0.0}, END_VALUES};
     expect_rejected(ROTATING, huge, "mass");
     /* Only the required parameters. */
-    const named_value minimal[] = {{"mass", 0.01}, {"L1", 0.004},
-                                   {"L2", 0.002}, {"theta0", -0.2},
-                                   END_VALUES};
+    const named_value minimal[] = {
+        {"mass", 0.01}, {"L1", 0.004}, {"L2", 0.002}, {"theta0", -0.2}, END_VALUES};
     l = make(ROTATING, minimal);
     lever_params q = {0.01, 0.0, 0.004, 0.002, -0.2};
-    expect_close(lever_api()->effective_mass(l, -0.001), ref_mass(q, -0.001),
-                 1e-12);
+    expect_close(lever_api()->effective_mass(l, -0.001), ref_mass(q, -0.001), 1e-12);
     destroy(ROTATING, l);
 }
 
@@ -875,6 +831,5 @@ int main(void)
         cmocka_unit_test(test_rotating_range_and_create),
     };
     harness_use(plugins, N_PLUGINS);
-    return cmocka_run_group_tests_name("motors_loads", tests, harness_setup,
-                                       harness_teardown);
+    return cmocka_run_group_tests_name("motors_loads", tests, harness_setup, harness_teardown);
 }

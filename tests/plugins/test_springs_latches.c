@@ -55,8 +55,8 @@ static double hooke(double k, double f_max, double y)
 
 /* A linear spring of stiffness k and limit F_max must give -k y within
  * ±F_max, saturate beyond, and have range F_max/k. */
-static void expect_linear_law(int plugin, const lamsa_instance *s, double k,
-                              double f_max, double range)
+static void expect_linear_law(int plugin, const lamsa_instance *s, double k, double f_max,
+                              double range)
 {
     const lamsa_spring_api *api = component(plugin)->spring;
     assert_true(force_of(plugin, s, 0.0) == 0.0);
@@ -70,10 +70,8 @@ static void expect_linear_law(int plugin, const lamsa_instance *s, double k,
     }
     /* Independent of t and ẏ. */
     double y = -0.4 * range;
-    expect_close(api->force(s, 0.0, y, 3.0, NULL), force_of(plugin, s, y),
-                 0.0);
-    expect_close(api->force(s, 1e-3, y, -2.0, NULL), force_of(plugin, s, y),
-                 0.0);
+    expect_close(api->force(s, 0.0, y, 3.0, NULL), force_of(plugin, s, y), 0.0);
+    expect_close(api->force(s, 1e-3, y, -2.0, NULL), force_of(plugin, s, y), 0.0);
     /* Range edge: F_max at |y| = F_max/k, saturated beyond (±F_max). */
     expect_close(range_of(plugin, s), range, RTOL);
     expect_close(force_of(plugin, s, -range), f_max, RTOL);
@@ -89,8 +87,7 @@ static void expect_linear_law(int plugin, const lamsa_instance *s, double k,
 }
 
 /* With F_max = ∞: -k y everywhere, infinite range, NaN on overflow. */
-static void expect_unlimited_linear_law(int plugin, const lamsa_instance *s,
-                                        double k)
+static void expect_unlimited_linear_law(int plugin, const lamsa_instance *s, double k)
 {
     assert_true(range_of(plugin, s) == INFINITY);
     const double ys[] = {-1e-6, -0.002, -0.05, -3.0, -1e3, 0.004};
@@ -103,8 +100,7 @@ static void expect_unlimited_linear_law(int plugin, const lamsa_instance *s,
 static void test_linear_spring(void **state)
 {
     (void)state;
-    const named_value set[] = {{"k", 2000.0}, {"F_max", 20.0},
-                               {"mass", 2.0e-5}, END_VALUES};
+    const named_value set[] = {{"k", 2000.0}, {"F_max", 20.0}, {"mass", 2.0e-5}, END_VALUES};
     lamsa_instance *s = make(LINSPRING, set);
     expect_linear_law(LINSPRING, s, 2000.0, 20.0, 20.0 / 2000.0);
     /* Spot values: k = 2000 N/m. */
@@ -136,14 +132,12 @@ static void test_linear_spring(void **state)
 #define BAR_L 0.010
 #define BAR_RHO 1300.0
 #define BAR_SIGMA_F 3.0e6
-#define BAR_VALUES                                                          \
-    {"E", BAR_E}, {"A", BAR_A}, {"L", BAR_L}, {"rho", BAR_RHO},             \
-        {"sigma_f", BAR_SIGMA_F}
+#define BAR_VALUES                                                                                 \
+    {"E", BAR_E}, {"A", BAR_A}, {"L", BAR_L}, {"rho", BAR_RHO}, { "sigma_f", BAR_SIGMA_F }
 
 /* The consistency checks both extensional springs share (extensional.h):
  * products of valid single values that are not valid themselves. */
-static void expect_extensional_rejections(int plugin,
-                                          const named_value *extra)
+static void expect_extensional_rejections(int plugin, const named_value *extra)
 {
     /* extra: the plugin's own required values (at most 2), then END. */
     named_value set[8];
@@ -154,19 +148,14 @@ static void expect_extensional_rejections(int plugin,
         /* rho A L overflows */
         {{"E", 1.0}, {"A", 1e10}, {"L", 1e10}, {"rho", 1e300}, END_VALUES},
         /* sigma_f A overflows, then underflows to 0 */
-        {{"E", 1.0}, {"A", 1e10}, {"L", 1e10}, {"sigma_f", 1e300},
-         END_VALUES},
-        {{"E", 1e300}, {"A", 1e-300}, {"L", 1e-300}, {"sigma_f", 1e-300},
-         END_VALUES},
+        {{"E", 1.0}, {"A", 1e10}, {"L", 1e10}, {"sigma_f", 1e300}, END_VALUES},
+        {{"E", 1e300}, {"A", 1e-300}, {"L", 1e-300}, {"sigma_f", 1e-300}, END_VALUES},
     };
-    static const char *const rejected[] = {"E", "E", "rho", "sigma_f",
-                                           "sigma_f"};
+    static const char *const rejected[] = {"E", "E", "rho", "sigma_f", "sigma_f"};
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         size_t n = 0;
-        for (const named_value *v = cases[c]; v->name; v++)
-            set[n++] = *v;
-        for (const named_value *v = extra; v->name; v++)
-            set[n++] = *v;
+        for (const named_value *v = cases[c]; v->name; v++) set[n++] = *v;
+        for (const named_value *v = extra; v->name; v++) set[n++] = *v;
         set[n] = (named_value)END_VALUES;
         expect_rejected(plugin, set, rejected[c]);
     }
@@ -190,8 +179,7 @@ static void test_linear_elastic_extensional(void **state)
     destroy(LINEXT, s);
 
     /* sigma_f = ∞ and rho = 0 (the defaults): unlimited, massless. */
-    const named_value steel_wire[] = {{"E", 2.0e11}, {"A", 1.0e-8},
-                                      {"L", 0.5}, END_VALUES};
+    const named_value steel_wire[] = {{"E", 2.0e11}, {"A", 1.0e-8}, {"L", 0.5}, END_VALUES};
     s = make(LINEXT, steel_wire);
     expect_unlimited_linear_law(LINEXT, s, 2.0e11 / 0.5 * 1.0e-8);
     expect_close(force_of(LINEXT, s, -1e-4), 0.4, RTOL);
@@ -224,38 +212,32 @@ static void test_exponential_elastic_extensional(void **state)
     assert_true(force_of(EXPEXT, s, 0.0) == 0.0);
     const double ys[] = {-0.001, -0.002, -0.005, -0.009, 0.003, 0.02};
     for (size_t i = 0; i < sizeof ys / sizeof ys[0]; i++)
-        expect_close(force_of(EXPEXT, s, ys[i]),
-                     exponential(k0, 0.010, f_max, ys[i]), 1e-12);
+        expect_close(force_of(EXPEXT, s, ys[i]), exponential(k0, 0.010, f_max, ys[i]), 1e-12);
     expect_close(force_of(EXPEXT, s, -0.002), 20.0 * (exp(0.2) - 1.0), 1e-12);
     /* Stiffness k0 at rest: F ≈ k0 |y| for tiny |y| (z = 1e-7). */
     double z = 1e-9 / 0.010;
-    expect_close(force_of(EXPEXT, s, -1e-9),
-                 20.0 * (z + z * z / 2.0 + z * z * z / 6.0), 1e-14);
+    expect_close(force_of(EXPEXT, s, -1e-9), 20.0 * (z + z * z / 2.0 + z * z * z / 6.0), 1e-14);
     /* Saturation at the range edge. */
     expect_close(force_of(EXPEXT, s, -range), 30.0, 1e-12);
-    expect_close(force_of(EXPEXT, s, -0.999 * range),
-                 20.0 * (exp(0.999 * range / 0.010) - 1.0), 1e-12);
+    expect_close(force_of(EXPEXT, s, -0.999 * range), 20.0 * (exp(0.999 * range / 0.010) - 1.0),
+                 1e-12);
     assert_true(force_of(EXPEXT, s, -1.01 * range) == f_max);
     assert_true(force_of(EXPEXT, s, -1e4) == f_max);
     /* Independent of t and ẏ. */
-    expect_close(api->force(s, 0.0, -0.003, 5.0, NULL),
-                 force_of(EXPEXT, s, -0.003), 0.0);
+    expect_close(api->force(s, 0.0, -0.003, 5.0, NULL), force_of(EXPEXT, s, -0.003), 0.0);
     expect_close(mass_of(EXPEXT, s), BAR_RHO * BAR_L * BAR_A, RTOL);
     expect_nan(force_of(EXPEXT, s, NAN));
     expect_nan(force_of(EXPEXT, s, -INFINITY));
     destroy(EXPEXT, s);
 
     /* sigma_f = ∞, rho = 0: unlimited, infinite range, massless. */
-    const named_value unlimited[] = {{"E", 5.0e5}, {"A", 4.0e-6},
-                                     {"L", 0.004}, {"l_c", 0.002},
-                                     END_VALUES};
+    const named_value unlimited[] = {
+        {"E", 5.0e5}, {"A", 4.0e-6}, {"L", 0.004}, {"l_c", 0.002}, END_VALUES};
     s = make(EXPEXT, unlimited);
     k0 = 5.0e5 / 0.004 * 4.0e-6; /* 500 N/m */
     assert_true(range_of(EXPEXT, s) == INFINITY);
-    expect_close(force_of(EXPEXT, s, -0.01), 0.002 * k0 * (exp(5.0) - 1.0),
-                 1e-12);
-    expect_close(force_of(EXPEXT, s, -0.1), 0.002 * k0 * (exp(50.0) - 1.0),
-                 1e-12);
+    expect_close(force_of(EXPEXT, s, -0.01), 0.002 * k0 * (exp(5.0) - 1.0), 1e-12);
+    expect_close(force_of(EXPEXT, s, -0.1), 0.002 * k0 * (exp(50.0) - 1.0), 1e-12);
     expect_nan(force_of(EXPEXT, s, -10.0)); /* e^5000 overflows */
     assert_true(mass_of(EXPEXT, s) == 0.0);
     destroy(EXPEXT, s);
@@ -284,17 +266,14 @@ static sls_model sls_of(double k_0, double k_inf, double eta)
 
 /* dF/dt = -[(k1 + k2) F + k1 k2 y + k1 eta ẏ] / eta (model.md §6.2), and the
  * size of its terms (for a tolerance). */
-static double sls_rate(sls_model m, double f, double y, double ydot,
-                       double *scale)
+static double sls_rate(sls_model m, double f, double y, double ydot, double *scale)
 {
     double a = (m.k1 + m.k2) * f, b = m.k1 * m.k2 * y, c = m.k1 * m.eta * ydot;
-    if (scale)
-        *scale = (fabs(a) + fabs(b) + fabs(c)) / m.eta;
+    if (scale) *scale = (fabs(a) + fabs(b) + fabs(c)) / m.eta;
     return -(a + b + c) / m.eta;
 }
 
-static double plugin_rate(const lamsa_instance *s, double t, double y,
-                          double ydot, double f)
+static double plugin_rate(const lamsa_instance *s, double t, double y, double ydot, double f)
 {
     double rate = NAN;
     component(SLS)->state_derivative(s, t, y, ydot, &f, &rate);
@@ -304,9 +283,8 @@ static double plugin_rate(const lamsa_instance *s, double t, double y,
 static void test_sls_force(void **state)
 {
     (void)state;
-    const named_value set[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF},
-                               {"eta", SLS_ETA}, {"mass", 3.0e-5},
-                               END_VALUES};
+    const named_value set[] = {
+        {"k_0", SLS_K0}, {"k_inf", SLS_KINF}, {"eta", SLS_ETA}, {"mass", 3.0e-5}, END_VALUES};
     lamsa_instance *s = make(SLS, set);
     const lamsa_component *c = component(SLS);
     assert_int_equal(c->state_count(s), 1);
@@ -335,10 +313,13 @@ static void test_sls_force(void **state)
      * without a loaded state (direct actuation). */
     const double y0s[] = {-0.002, -0.0037, -1e-6};
     for (size_t i = 0; i < sizeof y0s / sizeof y0s[0]; i++) {
-        lamsa_loaded_state loaded = {
-            .struct_size = sizeof loaded, .y0 = y0s[i],
-            .spring_force = -SLS_KINF * y0s[i], .latch_slope = 0.0, .mu = 0.0,
-            .effective_mass = 0.01, .latch_mass = 0.003};
+        lamsa_loaded_state loaded = {.struct_size = sizeof loaded,
+                                     .y0 = y0s[i],
+                                     .spring_force = -SLS_KINF * y0s[i],
+                                     .latch_slope = 0.0,
+                                     .mu = 0.0,
+                                     .effective_mass = 0.01,
+                                     .latch_mass = 0.003};
         double initial = NAN;
         c->state_initial(s, &loaded, &initial);
         expect_close(initial, -SLS_KINF * y0s[i], RTOL);
@@ -352,17 +333,16 @@ static void test_sls_force(void **state)
 static void test_sls_derivative(void **state)
 {
     (void)state;
-    const named_value set[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF},
-                               {"eta", SLS_ETA}, END_VALUES};
+    const named_value set[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF}, {"eta", SLS_ETA}, END_VALUES};
     lamsa_instance *s = make(SLS, set);
     sls_model m = sls_of(SLS_K0, SLS_KINF, SLS_ETA);
     expect_close(m.k2, 4000.0, RTOL);
     /* The formula at several (F, y, ẏ), and at several times (the ODE is
      * autonomous). */
     static const double points[][3] = {
-        {4.0, -0.002, 0.0},   {4.0, -0.002, 0.5},  {1.0, -0.001, -0.3},
-        {-2.0, 0.0005, 1.0},  {6.0, -0.0015, 0.0}, {0.0, 0.0, 2.0},
-        {0.0, -0.002, 0.0},   {12.0, -0.0004, 0.9}, {-0.3, -0.0001, -1.5},
+        {4.0, -0.002, 0.0},  {4.0, -0.002, 0.5},   {1.0, -0.001, -0.3},
+        {-2.0, 0.0005, 1.0}, {6.0, -0.0015, 0.0},  {0.0, 0.0, 2.0},
+        {0.0, -0.002, 0.0},  {12.0, -0.0004, 0.9}, {-0.3, -0.0001, -1.5},
     };
     const double times[] = {0.0, 1e-3, 0.02};
     for (size_t i = 0; i < sizeof points / sizeof points[0]; i++)
@@ -370,16 +350,14 @@ static void test_sls_derivative(void **state)
             double scale;
             double f = points[i][0], y = points[i][1], ydot = points[i][2];
             double expected = sls_rate(m, f, y, ydot, &scale);
-            expect_near(plugin_rate(s, times[j], y, ydot, f), expected,
-                        1e-13 * scale);
+            expect_near(plugin_rate(s, times[j], y, ydot, f), expected, 1e-13 * scale);
         }
     /* Spot value: F = 4, y = -0.002, ẏ = 0.5: -(8000·4 - 16e6·0.002 +
      * 4000·8·0.5)/8 = -(32000 - 32000 + 16000)/8 = -2000 N/s. */
     expect_close(plugin_rate(s, 0.0, -0.002, 0.5, 4.0), -2000.0, 1e-12);
     /* Just after an instantaneous step the force follows k_0: dF/dt at
      * ẏ ≠ 0 from the relaxed state is -k_0 ẏ (the relaxation term is 0). */
-    expect_close(plugin_rate(s, 0.0, -0.002, 0.25, 4.0), -SLS_K0 * 0.25,
-                 1e-12);
+    expect_close(plugin_rate(s, 0.0, -0.002, 0.25, 4.0), -SLS_K0 * 0.25, 1e-12);
 
     /* The fixed point: at rest, F = -k_inf y is where dF/dt = 0, since
      * k1 k2 / (k1 + k2) = k_inf. */
@@ -399,8 +377,7 @@ static void test_sls_derivative(void **state)
     destroy(SLS, s);
 
     /* A very large eta: frozen, dF/dt = -k_0 ẏ (model.md §8). */
-    const named_value frozen[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF},
-                                  {"eta", 1e300}, END_VALUES};
+    const named_value frozen[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF}, {"eta", 1e300}, END_VALUES};
     s = make(SLS, frozen);
     expect_close(plugin_rate(s, 0.0, -0.001, 0.7, 4.0), -SLS_K0 * 0.7, RTOL);
     expect_near(plugin_rate(s, 0.0, -0.001, 0.0, 4.0), 0.0, 1e-290);
@@ -408,14 +385,11 @@ static void test_sls_derivative(void **state)
 }
 
 /* One RK4 step of the plugin's dF/dt along y(t) = y0 + v t. */
-static double rk4_step(const lamsa_instance *s, double t, double h, double f,
-                       double y0, double v)
+static double rk4_step(const lamsa_instance *s, double t, double h, double f, double y0, double v)
 {
     double k1 = plugin_rate(s, t, y0 + v * t, v, f);
-    double k2 = plugin_rate(s, t + h / 2, y0 + v * (t + h / 2), v,
-                            f + h / 2 * k1);
-    double k3 = plugin_rate(s, t + h / 2, y0 + v * (t + h / 2), v,
-                            f + h / 2 * k2);
+    double k2 = plugin_rate(s, t + h / 2, y0 + v * (t + h / 2), v, f + h / 2 * k1);
+    double k3 = plugin_rate(s, t + h / 2, y0 + v * (t + h / 2), v, f + h / 2 * k2);
     double k4 = plugin_rate(s, t + h, y0 + v * (t + h), v, f + h * k3);
     return f + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
 }
@@ -423,8 +397,7 @@ static double rk4_step(const lamsa_instance *s, double t, double h, double f,
 static void test_sls_dynamics(void **state)
 {
     (void)state;
-    const named_value set[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF},
-                               {"eta", SLS_ETA}, END_VALUES};
+    const named_value set[] = {{"k_0", SLS_K0}, {"k_inf", SLS_KINF}, {"eta", SLS_ETA}, END_VALUES};
     lamsa_instance *s = make(SLS, set);
     sls_model m = sls_of(SLS_K0, SLS_KINF, SLS_ETA);
     double a = (m.k1 + m.k2) / m.eta; /* 1/τ = 1000/s */
@@ -437,9 +410,7 @@ static void test_sls_dynamics(void **state)
         f = rk4_step(s, t, h, f, y, 0.0);
         t = i * h;
         if (i % 1000 == 0)
-            expect_close(f, -SLS_KINF * y - (SLS_K0 - SLS_KINF) * y *
-                                                exp(-a * t),
-                         1e-10);
+            expect_close(f, -SLS_KINF * y - (SLS_K0 - SLS_KINF) * y * exp(-a * t), 1e-10);
     }
 
     /* A constant-rate stretch y = v t from rest, F(0) = 0:
@@ -452,8 +423,7 @@ static void test_sls_dynamics(void **state)
         f = rk4_step(s, t, h, f, 0.0, v);
         t = i * h;
         if (i % 500 == 0)
-            expect_close(f, -SLS_KINF * v * t - (SLS_K0 - SLS_KINF) * v *
-                                                    -expm1(-a * t) / a,
+            expect_close(f, -SLS_KINF * v * t - (SLS_K0 - SLS_KINF) * v * -expm1(-a * t) / a,
                          1e-10);
     }
     destroy(SLS, s);
@@ -462,41 +432,31 @@ static void test_sls_dynamics(void **state)
 static void test_sls_create(void **state)
 {
     (void)state;
-    const named_value equal[] = {{"k_0", 2000.0}, {"k_inf", 2000.0},
-                                 {"eta", 1.0}, END_VALUES};
+    const named_value equal[] = {{"k_0", 2000.0}, {"k_inf", 2000.0}, {"eta", 1.0}, END_VALUES};
     expect_rejected(SLS, equal, "k_inf");
-    const named_value above[] = {{"k_0", 1000.0}, {"k_inf", 2000.0},
-                                 {"eta", 1.0}, END_VALUES};
+    const named_value above[] = {{"k_0", 1000.0}, {"k_inf", 2000.0}, {"eta", 1.0}, END_VALUES};
     expect_rejected(SLS, above, "k_inf");
     /* k_inf just below k_0: k2 overflows. */
-    const named_value close[] = {{"k_0", 1e300},
-                                 {"k_inf", nextafter(1e300, 0.0)},
-                                 {"eta", 1.0}, END_VALUES};
+    const named_value close[] = {
+        {"k_0", 1e300}, {"k_inf", nextafter(1e300, 0.0)}, {"eta", 1.0}, END_VALUES};
     expect_rejected(SLS, close, "k_inf");
     /* eta so small that (k1 + k2)/eta overflows. */
-    const named_value thin[] = {{"k_0", 4e10}, {"k_inf", 2e10},
-                                {"eta", 1e-300}, END_VALUES};
+    const named_value thin[] = {{"k_0", 4e10}, {"k_inf", 2e10}, {"eta", 1e-300}, END_VALUES};
     expect_rejected(SLS, thin, "eta");
 
     /* Consistent: a large stiffness pair (k2 = k_inf k_0/(k_0 - k_inf)
      * = 1e300 without overflow), a huge or tiny eta, k_inf close to k_0. */
-    const named_value big[] = {{"k_0", 1e300}, {"k_inf", 5e299},
-                               {"eta", 1.0}, END_VALUES};
+    const named_value big[] = {{"k_0", 1e300}, {"k_inf", 5e299}, {"eta", 1.0}, END_VALUES};
     destroy(SLS, make(SLS, big));
-    const named_value frozen[] = {{"k_0", 4000.0}, {"k_inf", 2000.0},
-                                  {"eta", 1e300}, END_VALUES};
+    const named_value frozen[] = {{"k_0", 4000.0}, {"k_inf", 2000.0}, {"eta", 1e300}, END_VALUES};
     destroy(SLS, make(SLS, frozen));
-    const named_value fluid[] = {{"k_0", 4000.0}, {"k_inf", 2000.0},
-                                 {"eta", 1e-9}, END_VALUES};
+    const named_value fluid[] = {{"k_0", 4000.0}, {"k_inf", 2000.0}, {"eta", 1e-9}, END_VALUES};
     destroy(SLS, make(SLS, fluid));
-    const named_value nearly[] = {{"k_0", 4000.0},
-                                  {"k_inf", 4000.0 * (1.0 - 1e-12)},
-                                  {"eta", 8.0}, END_VALUES};
+    const named_value nearly[] = {
+        {"k_0", 4000.0}, {"k_inf", 4000.0 * (1.0 - 1e-12)}, {"eta", 8.0}, END_VALUES};
     lamsa_instance *s = make(SLS, nearly);
     /* The fixed point still holds. */
-    expect_near(plugin_rate(s, 0.0, -0.001, 0.0, 4000.0 * (1.0 - 1e-12) *
-                                                     0.001),
-                0.0, 1e-6);
+    expect_near(plugin_rate(s, 0.0, -0.001, 0.0, 4000.0 * (1.0 - 1e-12) * 0.001), 0.0, 1e-6);
     destroy(SLS, s);
 }
 
@@ -509,7 +469,8 @@ static void test_sls_create(void **state)
 #define PAR_C 2500.0
 #define PAR_W 0.000244140625
 #define PAR_RUNWAY 0.0001220703125
-#define PAR_VALUES {"coefficient", PAR_C}, {"width", PAR_W}, {"mass", 0.003}
+#define PAR_VALUES                                                                                 \
+    {"coefficient", PAR_C}, {"width", PAR_W}, { "mass", 0.003 }
 
 /* y_L = c u², y_L' = 2 c u, y_L'' = 2 c (model.md §6.3). */
 static lamsa_latch_geometry parabola_at(double c, double u)
@@ -518,8 +479,7 @@ static lamsa_latch_geometry parabola_at(double c, double u)
 }
 
 /* The latch's geometry at x, on the surface. */
-static void expect_parabola(const lamsa_instance *l, double x,
-                            lamsa_latch_geometry p, double rtol)
+static void expect_parabola(const lamsa_instance *l, double x, lamsa_latch_geometry p, double rtol)
 {
     expect_geometry(PARABOLIC, l, x, p, rtol);
 }
@@ -538,23 +498,17 @@ static void test_parabolic_latch_geometry(void **state)
     expect_parabola(l, 0.0, (lamsa_latch_geometry){0.0, 0.0, 2.0 * PAR_C}, 0.0);
     const double fractions[] = {1e-6, 0.1, 0.25, 0.5, 0.8, 0.95};
     for (size_t i = 0; i < sizeof fractions / sizeof fractions[0]; i++)
-        expect_parabola(l, fractions[i] * PAR_W,
-                        parabola_at(PAR_C, fractions[i] * PAR_W), RTOL);
+        expect_parabola(l, fractions[i] * PAR_W, parabola_at(PAR_C, fractions[i] * PAR_W), RTOL);
     /* Spot values at u = w/2 = 2^-13: y_L = 2500·2^-26, slope 2500·2^-12. */
     expect_parabola(l, 0.5 * PAR_W,
-                    (lamsa_latch_geometry){2500.0 / 67108864.0, 2500.0 / 4096.0,
-                                           5000.0},
-                    RTOL);
+                    (lamsa_latch_geometry){2500.0 / 67108864.0, 2500.0 / 4096.0, 5000.0}, RTOL);
     /* The edge u = w is on the surface (finite slope 2 c w), the width's
      * end is max_width; just beyond it, off. */
     expect_close(max_width_of(l), PAR_W, 0.0);
     expect_parabola(l, PAR_W, parabola_at(PAR_C, PAR_W), RTOL);
-    expect_parabola(l, PAR_W,
-                    (lamsa_latch_geometry){2500.0 / 16777216.0, 5000.0 / 4096.0,
-                                           5000.0},
+    expect_parabola(l, PAR_W, (lamsa_latch_geometry){2500.0 / 16777216.0, 5000.0 / 4096.0, 5000.0},
                     RTOL);
-    expect_parabola(l, nextafter(PAR_W, 0.0),
-                    parabola_at(PAR_C, nextafter(PAR_W, 0.0)), RTOL);
+    expect_parabola(l, nextafter(PAR_W, 0.0), parabola_at(PAR_C, nextafter(PAR_W, 0.0)), RTOL);
     expect_off_surface(PARABOLIC, l, nextafter(PAR_W, 1.0));
     expect_off_surface(PARABOLIC, l, 1.5 * PAR_W);
     expect_off_surface(PARABOLIC, l, 1.0);
@@ -567,13 +521,11 @@ static void test_parabolic_latch_geometry(void **state)
     destroy(PARABOLIC, l);
 
     /* Another coefficient, a non-dyadic width. */
-    const named_value other[] = {{"coefficient", 12.5}, {"width", 0.03},
-                                 {"mass", 0.02}, END_VALUES};
+    const named_value other[] = {
+        {"coefficient", 12.5}, {"width", 0.03}, {"mass", 0.02}, END_VALUES};
     l = make(PARABOLIC, other);
-    expect_parabola(l, 0.01, (lamsa_latch_geometry){12.5e-4, 0.25, 25.0},
-                    1e-12);
-    expect_parabola(l, 0.03, (lamsa_latch_geometry){12.5 * 9e-4, 0.75, 25.0},
-                    1e-12);
+    expect_parabola(l, 0.01, (lamsa_latch_geometry){12.5e-4, 0.25, 25.0}, 1e-12);
+    expect_parabola(l, 0.03, (lamsa_latch_geometry){12.5 * 9e-4, 0.75, 25.0}, 1e-12);
     expect_off_surface(PARABOLIC, l, 0.0300001);
     expect_close(max_width_of(l), 0.03, 0.0);
     destroy(PARABOLIC, l);
@@ -583,16 +535,13 @@ static void test_parabolic_latch_runway(void **state)
 {
     (void)state;
     /* A flat runway: u = x - runway, the edge at w + runway. */
-    const named_value flat[] = {PAR_VALUES, {"runway", PAR_RUNWAY},
-                                END_VALUES};
+    const named_value flat[] = {PAR_VALUES, {"runway", PAR_RUNWAY}, END_VALUES};
     lamsa_instance *l = make(PARABOLIC, flat);
     expect_flat(PARABOLIC, l, 0.0);
     expect_flat(PARABOLIC, l, 0.5 * PAR_RUNWAY);
     expect_flat(PARABOLIC, l, nextafter(PAR_RUNWAY, 0.0));
-    expect_parabola(l, PAR_RUNWAY,
-                    (lamsa_latch_geometry){0.0, 0.0, 2.0 * PAR_C}, 0.0);
-    expect_parabola(l, PAR_RUNWAY + 0.5 * PAR_W,
-                    parabola_at(PAR_C, 0.5 * PAR_W), RTOL);
+    expect_parabola(l, PAR_RUNWAY, (lamsa_latch_geometry){0.0, 0.0, 2.0 * PAR_C}, 0.0);
+    expect_parabola(l, PAR_RUNWAY + 0.5 * PAR_W, parabola_at(PAR_C, 0.5 * PAR_W), RTOL);
     expect_close(max_width_of(l), PAR_W + PAR_RUNWAY, 0.0);
     expect_parabola(l, PAR_W + PAR_RUNWAY, parabola_at(PAR_C, PAR_W), RTOL);
     expect_off_surface(PARABOLIC, l, nextafter(PAR_W + PAR_RUNWAY, 1.0));
@@ -600,8 +549,7 @@ static void test_parabolic_latch_runway(void **state)
 
     /* A negative runway starts on the curve: u = x + w/2, so y_L(0) =
      * c w²/4 and y_L'(0) = c w; the edge at x = w/2. */
-    const named_value steep[] = {PAR_VALUES, {"runway", -0.5 * PAR_W},
-                                 END_VALUES};
+    const named_value steep[] = {PAR_VALUES, {"runway", -0.5 * PAR_W}, END_VALUES};
     l = make(PARABOLIC, steep);
     expect_parabola(l, 0.0, parabola_at(PAR_C, 0.5 * PAR_W), RTOL);
     lamsa_latch_geometry g = latch_at(PARABOLIC, l, 0.0, 0);
@@ -671,12 +619,10 @@ static void test_parabolic_latch_position_at_rise(void **state)
     /* Round trips, both ways. */
     const double rises[] = {1e-9 * edge, 0.1 * edge, 0.5 * edge, 0.999 * edge};
     for (size_t i = 0; i < sizeof rises / sizeof rises[0]; i++)
-        expect_close(rise_at(PARABOLIC, l, at_rise(l, rises[i])), rises[i],
-                     1e-12);
+        expect_close(rise_at(PARABOLIC, l, at_rise(l, rises[i])), rises[i], 1e-12);
     const double xs[] = {1e-3 * PAR_W, 0.3 * PAR_W, 0.7 * PAR_W, PAR_W};
     for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++)
-        expect_close(at_rise(l, rise_at(PARABOLIC, l, xs[i])), xs[i],
-                     1e-12);
+        expect_close(at_rise(l, rise_at(PARABOLIC, l, xs[i])), xs[i], 1e-12);
     expect_nan(at_rise(l, -1e-12));
     expect_nan(at_rise(l, 1.01 * edge));
     expect_nan(at_rise(l, NAN));
@@ -684,30 +630,24 @@ static void test_parabolic_latch_position_at_rise(void **state)
     destroy(PARABOLIC, l);
 
     /* Positive runway: the rise starts at its end. */
-    const named_value flat[] = {PAR_VALUES, {"runway", PAR_RUNWAY},
-                                END_VALUES};
+    const named_value flat[] = {PAR_VALUES, {"runway", PAR_RUNWAY}, END_VALUES};
     l = make(PARABOLIC, flat);
     expect_close(at_rise(l, 0.0), PAR_RUNWAY, 0.0);
     expect_close(at_rise(l, edge / 4.0), PAR_RUNWAY + 0.5 * PAR_W, RTOL);
     expect_close(at_rise(l, edge), PAR_RUNWAY + PAR_W, RTOL);
-    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.3 * edge)), 0.3 * edge,
-                 1e-12);
+    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.3 * edge)), 0.3 * edge, 1e-12);
     expect_nan(at_rise(l, 1.01 * edge));
     destroy(PARABOLIC, l);
 
     /* Negative runway -w/2: y_L(0) = c w²/4 already; a further rise h
      * reaches u = sqrt(w²/4 + h/c), x = u - w/2; the edge is 3/4 c w² up. */
-    const named_value steep[] = {PAR_VALUES, {"runway", -0.5 * PAR_W},
-                                 END_VALUES};
+    const named_value steep[] = {PAR_VALUES, {"runway", -0.5 * PAR_W}, END_VALUES};
     l = make(PARABOLIC, steep);
     assert_true(fabs(at_rise(l, 0.0)) < 1e-18);
     expect_close(at_rise(l, 0.12 * edge),
-                 sqrt(0.25 * PAR_W * PAR_W + 0.12 * PAR_W * PAR_W) -
-                     0.5 * PAR_W,
-                 1e-12);
+                 sqrt(0.25 * PAR_W * PAR_W + 0.12 * PAR_W * PAR_W) - 0.5 * PAR_W, 1e-12);
     expect_close(at_rise(l, 0.75 * edge), 0.5 * PAR_W, 1e-12);
-    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.5 * edge)), 0.5 * edge,
-                 1e-12);
+    expect_close(rise_at(PARABOLIC, l, at_rise(l, 0.5 * edge)), 0.5 * edge, 1e-12);
     expect_nan(at_rise(l, 0.76 * edge));
     destroy(PARABOLIC, l);
 }
@@ -716,25 +656,21 @@ static void test_parabolic_latch_create(void **state)
 {
     (void)state;
     /* A negative runway must start contact before the edge: -runway < w. */
-    const named_value at_edge[] = {PAR_VALUES, {"runway", -PAR_W},
-                                   END_VALUES};
+    const named_value at_edge[] = {PAR_VALUES, {"runway", -PAR_W}, END_VALUES};
     expect_rejected(PARABOLIC, at_edge, "runway");
-    const named_value far_off[] = {PAR_VALUES, {"runway", -3.0 * PAR_W},
-                                   END_VALUES};
+    const named_value far_off[] = {PAR_VALUES, {"runway", -3.0 * PAR_W}, END_VALUES};
     expect_rejected(PARABOLIC, far_off, "runway");
-    const named_value crossed[] = {PAR_VALUES, {"min_latching_dist", 2e-3},
-                                   {"max_latching_dist", 1e-3}, END_VALUES};
+    const named_value crossed[] = {
+        PAR_VALUES, {"min_latching_dist", 2e-3}, {"max_latching_dist", 1e-3}, END_VALUES};
     expect_rejected(PARABOLIC, crossed, "min_latching_dist");
 
     /* Just inside the edge, a long flat runway, equal distances. */
-    const named_value nearly[] = {PAR_VALUES, {"runway", -0.999 * PAR_W},
-                                  END_VALUES};
+    const named_value nearly[] = {PAR_VALUES, {"runway", -0.999 * PAR_W}, END_VALUES};
     destroy(PARABOLIC, make(PARABOLIC, nearly));
-    const named_value long_runway[] = {PAR_VALUES, {"runway", 5.0 * PAR_W},
-                                       END_VALUES};
+    const named_value long_runway[] = {PAR_VALUES, {"runway", 5.0 * PAR_W}, END_VALUES};
     destroy(PARABOLIC, make(PARABOLIC, long_runway));
-    const named_value equal[] = {PAR_VALUES, {"min_latching_dist", 1e-3},
-                                 {"max_latching_dist", 1e-3}, END_VALUES};
+    const named_value equal[] = {
+        PAR_VALUES, {"min_latching_dist", 1e-3}, {"max_latching_dist", 1e-3}, END_VALUES};
     destroy(PARABOLIC, make(PARABOLIC, equal));
 }
 
@@ -755,6 +691,5 @@ int main(void)
         cmocka_unit_test(test_parabolic_latch_create),
     };
     harness_use(plugins, N_PLUGINS);
-    return cmocka_run_group_tests_name("springs_latches", tests, harness_setup,
-                                       harness_teardown);
+    return cmocka_run_group_tests_name("springs_latches", tests, harness_setup, harness_teardown);
 }

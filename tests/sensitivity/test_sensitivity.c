@@ -47,8 +47,7 @@ static lsa_param_ref ref_of(const fixture *f, const char *spec)
 }
 
 /* Runs the analysis of `specs` (NULL: every parameter) at `step`. */
-static void analyse(fixture *f, const char *const *specs, size_t n, double step,
-                    lsa_sensitivity *s)
+static void analyse(fixture *f, const char *const *specs, size_t n, double step, lsa_sensitivity *s)
 {
     lsa_param_ref refs[32];
     assert_true(n <= 32);
@@ -81,8 +80,8 @@ static void expect(const lsa_sensitivity *s, int sys, lsa_metric m, const char *
                  lsa_metric_table[m].name, param, (int)c->state);
     if (!(fabs(c->elasticity - expected) <= tol))
         fail_msg("%s %s / %s: elasticity %.12g, expected %.12g (error %.3g > %.3g)",
-                 sys ? "direct" : "lamsa", lsa_metric_table[m].name, param, c->elasticity,
-                 expected, fabs(c->elasticity - expected), tol);
+                 sys ? "direct" : "lamsa", lsa_metric_table[m].name, param, c->elasticity, expected,
+                 fabs(c->elasticity - expected), tol);
 }
 
 /* ---- direct actuation by a constant force ---- */
@@ -95,12 +94,20 @@ static double direct_metric(lsa_metric m, direct_params p)
 {
     double v = sqrt(2 * p.F * p.L / p.m);
     switch (m) {
-    case LSA_T_TO: return sqrt(2 * p.L * p.m / p.F);
-    case LSA_V_TO: case LSA_V_MAX: return v;
-    case LSA_A_MAX: return p.F / p.m;
-    case LSA_KE_MAX: return p.F * p.L;
-    case LSA_P_MAX: return p.F * v;
-    default: fail_msg("no closed form"); return NAN;
+    case LSA_T_TO:
+        return sqrt(2 * p.L * p.m / p.F);
+    case LSA_V_TO:
+    case LSA_V_MAX:
+        return v;
+    case LSA_A_MAX:
+        return p.F / p.m;
+    case LSA_KE_MAX:
+        return p.F * p.L;
+    case LSA_P_MAX:
+        return p.F * v;
+    default:
+        fail_msg("no closed form");
+        return NAN;
     }
 }
 
@@ -117,12 +124,11 @@ static double direct_difference(lsa_metric m, direct_params p, int k, double h)
 
 static const char *const direct_specs[] = {"loading_motor.F_max", "loading_motor.range",
                                            "load.mass", "loading_motor.voltage_fraction"};
-static const lsa_metric direct_metrics[] = {LSA_T_TO, LSA_V_TO, LSA_V_MAX, LSA_A_MAX,
-                                            LSA_KE_MAX, LSA_P_MAX};
+static const lsa_metric direct_metrics[] = {LSA_T_TO,  LSA_V_TO,   LSA_V_MAX,
+                                            LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
 /* Elasticities with respect to F, L, m of each of direct_metrics. */
 static const double direct_exact[][3] = {
-    {-0.5, 0.5, 0.5}, {0.5, 0.5, -0.5}, {0.5, 0.5, -0.5},
-    {1, 0, -1},       {1, 1, 0},        {1.5, 0.5, -0.5},
+    {-0.5, 0.5, 0.5}, {0.5, 0.5, -0.5}, {0.5, 0.5, -0.5}, {1, 0, -1}, {1, 1, 0}, {1.5, 0.5, -0.5},
 };
 
 static void direct_constant_force(void **state)
@@ -175,14 +181,25 @@ static double release_metric(lsa_metric m, release_params p)
 {
     double me = p.m + p.ms / 3, w = sqrt(p.k / me), v = p.L * w;
     switch (m) {
-    case LSA_Y0: case LSA_Y_UNLATCH: return -p.L;
-    case LSA_T_TO: return 2 * atan(1.0) / w; /* (pi/2) / omega */
-    case LSA_V_TO: case LSA_V_MAX: return v;
-    case LSA_A_MAX: return p.k * p.L / me;
-    case LSA_KE_MAX: return 0.5 * p.m * v * v;
-    case LSA_P_MAX: return 0.5 * p.m * p.L * p.L * w * w * w;
-    case LSA_E_SPRING: return 0.5 * p.k * p.L * p.L;
-    default: fail_msg("no closed form"); return NAN;
+    case LSA_Y0:
+    case LSA_Y_UNLATCH:
+        return -p.L;
+    case LSA_T_TO:
+        return 2 * atan(1.0) / w; /* (pi/2) / omega */
+    case LSA_V_TO:
+    case LSA_V_MAX:
+        return v;
+    case LSA_A_MAX:
+        return p.k * p.L / me;
+    case LSA_KE_MAX:
+        return 0.5 * p.m * v * v;
+    case LSA_P_MAX:
+        return 0.5 * p.m * p.L * p.L * w * w * w;
+    case LSA_E_SPRING:
+        return 0.5 * p.k * p.L * p.L;
+    default:
+        fail_msg("no closed form");
+        return NAN;
     }
 }
 
@@ -206,20 +223,42 @@ static double release_exact(lsa_metric m, release_params p, int k)
     /* exponents of k, L, and of m_eff; KE and P also carry m^1 */
     double ek, eL, eme, em = 0;
     switch (m) {
-    case LSA_Y0: case LSA_Y_UNLATCH: ek = 0, eL = 1, eme = 0; break;
-    case LSA_T_TO: ek = -0.5, eL = 0, eme = 0.5; break;
-    case LSA_V_TO: case LSA_V_MAX: ek = 0.5, eL = 1, eme = -0.5; break;
-    case LSA_A_MAX: ek = 1, eL = 1, eme = -1; break;
-    case LSA_KE_MAX: ek = 1, eL = 2, eme = -1, em = 1; break;
-    case LSA_P_MAX: ek = 1.5, eL = 2, eme = -1.5, em = 1; break;
-    case LSA_E_SPRING: ek = 1, eL = 2, eme = 0; break;
-    default: fail_msg("no closed form"); return NAN;
+    case LSA_Y0:
+    case LSA_Y_UNLATCH:
+        ek = 0, eL = 1, eme = 0;
+        break;
+    case LSA_T_TO:
+        ek = -0.5, eL = 0, eme = 0.5;
+        break;
+    case LSA_V_TO:
+    case LSA_V_MAX:
+        ek = 0.5, eL = 1, eme = -0.5;
+        break;
+    case LSA_A_MAX:
+        ek = 1, eL = 1, eme = -1;
+        break;
+    case LSA_KE_MAX:
+        ek = 1, eL = 2, eme = -1, em = 1;
+        break;
+    case LSA_P_MAX:
+        ek = 1.5, eL = 2, eme = -1.5, em = 1;
+        break;
+    case LSA_E_SPRING:
+        ek = 1, eL = 2, eme = 0;
+        break;
+    default:
+        fail_msg("no closed form");
+        return NAN;
     }
     switch (k) {
-    case 0: return ek;
-    case 1: return eL;
-    case 2: return em + eme * fm;
-    default: return eme * fs;
+    case 0:
+        return ek;
+    case 1:
+        return eL;
+    case 2:
+        return em + eme * fm;
+    default:
+        return eme * fs;
     }
 }
 
@@ -246,10 +285,15 @@ static void lamsa_linear_release(void **state)
             expect(&s, LSA_SENS_LAMSA, m, release_specs[k], release_exact(m, release_base, k),
                    1e-6);
         /* what does not enter the closed form has no effect */
-        const char *none[] = {"loading_motor.F_max", "loading_motor.voltage_fraction",
-                              "unlatching_motor.F_max", "unlatching_motor.v_max",
-                              "spring.F_max", "spring.rest_length", "latch.mass",
-                              "latch.radius", "latch.v0"};
+        const char *none[] = {"loading_motor.F_max",
+                              "loading_motor.voltage_fraction",
+                              "unlatching_motor.F_max",
+                              "unlatching_motor.v_max",
+                              "spring.F_max",
+                              "spring.rest_length",
+                              "latch.mass",
+                              "latch.radius",
+                              "latch.v0"};
         for (size_t j = 0; j < sizeof none / sizeof *none; j++)
             expect(&s, LSA_SENS_LAMSA, m, none[j], 0.0, 1e-6);
     }
@@ -309,10 +353,14 @@ static void skipped_parameters(void **state)
     const struct {
         const char *name, *reason;
     } expected[] = {
-        {"loading_motor.v_max", "at inf"},     {"latch.max_latching_dist", "at inf"},
-        {"latch.mu", "at 0"},                  {"latch.runway", "at 0"},
-        {"latch.min_latching_dist", "at 0"},   {"load.lever_mass", "at 0"},
-        {"loading_motor.braking", "boolean"},  {"unlatching_motor.braking", "boolean"},
+        {"loading_motor.v_max", "at inf"},
+        {"latch.max_latching_dist", "at inf"},
+        {"latch.mu", "at 0"},
+        {"latch.runway", "at 0"},
+        {"latch.min_latching_dist", "at 0"},
+        {"load.lever_mass", "at 0"},
+        {"loading_motor.braking", "boolean"},
+        {"unlatching_motor.braking", "boolean"},
     };
     for (size_t i = 0; i < sizeof expected / sizeof *expected; i++) {
         const lsa_sens_skip *k = find_skip(&s, expected[i].name);
@@ -346,10 +394,10 @@ static void derived_parameter_skipped(void **state)
                             &f.diag) != 0)
         fail_with_diag(&f.diag, "loading the model");
     lsa_param_ref refs[2];
-    assert_int_equal(lsa_sensitivity_find_param(&model, "loading_motor.L_initial", &refs[0],
-                                                &f.diag), 0);
-    assert_int_equal(lsa_sensitivity_find_param(&model, "loading_motor.F_max", &refs[1],
-                                                &f.diag), 0);
+    assert_int_equal(
+        lsa_sensitivity_find_param(&model, "loading_motor.L_initial", &refs[0], &f.diag), 0);
+    assert_int_equal(lsa_sensitivity_find_param(&model, "loading_motor.F_max", &refs[1], &f.diag),
+                     0);
     lsa_sensitivity s;
     assert_int_equal(lsa_sensitivity_compute(&model, refs, 2, 1e-3, &s, &f.diag), LSA_SENS_DONE);
     assert_int_equal(s.nparams, 1);
@@ -370,7 +418,8 @@ static void coupled_parameters_follow(void **state)
     (void)state;
     static const char text[] =
         "name: coupled range\n"
-        "loading_motor: {plugin: linear_motor, F_max: 50, v_max: .inf, range: '= 1e-6 * spring.k'}\n"
+        "loading_motor: {plugin: linear_motor, F_max: 50, v_max: .inf, range: '= 1e-6 * "
+        "spring.k'}\n"
         "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}\n"
         "spring: {plugin: linear_spring, k: 2000, mass: 3.0e-3, F_max: 20}\n"
         "latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003, v0: 5}\n"
@@ -387,9 +436,9 @@ static void coupled_parameters_follow(void **state)
     assert_int_equal(lsa_sensitivity_find_param(&model, "loading_motor.range", &refs[1], &f.diag),
                      0);
     lsa_sensitivity s;
-    assert_int_equal(lsa_sensitivity_compute(&model, refs, 2, lsa_sensitivity_default_step(1e-12),
-                                             &s, &f.diag),
-                     LSA_SENS_DONE);
+    assert_int_equal(
+        lsa_sensitivity_compute(&model, refs, 2, lsa_sensitivity_default_step(1e-12), &s, &f.diag),
+        LSA_SENS_DONE);
     assert_int_equal(s.nparams, 1);
     assert_int_equal(s.nskipped, 1);
     assert_string_equal(s.skipped[0].name, "loading_motor.range");
@@ -397,8 +446,8 @@ static void coupled_parameters_follow(void **state)
     const struct {
         lsa_metric m;
         double e;
-    } expected[] = {{LSA_Y0, 1},       {LSA_V_TO, 1.5}, {LSA_T_TO, -0.5},
-                    {LSA_A_MAX, 2},    {LSA_E_SPRING, 3}};
+    } expected[] = {
+        {LSA_Y0, 1}, {LSA_V_TO, 1.5}, {LSA_T_TO, -0.5}, {LSA_A_MAX, 2}, {LSA_E_SPRING, 3}};
     for (size_t i = 0; i < sizeof expected / sizeof *expected; i++)
         expect(&s, LSA_SENS_LAMSA, expected[i].m, "spring.k", expected[i].e, 1e-6);
     /* direct: t_to = sqrt(2 L m / F) ∝ k^0.5 through the range.  (Not
@@ -556,10 +605,11 @@ static void step_checks(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         lsa_diag d;
         lsa_diag_init(&d);
-        assert_int_equal(lsa_sensitivity_check_step(cases[i].step, cases[i].rtol, &d),
-                         cases[i].rc);
-        if (cases[i].message) assert_true(lsa_diag_contains(&d, cases[i].message));
-        else assert_int_equal(d.count, 0);
+        assert_int_equal(lsa_sensitivity_check_step(cases[i].step, cases[i].rtol, &d), cases[i].rc);
+        if (cases[i].message)
+            assert_true(lsa_diag_contains(&d, cases[i].message));
+        else
+            assert_int_equal(d.count, 0);
         lsa_diag_free(&d);
     }
     /* The default step's estimated error is the smallest of the two. */

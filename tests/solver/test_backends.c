@@ -52,8 +52,7 @@ static void compare_results(const lsa_result *a, const lsa_result *b, const char
 }
 
 /* Runs `model` with `sets` through both backends and compares. */
-static void cross_check(const char *model, const char *const *sets, size_t nsets,
-                        const char *what)
+static void cross_check(const char *model, const char *const *sets, size_t nsets, const char *what)
 {
     const char *with[16];
     assert_true(nsets + 1 <= 16);
@@ -82,9 +81,10 @@ static void reference_masses(const char *file)
     assert_non_null(in);
     char line[4096];
     assert_non_null(fgets(line, sizeof line, in)); /* header */
-    static const char *const motors[3][2] = {{"loading_motor.v_max=5", "loading_motor.r_act=200"},
-                                             {"loading_motor.v_max=.inf", "loading_motor.r_act=200"},
-                                             {"loading_motor.v_max=5", "loading_motor.r_act=.inf"}};
+    static const char *const motors[3][2] = {
+        {"loading_motor.v_max=5", "loading_motor.r_act=200"},
+        {"loading_motor.v_max=.inf", "loading_motor.r_act=200"},
+        {"loading_motor.v_max=5", "loading_motor.r_act=.inf"}};
     int rows = 0;
     double last = NAN;
     while (fgets(line, sizeof line, in)) {
@@ -94,7 +94,8 @@ static void reference_masses(const char *file)
         for (int k = 0; k < 3; k++) {
             char set_mass[64], what[128];
             snprintf(set_mass, sizeof set_mass, "load.mass=%.17g", mass);
-            snprintf(what, sizeof what, "%s: m = %g, %s %s", file, mass, motors[k][0], motors[k][1]);
+            snprintf(what, sizeof what, "%s: m = %g, %s %s", file, mass, motors[k][0],
+                     motors[k][1]);
             const char *sets[] = {set_mass, motors[k][0], motors[k][1], TIGHT_RTOL, TIGHT_ATOL};
             cross_check("models/cook2022-table-a1.yaml", sets, 5, what);
         }

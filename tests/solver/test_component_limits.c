@@ -51,8 +51,8 @@ static void expect_refused(const char *set, const char *const *parts, size_t npa
     lsa_diag_free(&f.diag);
 }
 
-#define EXPECT_REFUSED(set, ...)                                                   \
-    expect_refused(set, (const char *const[]){__VA_ARGS__},                        \
+#define EXPECT_REFUSED(set, ...)                                                                   \
+    expect_refused(set, (const char *const[]){__VA_ARGS__},                                        \
                    sizeof((const char *const[]){__VA_ARGS__}) / sizeof(const char *))
 
 static void expect_created(const char *const *sets, size_t nsets)
@@ -72,8 +72,8 @@ static void breakpoints_past_the_limit_are_an_error(void **state)
     expect_created(at_limit, 2);
     EXPECT_REFUSED("spring.breakpoints=17", "spring (declaring_spring)", "17 breakpoints",
                    "at most 16");
-    EXPECT_REFUSED("unlatching_motor.breakpoints=4294967295",
-                   "unlatching_motor (declaring_motor)", "4294967295 breakpoints", "at most 16");
+    EXPECT_REFUSED("unlatching_motor.breakpoints=4294967295", "unlatching_motor (declaring_motor)",
+                   "4294967295 breakpoints", "at most 16");
 }
 
 static void states_past_the_limit_are_an_error(void **state)

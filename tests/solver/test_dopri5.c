@@ -71,8 +71,7 @@ static lsa_integrator *start(const lsa_problem *p, const double *u0, double rtol
 }
 
 /* Steps until a step is not an ordinary one (an event, the stop, a failure). */
-static lsa_step_result step_past_ordinary(lsa_integrator *it, double t_stop, double *t,
-                                          double *u)
+static lsa_step_result step_past_ordinary(lsa_integrator *it, double t_stop, double *t, double *u)
 {
     lsa_step_result r;
     while ((r = lsa_integrator_step(it, t_stop, t, u)) == LSA_STEP_OK) continue;
@@ -115,8 +114,8 @@ static void order_of_accuracy(void **state)
     double s1, d1, s2, d2;
     oscillator_errors(0.1, &s1, &d1);
     oscillator_errors(0.05, &s2, &d2);
-    printf("steps: %.3g -> %.3g (ratio %.1f); dense: %.3g -> %.3g (ratio %.1f)\n", s1, s2,
-           s1 / s2, d1, d2, d1 / d2);
+    printf("steps: %.3g -> %.3g (ratio %.1f); dense: %.3g -> %.3g (ratio %.1f)\n", s1, s2, s1 / s2,
+           d1, d2, d1 / d2);
     assert_true(s1 / s2 > 25 && s1 / s2 < 40);
     assert_true(d1 / d2 > 14);
     assert_true(s1 < 1e-6);

@@ -28,8 +28,8 @@ static void check_energy_balance(const fixture *f, double rel)
 static void energy_balance_frictionless(void **state)
 {
     (void)state;
-    const char *masses[] = {"load.mass=1e-4", "load.mass=1e-3", "load.mass=1e-2",
-                            "load.mass=0.1", "load.mass=1"};
+    const char *masses[] = {"load.mass=1e-4", "load.mass=1e-3", "load.mass=1e-2", "load.mass=0.1",
+                            "load.mass=1"};
     for (size_t i = 0; i < sizeof masses / sizeof *masses; i++) {
         const char *sets[] = {masses[i]};
         fixture f;
@@ -201,8 +201,8 @@ static void instantaneous_unlatching(void **state)
     assert_true(f.lamsa.value[LSA_T_L] == 0.0);
     /* from rest at y0: all stored energy into m_eff */
     double m = f.lamsa.effective_mass;
-    assert_close(0.5 * m * f.lamsa.ydot_takeoff * f.lamsa.ydot_takeoff,
-                 f.lamsa.value[LSA_E_SPRING], 1e-8, "energy");
+    assert_close(0.5 * m * f.lamsa.ydot_takeoff * f.lamsa.ydot_takeoff, f.lamsa.value[LSA_E_SPRING],
+                 1e-8, "energy");
     fixture_close(&f);
 }
 
@@ -217,11 +217,11 @@ static void workspace_reuse_is_exact(void **state)
     lsa_result lamsa = f.lamsa, direct = f.direct;
     fixture_run(&f); /* again, same workspace, in the same order */
     lsa_result again_direct;
-    assert_int_equal(lsa_simulate_direct(&f.system, &f.model.solver, f.workspace,
-                                         &again_direct, NULL), 0); /* direct after direct */
+    assert_int_equal(
+        lsa_simulate_direct(&f.system, &f.model.solver, f.workspace, &again_direct, NULL),
+        0); /* direct after direct */
     for (int m = 0; m < LSA_METRIC_COUNT; m++) {
-        if (lsa_result_has(&lamsa, (lsa_metric)m))
-            assert_true(f.lamsa.value[m] == lamsa.value[m]);
+        if (lsa_result_has(&lamsa, (lsa_metric)m)) assert_true(f.lamsa.value[m] == lamsa.value[m]);
         if (lsa_result_has(&direct, (lsa_metric)m)) {
             assert_true(f.direct.value[m] == direct.value[m]);
             assert_true(again_direct.value[m] == direct.value[m]);
@@ -247,12 +247,15 @@ static void series_do_not_change_results(void **state)
     int rows = 0;
     lsa_series series = {50, ignore_row, &rows};
     lsa_result lamsa, direct;
-    assert_int_equal(lsa_simulate_lamsa(&f.system, &f.model.solver, f.workspace, &lamsa, &series), 0);
-    assert_int_equal(lsa_simulate_direct(&f.system, &f.model.solver, f.workspace, &direct, &series), 0);
+    assert_int_equal(lsa_simulate_lamsa(&f.system, &f.model.solver, f.workspace, &lamsa, &series),
+                     0);
+    assert_int_equal(lsa_simulate_direct(&f.system, &f.model.solver, f.workspace, &direct, &series),
+                     0);
     assert_int_equal(rows, 3 * 50); /* two LaMSA phases and direct actuation */
     for (int m = 0; m < LSA_METRIC_COUNT; m++) {
         if (lsa_result_has(&lamsa, (lsa_metric)m)) assert_true(f.lamsa.value[m] == lamsa.value[m]);
-        if (lsa_result_has(&direct, (lsa_metric)m)) assert_true(f.direct.value[m] == direct.value[m]);
+        if (lsa_result_has(&direct, (lsa_metric)m))
+            assert_true(f.direct.value[m] == direct.value[m]);
     }
     fixture_close(&f);
 }
@@ -330,8 +333,8 @@ static void friction_monotonic(void **state)
         const char *sets[] = {mu};
         fixture f;
         assert_int_equal(lamsa_status_with(sets, 1, &f), LAMSA_STATUS_OK);
-        double ke = 0.5 * f.model.component[LSA_ROLE_LOAD].values[0] *
-                    f.lamsa.value[LSA_V_TO] * f.lamsa.value[LSA_V_TO];
+        double ke = 0.5 * f.model.component[LSA_ROLE_LOAD].values[0] * f.lamsa.value[LSA_V_TO] *
+                    f.lamsa.value[LSA_V_TO];
         assert_true(ke < prev_ke);
         assert_true(f.lamsa.value[LSA_T_L] > prev_tl);
         prev_ke = ke;

@@ -62,8 +62,10 @@ static void add(text *t, const char *format, ...)
 /* ".inf" with probability p, else a value around centre. */
 static void add_speed(text *t, rng *r, const char *name, double centre, double p_inf)
 {
-    if (chance(r, p_inf)) add(t, ", %s: .inf", name);
-    else add(t, ", %s: %.6g", name, around(r, centre, 1.0));
+    if (chance(r, p_inf))
+        add(t, ", %s: .inf", name);
+    else
+        add(t, ", %s: %.6g", name, around(r, centre, 1.0));
 }
 
 /* ---- one writer per component, parameters around Table A1's ---- */
@@ -78,14 +80,16 @@ static void loading_motor(text *t, rng *r, int which)
         add_speed(t, r, "v_max", 5.0, 0.2);
         break;
     case 1:
-        add(t, "loading_motor: {plugin: hill_muscle, F_max: %.6g, L_opt: %.6g, L_initial: %.6g",
-            F, L, L * between(r, 0.75, 1.25));
+        add(t, "loading_motor: {plugin: hill_muscle, F_max: %.6g, L_opt: %.6g, L_initial: %.6g", F,
+            L, L * between(r, 0.75, 1.25));
         add_speed(t, r, "v_max", 5.0, 0.2);
         add_speed(t, r, "r_act", 200.0, 0.2);
         break;
     default:
-        add(t, "loading_motor: {plugin: two_part_muscle, F_max: %.6g, l_CEopt: %.6g, "
-               "L_initial: %.6g", F, L, L * between(r, 0.8, 1.2));
+        add(t,
+            "loading_motor: {plugin: two_part_muscle, F_max: %.6g, l_CEopt: %.6g, "
+            "L_initial: %.6g",
+            F, L, L * between(r, 0.8, 1.2));
         add_speed(t, r, "r_act", 200.0, 0.2);
         break;
     }
@@ -100,8 +104,9 @@ static void unlatching_motor(text *t, rng *r, int which)
             around(r, 0.25, 1.0), around(r, 1.0, 1.0), around(r, 0.005, 1.0));
         break;
     case 1:
-        add(t, "unlatching_motor: {plugin: hill_muscle, F_max: %.6g, v_max: %.6g, L_opt: %.6g, "
-               "r_act: %.6g}\n",
+        add(t,
+            "unlatching_motor: {plugin: hill_muscle, F_max: %.6g, v_max: %.6g, L_opt: %.6g, "
+            "r_act: %.6g}\n",
             around(r, 0.25, 1.0), around(r, 1.0, 1.0), around(r, 0.005, 0.5),
             around(r, 200.0, 1.0));
         break;
@@ -126,8 +131,8 @@ static void spring(text *t, rng *r, int which)
         spring_mass_and_limit(t, r, "F_max", 20.0);
         break;
     case 1:
-        add(t, "spring: {plugin: exponential_spring, k0: %.6g, l_c: %.6g",
-            around(r, 2000.0, 1.0), around(r, 0.01, 0.5));
+        add(t, "spring: {plugin: exponential_spring, k0: %.6g, l_c: %.6g", around(r, 2000.0, 1.0),
+            around(r, 0.01, 0.5));
         spring_mass_and_limit(t, r, "F_max", 20.0);
         break;
     case 2:
@@ -164,8 +169,10 @@ static void latch(text *t, rng *r, int which, int steep)
     if (chance(r, 0.5)) add(t, ", mu: %.6g", between(r, 0.0, 0.3));
     if (chance(r, 0.3)) add(t, ", v0: %.6g", around(r, 0.05, 1.0));
     double p = uniform(r);
-    if (steep || p < 0.2) add(t, ", runway: %.6g", -curve * between(r, 0.05, 0.9));
-    else if (p < 0.4) add(t, ", runway: %.6g", around(r, 0.5 * curve, 1.0));
+    if (steep || p < 0.2)
+        add(t, ", runway: %.6g", -curve * between(r, 0.05, 0.9));
+    else if (p < 0.4)
+        add(t, ", runway: %.6g", around(r, 0.5 * curve, 1.0));
     add(t, "}\n");
 }
 
@@ -183,8 +190,14 @@ static void load(text *t, rng *r, int which)
     add(t, "}\n");
 }
 
-enum { LOADING = 3, UNLATCHING = 3, SPRINGS = 5, LATCHES = 2, LOADS = 2,
-       COMBINATIONS = LOADING * UNLATCHING * SPRINGS * LATCHES * LOADS };
+enum {
+    LOADING = 3,
+    UNLATCHING = 3,
+    SPRINGS = 5,
+    LATCHES = 2,
+    LOADS = 2,
+    COMBINATIONS = LOADING * UNLATCHING * SPRINGS * LATCHES * LOADS
+};
 
 static void random_model(text *t, rng *r, int combination)
 {

@@ -37,7 +37,8 @@ static void split_header(char *line)
 static void split_row(char *line)
 {
     int r = reference.nrows++, c = 0;
-    for (char *tok = strtok(line, ",\r\n"); tok && c < MAX_COLUMNS; tok = strtok(NULL, ",\r\n"), c++) {
+    for (char *tok = strtok(line, ",\r\n"); tok && c < MAX_COLUMNS;
+         tok = strtok(NULL, ",\r\n"), c++) {
         if (strcmp(reference.names[c], "motor") == 0)
             snprintf(reference.motor[r], sizeof reference.motor[0], "%s", tok);
         reference.value[r][c] = strtod(tok, NULL); /* "inf" parses as ∞ */
@@ -74,8 +75,10 @@ static int metric_named(const char *name)
 
 static void format_value(char *buf, size_t n, const char *key, double v)
 {
-    if (isinf(v)) snprintf(buf, n, "%s=.inf", key);
-    else snprintf(buf, n, "%s=%.17g", key, v);
+    if (isinf(v))
+        snprintf(buf, n, "%s=.inf", key);
+    else
+        snprintf(buf, n, "%s=%.17g", key, v);
 }
 
 static void compare(const lsa_result *r, const char *prefix, int row, double rel)
@@ -98,8 +101,10 @@ static void check_all_rows(const char *rtol, const char *atol, double rel)
     for (int row = 0; row < reference.nrows; row++) {
         char mass[64], vmax[64], ract[64];
         format_value(mass, sizeof mass, "load.mass", reference.value[row][column("load_mass")]);
-        format_value(vmax, sizeof vmax, "loading_motor.v_max", reference.value[row][column("v_max")]);
-        format_value(ract, sizeof ract, "loading_motor.r_act", reference.value[row][column("r_act")]);
+        format_value(vmax, sizeof vmax, "loading_motor.v_max",
+                     reference.value[row][column("v_max")]);
+        format_value(ract, sizeof ract, "loading_motor.r_act",
+                     reference.value[row][column("r_act")]);
         const char *sets[] = {mass, vmax, ract, rtol, atol};
         fixture f;
         fixture_open(&f, "models/cook2022-table-a1.yaml", sets, 5);
@@ -133,9 +138,8 @@ static void fig3_power_curves(void **state)
     assert_non_null(f);
     char line[1024];
     assert_non_null(fgets(line, sizeof line, f)); /* header, columns below */
-    static const char *const motors[3][3] = {{"fv+act", "5", "200"},
-                                             {"act_only", ".inf", "200"},
-                                             {"fv_only", "5", ".inf"}};
+    static const char *const motors[3][3] = {
+        {"fv+act", "5", "200"}, {"act_only", ".inf", "200"}, {"fv_only", "5", ".inf"}};
     int rows = 0;
     while (fgets(line, sizeof line, f)) {
         double v[5];

@@ -94,7 +94,8 @@ static void force_velocity_zero_is_not_takeoff(void **state)
 static int no_tensile_contact(const lsa_sample *row, void *ctx)
 {
     (void)ctx;
-    if (row->phase == LSA_PHASE_UNLATCHING) assert_true(row->load_normal <= 0.0); /* -F_N cos θ, F_N ≥ 0 */
+    if (row->phase == LSA_PHASE_UNLATCHING)
+        assert_true(row->load_normal <= 0.0); /* -F_N cos θ, F_N ≥ 0 */
     return 0;
 }
 
@@ -105,8 +106,8 @@ static void no_phantom_acceleration_at_the_runway_end(void **state)
     fixture f;
     fixture_open(&f, TABLE_A1, sets, 2);
     lsa_series series = {50, no_tensile_contact, NULL};
-    assert_int_equal(lsa_simulate_lamsa(&f.system, &f.model.solver, f.workspace, &f.lamsa,
-                                        &series), 0);
+    assert_int_equal(lsa_simulate_lamsa(&f.system, &f.model.solver, f.workspace, &f.lamsa, &series),
+                     0);
     assert_int_equal(f.lamsa.status, LAMSA_STATUS_OK);
     double y0 = f.lamsa.value[LSA_Y0];
     assert_close(f.lamsa.value[LSA_Y_UNLATCH], y0, 1e-12, "y_unlatch (flat runway)");

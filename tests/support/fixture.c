@@ -68,8 +68,8 @@ void fixture_open(fixture *f, const char *model, const char *const *sets, size_t
 int fixture_try_open_text(fixture *f, const char *name, const char *text)
 {
     open_registry(f);
-    if (lsa_model_load_text(name, text, strlen(text), f->registry, NULL, 0, &f->model,
-                            &f->diag) != 0)
+    if (lsa_model_load_text(name, text, strlen(text), f->registry, NULL, 0, &f->model, &f->diag) !=
+        0)
         return -1;
     create_system(f);
     return 0;
@@ -82,10 +82,10 @@ void fixture_open_text(fixture *f, const char *name, const char *text)
 
 void fixture_run(fixture *f)
 {
-    assert_int_equal(lsa_simulate_lamsa(&f->system, &f->model.solver, f->workspace,
-                                        &f->lamsa, NULL), 0);
-    assert_int_equal(lsa_simulate_direct(&f->system, &f->model.solver, f->workspace,
-                                         &f->direct, NULL), 0);
+    assert_int_equal(
+        lsa_simulate_lamsa(&f->system, &f->model.solver, f->workspace, &f->lamsa, NULL), 0);
+    assert_int_equal(
+        lsa_simulate_direct(&f->system, &f->model.solver, f->workspace, &f->direct, NULL), 0);
 }
 
 void fixture_close(fixture *f)

@@ -38,14 +38,20 @@ static void run_job(void *ctx, size_t job, void *out)
 {
     (void)ctx;
     switch (job % KINDS) {
-    case SEGFAULT: raise(SIGSEGV); break;
-    case EXIT: exit(7);
-    case HANG: spin(); break;
+    case SEGFAULT:
+        raise(SIGSEGV);
+        break;
+    case EXIT:
+        exit(7);
+    case HANG:
+        spin();
+        break;
     case CLOSE_AND_HANG: /* its socket too: the parent sees the end, not a death */
         for (int fd = 3; fd < 1024; fd++) close(fd);
         spin();
         break;
-    default: break;
+    default:
+        break;
     }
     *(reply *)out = (reply){job, 2.0 * (double)job};
 }
@@ -114,7 +120,7 @@ static void busy_workers_are_killed_at_free(void **state)
     assert_int_equal(lsa_pool_submit(pool, GOOD), 0);
     assert_int_equal(lsa_pool_idle(pool), 0);
     assert_int_equal(lsa_pool_submit(pool, GOOD), -1); /* no idle worker */
-    lsa_pool_free(pool); /* does not wait for the hour */
+    lsa_pool_free(pool);                               /* does not wait for the hour */
     assert_int_equal(waitpid(-1, NULL, WNOHANG), -1);
 }
 
@@ -139,7 +145,7 @@ static void run_reporting_job(void *ctx, size_t job, void *out)
     lsa_diag d;
     lsa_diag_init(&d);
     report_messages(&d);
-    lsa_diag_pack(&d, ((message_reply *)out)->packed, sizeof ((message_reply *)out)->packed);
+    lsa_diag_pack(&d, ((message_reply *)out)->packed, sizeof((message_reply *)out)->packed);
     lsa_diag_free(&d);
 }
 

@@ -30,21 +30,18 @@ static void harness_check(int ok, const char *what, const char *file, int line)
 #define CHECK(cond) harness_check((cond) != 0, #cond, __FILE__, __LINE__)
 
 /* |got - want| ≤ rtol |want| (or ≤ rtol when want = 0). */
-#define CHECK_CLOSE(got, want, rtol)                                          \
-    harness_check(fabs((got) - (want)) <=                                     \
-                      (rtol) * (fabs(want) > 0.0 ? fabs(want) : 1.0),         \
+#define CHECK_CLOSE(got, want, rtol)                                                               \
+    harness_check(fabs((got) - (want)) <= (rtol) * (fabs(want) > 0.0 ? fabs(want) : 1.0),          \
                   #got " == " #want, __FILE__, __LINE__)
 
 static int harness_result(void)
 {
-    if (harness_failures)
-        fprintf(stderr, "%d check(s) failed\n", harness_failures);
+    if (harness_failures) fprintf(stderr, "%d check(s) failed\n", harness_failures);
     return harness_failures ? 1 : 0;
 }
 
 /* The host table a plugin's create receives: messages go to stderr. */
-static void harness_log(void *context, lamsa_log_level level,
-                        const char *format, ...)
+static void harness_log(void *context, lamsa_log_level level, const char *format, ...)
 {
     (void)context;
     va_list ap;
@@ -55,8 +52,7 @@ static void harness_log(void *context, lamsa_log_level level,
     va_end(ap);
 }
 
-static void harness_error(void *context, const char *parameter,
-                          const char *format, ...)
+static void harness_error(void *context, const char *parameter, const char *format, ...)
 {
     (void)context;
     va_list ap;
@@ -88,13 +84,11 @@ static const lamsa_component *harness_load(const char *path, void **handle)
     void *symbol = dlsym(*handle, LAMSA_PLUGIN_ENTRY_NAME);
     lamsa_plugin_entry_fn entry;
     CHECK(symbol != NULL);
-    if (!symbol)
-        return NULL;
+    if (!symbol) return NULL;
     memcpy(&entry, &symbol, sizeof entry); /* POSIX: object to function */
     const lamsa_component *c = entry(0);
     CHECK(c != NULL && entry(1) == NULL);
-    if (!c)
-        return NULL;
+    if (!c) return NULL;
     CHECK(c->abi_major == LAMSA_ABI_MAJOR && c->abi_minor <= LAMSA_ABI_MINOR);
     CHECK(c->struct_size == sizeof(lamsa_component));
     CHECK(c->param_size == sizeof(lamsa_param));
@@ -109,15 +103,13 @@ static const lamsa_component *harness_load(const char *path, void **handle)
 
 /* An instance from the defaults, with parameter `name` (NULL: none) set to
  * `value`. */
-static lamsa_instance *harness_create(const lamsa_component *c,
-                                      const char *name, double value)
+static lamsa_instance *harness_create(const lamsa_component *c, const char *name, double value)
 {
     double values[64];
     CHECK(c->param_count <= 64);
     for (uint32_t i = 0; i < c->param_count && i < 64; i++)
-        values[i] = name && strcmp(c->params[i].name, name) == 0
-                        ? value
-                        : c->params[i].default_value;
+        values[i] =
+            name && strcmp(c->params[i].name, name) == 0 ? value : c->params[i].default_value;
     lamsa_instance *self = c->create(&harness_host, values);
     CHECK(self != NULL);
     return self;

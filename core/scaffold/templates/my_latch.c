@@ -30,10 +30,8 @@ struct lamsa_instance {
 enum { P_MASS, P_MU, P_RADIUS, P_WIDTH, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"mass", "kg", 0.003, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
-     "Latch mass."},
-    {"mu", "", 0.0, 0.0, INFINITY, 0u,
-     "Kinetic friction coefficient between latch and load."},
+    {"mass", "kg", 0.003, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "Latch mass."},
+    {"mu", "", 0.0, 0.0, INFINITY, 0u, "Kinetic friction coefficient between latch and load."},
     {"radius", "m", 2.0e-4, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Radius of curvature R of the surface at its tip."},
     {"width", "m", 2.0e-4, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
@@ -53,11 +51,9 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 
 /* y_L = x²/(2R), y_L' = x/R, y_L'' = 1/R on 0 ≤ x ≤ width: the parabola
  * osculating a circle of radius R at its tip. */
-static int latch_geometry(const lamsa_instance *self, double x,
-                          lamsa_latch_geometry *g)
+static int latch_geometry(const lamsa_instance *self, double x, lamsa_latch_geometry *g)
 {
-    if (!(x >= 0.0 && x <= self->width))
-        return 1; /* off the surface (or NaN) */
+    if (!(x >= 0.0 && x <= self->width)) return 1; /* off the surface (or NaN) */
     g->height = x * x / (2.0 * self->radius);
     g->slope = x / self->radius;
     g->curvature = 1.0 / self->radius;
@@ -65,17 +61,16 @@ static int latch_geometry(const lamsa_instance *self, double x,
 }
 
 /* The host sets p->struct_size; a field exists only if it fits (ABI §13). */
-static void latch_properties(const lamsa_instance *self,
-                             lamsa_latch_properties *p)
+static void latch_properties(const lamsa_instance *self, lamsa_latch_properties *p)
 {
     lamsa_latch_properties all = {
         .struct_size = p->struct_size,
         .mass = self->mass,
         .mu = self->mu,
-        .v0 = 0.0,                    /* the latch starts at rest      */
-        .min_latching_dist = 0.0,     /* it holds any loaded spring    */
+        .v0 = 0.0,                /* the latch starts at rest      */
+        .min_latching_dist = 0.0, /* it holds any loaded spring    */
         .max_latching_dist = INFINITY,
-        .max_width = self->width,     /* the load slides off there     */
+        .max_width = self->width, /* the load slides off there     */
     };
     size_t size = p->struct_size < sizeof all ? p->struct_size : sizeof all;
     memcpy(p, &all, size);

@@ -26,8 +26,7 @@ struct lamsa_instance {
 enum { P_MASS, P_ADDED_MASS_COEFFICIENT, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"mass", "kg", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
-     "Mass of the body."},
+    {"mass", "kg", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "Mass of the body."},
     {"added_mass_coefficient", "", 0.0, 0.0, INFINITY, 0u,
      "Added mass of the surrounding fluid over the body's mass, C_a "
      "(0: in air; 0.5: a sphere in water)."},
@@ -58,9 +57,7 @@ static double load_ema(const lamsa_instance *self)
 }
 
 static const lamsa_load_api load_api = {
-    .struct_size = sizeof(lamsa_load_api),
-    .effective_mass = effective_mass,
-    .ema = load_ema,
+    .struct_size = sizeof(lamsa_load_api), .effective_mass = effective_mass, .ema = load_ema,
     /* Optional members (geometric_force, end_kinematics, kinetic_energy,
      * range) left NULL take the host's defaults: docs/plugin-abi.md. */
 };

@@ -29,8 +29,7 @@ enum { P_F_MAX, P_V_MAX, P_RANGE, P_COUNT };
 static const lamsa_param params[P_COUNT] = {
     {"F_max", "N", 20.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Stall force (the force at zero velocity)."},
-    {"v_max", "m/s", 5.0, 0.0, INFINITY,
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
+    {"v_max", "m/s", 5.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
      "No-load velocity (.inf: a constant force)."},
     {"range", "m", 0.005, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
      "Largest contraction over which the motor pulls."},
@@ -48,23 +47,19 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 
 /* F = max(0, F_max (1 - ẋ/v_max)) within the range, else 0 (Ilton et al.
  * 2018); ẋ/∞ = 0 gives the constant force of v_max = ∞. */
-static double motor_force(const lamsa_instance *self, double t, double x,
-                          double xdot, const double *state)
+static double motor_force(const lamsa_instance *self, double t, double x, double xdot,
+                          const double *state)
 {
     (void)t;
     (void)state;
     if (!isfinite(x) || !isfinite(xdot))
         return NAN; /* the host turns NaN into a status naming this plugin */
-    if (x < 0.0 || x > self->range)
-        return 0.0;
+    if (x < 0.0 || x > self->range) return 0.0;
     return fmax(0.0, self->f_max * (1.0 - xdot / self->v_max));
 }
 
 /* The largest contraction: bounds the host's loading search. */
-static double motor_range(const lamsa_instance *self)
-{
-    return self->range;
-}
+static double motor_range(const lamsa_instance *self) { return self->range; }
 
 static const lamsa_motor_api motor_api = {
     .struct_size = sizeof(lamsa_motor_api),

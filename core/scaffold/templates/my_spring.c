@@ -26,14 +26,11 @@ struct lamsa_instance {
 enum { P_K, P_L_C, P_MASS, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
-    {"k", "N/m", 2000.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,
-     "Stiffness at rest."},
-    {"l_c", "m", 0.01, 0.0, INFINITY,
-     LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
+    {"k", "N/m", 2000.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "Stiffness at rest."},
+    {"l_c", "m", 0.01, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,
      "Displacement at which the stiffening term equals the linear one "
      "(.inf: a linear spring)."},
-    {"mass", "kg", 0.0, 0.0, INFINITY, 0u,
-     "Spring mass (a third of it moves with the load)."},
+    {"mass", "kg", 0.0, 0.0, INFINITY, 0u, "Spring mass (a third of it moves with the load)."},
 };
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
@@ -47,22 +44,18 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
 }
 
 /* F_sp = -k y (1 + (y/l_c)²): Hooke's law with a cubic stiffening term. */
-static double spring_force(const lamsa_instance *self, double t, double y,
-                           double ydot, const double *state)
+static double spring_force(const lamsa_instance *self, double t, double y, double ydot,
+                           const double *state)
 {
     (void)t;
     (void)ydot;
     (void)state;
-    if (!isfinite(y))
-        return NAN; /* the host turns NaN into a status naming this plugin */
+    if (!isfinite(y)) return NAN; /* the host turns NaN into a status naming this plugin */
     double r = y / self->l_c;
     return -self->k * y * (1.0 + r * r);
 }
 
-static double spring_mass(const lamsa_instance *self)
-{
-    return self->mass;
-}
+static double spring_mass(const lamsa_instance *self) { return self->mass; }
 
 /* The force grows without bound: the spring can be loaded any distance. */
 static double spring_range(const lamsa_instance *self)

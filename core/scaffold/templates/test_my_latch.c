@@ -11,13 +11,11 @@ int main(int argc, char **argv)
 {
     void *handle = NULL;
     const lamsa_component *c = argc == 2 ? harness_load(argv[1], &handle) : NULL;
-    if (!c || c->kind != LAMSA_KIND_LATCH || !c->latch)
-        return 1;
+    if (!c || c->kind != LAMSA_KIND_LATCH || !c->latch) return 1;
     CHECK(strcmp(c->name, "my_latch") == 0);
 
     lamsa_instance *l = harness_create(c, "width", 4.0e-4); /* R = 2e-4 */
-    if (!l)
-        return harness_result();
+    if (!l) return harness_result();
     lamsa_latch_geometry g;
     CHECK(c->latch->geometry(l, 0.0, &g) == 0);
     CHECK(g.height == 0.0 && g.slope == 0.0);

@@ -11,8 +11,7 @@ int main(int argc, char **argv)
 {
     void *handle = NULL;
     const lamsa_component *c = argc == 2 ? harness_load(argv[1], &handle) : NULL;
-    if (!c || c->kind != LAMSA_KIND_LOAD || !c->load)
-        return 1;
+    if (!c || c->kind != LAMSA_KIND_LOAD || !c->load) return 1;
     CHECK(strcmp(c->name, "my_load") == 0);
 
     lamsa_instance *in_air = harness_create(c, NULL, 0.0); /* 10 g, C_a 0 */
@@ -23,10 +22,8 @@ int main(int argc, char **argv)
         CHECK_CLOSE(c->load->effective_mass(in_water, -0.001), 0.015, 1e-15);
         CHECK(c->load->ema(in_water) == 1.0);
     }
-    if (in_air)
-        c->destroy(in_air);
-    if (in_water)
-        c->destroy(in_water);
+    if (in_air) c->destroy(in_air);
+    if (in_water) c->destroy(in_water);
     dlclose(handle);
     return harness_result();
 }

@@ -11,13 +11,11 @@ int main(int argc, char **argv)
 {
     void *handle = NULL;
     const lamsa_component *c = argc == 2 ? harness_load(argv[1], &handle) : NULL;
-    if (!c || c->kind != LAMSA_KIND_SPRING || !c->spring)
-        return 1;
+    if (!c || c->kind != LAMSA_KIND_SPRING || !c->spring) return 1;
     CHECK(strcmp(c->name, "my_spring") == 0);
 
     lamsa_instance *s = harness_create(c, NULL, 0.0); /* k 2000, l_c 0.01 */
-    if (!s)
-        return harness_result();
+    if (!s) return harness_result();
     lamsa_force_fn force = c->spring->force;
     CHECK(force(s, 0.0, 0.0, 0.0, NULL) == 0.0);
     /* y = -l_c: the cubic term doubles Hooke's force, 2 k l_c = 40 N. */

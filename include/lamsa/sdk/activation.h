@@ -20,22 +20,17 @@
  * a NaN t (fmin alone would return 1). */
 static inline double lamsa_activation_ramp(double r_act, double t)
 {
-    if (isnan(t))
-        return t;
-    if ((isinf(t) && t > 0) || isinf(r_act))
-        return 1.0;
+    if (isnan(t)) return t;
+    if ((isinf(t) && t > 0) || isinf(r_act)) return 1.0;
     return fmin(r_act * t, 1.0);
 }
 
 /* lamsa_component.breakpoints of a muscle with this ramp: its end,
  * t = 1/r_act (model.md §7); none for r_act = ∞. */
-static inline uint32_t lamsa_activation_breakpoints(double r_act, double *times,
-                                              uint32_t capacity)
+static inline uint32_t lamsa_activation_breakpoints(double r_act, double *times, uint32_t capacity)
 {
-    if (isinf(r_act))
-        return 0;
-    if (capacity >= 1)
-        times[0] = 1.0 / r_act;
+    if (isinf(r_act)) return 0;
+    if (capacity >= 1) times[0] = 1.0 / r_act;
     return 1;
 }
 

@@ -36,39 +36,69 @@ typedef struct lamsa_hill_muscle {
 } lamsa_hill_muscle;
 
 enum lamsa_hill_param {
-    LAMSA_HILL_F_MAX, LAMSA_HILL_V_MAX, LAMSA_HILL_L_OPT,
-    LAMSA_HILL_L_INITIAL, LAMSA_HILL_R_ACT, LAMSA_HILL_A_L, LAMSA_HILL_B_L,
-    LAMSA_HILL_S, LAMSA_HILL_PARAM_COUNT
+    LAMSA_HILL_F_MAX,
+    LAMSA_HILL_V_MAX,
+    LAMSA_HILL_L_OPT,
+    LAMSA_HILL_L_INITIAL,
+    LAMSA_HILL_R_ACT,
+    LAMSA_HILL_A_L,
+    LAMSA_HILL_B_L,
+    LAMSA_HILL_S,
+    LAMSA_HILL_PARAM_COUNT
 };
 
 /* model.md §6.1 and Table A1: the shape defaults are Rosario et al. 2016's. */
-#define LAMSA_HILL_PARAMS                                                     \
-    {"F_max", "N", NAN, 0.0, INFINITY,                                        \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                        \
-     "Maximum isometric force at the optimal length."},                      \
-    {"v_max", "m/s", NAN, 0.0, INFINITY,                                      \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,   \
-     "Maximum contraction velocity (.inf: no force-velocity trade-off)."},    \
-    {"L_opt", "m", NAN, 0.0, INFINITY,                                        \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                        \
-     "Optimal muscle length."},                                               \
-    {"L_initial", "m", NAN, 0.0, INFINITY,                                    \
-     LAMSA_PARAM_DERIVED | LAMSA_PARAM_MIN_EXCLUSIVE,                         \
-     "Muscle length at zero contraction; defaults to L_opt."},               \
-    {"r_act", "1/s", NAN, 0.0, INFINITY,                                      \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,   \
-     "Activation rate: full activation at t = 1/r_act (.inf: instantaneous)."}, \
-    {"a_L", "", 2.08, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE,               \
-     "Exponent a of the force-length curve."},                               \
-    {"b_L", "", -2.89, -INFINITY, INFINITY, 0u,                               \
-     "Exponent b of the force-length curve."},                               \
-    {"s", "", -0.75, -INFINITY, INFINITY, 0u,                                 \
-     "Width s of the force-length curve (non-zero)."}
+#define LAMSA_HILL_PARAMS                                                                          \
+    {"F_max",                                                                                      \
+     "N",                                                                                          \
+     NAN,                                                                                          \
+     0.0,                                                                                          \
+     INFINITY,                                                                                     \
+     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                                             \
+     "Maximum isometric force at the optimal length."},                                            \
+        {"v_max",                                                                                  \
+         "m/s",                                                                                    \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                    \
+         "Maximum contraction velocity (.inf: no force-velocity trade-off)."},                     \
+        {"L_opt",                                                                                  \
+         "m",                                                                                      \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                                         \
+         "Optimal muscle length."},                                                                \
+        {"L_initial",                                                                              \
+         "m",                                                                                      \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_DERIVED | LAMSA_PARAM_MIN_EXCLUSIVE,                                          \
+         "Muscle length at zero contraction; defaults to L_opt."},                                 \
+        {"r_act",                                                                                  \
+         "1/s",                                                                                    \
+         NAN,                                                                                      \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE | LAMSA_PARAM_INF_OK,                    \
+         "Activation rate: full activation at t = 1/r_act (.inf: instantaneous)."},                \
+        {"a_L",                                                                                    \
+         "",                                                                                       \
+         2.08,                                                                                     \
+         0.0,                                                                                      \
+         INFINITY,                                                                                 \
+         LAMSA_PARAM_MIN_EXCLUSIVE,                                                                \
+         "Exponent a of the force-length curve."},                                                 \
+        {"b_L", "", -2.89, -INFINITY, INFINITY, 0u, "Exponent b of the force-length curve."},      \
+    {                                                                                              \
+        "s", "", -0.75, -INFINITY, INFINITY, 0u, "Width s of the force-length curve (non-zero)."   \
+    }
 
 /* The muscle of the first LAMSA_HILL_PARAM_COUNT values of a table that
  * begins with LAMSA_HILL_PARAMS; 0 after host->error when s = 0. */
-static inline int lamsa_hill_from_values(const lamsa_host *host,
-                                         const double *values,
+static inline int lamsa_hill_from_values(const lamsa_host *host, const double *values,
                                          lamsa_hill_muscle *muscle)
 {
     if (values[LAMSA_HILL_S] == 0.0) {
@@ -90,37 +120,31 @@ static inline int lamsa_hill_from_values(const lamsa_host *host,
 }
 
 /* exp(-|(L^b - 1)/s|^a), Rosario et al. 2016 (model.md §6.1). */
-static inline double lamsa_hill_force_length(const lamsa_hill_muscle *m,
-                                             double l)
+static inline double lamsa_hill_force_length(const lamsa_hill_muscle *m, double l)
 {
     return exp(-pow(fabs((pow(l, m->b_l) - 1.0) / m->s), m->a_l));
 }
 
 /* (1 - |ẋ|/v_max)/(1 + 4|ẋ|/v_max), 1 for v_max = ∞ (model.md §6.1). */
-static inline double lamsa_hill_force_velocity(const lamsa_hill_muscle *m,
-                                               double xdot)
+static inline double lamsa_hill_force_velocity(const lamsa_hill_muscle *m, double xdot)
 {
-    if (isinf(m->v_max))
-        return 1.0;
+    if (isinf(m->v_max)) return 1.0;
     double v = fabs(xdot) / m->v_max;
     return (1.0 - v) / (1.0 + 4.0 * v);
 }
 
 /* The motor force at time t, contraction x and velocity ẋ (model.md §6.1);
  * NaN for a non-finite x or ẋ. */
-static inline double lamsa_hill_force(const lamsa_hill_muscle *m, double t,
-                                      double x, double xdot)
+static inline double lamsa_hill_force(const lamsa_hill_muscle *m, double t, double x, double xdot)
 {
-    if (!isfinite(x) || !isfinite(xdot) || isnan(t) || t == -INFINITY)
-        return NAN;
+    if (!isfinite(x) || !isfinite(xdot) || isnan(t) || t == -INFINITY) return NAN;
     /* Force-length window 0.7 ≤ L ≤ 1.3, written on x (model.md §6.1). */
-    if (x < m->l_initial - 1.3 * m->l_opt || x > m->l_initial - 0.7 * m->l_opt)
-        return 0.0;
+    if (x < m->l_initial - 1.3 * m->l_opt || x > m->l_initial - 0.7 * m->l_opt) return 0.0;
     double l = (m->l_initial - x) / m->l_opt;
     /* max(0, min(r_act t, 1)); 1 at t = ∞ or r_act = ∞ (model.md §6.1). */
     double activation = fmax(0.0, lamsa_activation_ramp(m->r_act, t));
-    double f = m->f_max * lamsa_hill_force_length(m, l) *
-               lamsa_hill_force_velocity(m, xdot) * activation;
+    double f =
+        m->f_max * lamsa_hill_force_length(m, l) * lamsa_hill_force_velocity(m, xdot) * activation;
     return fmax(f, 0.0); /* a muscle only pulls */
 }
 
@@ -139,9 +163,8 @@ static inline const lamsa_hill_muscle *lamsa_hill_of(const lamsa_instance *self)
 }
 
 /* lamsa_motor_api.force of such an instance: lamsa_hill_force (§6.1). */
-static inline double lamsa_hill_motor_force(const lamsa_instance *self, double t,
-                                            double x, double xdot,
-                                            const double *state)
+static inline double lamsa_hill_motor_force(const lamsa_instance *self, double t, double x,
+                                            double xdot, const double *state)
 {
     (void)state; /* no internal states */
     return lamsa_hill_force(lamsa_hill_of(self), t, x, xdot);
@@ -155,12 +178,10 @@ static inline double lamsa_hill_motor_range(const lamsa_instance *self)
 
 /* lamsa_component.breakpoints: the activation ramp ends at t = 1/r_act
  * (model.md §7). */
-static inline uint32_t lamsa_hill_motor_breakpoints(const lamsa_instance *self,
-                                                    double *times,
+static inline uint32_t lamsa_hill_motor_breakpoints(const lamsa_instance *self, double *times,
                                                     uint32_t capacity)
 {
-    return lamsa_activation_breakpoints(lamsa_hill_of(self)->r_act, times,
-                                        capacity);
+    return lamsa_activation_breakpoints(lamsa_hill_of(self)->r_act, times, capacity);
 }
 
 #endif /* LAMSA_SDK_HILL_H */

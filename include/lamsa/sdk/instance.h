@@ -21,8 +21,8 @@
 /* create's result: a heap copy of the `size` bytes at `instance`, the
  * instance create has filled and checked; NULL after host->error ("out of
  * memory"). */
-static inline lamsa_instance *lamsa_instance_copy(const lamsa_host *host,
-                                            const void *instance, size_t size)
+static inline lamsa_instance *lamsa_instance_copy(const lamsa_host *host, const void *instance,
+                                                  size_t size)
 {
     lamsa_instance *self = (lamsa_instance *)malloc(size); /* C and C++ */
     if (!self) {
@@ -34,15 +34,11 @@ static inline lamsa_instance *lamsa_instance_copy(const lamsa_host *host,
 }
 
 /* lamsa_component.destroy of an instance that lamsa_instance_copy made. */
-static inline void lamsa_instance_free(lamsa_instance *self)
-{
-    free(self);
-}
+static inline void lamsa_instance_free(lamsa_instance *self) { free(self); }
 
 /* Whether field f of *s, a struct of type `type` whose owner declared
  * s->struct_size, lies within that size (plugin ABI §13: a field appended
  * by a later minor exists only if struct_size covers it). */
-#define LAMSA_STRUCT_HAS_FIELD(type, s, f)                                          \
-    (offsetof(type, f) + sizeof (s)->f <= (s)->struct_size)
+#define LAMSA_STRUCT_HAS_FIELD(type, s, f) (offsetof(type, f) + sizeof(s)->f <= (s)->struct_size)
 
 #endif /* LAMSA_SDK_INSTANCE_H */

@@ -6,8 +6,7 @@
 
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
-MINIMAL_SPRING_DESCRIPTOR("size_short_spring", LAMSA_ABI_MAJOR,
-                          LAMSA_ABI_MINOR,
-                          sizeof(lamsa_component) - sizeof(void *),
-                          minimal_create, &minimal_spring_api)
+MINIMAL_SPRING_DESCRIPTOR("size_short_spring", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
+                          sizeof(lamsa_component) - sizeof(void *), minimal_create,
+                          &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

@@ -4,7 +4,6 @@
 
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
-MINIMAL_SPRING_DESCRIPTOR("short_struct_spring", LAMSA_ABI_MAJOR,
-                          LAMSA_ABI_MINOR, 16u, minimal_create,
-                          &minimal_spring_api)
+MINIMAL_SPRING_DESCRIPTOR("short_struct_spring", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR, 16u,
+                          minimal_create, &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

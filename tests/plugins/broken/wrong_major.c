@@ -4,7 +4,6 @@
 
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
-MINIMAL_SPRING_DESCRIPTOR("wrong_major_spring", 99u, LAMSA_ABI_MINOR,
-                          sizeof(lamsa_component), minimal_create,
-                          &minimal_spring_api)
+MINIMAL_SPRING_DESCRIPTOR("wrong_major_spring", 99u, LAMSA_ABI_MINOR, sizeof(lamsa_component),
+                          minimal_create, &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

@@ -16,9 +16,11 @@ struct lamsa_instance {
 };
 
 /* The counts are doubles in the parameter table: up to UINT32_MAX. */
-#define DECLARED_COUNTS                                                                  \
-    {"states", "", 0.0, 0.0, 4294967295.0, 0, "how many internal states it declares"},   \
-    {"breakpoints", "", 0.0, 0.0, 4294967295.0, 0, "how many breakpoints it reports"}
+#define DECLARED_COUNTS                                                                            \
+    {"states", "", 0.0, 0.0, 4294967295.0, 0, "how many internal states it declares"},             \
+    {                                                                                              \
+        "breakpoints", "", 0.0, 0.0, 4294967295.0, 0, "how many breakpoints it reports"            \
+    }
 
 static const lamsa_param spring_params[] = {
     {"k", "N/m", 2000.0, 0.0, INFINITY, LAMSA_PARAM_MIN_EXCLUSIVE, "stiffness"},
@@ -76,22 +78,34 @@ static double motor_force(const lamsa_instance *self, double t, double x, double
     return x < 0.005 ? self->stiffness_or_force : 0.0; /* constant pull over its range */
 }
 
-static double no_mass(const lamsa_instance *self) { (void)self; return 0.0; }
-static double unbounded(const lamsa_instance *self) { (void)self; return INFINITY; }
-static double motor_range(const lamsa_instance *self) { (void)self; return 0.005; }
+static double no_mass(const lamsa_instance *self)
+{
+    (void)self;
+    return 0.0;
+}
+static double unbounded(const lamsa_instance *self)
+{
+    (void)self;
+    return INFINITY;
+}
+static double motor_range(const lamsa_instance *self)
+{
+    (void)self;
+    return 0.005;
+}
 
-static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), spring_force, no_mass,
-                                        unbounded};
+static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), spring_force, no_mass, unbounded};
 static const lamsa_motor_api motor = {sizeof(lamsa_motor_api),
-                                      LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING, 0u,
-                                      motor_force, motor_range};
+                                      LAMSA_ROLE_LOADING | LAMSA_ROLE_UNLATCHING, 0u, motor_force,
+                                      motor_range};
 
-#define DECLARING(component_kind, component_name, table)                                \
-    LAMSA_COMPONENT_HEAD, .kind = component_kind, .name = component_name,               \
-    .version = "1.0.0", .summary = "test: declares states and breakpoints",             \
-    .citation = "lamsa test suite", LAMSA_PARAM_TABLE(table), .create = create,         \
-    .destroy = destroy, .state_count = state_count, .state_initial = state_initial,     \
-    .state_derivative = state_derivative, .breakpoints = breakpoints
+#define DECLARING(component_kind, component_name, table)                                           \
+    LAMSA_COMPONENT_HEAD, .kind = component_kind, .name = component_name, .version = "1.0.0",      \
+                          .summary = "test: declares states and breakpoints",                      \
+                          .citation = "lamsa test suite", LAMSA_PARAM_TABLE(table),                \
+                          .create = create, .destroy = destroy, .state_count = state_count,        \
+                          .state_initial = state_initial, .state_derivative = state_derivative,    \
+                          .breakpoints = breakpoints
 
 static const lamsa_component declaring_spring = {
     DECLARING(LAMSA_KIND_SPRING, "declaring_spring", spring_params), .spring = &spring};

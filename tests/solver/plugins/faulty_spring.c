@@ -58,7 +58,11 @@ static double mass(const lamsa_instance *self)
 {
     return ((const faulty *)(const void *)self)->reported_mass; /* may be nonsense */
 }
-static double range(const lamsa_instance *self) { (void)self; return INFINITY; }
+static double range(const lamsa_instance *self)
+{
+    (void)self;
+    return INFINITY;
+}
 
 static lamsa_status prepare(lamsa_instance *self, const lamsa_loaded_state *loaded)
 {
@@ -74,12 +78,21 @@ static lamsa_status prepare(lamsa_instance *self, const lamsa_loaded_state *load
 static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), force, mass, range};
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component), .kind = LAMSA_KIND_SPRING,
-    .name = "faulty_spring", .version = "1.0.0", .summary = "test: NaN mid-stroke",
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .struct_size = sizeof(lamsa_component),
+    .kind = LAMSA_KIND_SPRING,
+    .name = "faulty_spring",
+    .version = "1.0.0",
+    .summary = "test: NaN mid-stroke",
     .citation = "lamsa test suite",
-    .params = params, .param_count = 5, .param_size = sizeof(lamsa_param),
-    .create = create, .destroy = destroy, .prepare = prepare, .spring = &spring,
+    .params = params,
+    .param_count = 5,
+    .param_size = sizeof(lamsa_param),
+    .create = create,
+    .destroy = destroy,
+    .prepare = prepare,
+    .spring = &spring,
 };
 
 LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)

@@ -55,8 +55,8 @@ static double ema(const lamsa_instance *self)
     return 1.0;
 }
 
-static const load_api_v1_0 load_api = {sizeof(load_api_v1_0), effective_mass, ema, NULL, NULL,
-                                       NULL};
+static const load_api_v1_0 load_api = {
+    sizeof(load_api_v1_0), effective_mass, ema, NULL, NULL, NULL};
 
 static const lamsa_component descriptor = {
     .abi_major = 1,

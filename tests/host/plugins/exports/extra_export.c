@@ -14,7 +14,6 @@ double extra_export_helper(double x)
 
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
-MINIMAL_SPRING_DESCRIPTOR("extra_export_spring", LAMSA_ABI_MAJOR,
-                          LAMSA_ABI_MINOR, sizeof(lamsa_component),
-                          minimal_create, &minimal_spring_api)
+MINIMAL_SPRING_DESCRIPTOR("extra_export_spring", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
+                          sizeof(lamsa_component), minimal_create, &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

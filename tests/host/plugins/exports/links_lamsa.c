@@ -5,8 +5,7 @@
 
 #include <lamsa/lamsa.h>
 
-static lamsa_instance *linked_create(const lamsa_host *host,
-                                     const double *values)
+static lamsa_instance *linked_create(const lamsa_host *host, const double *values)
 {
     if (!lamsa_version()[0]) return NULL;
     return minimal_create(host, values);
@@ -14,7 +13,6 @@ static lamsa_instance *linked_create(const lamsa_host *host,
 
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
-MINIMAL_SPRING_DESCRIPTOR("links_lamsa_spring", LAMSA_ABI_MAJOR,
-                          LAMSA_ABI_MINOR, sizeof(lamsa_component),
-                          linked_create, &minimal_spring_api)
+MINIMAL_SPRING_DESCRIPTOR("links_lamsa_spring", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
+                          sizeof(lamsa_component), linked_create, &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

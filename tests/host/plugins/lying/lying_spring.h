@@ -6,22 +6,22 @@
 
 #include "minimal_spring.h"
 
-#define LYING_SPRING_DESCRIPTOR(NAME, PARAMS, COUNT, SIZE)                             \
-    static const lamsa_component descriptor = {                                        \
-        .abi_major = LAMSA_ABI_MAJOR,                                                  \
-        .abi_minor = LAMSA_ABI_MINOR,                                                  \
-        .struct_size = sizeof(lamsa_component),                                        \
-        .kind = LAMSA_KIND_SPRING,                                                     \
-        .name = (NAME),                                                                \
-        .version = "1.0.0",                                                            \
-        .summary = "Loader test spring",                                               \
-        .citation = "none (test)",                                                     \
-        .params = (PARAMS),                                                            \
-        .param_count = (COUNT),                                                        \
-        .param_size = (SIZE),                                                          \
-        .create = minimal_create,                                                      \
-        .destroy = minimal_destroy,                                                    \
-        .spring = &minimal_spring_api,                                                 \
+#define LYING_SPRING_DESCRIPTOR(NAME, PARAMS, COUNT, SIZE)                                         \
+    static const lamsa_component descriptor = {                                                    \
+        .abi_major = LAMSA_ABI_MAJOR,                                                              \
+        .abi_minor = LAMSA_ABI_MINOR,                                                              \
+        .struct_size = sizeof(lamsa_component),                                                    \
+        .kind = LAMSA_KIND_SPRING,                                                                 \
+        .name = (NAME),                                                                            \
+        .version = "1.0.0",                                                                        \
+        .summary = "Loader test spring",                                                           \
+        .citation = "none (test)",                                                                 \
+        .params = (PARAMS),                                                                        \
+        .param_count = (COUNT),                                                                    \
+        .param_size = (SIZE),                                                                      \
+        .create = minimal_create,                                                                  \
+        .destroy = minimal_destroy,                                                                \
+        .spring = &minimal_spring_api,                                                             \
     };
 
 #endif

@@ -3,6 +3,9 @@
  * REPEAT_LAST defined the last one named p000 again (refused). */
 #include "lying_spring.h"
 
+/* The macro table is laid out by hand: clang-format cannot lay out macro
+ * calls without separators stably. */
+/* clang-format off */
 #define PARAM(n) {"p" #n, "1", 0.0, 0.0, 1.0, 0u, "A test parameter."},
 #define PARAMS10(n)                                                                    \
     PARAM(n##0) PARAM(n##1) PARAM(n##2) PARAM(n##3) PARAM(n##4)                        \
@@ -24,6 +27,7 @@ static const lamsa_param params[] = {
     PARAM(999)
 #endif
 };
+/* clang-format on */
 
 MINIMAL_SPRING_API
 

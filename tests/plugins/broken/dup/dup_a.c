@@ -5,6 +5,5 @@
 MINIMAL_SPRING_PARAMS
 MINIMAL_SPRING_API
 MINIMAL_SPRING_DESCRIPTOR("duplicate_name", LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR,
-                          sizeof(lamsa_component), minimal_create,
-                          &minimal_spring_api)
+                          sizeof(lamsa_component), minimal_create, &minimal_spring_api)
 MINIMAL_SPRING_ENTRY

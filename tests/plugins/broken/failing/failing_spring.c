@@ -68,12 +68,17 @@ static void destroy(lamsa_instance *self)
 static void fail(void)
 {
     switch (FAILURE) {
-    case SEGFAULT: *nowhere = 1; break;
-    case ABORT: abort();
-    case EXIT: exit(3);
+    case SEGFAULT:
+        *nowhere = 1;
+        break;
+    case ABORT:
+        abort();
+    case EXIT:
+        exit(3);
     case HANG:
         for (volatile unsigned long spin = 0;; spin++) continue;
-    default: break;
+    default:
+        break;
     }
 }
 
@@ -86,18 +91,34 @@ static double force(const lamsa_instance *self, double t, double y, double ydot,
     return -self->k * y;
 }
 
-static double mass(const lamsa_instance *self) { (void)self; return 0.0; }
-static double range(const lamsa_instance *self) { (void)self; return INFINITY; }
+static double mass(const lamsa_instance *self)
+{
+    (void)self;
+    return 0.0;
+}
+static double range(const lamsa_instance *self)
+{
+    (void)self;
+    return INFINITY;
+}
 
 static const lamsa_spring_api spring = {sizeof(lamsa_spring_api), force, mass, range};
 
 static const lamsa_component descriptor = {
-    .abi_major = LAMSA_ABI_MAJOR, .abi_minor = LAMSA_ABI_MINOR,
-    .struct_size = sizeof(lamsa_component), .kind = LAMSA_KIND_SPRING,
-    .name = COMPONENT, .version = "1.0.0", .summary = "test: fails when crash = 1",
+    .abi_major = LAMSA_ABI_MAJOR,
+    .abi_minor = LAMSA_ABI_MINOR,
+    .struct_size = sizeof(lamsa_component),
+    .kind = LAMSA_KIND_SPRING,
+    .name = COMPONENT,
+    .version = "1.0.0",
+    .summary = "test: fails when crash = 1",
     .citation = "lamsa test suite",
-    .params = params, .param_count = 2, .param_size = sizeof(lamsa_param),
-    .create = create, .destroy = destroy, .spring = &spring,
+    .params = params,
+    .param_count = 2,
+    .param_size = sizeof(lamsa_param),
+    .create = create,
+    .destroy = destroy,
+    .spring = &spring,
 };
 
 LAMSA_EXPORT const lamsa_component *LAMSA_PLUGIN_ENTRY(uint32_t index)
