@@ -292,6 +292,16 @@ API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name
     return rc;
 }
 
+API_EXPORT const char *lamsa_simulation_get_name(lamsa_simulation *sim, const char *name)
+{
+    named_value nv;
+    int rc = find_name(sim, name, &nv);
+    if (rc == 0 && (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)))
+        rc = wrong_kind(sim, name, 0);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc == 0 ? lsa_solver_setting_name_value(&sim->solver, nv.index) : NULL;
+}
+
 API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value)
 {
     named_value nv;

@@ -70,6 +70,7 @@ ENGINE_FUNCTIONS = {
     "lamsa_simulation_free": (None, [sim_p]),
     "lamsa_simulation_set": (c_int, [sim_p, c_str, ctypes.c_double]),
     "lamsa_simulation_get": (c_int, [sim_p, c_str, c_double_p]),
+    "lamsa_simulation_get_name": (c_str, [sim_p, c_str]),
     "lamsa_simulation_run": (c_int, [sim_p, c_int, c_int_p]),
     "lamsa_simulation_metric": (c_int, [sim_p, c_int, c_str, c_double_p]),
     "lamsa_simulation_reason": (c_str, [sim_p, c_int]),

@@ -12,8 +12,10 @@ from ._context import Context
 from ._tables import metric_units, series_units
 
 ROLES = ("loading_motor", "unlatching_motor", "spring", "latch", "load")
-# The solver settings of docs/solver.md, as the provenance lists them.
+# The solver settings of docs/solver.md, as the provenance lists them
+# (numbers; "method" is a name).
 SOLVER_SETTINGS = ("rtol", "atol", "max_steps", "max_evaluations", "samples")
+SOLVER_NAMES = ("method",)
 SOLVER_COUNTS = ("max_steps", "max_evaluations", "samples")  # integers
 
 
@@ -110,7 +112,9 @@ def provenance(sim, model):
                             "parameters": {n: _get(sim, f"{role}.{n}") for n in names}}
     return {"lamsa": _lib.text(_lib.engine.lamsa_version()),
             "model_file": _model.model_name(model),
-            "solver": {s: _solver_setting(sim, s) for s in SOLVER_SETTINGS},
+            "solver": {**{s: _solver_setting(sim, s) for s in SOLVER_SETTINGS},
+                       **{s: _lib.text(_lib.engine.lamsa_simulation_get_name(
+                           sim, ("solver." + s).encode())) for s in SOLVER_NAMES}},
             "components": components}
 
 
