@@ -52,6 +52,13 @@ static int simulate(lamsa_simulation *sim, lamsa_system_kind which)
     return rc;
 }
 
+static int metric_index(const char *name)
+{
+    for (int m = 0; m < LSA_METRIC_COUNT; m++)
+        if (strcmp(lsa_metric_table[m].name, name) == 0) return m;
+    return -1;
+}
+
 API_EXPORT int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
                                     lamsa_status *status)
 {
@@ -68,14 +75,20 @@ API_EXPORT int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind whi
 API_EXPORT int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
                                        const char *name, double *value)
 {
-    if (!valid_kind(which) || !sim->ran[which]) return -1;
-    for (int m = 0; m < LSA_METRIC_COUNT; m++)
-        if (strcmp(lsa_metric_table[m].name, name) == 0) {
-            if (!lsa_result_has(&sim->result[which], (lsa_metric)m)) return -1;
-            *value = sim->result[which].value[m];
-            return 0;
-        }
-    return -1;
+    int m = metric_index(name);
+    if (!valid_kind(which) || !sim->ran[which] || m < 0) return -1;
+    if (!lsa_result_has(&sim->result[which], (lsa_metric)m)) return -1;
+    *value = sim->result[which].value[m];
+    return 0;
+}
+
+API_EXPORT int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *name,
+                                      double *value)
+{
+    int m = metric_index(name);
+    if (m < 0 || !sim->ran[LAMSA_SYSTEM_LAMSA] || !sim->ran[LAMSA_SYSTEM_DIRECT]) return -1;
+    return lsa_metric_ratio(&sim->result[LAMSA_SYSTEM_LAMSA], &sim->result[LAMSA_SYSTEM_DIRECT],
+                            (lsa_metric)m, value);
 }
 
 API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim,
@@ -94,6 +107,12 @@ API_EXPORT const char *lamsa_metric_name(size_t index, const char **unit)
     if (index >= LSA_METRIC_COUNT) return NULL;
     if (unit) *unit = lsa_metric_table[index].unit;
     return lsa_metric_table[index].name;
+}
+
+API_EXPORT int lamsa_metric_reported(size_t index, lamsa_system_kind which)
+{
+    if (index >= LSA_METRIC_COUNT || !valid_kind(which)) return 0;
+    return which == LAMSA_SYSTEM_LAMSA || lsa_metric_table[index].direct;
 }
 
 API_EXPORT size_t lamsa_series_column_count(void) { return LSA_SAMPLE_COLUMNS; }

@@ -4,7 +4,9 @@
  * many threads as it likes. */
 #include "lamsa/model.h"
 
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "api/api.h"
 #include "model/model.h"
@@ -14,10 +16,43 @@
 struct lamsa_sweep {
     lamsa_context *ctx;
     lsa_model model;
+    char **coupled; /* "ROLE.PARAMETER" of each expression, in its order */
 };
+
+static void coupled_free(lamsa_sweep *sw)
+{
+    for (size_t k = 0; sw->coupled && k < sw->model.sweep.nexpressions; k++)
+        free(sw->coupled[k]);
+    free(sw->coupled);
+}
+
+/* The names of the coupled parameters (the sweep CSV's columns after the
+ * axes): 0, or -1 when out of memory. */
+static int name_coupled(lamsa_sweep *sw)
+{
+    const lsa_model *m = &sw->model;
+    sw->coupled = calloc(m->sweep.nexpressions + 1, sizeof *sw->coupled);
+    if (!sw->coupled) return -1;
+    for (size_t k = 0; k < m->sweep.nexpressions; k++) {
+        const lsa_expression *e = &m->sweep.expressions[k];
+        const char *role = lsa_role_name((lsa_role)e->role);
+        const char *param = lsa_param_at(m->component[e->role].desc, (uint32_t)e->param)->name;
+        size_t n = strlen(role) + strlen(param) + 2;
+        sw->coupled[k] = malloc(n);
+        if (!sw->coupled[k]) return -1;
+        snprintf(sw->coupled[k], n, "%s.%s", role, param);
+    }
+    return 0;
+}
 
 static lamsa_sweep *sweep_of(lamsa_context *ctx, lamsa_sweep *sw, int loaded, lsa_diag *diag)
 {
+    if (loaded == 0 && name_coupled(sw) != 0) {
+        lsa_diag_error(diag, (lsa_pos){sw->model.file, 0, 0}, "out of memory");
+        coupled_free(sw);
+        lsa_model_free(&sw->model);
+        loaded = -1;
+    }
     lsa_api_hand_on(ctx, diag);
     if (loaded != 0) {
         free(sw);
@@ -54,6 +89,7 @@ API_EXPORT lamsa_sweep *lamsa_sweep_load_text(lamsa_context *ctx, const char *na
 API_EXPORT void lamsa_sweep_free(lamsa_sweep *sw)
 {
     if (!sw) return;
+    coupled_free(sw);
     lsa_model_free(&sw->model);
     free(sw);
 }
@@ -70,6 +106,16 @@ API_EXPORT const char *lamsa_sweep_axis(const lamsa_sweep *sw, size_t axis, size
     if (count) *count = a->count;
     if (values) *values = a->values;
     return a->name;
+}
+
+API_EXPORT size_t lamsa_sweep_coupled_count(const lamsa_sweep *sw)
+{
+    return sw->model.sweep.nexpressions;
+}
+
+API_EXPORT const char *lamsa_sweep_coupled(const lamsa_sweep *sw, size_t k)
+{
+    return k < sw->model.sweep.nexpressions ? sw->coupled[k] : NULL;
 }
 
 API_EXPORT int lamsa_sweep_coordinates(const lamsa_sweep *sw, size_t point, double *coord)

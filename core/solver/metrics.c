@@ -22,6 +22,16 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
 };
 
+int lsa_metric_ratio(const lsa_result *lamsa, const lsa_result *direct, lsa_metric m,
+                     double *ratio)
+{
+    if (!lsa_result_has(lamsa, m) || !lsa_result_has(direct, m)) return -1;
+    double a = lamsa->value[m], b = direct->value[m];
+    if (a == 0 || b == 0) return -1;
+    *ratio = m == LSA_T_TO ? b / a : a / b;
+    return 0;
+}
+
 #define COLUMN(id, member, unit) \
     [id] = {#member, unit, #member " [" unit "]", offsetof(lsa_sample, member)}
 #define COLUMN_NAMED(id, name, member, unit) \

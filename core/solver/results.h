@@ -74,6 +74,12 @@ static inline int lsa_result_has(const lsa_result *r, lsa_metric m)
     return (r->present >> m) & 1u;
 }
 
+/* LaMSA's value of metric m over direct actuation's, for a time direct's
+ * over LaMSA's (> 1: LaMSA does better; docs/sweeps.md, ratio.METRIC).
+ * 0, or -1 when either result lacks the metric or either value is 0. */
+int lsa_metric_ratio(const lsa_result *lamsa, const lsa_result *direct, lsa_metric m,
+                     double *ratio);
+
 /* One time-series row (model.md §7), in the spring's coordinate y. */
 typedef struct lsa_sample {
     double t, y, ydot, yddot, x, xdot;

@@ -8,8 +8,7 @@
 
 #include "sweep/sweep_run.h"
 
-/* Metrics compared with direct actuation, and which way the ratio goes:
- * LaMSA/direct, except times: direct/LaMSA. */
+/* Metrics compared with direct actuation (lsa_metric_ratio). */
 static const lsa_metric compared[] = {LSA_T_TO, LSA_V_TO, LSA_V_MAX,
                                       LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
 #define NCOMPARED (sizeof compared / sizeof *compared)
@@ -75,10 +74,8 @@ static void metric_cell(FILE *f, const lsa_result *r, lsa_metric m, int valid)
 
 static void ratio_cell(FILE *f, const lsa_point_result *r, lsa_metric m)
 {
-    int both = r->valid && lsa_result_has(&r->lamsa, m) && lsa_result_has(&r->direct, m);
-    double a = r->lamsa.value[m], b = r->direct.value[m];
-    double ratio = m == LSA_T_TO ? b / a : a / b;
-    cell(f, ratio, both && a != 0 && b != 0);
+    double ratio = 0;
+    cell(f, ratio, r->valid && lsa_metric_ratio(&r->lamsa, &r->direct, m, &ratio) == 0);
 }
 
 static void coordinates(FILE *f, const lsa_model *m, const lsa_point_result *r)

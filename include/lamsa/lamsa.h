@@ -97,6 +97,12 @@ int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which
 /* After a run: why its status is not ok ("" if it is). */
 const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which);
 
+/* After runs of both systems: LaMSA's value of metric `name` over direct
+ * actuation's, for t_to direct's over LaMSA's (> 1: LaMSA does better; the
+ * sweep CSV's ratio.* columns).  0, or -1 if either run lacks the metric
+ * or either value is 0. */
+int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *name, double *value);
+
 /* Name of a status ("ok", "latch_stuck", ...). */
 const char *lamsa_status_name(lamsa_status status);
 
@@ -104,6 +110,11 @@ const char *lamsa_status_name(lamsa_status status);
  * and, if unit is non-NULL, *unit its SI unit ("m/s").  NULL past the end. */
 size_t lamsa_metric_count(void);
 const char *lamsa_metric_name(size_t index, const char **unit);
+
+/* 1 if system `which` reports metric `index` (direct actuation reports
+ * the take-off and extremum metrics alone: the sweep CSV's direct.* and
+ * ratio.* columns), 0 if not or past the end. */
+int lamsa_metric_reported(size_t index, lamsa_system_kind which);
 
 /* ---- time series (docs/model.md §7) ---- */
 

@@ -50,6 +50,12 @@ size_t lamsa_sweep_points(const lamsa_sweep *sweep);
 size_t lamsa_sweep_axis_count(const lamsa_sweep *sweep);
 const char *lamsa_sweep_axis(const lamsa_sweep *sweep, size_t axis, size_t *count,
                              const double **values);
+/* The coupled parameters (docs/sweeps.md: a parameter given as "= EXPR"),
+ * the sweep CSV's columns after the axes: coupled `k`'s name
+ * ("latch.radius"; lamsa_simulation_get reads its value at a point's
+ * simulation), valid while the sweep lives; NULL past the end. */
+size_t lamsa_sweep_coupled_count(const lamsa_sweep *sweep);
+const char *lamsa_sweep_coupled(const lamsa_sweep *sweep, size_t k);
 /* Point `point`'s value on every axis into coord[0 .. axis_count-1];
  * 0, or -1 past the end. */
 int lamsa_sweep_coordinates(const lamsa_sweep *sweep, size_t point, double *coord);

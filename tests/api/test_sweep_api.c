@@ -1,8 +1,11 @@
 /* test_sweep_api.c — sweeps through <lamsa/model.h>: the Fig. 3 grid of
  * models/cook2022-fig3.yaml point by point against
- * tests/reference/table-a1.csv (every row is one of its points), the same
- * points run on two threads at once giving the same bits, and a point whose
- * value is out of range refused with a message. */
+ * tests/reference/table-a1.csv (every row is one of its points; the
+ * LaMSA/direct ratios from the reference's own columns), the metrics
+ * direct actuation reports being those lamsa_metric_reported says, the
+ * same points run on two threads at once giving the same bits, and a
+ * coupled parameter named and evaluated, and a point whose value is out of
+ * range refused with a message. */
 #include <lamsa/model.h>
 
 #include <math.h>
@@ -22,6 +25,7 @@
 typedef struct reference_row {
     double load_mass, v_max, r_act;
     double lamsa_v_to, direct_v_to, direct_p_max;
+    double lamsa_t_to, direct_t_to;
 } reference_row;
 
 static char *source_path(const char *relative)
@@ -58,13 +62,15 @@ static size_t read_reference(reference_row *rows)
     assert_non_null(f);
     char header[2048], line[4096];
     assert_non_null(fgets(header, sizeof header, f));
-    int c[6] = {column(header, "load_mass"), column(header, "v_max"), column(header, "r_act"),
+    int c[8] = {column(header, "load_mass"), column(header, "v_max"), column(header, "r_act"),
                 column(header, "lamsa_v_to"), column(header, "direct_v_to"),
-                column(header, "direct_P_max")};
+                column(header, "direct_P_max"), column(header, "lamsa_t_to"),
+                column(header, "direct_t_to")};
     size_t n = 0;
     while (n < MAX_ROWS && fgets(line, sizeof line, f))
         rows[n++] = (reference_row){field(line, c[0]), field(line, c[1]), field(line, c[2]),
-                                    field(line, c[3]), field(line, c[4]), field(line, c[5])};
+                                    field(line, c[3]), field(line, c[4]), field(line, c[5]),
+                                    field(line, c[6]), field(line, c[7])};
     fclose(f);
     return n;
 }
@@ -90,6 +96,8 @@ static size_t point_of(const lamsa_sweep *sw, const reference_row *row)
 
 typedef struct outcome {
     double lamsa_v_to, direct_v_to, direct_p_max;
+    double ratio_v_to, ratio_t_to;
+    int direct_reports_what_it_should;
 } outcome;
 
 static double metric(lamsa_simulation *sim, lamsa_system_kind which, const char *name)
@@ -99,16 +107,41 @@ static double metric(lamsa_simulation *sim, lamsa_system_kind which, const char 
     return v;
 }
 
+static double ratio(lamsa_simulation *sim, const char *name)
+{
+    double v = NAN;
+    lamsa_simulation_ratio(sim, name, &v);
+    return v;
+}
+
+/* Direct actuation's run has exactly the metrics lamsa_metric_reported
+ * gives it; LaMSA's has all. */
+static int reports_what_it_should(lamsa_simulation *sim)
+{
+    int agree = !lamsa_metric_reported(lamsa_metric_count(), LAMSA_SYSTEM_LAMSA);
+    for (size_t i = 0; i < lamsa_metric_count(); i++) {
+        double v;
+        int has = lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, lamsa_metric_name(i, NULL),
+                                          &v) == 0;
+        agree &= has == lamsa_metric_reported(i, LAMSA_SYSTEM_DIRECT);
+        agree &= lamsa_metric_reported(i, LAMSA_SYSTEM_LAMSA);
+    }
+    return agree;
+}
+
 static outcome run_point(lamsa_sweep *sw, size_t point)
 {
     lamsa_simulation *sim = lamsa_sweep_simulation(sw, point);
-    outcome o = {NAN, NAN, NAN};
+    outcome o = {NAN, NAN, NAN, NAN, NAN, 0};
     lamsa_status s;
     if (sim && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s) == 0 &&
         lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s) == 0)
         o = (outcome){metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"),
                       metric(sim, LAMSA_SYSTEM_DIRECT, "v_to"),
-                      metric(sim, LAMSA_SYSTEM_DIRECT, "P_max")};
+                      metric(sim, LAMSA_SYSTEM_DIRECT, "P_max"),
+                      ratio(sim, "v_to"),
+                      ratio(sim, "t_to"),
+                      reports_what_it_should(sim)};
     lamsa_simulation_free(sim);
     return o;
 }
@@ -140,6 +173,9 @@ static void the_fig3_grid_point_by_point(void **state)
         assert_close(o.lamsa_v_to, rows[r].lamsa_v_to);
         assert_close(o.direct_v_to, rows[r].direct_v_to);
         assert_close(o.direct_p_max, rows[r].direct_p_max);
+        assert_close(o.ratio_v_to, rows[r].lamsa_v_to / rows[r].direct_v_to);
+        assert_close(o.ratio_t_to, rows[r].direct_t_to / rows[r].lamsa_t_to);
+        assert_true(o.direct_reports_what_it_should);
     }
     assert_null(lamsa_sweep_simulation(sw, lamsa_sweep_points(sw)));
     lamsa_sweep_free(sw);
@@ -193,8 +229,16 @@ static void a_point_out_of_range_is_refused(void **state)
     lamsa_context *ctx = lamsa_context_new(NULL);
     lamsa_sweep *sw = lamsa_sweep_load_text(ctx, "bad.yaml", text, sizeof text - 1, NULL, 0);
     if (!sw) fail_msg("%s", lamsa_message(ctx, lamsa_message_count(ctx) - 1));
+    assert_int_equal(lamsa_sweep_coupled_count(sw), 1);
+    assert_string_equal(lamsa_sweep_coupled(sw, 0), "latch.radius");
+    assert_null(lamsa_sweep_coupled(sw, 1));
     lamsa_simulation *ok = lamsa_sweep_simulation(sw, 0);
     assert_non_null(ok);
+    double radius = 0;
+    assert_int_equal(lamsa_simulation_get(ok, lamsa_sweep_coupled(sw, 0), &radius), 0);
+    assert_true(radius == 2.0e-4);
+    double unrun;
+    assert_int_equal(lamsa_simulation_ratio(ok, "v_to", &unrun), -1);
     lamsa_simulation_free(ok);
     size_t before = lamsa_message_count(ctx);
     assert_null(lamsa_sweep_simulation(sw, 1));
