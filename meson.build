@@ -37,6 +37,7 @@ core_inc = include_directories('include', 'core')
 
 subdir('plugins')
 subdir('core')
+subdir('octave')
 if get_option('tests')
   subdir('tests')
   subdir('bench')

@@ -21,6 +21,7 @@ subdir('plot')
 subdir('scaffold')
 subdir('fuzz')
 subdir('sdk')
+subdir('octave')
 
 # No "issue N" notes in the tree; docs/solver.md's loading grid is the code's.
 test('stale_text', find_program('sh'),

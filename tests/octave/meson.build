@@ -1,0 +1,17 @@
+# lamsa_run and lamsa_sweep (octave/) under octave-cli: test_lamsa.m adds
+# the built MEX files to its path and compares with tests/reference/ and
+# with the lamsa command's own JSON and CSV.  Only where mkoctfile built
+# them (octave/meson.build).
+octave_cli = find_program('octave-cli', required : false)
+if mex_files.length() > 0 and octave_cli.found()
+  test('octave', octave_cli,
+    args : ['--no-gui', '--norc', '--no-history', files('test_lamsa.m')],
+    env : environment(test_env_vars + {
+      'LAMSA_PLUGIN_PATH' : plugin_build_dir,
+      'LAMSA_MEX_DIR' : meson.project_build_root() / 'octave',
+      'LAMSA_EXE' : lamsa_exe.full_path(),
+      'LD_LIBRARY_PATH' : meson.project_build_root() / 'core',
+    }),
+    depends : [mex_files, plugin_modules, lamsa_exe],
+    suite : ['octave', 'script'], timeout : 120)
+endif
