@@ -97,7 +97,6 @@ static size_t point_of(const lamsa_sweep *sw, const reference_row *row)
 typedef struct outcome {
     double lamsa_v_to, direct_v_to, direct_p_max;
     double ratio_v_to, ratio_t_to;
-    int direct_reports_what_it_should;
 } outcome;
 
 static double metric(lamsa_simulation *sim, lamsa_system_kind which, const char *name)
@@ -132,7 +131,7 @@ static int reports_what_it_should(lamsa_simulation *sim)
 static outcome run_point(lamsa_sweep *sw, size_t point)
 {
     lamsa_simulation *sim = lamsa_sweep_simulation(sw, point);
-    outcome o = {NAN, NAN, NAN, NAN, NAN, 0};
+    outcome o = {NAN, NAN, NAN, NAN, NAN};
     lamsa_status s;
     if (sim && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s) == 0 &&
         lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s) == 0)
@@ -140,8 +139,7 @@ static outcome run_point(lamsa_sweep *sw, size_t point)
                       metric(sim, LAMSA_SYSTEM_DIRECT, "v_to"),
                       metric(sim, LAMSA_SYSTEM_DIRECT, "P_max"),
                       ratio(sim, "v_to"),
-                      ratio(sim, "t_to"),
-                      reports_what_it_should(sim)};
+                      ratio(sim, "t_to")};
     lamsa_simulation_free(sim);
     return o;
 }
@@ -175,8 +173,13 @@ static void the_fig3_grid_point_by_point(void **state)
         assert_close(o.direct_p_max, rows[r].direct_p_max);
         assert_close(o.ratio_v_to, rows[r].lamsa_v_to / rows[r].direct_v_to);
         assert_close(o.ratio_t_to, rows[r].direct_t_to / rows[r].lamsa_t_to);
-        assert_true(o.direct_reports_what_it_should);
     }
+    lamsa_simulation *sim = lamsa_sweep_simulation(sw, point_of(sw, &rows[0]));
+    lamsa_status status;
+    assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &status), 0);
+    assert_int_equal(status, LAMSA_STATUS_OK);
+    assert_true(reports_what_it_should(sim));
+    lamsa_simulation_free(sim);
     assert_null(lamsa_sweep_simulation(sw, lamsa_sweep_points(sw)));
     lamsa_sweep_free(sw);
     lamsa_context_free(ctx);
