@@ -2,9 +2,9 @@
 % octave-cli (tests/octave/meson.build gives the environment): Table A1's
 % metrics against tests/reference/table-a1.csv, equal to `lamsa run --json`
 % for the same model, the time series ending at take-off, the Fig. 3 sweep
-% against tests/reference/fig3.csv and equal to `lamsa sweep`'s CSV, a bad
-% model raising lamsa:model at its FILE:LINE:COL, ∞ in and out, bad
-% arguments.  Any failed check is an error: octave-cli exits non-zero.
+% against tests/reference/fig3.csv and equal to `lamsa sweep`'s CSV, as is
+% a sweep with a coupled parameter and a point out of range, a bad model
+% raising lamsa:model at its FILE:LINE:COL, ∞ in and out, bad arguments.  Any failed check is an error: octave-cli exits non-zero.
 1;
 
 function check(ok, varargin)
@@ -27,7 +27,7 @@ function [rows, header] = read_csv(file)
   line = fgetl(f);
   while ischar(line)
     if ~isempty(strtrim(line))
-      rows{end + 1} = strsplit(strtrim(line), ','); %#ok<AGROW>
+      rows{end + 1} = strsplit(strtrim(line), ',', 'CollapseDelimiters', false); %#ok<AGROW>
     end
     line = fgetl(f);
   end
@@ -66,6 +66,34 @@ function s = json_string(text, name)
   s = regexp(text, ['"' name '": "([^"]*)"'], 'tokens', 'once');
   check(~isempty(s), 'no string "%s" in the JSON', name);
   s = s{1};
+end
+
+% s is, field by field and bit for bit, the CSV `lamsa sweep MODEL` writes:
+% its header's names without the unit, words as cellstr, numbers (an empty
+% cell NaN).
+function same_as_cli(s, model, lamsa_exe)
+  csv_file = [tempname() '.csv'];
+  [rc, text] = system(sprintf('"%s" sweep "%s" -o "%s" --quiet 2>&1', lamsa_exe, model, csv_file));
+  check(rc == 0, 'lamsa sweep failed: %s', text);
+  [cli, cli_header] = read_csv(csv_file);
+  delete(csv_file);
+  delete([csv_file '.provenance.json']);
+  fields = fieldnames(s);
+  check(numel(fields) == numel(cli_header), '%d fields, %d CSV columns', numel(fields), ...
+        numel(cli_header));
+  for k = 1:numel(cli_header)
+    name = regexprep(regexprep(cli_header{k}, ' \[.*\]$', ''), '[^A-Za-z0-9_]', '_');
+    check(strcmp(fields{k}, name), 'field %d is %s, CSV column %s', k, fields{k}, cli_header{k});
+    for i = 1:numel(cli)
+      written = cli{i}{k};
+      if iscell(s.(name))
+        check(strcmp(s.(name){i}, written), '%s(%d): %s, CSV %s', name, i, s.(name){i}, written);
+      else
+        check(isequaln(s.(name)(i), str2double(written)), '%s(%d): %.17g, CSV %s', name, i, ...
+              s.(name)(i), written);
+      end
+    end
+  end
 end
 
 root = getenv('LAMSA_SOURCE_ROOT');
@@ -159,27 +187,29 @@ for i = 1:numel(ref)
     check_close(s.direct_P_max(k), value(motors{m, 1}), sprintf('fig3 row %d %s', i, motors{m, 1}));
   end
 end
-csv_file = [tempname() '.csv'];
-[rc, text] = system(sprintf('"%s" sweep "%s" -o "%s" --quiet', lamsa_exe, fig3, csv_file));
-check(rc == 0, 'lamsa sweep failed: %s', text);
-[cli, cli_header] = read_csv(csv_file);
-delete(csv_file);
-delete([csv_file '.provenance.json']);
-fields = fieldnames(s);
-check(numel(fields) == numel(cli_header), '%d fields, %d CSV columns', numel(fields), numel(cli_header));
-for k = 1:numel(cli_header)
-  name = regexprep(regexprep(cli_header{k}, ' \[.*\]$', ''), '[^A-Za-z0-9_]', '_');
-  check(strcmp(fields{k}, name), 'field %d is %s, CSV column %s', k, fields{k}, cli_header{k});
-  for i = 1:numel(cli)
-    written = cli{i}{k};
-    if iscell(s.(name))
-      check(strcmp(s.(name){i}, written), '%s(%d): %s, CSV %s', name, i, s.(name){i}, written);
-    else
-      want = str2double(written);
-      check(isequaln(s.(name)(i), want), '%s(%d): %.17g, CSV %s', name, i, s.(name)(i), written);
-    end
-  end
-end
+same_as_cli(s, fig3, lamsa_exe);
+
+%% A coupled parameter and a point out of range: the columns and cells of
+%% the command's CSV, 'bad_parameter' with a warning.
+coupled = [tempname() '.yaml'];
+f = fopen(coupled, 'w');
+fputs(f, strjoin({'name: coupled', ...
+  'loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.01, r_act: 200}', ...
+  'unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}', ...
+  'spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20, mass: 2.0e-5}', ...
+  'latch: {plugin: rounded_latch, radius: "= 2.0e-4 * s", mass: 0.003}', ...
+  'load: {plugin: point_mass, mass: 0.01}', 'sweep: {s: [1, -1, 2]}', ''}, "\n"));
+fclose(f);
+lastwarn('');
+s = lamsa_sweep(coupled);
+[message, id] = lastwarn();
+check(strcmp(id, 'lamsa:warning') && ~isempty(strfind(message, 'latch.radius')), ...
+      'warning %s: %s', id, message);
+check(isequal(s.s, [1; -1; 2]) && s.latch_radius(1) == 2.0e-4 && isnan(s.latch_radius(2)), ...
+      'the coupled column');
+check(isequal(s.lamsa_status, {'ok'; 'bad_parameter'; 'ok'}), 'statuses of the coupled sweep');
+same_as_cli(s, coupled, lamsa_exe);
+delete(coupled);
 
 %% A bad model: lamsa:model, the message at FILE:LINE:COL of the bad value.
 bad = [tempname() '.yaml'];
