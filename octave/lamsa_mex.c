@@ -13,7 +13,7 @@ static char *string_of(const mxArray *a, const char *function, const char *what)
 }
 
 /* "NAME=VALUE", the value a number (±∞ as YAML's .inf) or text as given. */
-static char *override(const mxArray *name, const mxArray *value, const char *function)
+static char * override(const mxArray *name, const mxArray *value, const char *function)
 {
     char *n = string_of(name, function, "an override's name");
     char text[64];
@@ -24,8 +24,10 @@ static char *override(const mxArray *name, const mxArray *value, const char *fun
                mxGetNumberOfElements(value) == 1) {
         double x = mxGetScalar(value);
         if (isnan(x)) mexErrMsgIdAndTxt("lamsa:usage", "%s: %s is NaN", function, n);
-        if (isinf(x)) snprintf(text, sizeof text, "%s", x > 0 ? ".inf" : "-.inf");
-        else snprintf(text, sizeof text, "%.17g", x);
+        if (isinf(x))
+            snprintf(text, sizeof text, "%s", x > 0 ? ".inf" : "-.inf");
+        else
+            snprintf(text, sizeof text, "%.17g", x);
     } else {
         mexErrMsgIdAndTxt("lamsa:usage", "%s: the value of %s must be a real scalar or a string",
                           function, n);
@@ -58,8 +60,7 @@ static void options(const mxArray *o, const char *function, lamsa_mex_call *call
     }
 }
 
-void lamsa_mex_parse(int nrhs, const mxArray *prhs[], const char *function,
-                     lamsa_mex_call *call)
+void lamsa_mex_parse(int nrhs, const mxArray *prhs[], const char *function, lamsa_mex_call *call)
 {
     memset(call, 0, sizeof *call);
     call->series = 1;
@@ -109,7 +110,8 @@ size_t lamsa_mex_warn(const lamsa_context *ctx, size_t first, int errors_too)
     for (size_t i = first; i < n; i++) {
         int is_error = 1;
         lamsa_message_parts(ctx, i, &is_error, NULL, NULL, NULL);
-        if (!is_error || errors_too) mexWarnMsgIdAndTxt("lamsa:warning", "%s", lamsa_message(ctx, i));
+        if (!is_error || errors_too)
+            mexWarnMsgIdAndTxt("lamsa:warning", "%s", lamsa_message(ctx, i));
     }
     return n;
 }

@@ -12,8 +12,8 @@
 
 /* A call: lamsa_run(MODEL, NAME, VALUE, ..., OPTIONS). */
 typedef struct lamsa_mex_call {
-    char *model;       /* the model file                                  */
-    char **sets;       /* "NAME=VALUE" overrides, as `lamsa run --set`    */
+    char *model; /* the model file                                  */
+    char **sets; /* "NAME=VALUE" overrides, as `lamsa run --set`    */
     size_t nsets;
     char *plugin_path; /* options.plugin_path, or NULL                    */
     int series;        /* options.series: keep the time series (default 1) */
@@ -21,8 +21,7 @@ typedef struct lamsa_mex_call {
 
 /* Reads the arguments (mxMalloc'd, freed with the call); raises
  * lamsa:usage naming `function` on bad ones. */
-void lamsa_mex_parse(int nrhs, const mxArray *prhs[], const char *function,
-                     lamsa_mex_call *call);
+void lamsa_mex_parse(int nrhs, const mxArray *prhs[], const char *function, lamsa_mex_call *call);
 
 /* The context of a call (its plugin path); raises lamsa:memory if none. */
 lamsa_context *lamsa_mex_context(const lamsa_mex_call *call);

@@ -10,8 +10,7 @@
 
 #include <stdio.h>
 
-static const char *const roles[] = {"loading_motor", "unlatching_motor", "spring", "latch",
-                                    "load"};
+static const char *const roles[] = {"loading_motor", "unlatching_motor", "spring", "latch", "load"};
 static const char *const solver_settings[] = {"rtol", "atol", "max_steps", "max_evaluations"};
 
 /* The run's time series: a column vector per column, phase a cellstr. */
@@ -111,8 +110,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     lamsa_mex_call call;
     lamsa_mex_parse(nrhs, prhs, "lamsa_run", &call);
     lamsa_context *ctx = lamsa_mex_context(&call);
-    lamsa_simulation *sim = lamsa_simulation_load(ctx, call.model,
-                                                  (const char *const *)call.sets, call.nsets);
+    lamsa_simulation *sim =
+        lamsa_simulation_load(ctx, call.model, (const char *const *)call.sets, call.nsets);
     if (!sim) lamsa_mex_fail(ctx, "lamsa:model");
     lamsa_simulation_record(sim, call.series);
     lamsa_status status[2];

@@ -47,7 +47,7 @@ static void make_columns(mxArray *out, const lamsa_sweep *sw, columns *c)
         c->axis[k] = numeric(out, lamsa_sweep_axis(sw, k, NULL, NULL), n);
     c->coupled = mxMalloc((lamsa_sweep_coupled_count(sw) + 1) * sizeof *c->coupled);
     for (size_t k = 0; k < lamsa_sweep_coupled_count(sw); k++)
-        c->coupled[k] = numeric(out, lamsa_sweep_coupled(sw, k), n);
+        c->coupled[k] = numeric(out, lamsa_sweep_coupled(sw, k, NULL), n);
     for (int s = 0; s < 2; s++) {
         char name[32];
         snprintf(name, sizeof name, "%s_status", system_names[s]);
@@ -71,7 +71,7 @@ static void fill_results(const lamsa_sweep *sw, lamsa_simulation *sim, const lam
                          size_t i, columns *c)
 {
     for (size_t k = 0; k < lamsa_sweep_coupled_count(sw); k++)
-        lamsa_simulation_get(sim, lamsa_sweep_coupled(sw, k), &c->coupled[k][i]);
+        lamsa_simulation_get(sim, lamsa_sweep_coupled(sw, k, NULL), &c->coupled[k][i]);
     for (int s = 0; s < 2; s++) {
         mxSetCell(c->status[s], i, mxCreateString(lamsa_status_name(st[s])));
         for (size_t m = 0; m < lamsa_metric_count(); m++)
@@ -105,8 +105,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     lamsa_mex_call call;
     lamsa_mex_parse(nrhs, prhs, "lamsa_sweep", &call);
     lamsa_context *ctx = lamsa_mex_context(&call);
-    lamsa_sweep *sw = lamsa_sweep_load(ctx, call.model, (const char *const *)call.sets,
-                                       call.nsets);
+    lamsa_sweep *sw = lamsa_sweep_load(ctx, call.model, (const char *const *)call.sets, call.nsets);
     if (!sw) lamsa_mex_fail(ctx, "lamsa:model");
     size_t seen = lamsa_mex_warn(ctx, 0, 0);
     mxArray *out = lamsa_mex_struct();

@@ -82,8 +82,7 @@ API_EXPORT int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system
     return 0;
 }
 
-API_EXPORT int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *name,
-                                      double *value)
+API_EXPORT int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *name, double *value)
 {
     int m = metric_index(name);
     if (m < 0 || !sim->ran[LAMSA_SYSTEM_LAMSA] || !sim->ran[LAMSA_SYSTEM_DIRECT]) return -1;
@@ -91,8 +90,7 @@ API_EXPORT int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *n
                             (lsa_metric)m, value);
 }
 
-API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim,
-                                               lamsa_system_kind which)
+API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which)
 {
     if (!valid_kind(which) || !sim->ran[which]) return "not run";
     return sim->result[which].reason;
@@ -152,8 +150,8 @@ API_EXPORT int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system
     return 0;
 }
 
-API_EXPORT const char *lamsa_simulation_phase(const lamsa_simulation *sim,
-                                              lamsa_system_kind which, size_t row)
+API_EXPORT const char *lamsa_simulation_phase(const lamsa_simulation *sim, lamsa_system_kind which,
+                                              size_t row)
 {
     const lsa_api_series *s = series_of(sim, which);
     return s && row < s->count ? lsa_phase_name(s->rows[row].phase) : NULL;

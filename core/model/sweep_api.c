@@ -6,42 +6,29 @@
 
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "api/api.h"
 #include "model/model.h"
 
 #define API_EXPORT __attribute__((visibility("default")))
 
+typedef char coupled_name[128]; /* "ROLE.PARAM" */
+
 struct lamsa_sweep {
     lamsa_context *ctx;
     lsa_model model;
-    char **coupled; /* "ROLE.PARAMETER" of each expression, in its order */
+    coupled_name *coupled; /* one per expression parameter */
 };
 
-static void coupled_free(lamsa_sweep *sw)
-{
-    for (size_t k = 0; sw->coupled && k < sw->model.sweep.nexpressions; k++)
-        free(sw->coupled[k]);
-    free(sw->coupled);
-}
-
-/* The names of the coupled parameters (the sweep CSV's columns after the
- * axes): 0, or -1 when out of memory. */
+/* Names the coupled parameters; 0, or -1 when out of memory. */
 static int name_coupled(lamsa_sweep *sw)
 {
-    const lsa_model *m = &sw->model;
-    sw->coupled = calloc(m->sweep.nexpressions + 1, sizeof *sw->coupled);
+    size_t n = sw->model.sweep.nexpressions;
+    sw->coupled = calloc(n ? n : 1, sizeof *sw->coupled);
     if (!sw->coupled) return -1;
-    for (size_t k = 0; k < m->sweep.nexpressions; k++) {
-        const lsa_expression *e = &m->sweep.expressions[k];
-        const char *role = lsa_role_name((lsa_role)e->role);
-        const char *param = lsa_param_at(m->component[e->role].desc, (uint32_t)e->param)->name;
-        size_t n = strlen(role) + strlen(param) + 2;
-        sw->coupled[k] = malloc(n);
-        if (!sw->coupled[k]) return -1;
-        snprintf(sw->coupled[k], n, "%s.%s", role, param);
-    }
+    for (size_t k = 0; k < n; k++)
+        lsa_sweep_coupled_name(&sw->model, &sw->model.sweep.expressions[k], sw->coupled[k],
+                               sizeof sw->coupled[k]);
     return 0;
 }
 
@@ -49,7 +36,6 @@ static lamsa_sweep *sweep_of(lamsa_context *ctx, lamsa_sweep *sw, int loaded, ls
 {
     if (loaded == 0 && name_coupled(sw) != 0) {
         lsa_diag_error(diag, (lsa_pos){sw->model.file, 0, 0}, "out of memory");
-        coupled_free(sw);
         lsa_model_free(&sw->model);
         loaded = -1;
     }
@@ -74,23 +60,23 @@ API_EXPORT lamsa_sweep *lamsa_sweep_load(lamsa_context *ctx, const char *model_p
 }
 
 API_EXPORT lamsa_sweep *lamsa_sweep_load_text(lamsa_context *ctx, const char *name,
-                                              const char *text, size_t len,
-                                              const char *const *sets, size_t nsets)
+                                              const char *text, size_t len, const char *const *sets,
+                                              size_t nsets)
 {
     lamsa_sweep *sw = calloc(1, sizeof *sw);
     if (!sw) return NULL;
     lsa_diag diag;
     lsa_diag_init(&diag);
-    int loaded = lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets,
-                                     &sw->model, &diag);
+    int loaded =
+        lsa_model_load_text(name, text, len, lsa_api_registry(ctx), sets, nsets, &sw->model, &diag);
     return sweep_of(ctx, sw, loaded, &diag);
 }
 
 API_EXPORT void lamsa_sweep_free(lamsa_sweep *sw)
 {
     if (!sw) return;
-    coupled_free(sw);
     lsa_model_free(&sw->model);
+    free(sw->coupled);
     free(sw);
 }
 
@@ -108,14 +94,24 @@ API_EXPORT const char *lamsa_sweep_axis(const lamsa_sweep *sw, size_t axis, size
     return a->name;
 }
 
+API_EXPORT const char *lamsa_sweep_axis_unit(const lamsa_sweep *sw, size_t axis)
+{
+    if (axis >= sw->model.sweep.naxes) return NULL;
+    const lsa_sweep_axis *a = &sw->model.sweep.axes[axis];
+    return lsa_sweep_unit(&sw->model, a->role, a->param);
+}
+
 API_EXPORT size_t lamsa_sweep_coupled_count(const lamsa_sweep *sw)
 {
     return sw->model.sweep.nexpressions;
 }
 
-API_EXPORT const char *lamsa_sweep_coupled(const lamsa_sweep *sw, size_t k)
+API_EXPORT const char *lamsa_sweep_coupled(const lamsa_sweep *sw, size_t index, const char **unit)
 {
-    return k < sw->model.sweep.nexpressions ? sw->coupled[k] : NULL;
+    if (index >= sw->model.sweep.nexpressions) return NULL;
+    const lsa_expression *e = &sw->model.sweep.expressions[index];
+    if (unit) *unit = lsa_sweep_unit(&sw->model, e->role, e->param);
+    return sw->coupled[index];
 }
 
 API_EXPORT int lamsa_sweep_coordinates(const lamsa_sweep *sw, size_t point, double *coord)

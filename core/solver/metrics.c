@@ -22,8 +22,7 @@ const lsa_metric_info lsa_metric_table[LSA_METRIC_COUNT] = {
     [LSA_E_SPRING] = {"E_spring", "J", "elastic energy stored at y0", 0},
 };
 
-int lsa_metric_ratio(const lsa_result *lamsa, const lsa_result *direct, lsa_metric m,
-                     double *ratio)
+int lsa_metric_ratio(const lsa_result *lamsa, const lsa_result *direct, lsa_metric m, double *ratio)
 {
     if (!lsa_result_has(lamsa, m) || !lsa_result_has(direct, m)) return -1;
     double a = lamsa->value[m], b = direct->value[m];
@@ -32,9 +31,9 @@ int lsa_metric_ratio(const lsa_result *lamsa, const lsa_result *direct, lsa_metr
     return 0;
 }
 
-#define COLUMN(id, member, unit) \
+#define COLUMN(id, member, unit)                                                                   \
     [id] = {#member, unit, #member " [" unit "]", offsetof(lsa_sample, member)}
-#define COLUMN_NAMED(id, name, member, unit) \
+#define COLUMN_NAMED(id, name, member, unit)                                                       \
     [id] = {name, unit, name " [" unit "]", offsetof(lsa_sample, member)}
 
 const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
@@ -55,10 +54,14 @@ const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
 const char *lsa_phase_name(lsa_phase_kind phase)
 {
     switch (phase) {
-    case LSA_PHASE_UNLATCHING: return "unlatching";
-    case LSA_PHASE_ACTUATION: return "actuation";
-    case LSA_PHASE_DIRECT: return "direct";
-    default: return "?";
+    case LSA_PHASE_UNLATCHING:
+        return "unlatching";
+    case LSA_PHASE_ACTUATION:
+        return "actuation";
+    case LSA_PHASE_DIRECT:
+        return "direct";
+    default:
+        return "?";
     }
 }
 

@@ -9,22 +9,9 @@
 #include "sweep/sweep_run.h"
 
 /* Metrics compared with direct actuation (lsa_metric_ratio). */
-static const lsa_metric compared[] = {LSA_T_TO, LSA_V_TO, LSA_V_MAX,
+static const lsa_metric compared[] = {LSA_T_TO,  LSA_V_TO,   LSA_V_MAX,
                                       LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
 #define NCOMPARED (sizeof compared / sizeof *compared)
-
-const char *lsa_sweep_unit(const lsa_model *m, int role, int param)
-{
-    if (role < 0) return "-";
-    const lamsa_param *p = lsa_param_at(m->component[role].desc, (uint32_t)param);
-    return *p->unit ? p->unit : "-";
-}
-
-void lsa_sweep_coupled_name(const lsa_model *m, const lsa_expression *e, char *buf, size_t n)
-{
-    const lamsa_param *p = lsa_param_at(m->component[e->role].desc, (uint32_t)e->param);
-    snprintf(buf, n, "%s.%s", lsa_role_name((lsa_role)e->role), p->name);
-}
 
 char *lsa_sweep_header(const lsa_model *m)
 {
@@ -62,9 +49,12 @@ char *lsa_sweep_header(const lsa_model *m)
 /* A number; "inf" for ∞ (a parameter may be), empty when absent or NaN. */
 static void cell(FILE *f, double v, int present)
 {
-    if (present && isfinite(v)) fprintf(f, ",%.17g", v);
-    else if (present && isinf(v)) fputs(v > 0 ? ",inf" : ",-inf", f);
-    else fputc(',', f);
+    if (present && isfinite(v))
+        fprintf(f, ",%.17g", v);
+    else if (present && isinf(v))
+        fputs(v > 0 ? ",inf" : ",-inf", f);
+    else
+        fputc(',', f);
 }
 
 static void metric_cell(FILE *f, const lsa_result *r, lsa_metric m, int valid)

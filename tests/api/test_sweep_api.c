@@ -3,8 +3,8 @@
  * tests/reference/table-a1.csv (every row is one of its points; the
  * LaMSA/direct ratios from the reference's own columns), the metrics
  * direct actuation reports being those lamsa_metric_reported says, the
- * same points run on two threads at once giving the same bits, and a
- * coupled parameter named and evaluated, and a point whose value is out of
+ * same points run on two threads at once giving the same bits, the
+ * columns' units and coupled parameters, and a point whose value is out of
  * range refused with a message. */
 #include <lamsa/model.h>
 
@@ -62,10 +62,10 @@ static size_t read_reference(reference_row *rows)
     assert_non_null(f);
     char header[2048], line[4096];
     assert_non_null(fgets(header, sizeof header, f));
-    int c[8] = {column(header, "load_mass"), column(header, "v_max"), column(header, "r_act"),
-                column(header, "lamsa_v_to"), column(header, "direct_v_to"),
-                column(header, "direct_P_max"), column(header, "lamsa_t_to"),
-                column(header, "direct_t_to")};
+    int c[8] = {column(header, "load_mass"),   column(header, "v_max"),
+                column(header, "r_act"),       column(header, "lamsa_v_to"),
+                column(header, "direct_v_to"), column(header, "direct_P_max"),
+                column(header, "lamsa_t_to"),  column(header, "direct_t_to")};
     size_t n = 0;
     while (n < MAX_ROWS && fgets(line, sizeof line, f))
         rows[n++] = (reference_row){field(line, c[0]), field(line, c[1]), field(line, c[2]),
@@ -120,8 +120,8 @@ static int reports_what_it_should(lamsa_simulation *sim)
     int agree = !lamsa_metric_reported(lamsa_metric_count(), LAMSA_SYSTEM_LAMSA);
     for (size_t i = 0; i < lamsa_metric_count(); i++) {
         double v;
-        int has = lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, lamsa_metric_name(i, NULL),
-                                          &v) == 0;
+        int has =
+            lamsa_simulation_metric(sim, LAMSA_SYSTEM_DIRECT, lamsa_metric_name(i, NULL), &v) == 0;
         agree &= has == lamsa_metric_reported(i, LAMSA_SYSTEM_DIRECT);
         agree &= lamsa_metric_reported(i, LAMSA_SYSTEM_LAMSA);
     }
@@ -135,11 +135,9 @@ static outcome run_point(lamsa_sweep *sw, size_t point)
     lamsa_status s;
     if (sim && lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s) == 0 &&
         lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &s) == 0)
-        o = (outcome){metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"),
-                      metric(sim, LAMSA_SYSTEM_DIRECT, "v_to"),
-                      metric(sim, LAMSA_SYSTEM_DIRECT, "P_max"),
-                      ratio(sim, "v_to"),
-                      ratio(sim, "t_to")};
+        o = (outcome){
+            metric(sim, LAMSA_SYSTEM_LAMSA, "v_to"), metric(sim, LAMSA_SYSTEM_DIRECT, "v_to"),
+            metric(sim, LAMSA_SYSTEM_DIRECT, "P_max"), ratio(sim, "v_to"), ratio(sim, "t_to")};
     lamsa_simulation_free(sim);
     return o;
 }
@@ -163,6 +161,11 @@ static void the_fig3_grid_point_by_point(void **state)
     assert_int_equal(count, 41);
     assert_true(values[0] == 1e-5 && values[40] == 1.0);
     assert_null(lamsa_sweep_axis(sw, 3, NULL, NULL));
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 0), "m/s");
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 2), "kg");
+    assert_null(lamsa_sweep_axis_unit(sw, 3));
+    assert_int_equal(lamsa_sweep_coupled_count(sw), 0);
+    assert_null(lamsa_sweep_coupled(sw, 0, NULL));
     reference_row rows[MAX_ROWS];
     size_t n = read_reference(rows);
     assert_true(n >= 15);
@@ -179,6 +182,8 @@ static void the_fig3_grid_point_by_point(void **state)
     assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_DIRECT, &status), 0);
     assert_int_equal(status, LAMSA_STATUS_OK);
     assert_true(reports_what_it_should(sim));
+    double unrun;
+    assert_int_equal(lamsa_simulation_ratio(sim, "v_to", &unrun), -1); /* LaMSA not run */
     lamsa_simulation_free(sim);
     assert_null(lamsa_sweep_simulation(sw, lamsa_sweep_points(sw)));
     lamsa_sweep_free(sw);
@@ -211,7 +216,8 @@ static void points_on_two_threads_give_the_same_bits(void **state)
     run_points(&one);
     worker w[2] = {{sw, 0, 2, points, parallel}, {sw, 1, 2, points, parallel}};
     pthread_t thread[2];
-    for (int t = 0; t < 2; t++) assert_int_equal(pthread_create(&thread[t], NULL, run_points, &w[t]), 0);
+    for (int t = 0; t < 2; t++)
+        assert_int_equal(pthread_create(&thread[t], NULL, run_points, &w[t]), 0);
     for (int t = 0; t < 2; t++) assert_int_equal(pthread_join(thread[t], NULL), 0);
     assert_memory_equal(serial, parallel, sizeof serial);
     lamsa_sweep_free(sw);
@@ -232,16 +238,16 @@ static void a_point_out_of_range_is_refused(void **state)
     lamsa_context *ctx = lamsa_context_new(NULL);
     lamsa_sweep *sw = lamsa_sweep_load_text(ctx, "bad.yaml", text, sizeof text - 1, NULL, 0);
     if (!sw) fail_msg("%s", lamsa_message(ctx, lamsa_message_count(ctx) - 1));
+    assert_string_equal(lamsa_sweep_axis_unit(sw, 0), "-");
     assert_int_equal(lamsa_sweep_coupled_count(sw), 1);
-    assert_string_equal(lamsa_sweep_coupled(sw, 0), "latch.radius");
-    assert_null(lamsa_sweep_coupled(sw, 1));
+    const char *unit = NULL;
+    assert_string_equal(lamsa_sweep_coupled(sw, 0, &unit), "latch.radius");
+    assert_string_equal(unit, "m");
     lamsa_simulation *ok = lamsa_sweep_simulation(sw, 0);
     assert_non_null(ok);
     double radius = 0;
-    assert_int_equal(lamsa_simulation_get(ok, lamsa_sweep_coupled(sw, 0), &radius), 0);
-    assert_true(radius == 2.0e-4);
-    double unrun;
-    assert_int_equal(lamsa_simulation_ratio(ok, "v_to", &unrun), -1);
+    assert_int_equal(lamsa_simulation_get(ok, "latch.radius", &radius), 0);
+    assert_true(radius == 2.0e-4 * 1);
     lamsa_simulation_free(ok);
     size_t before = lamsa_message_count(ctx);
     assert_null(lamsa_sweep_simulation(sw, 1));
