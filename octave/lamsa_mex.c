@@ -132,12 +132,23 @@ char *lamsa_mex_field_name(const char *name)
 
 mxArray *lamsa_mex_struct(void) { return mxCreateStructMatrix(1, 1, 0, NULL); }
 
+/* MATLAB's longest field name (namelengthmax). */
+#define FIELD_NAME_MAX 63
+
 void lamsa_mex_put(mxArray *s, const char *name, mxArray *value)
 {
-    char *field = lamsa_mex_field_name(name);
+    char *base = lamsa_mex_field_name(name);
+    char field[FIELD_NAME_MAX + 1];
+    snprintf(field, sizeof field, "%s", base);
+    /* a name another one already took (a sweep variable "point") gets _2, _3, ... */
+    for (int n = 2; mxGetFieldNumber(s, field) >= 0; n++) {
+        char suffix[16];
+        int len = snprintf(suffix, sizeof suffix, "_%d", n);
+        snprintf(field, sizeof field, "%.*s%s", FIELD_NAME_MAX - len, base, suffix);
+    }
+    mxFree(base);
     int k = mxAddField(s, field);
-    mxFree(field);
-    if (k < 0) mexErrMsgIdAndTxt("lamsa:name", "cannot make a field of '%s'", name);
+    if (k < 0) mexErrMsgIdAndTxt("lamsa:memory", "out of memory");
     mxSetFieldByNumber(s, 0, k, value);
 }
 

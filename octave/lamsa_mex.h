@@ -42,7 +42,8 @@ size_t lamsa_mex_warn(const lamsa_context *ctx, size_t first, int errors_too);
 char *lamsa_mex_field_name(const char *name);
 
 /* A 1x1 struct with no fields yet; lamsa_mex_put adds field `name`
- * (turned into a field name) with `value`. */
+ * (turned into a field name, at most 63 characters, with _2, _3, ...
+ * after one the struct has already) with `value`. */
 mxArray *lamsa_mex_struct(void);
 void lamsa_mex_put(mxArray *s, const char *name, mxArray *value);
 

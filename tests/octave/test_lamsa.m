@@ -211,6 +211,16 @@ check(isequal(s.lamsa_status, {'ok'; 'bad_parameter'; 'ok'}), 'statuses of the c
 same_as_cli(s, coupled, lamsa_exe);
 delete(coupled);
 
+%% A sweep variable named as another column: its field gets _2.
+f = fopen(coupled, 'w');
+fputs(f, strrep(fileread(table_a1), 'mass: 0.003}', 'mass: "= 0.003 * point"}'));
+fputs(f, sprintf('\nsweep: {point: [1, 2]}\n'));
+fclose(f);
+s = lamsa_sweep(coupled);
+delete(coupled);
+check(isequal(s.point, [0; 1]) && isequal(s.point_2, [1; 2]) && ...
+      isequal(s.latch_mass, [0.003; 0.006]), 'the sweep variable "point"');
+
 %% A bad model: lamsa:model, the message at FILE:LINE:COL of the bad value.
 bad = [tempname() '.yaml'];
 lines = strsplit(fileread(table_a1), "\n");
