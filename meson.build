@@ -48,6 +48,8 @@ if get_option('examples')
   endforeach
 endif
 subdir('core')
+subdir('python')
+subdir('octave')
 if get_option('tests')
   subdir('tests')
   subdir('bench')

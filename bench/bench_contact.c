@@ -40,14 +40,19 @@ typedef struct bench_case {
 } bench_case;
 
 static const bench_case cases[] = {
-    {"coulomb (rounded_latch, mu 0.05)", "models/cook2022-table-a1.yaml",
-     {"latch.mu=0.05"}, 1},
-    {"law n = 0 (soft_friction_latch)", "models/cook2022-table-a1-soft-latch.yaml",
-     {"latch.n=0"}, 1},
-    {"law n = -0.35, 10 g (B < 0, fold)", "models/cook2022-table-a1-soft-latch.yaml",
-     {"latch.n=-0.35"}, 1},
-    {"law n = -0.35, 2 g (B > 0)", "models/cook2022-table-a1-soft-latch.yaml",
-     {"latch.n=-0.35", "load.mass=0.002"}, 2},
+    {"coulomb (rounded_latch, mu 0.05)", "models/cook2022-table-a1.yaml", {"latch.mu=0.05"}, 1},
+    {"law n = 0 (soft_friction_latch)",
+     "models/cook2022-table-a1-soft-latch.yaml",
+     {"latch.n=0"},
+     1},
+    {"law n = -0.35, 10 g (B < 0, fold)",
+     "models/cook2022-table-a1-soft-latch.yaml",
+     {"latch.n=-0.35"},
+     1},
+    {"law n = -0.35, 2 g (B > 0)",
+     "models/cook2022-table-a1-soft-latch.yaml",
+     {"latch.n=-0.35", "load.mass=0.002"},
+     2},
 };
 
 static double now_s(void)
@@ -99,7 +104,8 @@ static double simulation_us(const lsa_system *sys, const lsa_solver_settings *s,
     double us[REPETITIONS];
     for (int k = 0; k < REPETITIONS; k++) {
         double t0 = now_s();
-        for (int i = 0; i < SIMULATIONS_PER_REPETITION; i++) lsa_simulate_lamsa(sys, s, w, &r, NULL);
+        for (int i = 0; i < SIMULATIONS_PER_REPETITION; i++)
+            lsa_simulate_lamsa(sys, s, w, &r, NULL);
         us[k] = 1e6 * (now_s() - t0) / SIMULATIONS_PER_REPETITION;
     }
     *evals = r.rhs_evals;

@@ -21,7 +21,9 @@ system_sources = files(
   'system/system.c',
 )
 solver_sources = files(
+  'solver/integrator.c',
   'solver/integrator_arkode.c',
+  'solver/integrator_dopri5.c',
   'solver/roots.c',
   'solver/contact_law.c',
   'solver/phase.c',

@@ -22,28 +22,23 @@ enum { P_RADIUS = LATCH_COMMON_PARAM_COUNT, P_COUNT };
 
 static const lamsa_param params[P_COUNT] = {
     LATCH_COMMON_PARAMS,
-    {"radius", "m", NAN, 0.0, INFINITY,
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
+    {"radius", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
      "Radius R of the latch's rounded edge."},
 };
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
     lamsa_instance latch = {.radius = values[P_RADIUS]};
-    if (latch_common_read(host, values, latch.radius, &latch.common) != 0)
-        return NULL;
+    if (latch_common_read(host, values, latch.radius, &latch.common) != 0) return NULL;
     return lamsa_instance_copy(host, &latch, sizeof latch);
 }
 
-static int latch_geometry(const lamsa_instance *self, double x,
-                          lamsa_latch_geometry *g)
+static int latch_geometry(const lamsa_instance *self, double x, lamsa_latch_geometry *g)
 {
-    return latch_common_geometry(&self->common, &self->radius, lamsa_circle_shape,
-                                 x, g);
+    return latch_common_geometry(&self->common, &self->radius, lamsa_circle_shape, x, g);
 }
 
-static void latch_properties(const lamsa_instance *self,
-                             lamsa_latch_properties *p)
+static void latch_properties(const lamsa_instance *self, lamsa_latch_properties *p)
 {
     /* The load slides off the edge at u = R (model.md §6.3). */
     latch_common_properties(&self->common, p);
@@ -51,9 +46,8 @@ static void latch_properties(const lamsa_instance *self,
 
 static double latch_position_at_rise(const lamsa_instance *self, double rise)
 {
-    return latch_common_position_at_rise(&self->common, &self->radius,
-                                         lamsa_circle_shape, lamsa_circle_u_at_height,
-                                         rise);
+    return latch_common_position_at_rise(&self->common, &self->radius, lamsa_circle_shape,
+                                         lamsa_circle_u_at_height, rise);
 }
 
 static const lamsa_latch_api latch_api = {

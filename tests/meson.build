@@ -14,6 +14,7 @@ subdir('model')
 subdir('solver')
 subdir('cli')
 subdir('api')
+subdir('python')
 subdir('host')
 subdir('sweep')
 subdir('sensitivity')
@@ -21,6 +22,7 @@ subdir('plot')
 subdir('scaffold')
 subdir('fuzz')
 subdir('sdk')
+subdir('octave')
 
 # No "issue N" notes in the tree; docs/solver.md's loading grid is the code's.
 test('stale_text', find_program('sh'),

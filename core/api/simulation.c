@@ -11,8 +11,6 @@
 #include "base/suggest.h"
 #include "api/simulation.h"
 
-
-
 static void uninstantiate(lamsa_simulation *sim)
 {
     if (sim->instantiated) lsa_system_destroy(&sim->system);
@@ -76,8 +74,7 @@ static int copy_values(lamsa_simulation *sim, const lsa_system_spec *spec)
 }
 
 lamsa_simulation *lsa_api_simulation_new(lamsa_context *ctx, const lsa_system_spec *spec,
-                                         const lsa_solver_settings *settings,
-                                         lsa_api_origin origin)
+                                         const lsa_solver_settings *settings, lsa_api_origin origin)
 {
     lamsa_simulation *sim = calloc(1, sizeof *sim);
     if (!sim) return NULL;
@@ -107,17 +104,16 @@ static double *default_values(const lamsa_component *c)
     double *v = malloc((c->param_count ? c->param_count : 1) * sizeof *v);
     for (uint32_t i = 0; v && i < c->param_count; i++) {
         const lamsa_param *p = lsa_param_at(c, i);
-        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN
-                                                                         : p->default_value;
+        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN : p->default_value;
     }
     return v;
 }
 
 static const char *component_name(const lamsa_components *components, lsa_role role)
 {
-    const char *const names[LSA_ROLE_COUNT] = {
-        components->loading_motor, components->unlatching_motor, components->spring,
-        components->latch, components->load};
+    const char *const names[LSA_ROLE_COUNT] = {components->loading_motor,
+                                               components->unlatching_motor, components->spring,
+                                               components->latch, components->load};
     return names[role];
 }
 
@@ -160,8 +156,8 @@ API_EXPORT lamsa_simulation *lamsa_simulation_new(lamsa_context *ctx,
 /* ---- parameters by name: "ROLE.PARAMETER" or "solver.SETTING" ---- */
 
 typedef struct named_value {
-    int role;     /* -1: a solver setting */
-    int index;    /* parameter or setting */
+    int role;  /* -1: a solver setting */
+    int index; /* parameter or setting */
 } named_value;
 
 /* Every name `set` takes for this simulation, in one buffer (for a
@@ -174,8 +170,7 @@ static void suggest_name(const lamsa_simulation *sim, const char *name, lsa_text
     lsa_names_init(&names);
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         for (uint32_t i = 0; i < sim->component[r]->param_count; i++) {
-            int n = snprintf(pool + used, sizeof pool - used, "%s.%s",
-                             lsa_role_name((lsa_role)r),
+            int n = snprintf(pool + used, sizeof pool - used, "%s.%s", lsa_role_name((lsa_role)r),
                              lsa_param_at(sim->component[r], i)->name);
             if (n < 0 || (size_t)n >= sizeof pool - used) break;
             lsa_names_add(&names, pool + used);
@@ -225,10 +220,21 @@ static lsa_param_rule rule_of(const lamsa_simulation *sim, named_value nv)
     return (lsa_param_rule){lsa_param_at(sim->component[nv.role], (uint32_t)nv.index), 0};
 }
 
+/* A name-valued setting given a number, or a number-valued one a name. */
+static int wrong_kind(lamsa_simulation *sim, const char *name, int is_name)
+{
+    lsa_diag_error(&sim->diag, NOWHERE,
+                   is_name ? "%s takes a name, not a number: set it with lamsa_simulation_set_name"
+                           : "%s takes a number: set it with lamsa_simulation_set",
+                   name);
+    return -1;
+}
+
 static int set_value(lamsa_simulation *sim, const char *name, double value)
 {
     named_value nv;
     if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role < 0 && lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 1);
     if (nv.role >= 0 && sim->origin == LSA_API_MODEL_FILE) {
         lsa_diag_error(&sim->diag, NOWHERE,
                        "%s: a simulation of a model file takes its component parameters from "
@@ -265,10 +271,43 @@ API_EXPORT int lamsa_simulation_set(lamsa_simulation *sim, const char *name, dou
     return rc;
 }
 
+static int set_name(lamsa_simulation *sim, const char *name, const char *value)
+{
+    named_value nv;
+    if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 0);
+    if (lsa_solver_setting_store_name(&sim->solver, nv.index, value) != 0) {
+        lsa_solver_setting_bad_name(&sim->diag, NOWHERE, nv.index, value, "no name");
+        return -1;
+    }
+    sim->ran[0] = sim->ran[1] = 0;
+    return 0;
+}
+
+API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value)
+{
+    int rc = value ? set_name(sim, name, value) : -1;
+    if (!value) lsa_diag_error(&sim->diag, NOWHERE, "%s: no value (NULL)", name);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc;
+}
+
+API_EXPORT const char *lamsa_simulation_get_name(lamsa_simulation *sim, const char *name)
+{
+    named_value nv;
+    int rc = find_name(sim, name, &nv);
+    if (rc == 0 && (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)))
+        rc = wrong_kind(sim, name, 0);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc == 0 ? lsa_solver_setting_name_value(&sim->solver, nv.index) : NULL;
+}
+
 API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value)
 {
     named_value nv;
     int rc = find_name(sim, name, &nv);
+    if (rc == 0 && nv.role < 0 && lsa_solver_setting_is_name(nv.index))
+        rc = wrong_kind(sim, name, 1);
     lsa_api_hand_on(sim->ctx, &sim->diag);
     if (rc != 0) return -1;
     *value = nv.role < 0 ? lsa_solver_setting_value(&sim->solver, nv.index)

@@ -9,16 +9,17 @@
 #include "solver/roots.h"
 
 #define SHRINK_STEPS 2100 /* halvings that reach 0 from any double       */
-#define GROW_STEPS 200    /* doublings: a bracket's upper end up to 2^200
-                             times the force scale, beyond any contact   */
+#define GROW_STEPS                                                                                 \
+    200 /* doublings: a bracket's upper end up to 2^200                                            \
+           times the force scale, beyond any contact   */
 
 static const char *branch_name(uint32_t which)
 {
     return which == LAMSA_FRICTION_STATIC ? "phi_s" : "phi_k";
 }
 
-static int law_error(const lsa_system *sys, lsa_law_error *err, const char *what,
-                     uint32_t which, double F, double value)
+static int law_error(const lsa_system *sys, lsa_law_error *err, const char *what, uint32_t which,
+                     double F, double value)
 {
     if (!err->set)
         snprintf(err->text, sizeof err->text, "latch (%s): friction law: %s(F_N = %.9g N) %s %.9g",
@@ -27,20 +28,21 @@ static int law_error(const lsa_system *sys, lsa_law_error *err, const char *what
     return -1;
 }
 
-int lsa_law_value(const lsa_system *sys, uint32_t which, double normal_force,
-                  lamsa_friction *f, lsa_law_error *err)
+int lsa_law_value(const lsa_system *sys, uint32_t which, double normal_force, lamsa_friction *f,
+                  lsa_law_error *err)
 {
     f->force = f->slope = NAN;
     if (lsa_latch_friction(sys, which, normal_force, f) != 0)
-        return law_error(sys, err, "is undefined; the law returned", which, normal_force,
-                         f->force);
+        return law_error(sys, err, "is undefined; the law returned", which, normal_force, f->force);
     if (!isfinite(f->force) || f->force < 0)
         return law_error(sys, err, "is not a finite force >= 0:", which, normal_force, f->force);
     if (normal_force == 0 && f->force != 0) /* model.md §9: φ(0) = 0 */
         return law_error(sys, err, "is not 0:", which, normal_force, f->force);
     if (isnan(f->slope) || f->slope < 0 || (isinf(f->slope) && normal_force > 0))
-        return law_error(sys, err, "has a slope that is not finite and >= 0 (the law must "
-                         "be non-decreasing):", which, normal_force, f->slope);
+        return law_error(sys, err,
+                         "has a slope that is not finite and >= 0 (the law must "
+                         "be non-decreasing):",
+                         which, normal_force, f->slope);
     return 0;
 }
 
@@ -174,8 +176,8 @@ static int solve_folded(law_eval *e, double F_m, lsa_law_contact *out)
     return e->failed ? -1 : 0;
 }
 
-int lsa_law_contact_solve(const lsa_system *sys, const lsa_law_problem *p,
-                          lsa_law_contact *out, lsa_law_error *err)
+int lsa_law_contact_solve(const lsa_system *sys, const lsa_law_problem *p, lsa_law_contact *out,
+                          lsa_law_error *err)
 {
     law_eval e = {sys, p, 0.0, err, 0};
     *out = (lsa_law_contact){0.0, 0.0, p->R, 0};

@@ -20,8 +20,8 @@ typedef struct lsa_law_error {
 /* φ (branch LAMSA_FRICTION_*) at F_N ≥ 0, checked: finite, ≥ 0, 0 at
  * F_N = 0, slope ≥ 0 and finite for F_N > 0.  0, or -1 with *err set
  * (the first error is kept). */
-int lsa_law_value(const lsa_system *sys, uint32_t which, double normal_force,
-                  lamsa_friction *f, lsa_law_error *err);
+int lsa_law_value(const lsa_system *sys, uint32_t which, double normal_force, lamsa_friction *f,
+                  lsa_law_error *err);
 
 /* h's coefficients at one state, in any positive scaling (§9.2). */
 typedef struct lsa_law_problem {
@@ -41,8 +41,8 @@ typedef struct lsa_law_contact {
 
 /* Solves h = 0 to full precision.  0, or -1 on a hostile law (*err) or a
  * jam (out->jam). */
-int lsa_law_contact_solve(const lsa_system *sys, const lsa_law_problem *p,
-                          lsa_law_contact *out, lsa_law_error *err);
+int lsa_law_contact_solve(const lsa_system *sys, const lsa_law_problem *p, lsa_law_contact *out,
+                          lsa_law_error *err);
 
 /* At rest (§9.3): the friction the balance needs, f, less the most the
  * contact holds, φ_s(F_N), at normal force F_N (φ_s(0) where F_N ≤ 0). */

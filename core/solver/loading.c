@@ -11,9 +11,9 @@
 #include "solver/contact_law.h"
 #include "solver/roots.h"
 
-#define GRID_POINTS 120       /* log grid over GRID_DECADES below the bound */
+#define GRID_POINTS 120 /* log grid over GRID_DECADES below the bound */
 #define GRID_DECADES 12.0
-#define UNBOUNDED_SEARCH 1e3  /* m: search limit when every bound is ∞     */
+#define UNBOUNDED_SEARCH 1e3 /* m: search limit when every bound is ∞     */
 
 /* Relaxed spring force (t = ∞, ẏ = 0). */
 static double relaxed_spring_force(const lsa_system *sys, double y)
@@ -44,8 +44,8 @@ static double loading_bound(const lsa_system *sys)
 /* Scans |y| on a log grid up to `bound` for the first y where f(y) stops
  * being positive; returns 1 with a bracket on it, 0 if none, -1 if f is
  * not positive at the grid's first point, -2 if f is NaN (at *y_hi). */
-static int first_sign_change(double (*f_of)(double, void *), void *ctx, double bound,
-                             double *y_lo, double *y_hi)
+static int first_sign_change(double (*f_of)(double, void *), void *ctx, double bound, double *y_lo,
+                             double *y_hi)
 {
     double prev_y = -bound * pow(10.0, -GRID_DECADES);
     double prev_f = f_of(prev_y, ctx);
@@ -67,10 +67,7 @@ static int first_sign_change(double (*f_of)(double, void *), void *ctx, double b
     return 0;
 }
 
-static double integrand(double y, void *params)
-{
-    return relaxed_spring_force(params, y);
-}
+static double integrand(double y, void *params) { return relaxed_spring_force(params, y); }
 
 /* E_spring = ∫_{y0}^0 F_sp dy, relaxed (model.md §7). */
 static double stored_energy(const lsa_system *sys, double y0)
@@ -106,7 +103,7 @@ static int latch_holds(const lsa_system *sys)
 
 typedef struct hold_probe {
     const lsa_system *sys;
-    double slope0;       /* y_L'(0) */
+    double slope0; /* y_L'(0) */
     lsa_law_error error;
 } hold_probe;
 
@@ -199,10 +196,11 @@ static int find_y0(const lsa_system *sys, lsa_loaded *out)
                  sys->part[LSA_ROLE_LOAD].desc->name, bound);
         return -1;
     }
-    out->limit = found ? LSA_LIMIT_MOTOR
+    out->limit = found                                   ? LSA_LIMIT_MOTOR
                  : bound == sys->latch.max_latching_dist ? LSA_LIMIT_MAX_LATCHING_DIST
-                                                          : LSA_LIMIT_RANGE;
-    if (found == 0) out->y0 = -bound;
+                                                         : LSA_LIMIT_RANGE;
+    if (found == 0)
+        out->y0 = -bound;
     else if (lsa_find_root(load_balance, (void *)(uintptr_t)sys, y_hi, y_lo, &out->y0) != 0) {
         fail(out, "loading root finder did not converge");
         return -1;
@@ -217,7 +215,8 @@ void lsa_load_spring(const lsa_system *sys, lsa_loaded *out)
     out->y0 = out->spring_force = out->E_spring = NAN;
     if (find_y0(sys, out) != 0 || friction_limit(sys, out) != 0) return;
     const char *problem = NULL;
-    if (!isfinite(out->y0) || out->y0 == 0.0) problem = "y0 = 0: nothing loaded";
+    if (!isfinite(out->y0) || out->y0 == 0.0)
+        problem = "y0 = 0: nothing loaded";
     else if (fabs(out->y0) < sys->latch.min_latching_dist)
         problem = "|y0| below the latch's min_latching_dist";
     else if (!latch_holds(sys))

@@ -31,8 +31,19 @@ struct lamsa_instance {
     double runway;            /* m, may be negative            */
 };
 
-enum { P_RADIUS, P_MASS, P_MU_S, P_MU_K, P_N, P_N0, P_V0, P_MIN_DIST, P_MAX_DIST, P_RUNWAY,
-       P_COUNT };
+enum {
+    P_RADIUS,
+    P_MASS,
+    P_MU_S,
+    P_MU_K,
+    P_N,
+    P_N0,
+    P_V0,
+    P_MIN_DIST,
+    P_MAX_DIST,
+    P_RUNWAY,
+    P_COUNT
+};
 
 static const lamsa_param params[P_COUNT] = {
     {"radius", "m", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,
@@ -61,8 +72,10 @@ static const lamsa_param params[P_COUNT] = {
 static int check(const lamsa_host *host, const lamsa_instance *latch)
 {
     if (latch->mu_k > latch->mu_s) {
-        host->error(host->context, "mu_k", "mu_k (%g) exceeds mu_s (%g): kinetic friction "
-                    "cannot exceed static friction", latch->mu_k, latch->mu_s);
+        host->error(host->context, "mu_k",
+                    "mu_k (%g) exceeds mu_s (%g): kinetic friction "
+                    "cannot exceed static friction",
+                    latch->mu_k, latch->mu_s);
         return -1;
     }
     if (latch->min_latching_dist > latch->max_latching_dist) {
@@ -82,13 +95,17 @@ static int check(const lamsa_host *host, const lamsa_instance *latch)
 
 static lamsa_instance *create(const lamsa_host *host, const double *values)
 {
-    lamsa_instance latch = {
-        .radius = values[P_RADIUS], .mass = values[P_MASS], .mu_s = values[P_MU_S],
-        .mu_k = isnan(values[P_MU_K]) ? values[P_MU_S] : values[P_MU_K], .n = values[P_N],
-        .N0 = values[P_N0], .v0 = values[P_V0], .min_latching_dist = values[P_MIN_DIST],
-        .max_latching_dist = values[P_MAX_DIST], .runway = values[P_RUNWAY]};
-    if (check(host, &latch) != 0)
-        return NULL;
+    lamsa_instance latch = {.radius = values[P_RADIUS],
+                            .mass = values[P_MASS],
+                            .mu_s = values[P_MU_S],
+                            .mu_k = isnan(values[P_MU_K]) ? values[P_MU_S] : values[P_MU_K],
+                            .n = values[P_N],
+                            .N0 = values[P_N0],
+                            .v0 = values[P_V0],
+                            .min_latching_dist = values[P_MIN_DIST],
+                            .max_latching_dist = values[P_MAX_DIST],
+                            .runway = values[P_RUNWAY]};
+    if (check(host, &latch) != 0) return NULL;
     return lamsa_instance_copy(host, &latch, sizeof latch);
 }
 
@@ -102,16 +119,11 @@ static int latch_geometry(const lamsa_instance *self, double x, lamsa_latch_geom
 
 static void latch_properties(const lamsa_instance *self, lamsa_latch_properties *p)
 {
-    if (FITS(p, mass))
-        p->mass = self->mass;
-    if (FITS(p, mu))
-        p->mu = 0.0; /* the friction law replaces mu */
-    if (FITS(p, v0))
-        p->v0 = self->v0;
-    if (FITS(p, min_latching_dist))
-        p->min_latching_dist = self->min_latching_dist;
-    if (FITS(p, max_latching_dist))
-        p->max_latching_dist = self->max_latching_dist;
+    if (FITS(p, mass)) p->mass = self->mass;
+    if (FITS(p, mu)) p->mu = 0.0; /* the friction law replaces mu */
+    if (FITS(p, v0)) p->v0 = self->v0;
+    if (FITS(p, min_latching_dist)) p->min_latching_dist = self->min_latching_dist;
+    if (FITS(p, max_latching_dist)) p->max_latching_dist = self->max_latching_dist;
     if (FITS(p, max_width))
         p->max_width = self->radius + self->runway; /* the vertical edge u = R */
 }

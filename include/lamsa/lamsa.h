@@ -36,8 +36,8 @@ typedef struct lamsa_simulation lamsa_simulation;
 
 /* Which of the two systems of a model. */
 typedef enum lamsa_system_kind {
-    LAMSA_SYSTEM_LAMSA = 0,  /* loading, unlatching, spring actuation */
-    LAMSA_SYSTEM_DIRECT = 1  /* the loading motor drives the load      */
+    LAMSA_SYSTEM_LAMSA = 0, /* loading, unlatching, spring actuation */
+    LAMSA_SYSTEM_DIRECT = 1 /* the loading motor drives the load      */
 } lamsa_system_kind;
 
 /* Opens the plugin registry: `plugin_path` (':'-separated, may be NULL),
@@ -83,19 +83,31 @@ void lamsa_simulation_free(lamsa_simulation *sim);
 int lamsa_simulation_set(lamsa_simulation *sim, const char *name, double value);
 /* The current value of such a name (NaN: not set, no default).  0 or -1. */
 int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value);
+/* Sets a solver setting whose value is a name, not a number:
+ * "solver.method" to "dopri5" or "arkode" (docs/solver.md).  0, or -1 (a
+ * message of the context says why; nothing changed). */
+int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value);
+/* The current value of such a setting ("arkode"), or NULL (a message says
+ * why: an unknown name, or one that takes a number). */
+const char *lamsa_simulation_get_name(lamsa_simulation *sim, const char *name);
 
 /* Runs one system.  Returns 0 with *status set (any physical status is a
  * result), -1 on an error (a message says why). */
-int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
-                         lamsa_status *status);
+int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which, lamsa_status *status);
 
 /* After a run: the value of metric `name` for that system.  Returns 0, or
  * -1 if the metric is unknown or does not exist for the run's status. */
-int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
-                            const char *name, double *value);
+int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which, const char *name,
+                            double *value);
 
 /* After a run: why its status is not ok ("" if it is). */
 const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which);
+
+/* After runs of both systems: LaMSA's value of metric `name` over direct
+ * actuation's, for t_to direct's over LaMSA's (> 1: LaMSA does better; the
+ * sweep CSV's ratio.* columns).  0, or -1 if either run lacks the metric
+ * or either value is 0. */
+int lamsa_simulation_ratio(const lamsa_simulation *sim, const char *name, double *value);
 
 /* Name of a status ("ok", "latch_stuck", ...). */
 const char *lamsa_status_name(lamsa_status status);
@@ -104,6 +116,11 @@ const char *lamsa_status_name(lamsa_status status);
  * and, if unit is non-NULL, *unit its SI unit ("m/s").  NULL past the end. */
 size_t lamsa_metric_count(void);
 const char *lamsa_metric_name(size_t index, const char **unit);
+
+/* 1 if system `which` reports metric `index` (direct actuation reports
+ * the take-off and extremum metrics alone: the sweep CSV's direct.* and
+ * ratio.* columns), 0 if not or past the end. */
+int lamsa_metric_reported(size_t index, lamsa_system_kind which);
 
 /* ---- time series (docs/model.md §7) ---- */
 
@@ -119,8 +136,8 @@ const char *lamsa_series_column_name(size_t column, const char **unit);
 size_t lamsa_simulation_rows(const lamsa_simulation *sim, lamsa_system_kind which);
 /* Copies column `column` of the run's rows into values (rows of them).
  * Returns 0, or -1 if the run was not recorded or there is no such column. */
-int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system_kind which,
-                            size_t column, double *values);
+int lamsa_simulation_column(const lamsa_simulation *sim, lamsa_system_kind which, size_t column,
+                            double *values);
 /* The phase of row `row` ("unlatching", "actuation", "direct"); NULL past
  * the end. */
 const char *lamsa_simulation_phase(const lamsa_simulation *sim, lamsa_system_kind which,

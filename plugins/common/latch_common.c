@@ -9,8 +9,8 @@
 
 enum { P_MASS, P_MU, P_V0, P_MIN_DIST, P_MAX_DIST, P_RUNWAY };
 
-int latch_common_read(const lamsa_host *host, const double *values,
-                      double curve_length, latch_common *out)
+int latch_common_read(const lamsa_host *host, const double *values, double curve_length,
+                      latch_common *out)
 {
     out->mass = values[P_MASS];
     out->mu = values[P_MU];
@@ -30,7 +30,8 @@ int latch_common_read(const lamsa_host *host, const double *values,
     if (!(-out->runway < curve_length)) {
         host->error(host->context, "runway",
                     "runway %g m starts contact beyond the latch's edge "
-                    "(the curve is %g m long)", out->runway, curve_length);
+                    "(the curve is %g m long)",
+                    out->runway, curve_length);
         return -1;
     }
     return 0;
@@ -39,33 +40,26 @@ int latch_common_read(const lamsa_host *host, const double *values,
 /* Whether field f of *p lies within the struct_size the host declared. */
 #define FITS(p, f) LAMSA_STRUCT_HAS_FIELD(lamsa_latch_properties, p, f)
 
-void latch_common_properties(const latch_common *c,
-                             lamsa_latch_properties *p)
+void latch_common_properties(const latch_common *c, lamsa_latch_properties *p)
 {
-    if (FITS(p, mass))
-        p->mass = c->mass;
-    if (FITS(p, mu))
-        p->mu = c->mu;
-    if (FITS(p, v0))
-        p->v0 = c->v0;
-    if (FITS(p, min_latching_dist))
-        p->min_latching_dist = c->min_latching_dist;
-    if (FITS(p, max_latching_dist))
-        p->max_latching_dist = c->max_latching_dist;
+    if (FITS(p, mass)) p->mass = c->mass;
+    if (FITS(p, mu)) p->mu = c->mu;
+    if (FITS(p, v0)) p->v0 = c->v0;
+    if (FITS(p, min_latching_dist)) p->min_latching_dist = c->min_latching_dist;
+    if (FITS(p, max_latching_dist)) p->max_latching_dist = c->max_latching_dist;
     if (FITS(p, max_width))
         p->max_width = c->curve_length + c->runway; /* the edge, model.md §6.3 */
 }
 
-int latch_common_geometry(const latch_common *c, const void *shape,
-                          latch_shape_fn shape_at, double x,
-                          lamsa_latch_geometry *g)
+int latch_common_geometry(const latch_common *c, const void *shape, latch_shape_fn shape_at,
+                          double x, lamsa_latch_geometry *g)
 {
     return lamsa_runway_geometry(c->runway, shape, shape_at, x, g);
 }
 
 double latch_common_position_at_rise(const latch_common *c, const void *shape,
-                                     latch_shape_fn shape_at,
-                                     latch_inverse_fn u_at_height, double rise)
+                                     latch_shape_fn shape_at, latch_inverse_fn u_at_height,
+                                     double rise)
 {
     return lamsa_runway_position_at_rise(c->runway, shape, shape_at, u_at_height, rise);
 }

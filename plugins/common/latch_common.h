@@ -19,21 +19,29 @@
 
 /* The common rows of a latch's parameter table, in the order read by
  * latch_common_read (model.md §6.3). */
-#define LATCH_COMMON_PARAMS                                                  \
-    {"mass", "kg", NAN, 0.0, INFINITY,                                       \
-     LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,                       \
-     "Latch mass m_L."},                                                     \
-    {"mu", "", 0.0, 0.0, INFINITY, 0u,                                       \
-     "Kinetic friction coefficient between latch and load."},               \
-    {"v0", "m/s", 0.0, 0.0, INFINITY, 0u,                                    \
-     "Initial latch velocity at the start of unlatching."},                 \
-    {"min_latching_dist", "m", 0.0, 0.0, INFINITY, 0u,                       \
-     "Smallest loaded displacement |y0| the latch can hold."},              \
-    {"max_latching_dist", "m", INFINITY, 0.0, INFINITY,                      \
-     LAMSA_PARAM_INF_OK | LAMSA_PARAM_MIN_EXCLUSIVE,                         \
-     "Largest |y0|: the latch catches the spring there if loading goes on."},\
-    {"runway", "m", 0.0, -INFINITY, INFINITY, 0u,                            \
-     "Flat stretch before the curve; negative starts contact on the curve."}
+#define LATCH_COMMON_PARAMS                                                                          \
+    {"mass",           "kg", NAN, 0.0, INFINITY, LAMSA_PARAM_REQUIRED | LAMSA_PARAM_MIN_EXCLUSIVE,   \
+     "Latch mass m_L."},                                                                             \
+        {"mu", "", 0.0, 0.0, INFINITY, 0u, "Kinetic friction coefficient between latch and load."},  \
+        {"v0", "m/s", 0.0, 0.0, INFINITY, 0u, "Initial latch velocity at the start of unlatching."}, \
+        {"min_latching_dist",                                                                        \
+         "m",                                                                                        \
+         0.0,                                                                                        \
+         0.0,                                                                                        \
+         INFINITY,                                                                                   \
+         0u,                                                                                         \
+         "Smallest loaded displacement |y0| the latch can hold."},                                   \
+        {"max_latching_dist",                                                                        \
+         "m",                                                                                        \
+         INFINITY,                                                                                   \
+         0.0,                                                                                        \
+         INFINITY,                                                                                   \
+         LAMSA_PARAM_INF_OK | LAMSA_PARAM_MIN_EXCLUSIVE,                                             \
+         "Largest |y0|: the latch catches the spring there if loading goes on."},                    \
+    {                                                                                                \
+        "runway", "m", 0.0, -INFINITY, INFINITY, 0u,                                                 \
+            "Flat stretch before the curve; negative starts contact on the curve."                   \
+    }
 
 typedef struct latch_common {
     double mass;              /* m_L, kg                       */
@@ -52,26 +60,24 @@ typedef lamsa_shape_fn latch_shape_fn;
  * `curve_length`, the extent of the curved part along u, and check them
  * against each other (the runway must satisfy -runway < curve_length).
  * Returns 0, or -1 after host->error. */
-int latch_common_read(const lamsa_host *host, const double *values,
-                      double curve_length, latch_common *out);
+int latch_common_read(const lamsa_host *host, const double *values, double curve_length,
+                      latch_common *out);
 
 /* Fill what fits of *p (p->struct_size set by the host); the load slides
  * off the edge at the end of the curve, max_width = curve_length + runway
  * (model.md §6.3). */
-void latch_common_properties(const latch_common *c,
-                             lamsa_latch_properties *p);
+void latch_common_properties(const latch_common *c, lamsa_latch_properties *p);
 
 /* Geometry at latch coordinate x (lamsa_runway_geometry, model.md §6.3). */
-int latch_common_geometry(const latch_common *c, const void *shape,
-                          latch_shape_fn shape_at, double x,
-                          lamsa_latch_geometry *g);
+int latch_common_geometry(const latch_common *c, const void *shape, latch_shape_fn shape_at,
+                          double x, lamsa_latch_geometry *g);
 
 /* Inverse of the curved part (<lamsa/sdk/latch_shape.h>). */
 typedef lamsa_shape_inverse_fn latch_inverse_fn;
 
 /* lamsa_latch_api's position_at_rise (lamsa_runway_position_at_rise). */
 double latch_common_position_at_rise(const latch_common *c, const void *shape,
-                                     latch_shape_fn shape_at,
-                                     latch_inverse_fn u_at_height, double rise);
+                                     latch_shape_fn shape_at, latch_inverse_fn u_at_height,
+                                     double rise);
 
 #endif /* LAMSA_LATCH_COMMON_H */

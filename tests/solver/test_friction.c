@@ -133,7 +133,7 @@ static void check_friction_energy(const char *model, const char *const *sets, si
 static void energy_balance_coulomb(void **state)
 {
     (void)state;
-    const char *heavy[] = {"latch.mu=0.05"};                 /* 10 g on 3 g: B < 0 */
+    const char *heavy[] = {"latch.mu=0.05"};                    /* 10 g on 3 g: B < 0 */
     const char *light[] = {"latch.mu=0.05", "load.mass=0.002"}; /* B > 0 */
     const char *edge[] = {"latch.mu=0.05", "load.mass=0.0001"}; /* steep form */
     check_friction_energy(TABLE_A1, heavy, 1);
@@ -144,7 +144,7 @@ static void energy_balance_coulomb(void **state)
 static void energy_balance_soft_law(void **state)
 {
     (void)state;
-    const char *heavy[] = {"latch.n=-0.35"};                       /* the fold rule */
+    const char *heavy[] = {"latch.n=-0.35"}; /* the fold rule */
     const char *light[] = {"latch.n=-0.7", "load.mass=0.002"};
     const char *kinetic[] = {"latch.mu_s=0.08", "latch.mu_k=0.05", "latch.runway=-1e-5"};
     const char *edge[] = {"load.mass=0.0001"};

@@ -24,8 +24,7 @@
 static inline int lamsa_power_law_friction(double mu, double n, double N0, double F_N,
                                            lamsa_friction *f)
 {
-    if (!(F_N >= 0))
-        return 1;
+    if (!(F_N >= 0)) return 1;
     if (F_N == 0) {
         f->force = 0.0;
         f->slope = n == 0 || mu == 0 ? mu : INFINITY;
@@ -42,15 +41,11 @@ static inline int lamsa_power_law_friction(double mu, double n, double N0, doubl
  * F_N* / cos θ0 with F_N* = N0 (tan θ0 / μ_s)^(1/n) for n < 0; +∞ for
  * θ0 = 0 (or slope0 ≤ 0), or n = 0 with μ_s ≥ tan θ0; 0 for μ_s = 0 or
  * n = 0 with μ_s < tan θ0. */
-static inline double lamsa_power_law_holding_force(double mu_s, double n, double N0,
-                                                   double slope0)
+static inline double lamsa_power_law_holding_force(double mu_s, double n, double N0, double slope0)
 {
-    if (!(slope0 > 0))
-        return INFINITY;
-    if (mu_s == 0)
-        return 0.0;
-    if (n == 0)
-        return mu_s >= slope0 ? INFINITY : 0.0;
+    if (!(slope0 > 0)) return INFINITY;
+    if (mu_s == 0) return 0.0;
+    if (n == 0) return mu_s >= slope0 ? INFINITY : 0.0;
     double cos0 = 1.0 / sqrt(1.0 + slope0 * slope0);
     return N0 * pow(slope0 / mu_s, 1.0 / n) / cos0;
 }

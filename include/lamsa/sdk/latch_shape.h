@@ -24,17 +24,15 @@ typedef double (*lamsa_shape_inverse_fn)(const void *shape, double height);
 /* Geometry at latch coordinate x: flat (y_L = 0) for u = x - runway < 0,
  * else the shape at u.  Non-finite x, or u beyond the surface: *g is NaN
  * and the return non-zero. */
-static inline int lamsa_runway_geometry(double runway, const void *shape,
-                                        lamsa_shape_fn shape_at, double x,
-                                        lamsa_latch_geometry *g)
+static inline int lamsa_runway_geometry(double runway, const void *shape, lamsa_shape_fn shape_at,
+                                        double x, lamsa_latch_geometry *g)
 {
     double u = x - runway;
     if (isfinite(x) && u < 0.0) { /* the flat runway: y_L = 0 */
         g->height = g->slope = g->curvature = 0.0;
         return 0;
     }
-    if (isfinite(x) && shape_at(shape, u, g) == 0)
-        return 0;
+    if (isfinite(x) && shape_at(shape, u, g) == 0) return 0;
     g->height = g->slope = g->curvature = NAN;
     return 1;
 }
@@ -45,14 +43,12 @@ static inline int lamsa_runway_geometry(double runway, const void *shape,
  * rise, or one above the surface's edge. */
 static inline double lamsa_runway_position_at_rise(double runway, const void *shape,
                                                    lamsa_shape_fn shape_at,
-                                                   lamsa_shape_inverse_fn u_at_height,
-                                                   double rise)
+                                                   lamsa_shape_inverse_fn u_at_height, double rise)
 {
     /* x = 0 sits at u0 = -runway on the curve, or on the runway (u0 = 0). */
     double u0 = fmax(0.0, -runway);
     lamsa_latch_geometry g0;
-    if (!(rise >= 0.0) || !isfinite(rise) || shape_at(shape, u0, &g0) != 0)
-        return NAN;
+    if (!(rise >= 0.0) || !isfinite(rise) || shape_at(shape, u0, &g0) != 0) return NAN;
     /* Solve y_L(u) = y_L(u0) + rise on the curve, then x = u + runway. */
     return u_at_height(shape, g0.height + rise) + runway;
 }
@@ -63,9 +59,8 @@ static inline double lamsa_runway_position_at_rise(double runway, const void *sh
 static inline int lamsa_circle_shape(const void *shape, double u, lamsa_latch_geometry *g)
 {
     double r = *(const double *)shape;
-    if (!(u >= 0.0 && u < r))
-        return 1; /* beyond the edge (or NaN) */
-    double d2 = (r - u) * (r + u); /* R² - u² */
+    if (!(u >= 0.0 && u < r)) return 1; /* beyond the edge (or NaN) */
+    double d2 = (r - u) * (r + u);      /* R² - u² */
     double d = sqrt(d2);
     g->height = u * u / (r + d);     /* R(1 - sqrt(1 - u²/R²)) */
     g->slope = u / d;                /* u / sqrt(R² - u²)      */
@@ -78,8 +73,7 @@ static inline int lamsa_circle_shape(const void *shape, double u, lamsa_latch_ge
 static inline double lamsa_circle_u_at_height(const void *shape, double h)
 {
     double r = *(const double *)shape;
-    if (!(h >= 0.0 && h <= r))
-        return NAN;
+    if (!(h >= 0.0 && h <= r)) return NAN;
     return sqrt(h * (2.0 * r - h));
 }
 
