@@ -1,7 +1,14 @@
 # The YAML model-file loader (docs/model-format.md); built into liblamsa.
 # Expression parameters are parsed and evaluated with muParser's C API (Debian
-# package libmuparser-dev); model_deps is part of core_deps (core/meson.build).
-model_deps = [dependency('muparser'), dependency('threads')]
+# package libmuparser-dev); values with units are converted by UDUNITS-2
+# (libudunits2-dev, whose pkg-config file is udunits.pc; elsewhere the
+# library is looked for by name).  model_deps is part of core_deps
+# (core/meson.build); the engine does not use them.
+udunits_dep = dependency('udunits', required : false)
+if not udunits_dep.found()
+  udunits_dep = cc.find_library('udunits2', has_headers : ['udunits2.h'])
+endif
+model_deps = [dependency('muparser'), udunits_dep, dependency('threads')]
 
 model_sources = files(
   'evaluator.c',
@@ -23,6 +30,7 @@ model_sources = files(
   'sweep_resolve.c',
   'sweep_section.c',
   'toplevel.c',
+  'units.c',
   'value.c',
   'ydoc.c',
   'ylimits.c',

@@ -247,10 +247,28 @@ static const test_set_error set_errors[] = {
                                   "(hill_muscle): -.inf is not allowed"},
     {"load.mass=.inf", "error: mass in load (point_mass): .inf is not "
                        "allowed (this parameter must be finite)"},
-    {"loading_motor.F_max=20 N", "--set 'loading_motor.F_max=20 N': error: "
-                                 "F_max in loading_motor (hill_muscle): "
-                                 "expected a number in SI units (N), got "
-                                 "'20 N' (write 20: the unit is implied)"},
+    {"loading_motor.F_max=20 mm", "--set 'loading_motor.F_max=20 mm': "
+                                  "error: F_max in loading_motor "
+                                  "(hill_muscle): cannot convert 'mm' to N "
+                                  "(in '20 mm'); expected a number in SI "
+                                  "units (N), or a number and a unit "
+                                  "convertible to N (NUMBER UNIT)"},
+    {"load.mass=3 gramm", "--set 'load.mass=3 gramm': error: mass in load "
+                          "(point_mass): unknown unit 'gramm' (in '3 "
+                          "gramm')"},
+    {"latch.mu=5 m", "error: mu in latch (rounded_latch): cannot convert 'm' "
+                     "to a dimensionless number (in '5 m'); expected a "
+                     "number (dimensionless), or a number and a "
+                     "dimensionless unit (e.g. 50 %)"},
+    {"load.mass=1e999 g", "error: mass in load (point_mass): 1e999 g is not "
+                          "allowed (beyond the range of a double)"},
+    {"load.mass=1e308 Mg", "error: mass in load (point_mass): 1e308 Mg is "
+                           "not allowed (beyond the range of a double)"},
+    {"load.mass=-2 g", "error: mass in load (point_mass): -2 g is out of "
+                       "range; expected a value > 0 kg"},
+    {"unlatching_motor.braking=1 %", "error: braking in unlatching_motor "
+                                     "(linear_motor): expected true or "
+                                     "false (or 1 or 0), got '1 %'"},
     {"unlatching_motor.braking=maybe", "error: braking in unlatching_motor "
                                        "(linear_motor): expected true or "
                                        "false"},
@@ -323,7 +341,8 @@ static void test_all_problems_reported(void **state)
         "many.yaml:5:16: error: rtol in solver: 2 is out of range",
         "many.yaml:1:1: error: missing section 'load:'",
         "--set 'latch.mu=x': error: mu in latch (rounded_latch): expected a "
-        "number (dimensionless), got 'x'",
+        "number (dimensionless), or a number and a dimensionless unit (e.g. "
+        "50 %), got 'x'",
         "many.yaml:4:1: error: missing required parameter 'radius' in latch "
         "(rounded_latch)",
     };

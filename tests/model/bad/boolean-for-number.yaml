@@ -1,4 +1,4 @@
-# expect: :26:9: error: mass in load (point_mass): expected a number in SI units (kg), got 'true'
+# expect: :26:9: error: mass in load (point_mass): expected a number in SI units (kg), or a number and a unit convertible to kg (NUMBER UNIT), got 'true'
 name: bad model
 loading_motor:
   plugin: hill_muscle

@@ -1,4 +1,4 @@
-# expect: :8:10: error: r_act in loading_motor (hill_muscle): expected a number in SI units (1/s), got 'inf' (YAML spells infinity .inf)
+# expect: :8:10: error: r_act in loading_motor (hill_muscle): expected a number in SI units (1/s), or a number and a unit convertible to 1/s (NUMBER UNIT), got 'inf' (YAML spells infinity .inf)
 name: bad model
 loading_motor:
   plugin: hill_muscle

@@ -1,4 +1,4 @@
-# expect: :16:7: error: k0 in spring (exponential_spring): expected a number in SI units (N/m), got 'two thousand'
+# expect: :16:7: error: k0 in spring (exponential_spring): expected a number in SI units (N/m), or a number and a unit convertible to N/m (NUMBER UNIT), got 'two thousand'
 name: bad model
 loading_motor:
   plugin: hill_muscle

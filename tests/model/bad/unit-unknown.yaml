@@ -1,4 +1,4 @@
-# expect: :5:10: error: F_max in loading_motor (hill_muscle): expected a number in SI units (N), got '20 N' (write 20: the unit is implied)
+# expect: :26:9: error: mass in load (point_mass): unknown unit 'gramm' (in '10 gramm'); expected a number in SI units (kg), or a number and a unit convertible to kg (NUMBER UNIT)
 name: bad model
 loading_motor:
   plugin: hill_muscle
@@ -23,4 +23,4 @@ latch:
   mass: 0.003
 load:
   plugin: point_mass
-  mass: 0.01
+  mass: 10 gramm
