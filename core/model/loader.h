@@ -94,6 +94,12 @@ void lsa_sweep_resolve(lsa_loader *ld);
 /* Reads and checks every axis's values against its parameter; the model's
  * values take point 0's.  After lsa_role_finish. */
 void lsa_sweep_values_read(lsa_loader *ld);
+/* Fills a linspace / logspace axis's count values from its ends. */
+void lsa_sweep_spaced_fill(lsa_sweep_axis *axis, double first, double last);
+/* Reports that item i (0 first, 1 last, 2 count) of the axis's [first,
+ * last, count] must be `expected`; returns -1. */
+int lsa_sweep_spaced_error(lsa_loader *ld, const char *axis, int logarithmic,
+                           yaml_node_t *item, int i, const char *expected);
 /* The free-variable axis named `name`, or -1. */
 int lsa_sweep_free_variable(const lsa_sweep *s, const char *name);
 

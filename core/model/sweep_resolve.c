@@ -1,11 +1,12 @@
 /* sweep_resolve.c — the sweep's axes against the model's components: the
  * parameter each "role.param" axis names, and every value of every axis
- * checked like a value in the file (an explicit list's at its own
- * position, linspace / logspace's ends at theirs). */
+ * read like a value in the file (an explicit list's at its own position,
+ * linspace / logspace's ends at theirs, the values between generated). */
 #include <math.h>
 #include <string.h>
 
 #include "loader.h"
+#include "units.h"
 
 int lsa_sweep_free_variable(const lsa_sweep *s, const char *name)
 {
@@ -56,7 +57,8 @@ void lsa_sweep_resolve(lsa_loader *ld)
 
 typedef struct axis_rule {
     lsa_param_rule rule;
-    lamsa_param free;  /* the rule of a free variable: any number, +.inf */
+    lamsa_param free;  /* the rule of a free variable: any number, +.inf,
+                          with any unit (converted to SI)                  */
     lsa_text where;    /* "the sweep of load (point_mass)", "the sweep" */
 } axis_rule;
 
@@ -66,8 +68,8 @@ static void rule_of(const lsa_loader *ld, const lsa_sweep_axis *a,
     lsa_text_init(&r->where);
     lsa_text_addf(&r->where, "the sweep");
     if (a->role < 0) {
-        r->free = (lamsa_param){a->name, "", 0.0, -INFINITY, INFINITY,
-                                LAMSA_PARAM_INF_OK, ""};
+        r->free = (lamsa_param){a->name, lsa_unit_any, 0.0, -INFINITY,
+                                INFINITY, LAMSA_PARAM_INF_OK, ""};
         r->rule = (lsa_param_rule){&r->free, 0};
         return;
     }
@@ -120,19 +122,36 @@ static void check_between(lsa_loader *ld, const lsa_sweep_axis *a,
     }
 }
 
-/* The ends are read again as the parameter's values, for its messages. */
-static void check_spaced(lsa_loader *ld, const lsa_sweep_axis *a,
-                         yaml_node_t *list, const axis_rule *r)
+/* A logspace's ends, once converted, are > 0 (bare ones were checked with
+ * the section). */
+static int check_log_ends(lsa_loader *ld, const lsa_sweep_axis *a,
+                          yaml_node_t *list, const double *end)
+{
+    int status = 0;
+    for (int i = 0; i < 2; i++)
+        if (a->spacing == LSA_AXIS_LOGSPACE && !(end[i] > 0))
+            status = lsa_sweep_spaced_error(ld, a->name, 1,
+                                            list_item(ld, list, (size_t)i),
+                                            i, "a number > 0");
+    return status;
+}
+
+/* The ends are read as the parameter's values (converted to its unit if
+ * written with one), then the values between them generated. */
+static void read_spaced(lsa_loader *ld, lsa_sweep_axis *a, yaml_node_t *list,
+                        const axis_rule *r)
 {
     size_t errors = ld->diag->errors;
+    double end[2];
     for (size_t i = 0; i < 2; i++) {
         lsa_value_src src = lsa_ydoc_value(ld->ydoc, list_item(ld, list, i));
-        double ignored;
         lsa_value_read(ld->diag, &src, lsa_text_str(&r->where), r->rule,
-                       &ignored);
+                       &end[i]);
     }
-    if (ld->diag->errors == errors)
-        check_between(ld, a, list, r);
+    if (ld->diag->errors != errors || check_log_ends(ld, a, list, end) != 0)
+        return;
+    lsa_sweep_spaced_fill(a, end[0], end[1]);
+    check_between(ld, a, list, r);
 }
 
 static void read_axis_values(lsa_loader *ld, size_t k)
@@ -146,7 +165,7 @@ static void read_axis_values(lsa_loader *ld, size_t k)
     if (a->spacing == LSA_AXIS_LIST)
         read_list(ld, a, list, &r);
     else
-        check_spaced(ld, a, list, &r);
+        read_spaced(ld, a, list, &r);
     if (a->role >= 0)
         ld->model->component[a->role].values[a->param] = a->values[0];
 }

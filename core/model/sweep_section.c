@@ -1,9 +1,10 @@
 /* sweep_section.c — the optional "sweep:" section: a mapping of axes, each
  * a component parameter ("load.mass") or a free variable ("s") with its
  * values, an explicit list or {linspace: [a, b, n]} / {logspace: [a, b,
- * n]}.  Here the section's shape is checked and linspace / logspace values
- * are generated; names and values are checked against the parameters in
- * sweep_resolve.c, once every section is read. */
+ * n]}.  Here the section's shape is checked; names and values are checked
+ * against the parameters, and linspace / logspace values generated from
+ * their ends (converted if written with a unit), in sweep_resolve.c, once
+ * every section is read. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -155,30 +156,47 @@ static yaml_node_t *item(lsa_ydoc *y, yaml_node_t *list, size_t i)
     return yaml_document_get_node(&y->doc, list->data.sequence.items.start[i]);
 }
 
+int lsa_sweep_spaced_error(lsa_loader *ld, const char *axis, int logarithmic,
+                           yaml_node_t *item, int i, const char *expected)
+{
+    static const char *const part[] = {"first", "last", "count"};
+    const char *text = lsa_ydoc_text(item);
+    lsa_text t;
+    lsa_text_init(&t);
+    lsa_text_addf(&t, "sweep axis ");
+    lsa_text_quote(&t, axis, strlen(axis));
+    lsa_text_addf(&t, ": %s [first, last, count]: %s must be %s, got ",
+                  spacings[logarithmic], part[i], expected);
+    if (text)
+        lsa_text_quote(&t, text, strlen(text));
+    else
+        lsa_text_addf(&t, "%s", lsa_ydoc_kind(item));
+    lsa_diag_error(ld->diag, lsa_ydoc_pos(ld->ydoc, item), "%s",
+                   lsa_text_str(&t));
+    return -1;
+}
+
 /* Reports that item i of [first, last, count] must be `expected`. */
 static int spaced_error(const axis_read *a, const spaced *s, int i,
                         const char *expected)
 {
-    static const char *const part[] = {"first", "last", "count"};
-    const char *text = lsa_ydoc_text(s->item[i]);
-    lsa_text t;
-    begin(&t, a);
-    lsa_text_addf(&t, "%s [first, last, count]: %s must be %s, got ", s->kind,
-                  part[i], expected);
-    if (text)
-        lsa_text_quote(&t, text, strlen(text));
-    else
-        lsa_text_addf(&t, "%s", lsa_ydoc_kind(s->item[i]));
-    return axis_error(a, lsa_ydoc_pos(a->ld->ydoc, s->item[i]), &t);
+    return lsa_sweep_spaced_error(a->ld, a->name, s->kind == spacings[1],
+                                  s->item[i], i, expected);
 }
 
 /* Item i as a number: 0, or -1 after reporting that it must be
- * `expected`. */
+ * `expected`.  An end with a unit ("0.01 g") is NaN here: the parameter's
+ * unit is not known yet (lsa_sweep_values_read converts it). */
 static int spaced_number(const axis_read *a, const spaced *s, int i,
                          const char *expected, double *out)
 {
     const char *text = lsa_ydoc_text(s->item[i]);
-    if (!text || lsa_ydoc_quoted(s->item[i])
+    int quoted = lsa_ydoc_quoted(s->item[i]);
+    if (text && !quoted && i < 2 && lsa_value_unit_form(text) > 0) {
+        *out = NAN;
+        return 0;
+    }
+    if (!text || quoted
         || lsa_scalar_classify(text, out) != LSA_SCALAR_NUMBER)
         return spaced_error(a, s, i, expected);
     return 0;
@@ -204,33 +222,43 @@ static int check_ends(const axis_read *a, spaced *s, int logarithmic)
         status = -1;
     if (status != 0 || !logarithmic)
         return status;
-    if (!(s->first > 0))
+    if (!(s->first > 0) && !isnan(s->first))
         status = spaced_error(a, s, 0, expected);
-    if (!(s->last > 0))
+    if (!(s->last > 0) && !isnan(s->last))
         status = spaced_error(a, s, 1, expected);
     return status;
 }
 
 /* Value k of n from first to last (both included): evenly spaced, or
  * evenly spaced in log (first * (last / first)^(k / (n - 1))). */
-static double spaced_value(const spaced *s, int logarithmic, size_t k)
+static double spaced_value(double first, double last, size_t n,
+                           int logarithmic, size_t k)
 {
-    size_t n = (size_t)s->count;
     if (k == 0 || n == 1)
-        return s->first;
+        return first;
     if (k == n - 1)
-        return s->last;
+        return last;
     double t = (double)k / (double)(n - 1);
     if (!logarithmic)
-        return (1 - t) * s->first + t * s->last;
-    double ratio = s->last / s->first;
+        return (1 - t) * first + t * last;
+    double ratio = last / first;
     if (isfinite(ratio) && ratio > 0)
-        return s->first * pow(ratio, t);
-    return exp((1 - t) * log(s->first) + t * log(s->last)); /* ratio beyond
-                                                              a double */
+        return first * pow(ratio, t);
+    return exp((1 - t) * log(first) + t * log(last)); /* ratio beyond a
+                                                        double */
 }
 
-static int generate(axis_read *a, const spaced *s, int logarithmic)
+void lsa_sweep_spaced_fill(lsa_sweep_axis *axis, double first, double last)
+{
+    int logarithmic = axis->spacing == LSA_AXIS_LOGSPACE;
+    for (size_t k = 0; k < axis->count; k++)
+        axis->values[k] = spaced_value(first, last, axis->count, logarithmic,
+                                       k);
+}
+
+/* Room for the values, generated once the ends are read as the
+ * parameter's values (lsa_sweep_values_read). */
+static int allocate(axis_read *a, const spaced *s, int logarithmic)
 {
     size_t n = (size_t)s->count;
     a->axis.values = malloc(n * sizeof *a->axis.values);
@@ -240,8 +268,6 @@ static int generate(axis_read *a, const spaced *s, int logarithmic)
         lsa_text_addf(&t, "out of memory");
         return axis_error(a, a->pos, &t);
     }
-    for (size_t k = 0; k < n; k++)
-        a->axis.values[k] = spaced_value(s, logarithmic, k);
     a->axis.count = n;
     a->axis.spacing = logarithmic ? LSA_AXIS_LOGSPACE : LSA_AXIS_LINSPACE;
     return 0;
@@ -272,10 +298,10 @@ static int read_spaced_list(axis_read *a, spaced *s, yaml_node_t *list,
     a->list = list;
     if (check_points(a, (size_t)s->count) != 0)
         return -1;
-    /* A misnamed axis is checked but not generated: its values would only
+    /* A misnamed axis is checked but not allocated: its values would only
      * be freed, and a hostile file could repeat (alias) a million-value
      * axis under thousands of bad names. */
-    return a->named ? generate(a, s, logarithmic) : 0;
+    return a->named ? allocate(a, s, logarithmic) : 0;
 }
 
 static int unknown_spacing(const axis_read *a, const char *kind,

@@ -201,9 +201,7 @@ static int read_boolean(lsa_diag *diag, const lsa_value_src *src,
 
 /* ---- a number and a unit ---- */
 
-/* The length of the number of "NUMBER UNIT" (blanks between them), or 0 if
- * `s` is not so written. */
-static size_t unit_form(const char *s)
+size_t lsa_value_unit_form(const char *s)
 {
     size_t prefix = lsa_number_prefix(s);
     size_t blanks = strspn(s + prefix, " \t");
@@ -290,9 +288,9 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
         return not_allowed(diag, src, where, rule,
                            " (beyond the range of a double)", out);
     default:
-        if (unit_form(src->text) > 0)
+        if (lsa_value_unit_form(src->text) > 0)
             return read_with_unit(diag, src, where, rule,
-                                  unit_form(src->text), out);
+                                  lsa_value_unit_form(src->text), out);
         return wrong_type(diag, src, where, rule, out);
     }
 }

@@ -22,7 +22,12 @@ typedef struct lsa_value_src {
                          no folding); 0 if not, or not in a file          */
 } lsa_value_src;
 
-/* Reads src as a value of `rule`.  Returns 0 with *out set, or -1 after
+/* The length of the number in `text` if it is written "NUMBER UNIT" (a
+ * decimal number, blanks, a unit), else 0. */
+size_t lsa_value_unit_form(const char *text);
+
+/* Reads src as a value of `rule`: a bare number in the parameter's unit,
+ * or "NUMBER UNIT" converted to it (units.h).  Returns 0 with *out set, or -1 after
  * reporting why to `diag` at src->pos (*out is then NaN). */
 int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
                    lsa_param_rule rule, double *out);

@@ -18,6 +18,7 @@ import unittest
 LAMSA, ROOT, BAD_DIR, BROKEN_DIR = sys.argv[1:5]
 LAMSA = os.path.abspath(LAMSA)  # some tests run it in another directory
 MODEL = os.path.join(ROOT, "models", "cook2022-table-a1.yaml")
+MODEL_WITH_UNITS = os.path.join(ROOT, "tests", "model", "good", "table-a1-units.yaml")
 REFERENCE = os.path.join(ROOT, "tests", "reference")
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
@@ -133,6 +134,28 @@ class Run(unittest.TestCase):
         ref = reference_row(0.001, "fv_only")
         self.assertTrue(close(doc["direct"]["metrics"]["v_to"], float(ref["direct_v_to"]), 1e-6))
         self.assertTrue(close(doc["lamsa"]["metrics"]["t_L"], float(ref["lamsa_t_L"]), 1e-6))
+
+    def assert_metrics_match(self, doc, ref):
+        for system in ("lamsa", "direct"):
+            self.assertEqual(doc[system]["status"], "ok")
+            metrics = doc[system]["metrics"]
+            for key, value in ref.items():
+                if key.startswith(system + "_"):
+                    name = key[len(system) + 1:]
+                    self.assertTrue(close(metrics[name], float(value), 1e-6),
+                                    f"{system}.{name}: {metrics[name]} vs {value}")
+
+    def test_model_with_units_matches_reference(self):
+        """Table A1 written in g, mm, mN, N/mm: the reference's metrics (SI)."""
+        r = run("run", MODEL_WITH_UNITS, "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assert_metrics_match(json.loads(r.stdout), reference_row(0.01, "fv+act"))
+
+    def test_set_with_unit_matches_reference(self):
+        r = run("run", MODEL, "--json", "--set", "load.mass=1 g",
+                "--set", "loading_motor.r_act=.inf")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assert_metrics_match(json.loads(r.stdout), reference_row(0.001, "fv_only"))
 
     def test_bad_set(self):
         r = run("run", MODEL, "--set", "latch.radus=1")

@@ -22,6 +22,7 @@ model_tests = {
   'model_robust' : 'test_model_robust.c',
   'model_sweep' : 'test_model_sweep.c',
   'model_limits' : 'test_model_limits.c',
+  'model_with_units' : 'test_model_with_units.c',
 }
 
 foreach name, src : model_tests
