@@ -234,6 +234,17 @@ static int parenthesis(parse *p, size_t offset)
     return at(p, offset);
 }
 
+/* A name right after a number ("10 g"): a unit, which expressions do not
+ * take (they compute in SI units). */
+static int unit_after_number(const char *text, size_t offset)
+{
+    size_t end = offset;
+    while (end > 0 && isspace((unsigned char)text[end - 1]))
+        end--;
+    return end < offset && isalpha((unsigned char)text[offset])
+           && isdigit((unsigned char)text[end - 1]);
+}
+
 static int muparser_error(parse *p, int code, int pos)
 {
     size_t len = strlen(p->text);
@@ -255,7 +266,12 @@ static int muparser_error(parse *p, int code, int pos)
     case ecUNEXPECTED_VAR:
     case ecUNEXPECTED_FUN:
         lsa_text_addf(p->why, "expected %s", OPERATOR);
-        return at(p, offset);
+        at(p, offset);
+        if (unit_after_number(p->text, offset))
+            lsa_text_addf(p->why, " (a product is written with '*'; an "
+                                  "expression takes no units: it computes "
+                                  "in SI units)");
+        return -1;
     case ecUNEXPECTED_OPERATOR: /* an infix one's position is after it */
         if (offset > 0 && !strchr("+-*/^", p->text[offset])
             && strchr("+-*/^", p->text[offset - 1]))

@@ -515,7 +515,10 @@ static const syntax_case syntax_cases[] = {
     {"(x", "expected ')' at the end", 2},
     {"x)", "unmatched ')' at ')'", 1},
     {"()", "expected a number, a name or '(' at ')'", 1},
-    {"2 x", "expected an operator (+ - * / ^) at 'x'", 2},
+    {"2 x", "expected an operator (+ - * / ^) at 'x' (a product is written "
+            "with '*'; an expression takes no units: it computes in SI "
+            "units)", 2},
+    {"2*x y", "expected an operator (+ - * / ^) at 'y'", 4},
     {"2(x)", "expected an operator (+ - * / ^) at '(x)'", 1},
     {"1_pix", "expected an operator (+ - * / ^) at '_pix'", 1},
     {"sin x", "expected '(' after the function 'sin' (write sin(x))", 3},
