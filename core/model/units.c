@@ -72,10 +72,20 @@ static ut_unit *si_unit_of(ut_system *s, const ut_unit *u)
     return parse(s, base);
 }
 
+/* Does the written unit start with a number (other than "1/")? */
+static int scaled(const char *unit)
+{
+    if (!strchr("0123456789.+-", unit[0]))
+        return 0;
+    return !(unit[0] == '1' && unit[1] == '/');
+}
+
 static lsa_unit_status convert_in(ut_system *s, double value,
                                   const char *unit, const char *to,
                                   double *out)
 {
+    if (scaled(unit))
+        return LSA_UNIT_SCALED;
     ut_unit *from = parse(s, unit);
     if (!from)
         return LSA_UNIT_UNKNOWN;

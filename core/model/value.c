@@ -226,6 +226,9 @@ static int unit_error(lsa_diag *diag, const lsa_value_src *src,
     if (status == LSA_UNIT_UNKNOWN) {
         lsa_text_addf(&t, "unknown unit ");
         add_text(&t, unit);
+    } else if (status == LSA_UNIT_SCALED) {
+        lsa_text_addf(&t, "a unit does not start with a number, got ");
+        add_text(&t, unit);
     } else {
         lsa_text_addf(&t, "cannot convert ");
         add_text(&t, unit);
