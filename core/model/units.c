@@ -72,9 +72,12 @@ static ut_unit *si_unit_of(ut_system *s, const ut_unit *u)
     return parse(s, base);
 }
 
-/* Does the written unit start with a number (other than "1/")? */
+/* Does the written unit start with a number (other than "1/") or shift
+ * its origin ("@")? */
 static int scaled(const char *unit)
 {
+    if (strchr(unit, '@'))
+        return 1;
     if (!strchr("0123456789.+-", unit[0]))
         return 0;
     return !(unit[0] == '1' && unit[1] == '/');

@@ -18,7 +18,8 @@ extern const char lsa_unit_any[];
 typedef enum lsa_unit_status {
     LSA_UNIT_OK,
     LSA_UNIT_UNKNOWN,   /* the written unit is not one UDUNITS-2 knows      */
-    LSA_UNIT_SCALED,    /* it starts with a number ("2 g"): not one unit    */
+    LSA_UNIT_SCALED,    /* it starts with a number ("2 g") or has an offset
+                           ("kg @ 5"): not a plain unit                    */
     LSA_UNIT_MISMATCH,  /* it is not of the target unit's dimension          */
     LSA_UNIT_NO_SYSTEM  /* the unit database cannot be read (or no memory)   */
 } lsa_unit_status;
@@ -28,7 +29,8 @@ typedef enum lsa_unit_status {
  * `to`: "" is dimensionless, lsa_unit_any the SI unit of `unit`'s
  * dimension.  A target unit the database does not know is reported as a
  * mismatch (no written unit converts to it).  A written unit starts with a
- * number only as the 1 of "1/s": "10 2 g" is refused, not read as 20 g. */
+ * number only as the 1 of "1/s", and has no offset of its own ("@"): "10
+ * 2 g" and "1 kg @ 5" are refused, not read as 20 g and 6 kg. */
 lsa_unit_status lsa_unit_convert(double value, const char *unit,
                                  const char *to, double *out);
 

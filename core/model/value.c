@@ -227,7 +227,8 @@ static int unit_error(lsa_diag *diag, const lsa_value_src *src,
         lsa_text_addf(&t, "unknown unit ");
         add_text(&t, unit);
     } else if (status == LSA_UNIT_SCALED) {
-        lsa_text_addf(&t, "a unit does not start with a number, got ");
+        lsa_text_addf(&t, "a unit is written without a number or an "
+                          "offset ('@'), got ");
         add_text(&t, unit);
     } else {
         lsa_text_addf(&t, "cannot convert ");

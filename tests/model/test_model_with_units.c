@@ -92,6 +92,8 @@ static void test_conversion_errors(void **state)
     assert_int_equal(lsa_unit_convert(10, "1e-3 kg", "kg", &out),
                      LSA_UNIT_SCALED);
     assert_int_equal(lsa_unit_convert(10, "1", "", &out), LSA_UNIT_SCALED);
+    assert_int_equal(lsa_unit_convert(1, "kg @ 5", "kg", &out),
+                     LSA_UNIT_SCALED);
     assert_true(out == 42);
     assert_true(converted(200, "1/ms", "1/s") == 200000);
 }
@@ -156,8 +158,9 @@ static const test_set_error set_errors[] = {
     {"load.mass=3g", "error: mass in load (point_mass): expected a number in "
                      "SI units (kg), or a number and a unit convertible to "
                      "kg (NUMBER UNIT), got '3g'"},
-    {"load.mass=10 2 g", "error: mass in load (point_mass): a unit does not "
-                         "start with a number, got '2 g' (in '10 2 g')"},
+    {"load.mass=10 2 g", "error: mass in load (point_mass): a unit is "
+                         "written without a number or an offset ('@'), got "
+                         "'2 g' (in '10 2 g')"},
     {"load.mass=-3 g", "error: mass in load (point_mass): -3 g is out of "
                        "range; expected a value > 0 kg"},
 };
