@@ -261,7 +261,7 @@ void lsa_sweep_spaced_fill(lsa_sweep_axis *axis, double first, double last)
 static int allocate(axis_read *a, const spaced *s, int logarithmic)
 {
     size_t n = (size_t)s->count;
-    a->axis.values = malloc(n * sizeof *a->axis.values);
+    a->axis.values = calloc(n, sizeof *a->axis.values); /* 0 until filled */
     if (!a->axis.values) {
         lsa_text t;
         begin(&t, a);
