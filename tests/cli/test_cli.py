@@ -172,6 +172,32 @@ class Run(unittest.TestCase):
         self.assertEqual(r.stdout, "")
 
 
+class SweepWithUnits(unittest.TestCase):
+    """A sweep axis written in grams: the CSV is in SI (kg, named in the
+    header) and each point's metrics are the reference's."""
+
+    def test_axis_in_grams(self):
+        with open(MODEL_WITH_UNITS, encoding="utf-8") as f:
+            text = f.read() + "sweep: {load.mass: [1 g, 10 g]}\n"
+        with tempfile.TemporaryDirectory() as tmp:
+            model = os.path.join(tmp, "grams.yaml")
+            out = os.path.join(tmp, "grams.csv")
+            with open(model, "w", encoding="utf-8") as f:
+                f.write(text)
+            r = run("sweep", model, "-o", out, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(out, newline="", encoding="utf-8") as f:
+                rows = list(csv.DictReader(f))
+        self.assertEqual([float(row["load.mass [kg]"]) for row in rows], [0.001, 0.01])
+        for row in rows:
+            ref = reference_row(float(row["load.mass [kg]"]), "fv+act")
+            for key in ("lamsa_t_to", "lamsa_v_to", "direct_v_to", "direct_P_max"):
+                system, name = key.split("_", 1)
+                column = next(c for c in row if c.startswith(f"{system}.{name} ["))
+                self.assertTrue(close(float(row[column]), float(ref[key]), 1e-6),
+                                f"{column}: {row[column]} vs {ref[key]}")
+
+
 class Provenance(unittest.TestCase):
     """--json and metrics.json say what produced the numbers: lamsa's
     version, the model file, the solver settings, and per role the plugin
