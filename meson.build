@@ -37,6 +37,8 @@ core_inc = include_directories('include', 'core')
 
 subdir('plugins')
 subdir('core')
+subdir('python')
+subdir('octave')
 if get_option('tests')
   subdir('tests')
   subdir('bench')

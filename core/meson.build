@@ -21,7 +21,9 @@ system_sources = files(
   'system/system.c',
 )
 solver_sources = files(
+  'solver/integrator.c',
   'solver/integrator_arkode.c',
+  'solver/integrator_dopri5.c',
   'solver/roots.c',
   'solver/phase.c',
   'solver/budget.c',
@@ -103,7 +105,8 @@ lamsa_system = static_library('lamsa_system', system_sources, link_with : lamsa_
 lamsa_solver = static_library('lamsa_solver', solver_sources, link_with : lamsa_system,
   dependencies : [m_dep, gsl_dep, sundials_dep], kwargs : engine_options)
 threads_dep = dependency('threads') # a context's messages are locked
-lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c',
+lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c', 'api/run.c',
+  'api/components.c',
   link_with : lamsa_solver, dependencies : [m_dep, threads_dep], kwargs : engine_options)
 engine_dep = declare_dependency(link_with : [lamsa_solver, lamsa_system, lamsa_host, lamsa_base],
   include_directories : core_inc, dependencies : [m_dep, dl_dep, gsl_dep, sundials_dep])
@@ -140,7 +143,7 @@ liblamsa = shared_library('lamsa',
 # liblamsa-model: model files, <lamsa/model.h>, over the shared liblamsa
 # (no copy of the engine: the model layer's objects call liblamsa's).
 liblamsa_model_map = meson.current_source_dir() / 'liblamsa-model.map'
-liblamsa_model = shared_library('lamsa-model', 'model/model_api.c',
+liblamsa_model = shared_library('lamsa-model', 'model/model_api.c', 'model/sweep_api.c',
   objects : lamsa_model.extract_all_objects(recursive : false),
   include_directories : core_inc,
   link_with : liblamsa,

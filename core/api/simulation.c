@@ -1,9 +1,6 @@
-/* simulation.c — the C API's simulations (<lamsa/lamsa.h>): one system of
- * components with its parameter values and solver settings, run as LaMSA
- * and as direct actuation.  Its plugin instances report into its own diag
- * (their host contexts point there), handed on to the context's after
- * each call: other threads' simulations may be writing that one. */
-#include "api/api.h"
+/* simulation.c — the C API's simulations (<lamsa/lamsa.h>): made of
+ * components by name or of a model file's spec, their parameter values and
+ * solver settings set and read by name (runs: run.c). */
 
 #include <math.h>
 #include <stdio.h>
@@ -12,25 +9,7 @@
 
 #include "base/param_check.h"
 #include "base/suggest.h"
-#include "solver/simulate.h"
-
-struct lamsa_simulation {
-    lamsa_context *ctx;
-    lsa_diag diag;
-    lsa_api_origin origin;
-    const lamsa_component *component[LSA_ROLE_COUNT];
-    const char *file[LSA_ROLE_COUNT];
-    double *values[LSA_ROLE_COUNT];
-    lsa_solver_settings solver;
-    lsa_system system;
-    int instantiated;  /* system holds instances of the current values */
-    lsa_workspace *workspace;
-    lsa_result result[2];
-    int ran[2];
-};
-
-#define API_EXPORT __attribute__((visibility("default")))
-#define NOWHERE ((lsa_pos){NULL, 0, 0})
+#include "api/simulation.h"
 
 static void uninstantiate(lamsa_simulation *sim)
 {
@@ -43,6 +22,8 @@ static void simulation_free(lamsa_simulation *sim)
 {
     uninstantiate(sim);
     lsa_workspace_free(sim->workspace);
+    lsa_api_series_free(&sim->series[LAMSA_SYSTEM_LAMSA]);
+    lsa_api_series_free(&sim->series[LAMSA_SYSTEM_DIRECT]);
     for (int r = 0; r < LSA_ROLE_COUNT; r++) free(sim->values[r]);
     lsa_diag_free(&sim->diag);
     free(sim);
@@ -64,7 +45,7 @@ static int report_unset(lamsa_simulation *sim)
 }
 
 /* Creates the instances of the current values, if not yet done. */
-static int instantiate(lamsa_simulation *sim)
+int lsa_api_instantiate(lamsa_simulation *sim)
 {
     if (sim->instantiated) return 0;
     if (report_unset(sim) != 0) return -1;
@@ -93,8 +74,7 @@ static int copy_values(lamsa_simulation *sim, const lsa_system_spec *spec)
 }
 
 lamsa_simulation *lsa_api_simulation_new(lamsa_context *ctx, const lsa_system_spec *spec,
-                                         const lsa_solver_settings *settings,
-                                         lsa_api_origin origin)
+                                         const lsa_solver_settings *settings, lsa_api_origin origin)
 {
     lamsa_simulation *sim = calloc(1, sizeof *sim);
     if (!sim) return NULL;
@@ -105,7 +85,7 @@ lamsa_simulation *lsa_api_simulation_new(lamsa_context *ctx, const lsa_system_sp
     /* a model file's instances are made now, so that load reports their
      * errors; components' at the first run, when required values are set */
     int made = copy_values(sim, spec) == 0 && (sim->workspace = lsa_workspace_new()) != NULL &&
-               (origin == LSA_API_COMPONENTS || instantiate(sim) == 0);
+               (origin == LSA_API_COMPONENTS || lsa_api_instantiate(sim) == 0);
     lsa_api_hand_on(ctx, &sim->diag);
     if (!made) {
         simulation_free(sim);
@@ -124,17 +104,16 @@ static double *default_values(const lamsa_component *c)
     double *v = malloc((c->param_count ? c->param_count : 1) * sizeof *v);
     for (uint32_t i = 0; v && i < c->param_count; i++) {
         const lamsa_param *p = lsa_param_at(c, i);
-        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN
-                                                                         : p->default_value;
+        v[i] = (p->flags & (LAMSA_PARAM_REQUIRED | LAMSA_PARAM_DERIVED)) ? NAN : p->default_value;
     }
     return v;
 }
 
 static const char *component_name(const lamsa_components *components, lsa_role role)
 {
-    const char *const names[LSA_ROLE_COUNT] = {
-        components->loading_motor, components->unlatching_motor, components->spring,
-        components->latch, components->load};
+    const char *const names[LSA_ROLE_COUNT] = {components->loading_motor,
+                                               components->unlatching_motor, components->spring,
+                                               components->latch, components->load};
     return names[role];
 }
 
@@ -177,8 +156,8 @@ API_EXPORT lamsa_simulation *lamsa_simulation_new(lamsa_context *ctx,
 /* ---- parameters by name: "ROLE.PARAMETER" or "solver.SETTING" ---- */
 
 typedef struct named_value {
-    int role;     /* -1: a solver setting */
-    int index;    /* parameter or setting */
+    int role;  /* -1: a solver setting */
+    int index; /* parameter or setting */
 } named_value;
 
 /* Every name `set` takes for this simulation, in one buffer (for a
@@ -191,8 +170,7 @@ static void suggest_name(const lamsa_simulation *sim, const char *name, lsa_text
     lsa_names_init(&names);
     for (int r = 0; r < LSA_ROLE_COUNT; r++)
         for (uint32_t i = 0; i < sim->component[r]->param_count; i++) {
-            int n = snprintf(pool + used, sizeof pool - used, "%s.%s",
-                             lsa_role_name((lsa_role)r),
+            int n = snprintf(pool + used, sizeof pool - used, "%s.%s", lsa_role_name((lsa_role)r),
                              lsa_param_at(sim->component[r], i)->name);
             if (n < 0 || (size_t)n >= sizeof pool - used) break;
             lsa_names_add(&names, pool + used);
@@ -242,10 +220,21 @@ static lsa_param_rule rule_of(const lamsa_simulation *sim, named_value nv)
     return (lsa_param_rule){lsa_param_at(sim->component[nv.role], (uint32_t)nv.index), 0};
 }
 
+/* A name-valued setting given a number, or a number-valued one a name. */
+static int wrong_kind(lamsa_simulation *sim, const char *name, int is_name)
+{
+    lsa_diag_error(&sim->diag, NOWHERE,
+                   is_name ? "%s takes a name, not a number: set it with lamsa_simulation_set_name"
+                           : "%s takes a number: set it with lamsa_simulation_set",
+                   name);
+    return -1;
+}
+
 static int set_value(lamsa_simulation *sim, const char *name, double value)
 {
     named_value nv;
     if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role < 0 && lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 1);
     if (nv.role >= 0 && sim->origin == LSA_API_MODEL_FILE) {
         lsa_diag_error(&sim->diag, NOWHERE,
                        "%s: a simulation of a model file takes its component parameters from "
@@ -282,10 +271,43 @@ API_EXPORT int lamsa_simulation_set(lamsa_simulation *sim, const char *name, dou
     return rc;
 }
 
+static int set_name(lamsa_simulation *sim, const char *name, const char *value)
+{
+    named_value nv;
+    if (find_name(sim, name, &nv) != 0) return -1;
+    if (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)) return wrong_kind(sim, name, 0);
+    if (lsa_solver_setting_store_name(&sim->solver, nv.index, value) != 0) {
+        lsa_solver_setting_bad_name(&sim->diag, NOWHERE, nv.index, value, "no name");
+        return -1;
+    }
+    sim->ran[0] = sim->ran[1] = 0;
+    return 0;
+}
+
+API_EXPORT int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value)
+{
+    int rc = value ? set_name(sim, name, value) : -1;
+    if (!value) lsa_diag_error(&sim->diag, NOWHERE, "%s: no value (NULL)", name);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc;
+}
+
+API_EXPORT const char *lamsa_simulation_get_name(lamsa_simulation *sim, const char *name)
+{
+    named_value nv;
+    int rc = find_name(sim, name, &nv);
+    if (rc == 0 && (nv.role >= 0 || !lsa_solver_setting_is_name(nv.index)))
+        rc = wrong_kind(sim, name, 0);
+    lsa_api_hand_on(sim->ctx, &sim->diag);
+    return rc == 0 ? lsa_solver_setting_name_value(&sim->solver, nv.index) : NULL;
+}
+
 API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value)
 {
     named_value nv;
     int rc = find_name(sim, name, &nv);
+    if (rc == 0 && nv.role < 0 && lsa_solver_setting_is_name(nv.index))
+        rc = wrong_kind(sim, name, 1);
     lsa_api_hand_on(sim->ctx, &sim->diag);
     if (rc != 0) return -1;
     *value = nv.role < 0 ? lsa_solver_setting_value(&sim->solver, nv.index)
@@ -293,50 +315,7 @@ API_EXPORT int lamsa_simulation_get(lamsa_simulation *sim, const char *name, dou
     return 0;
 }
 
-/* ---- runs and their results ---- */
-
 API_EXPORT void lamsa_simulation_free(lamsa_simulation *sim)
 {
     if (sim) simulation_free(sim);
-}
-
-static int valid_kind(lamsa_system_kind which)
-{
-    return which == LAMSA_SYSTEM_LAMSA || which == LAMSA_SYSTEM_DIRECT;
-}
-
-API_EXPORT int lamsa_simulation_run(lamsa_simulation *sim, lamsa_system_kind which,
-                                    lamsa_status *status)
-{
-    if (!valid_kind(which)) return -1;
-    lsa_result *r = &sim->result[which];
-    int rc = instantiate(sim);
-    if (rc == 0)
-        rc = which == LAMSA_SYSTEM_LAMSA
-                 ? lsa_simulate_lamsa(&sim->system, &sim->solver, sim->workspace, r, NULL)
-                 : lsa_simulate_direct(&sim->system, &sim->solver, sim->workspace, r, NULL);
-    lsa_api_hand_on(sim->ctx, &sim->diag); /* e.g. why a component's prepare failed */
-    sim->ran[which] = rc == 0;
-    if (rc == 0 && status) *status = r->status;
-    return rc == 0 ? 0 : -1;
-}
-
-API_EXPORT int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which,
-                                       const char *name, double *value)
-{
-    if (!valid_kind(which) || !sim->ran[which]) return -1;
-    for (int m = 0; m < LSA_METRIC_COUNT; m++)
-        if (strcmp(lsa_metric_table[m].name, name) == 0) {
-            if (!lsa_result_has(&sim->result[which], (lsa_metric)m)) return -1;
-            *value = sim->result[which].value[m];
-            return 0;
-        }
-    return -1;
-}
-
-API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim,
-                                               lamsa_system_kind which)
-{
-    if (!valid_kind(which) || !sim->ran[which]) return "not run";
-    return sim->result[which].reason;
 }

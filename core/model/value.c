@@ -37,8 +37,9 @@ static void add_accepted(lsa_text *t, lsa_param_rule rule)
         lsa_text_addf(t, "a number, or a number and a unit (NUMBER UNIT, "
                          "converted to SI)");
     else if (unit[0])
-        lsa_text_addf(t, "a number in SI units (%s), or a number and a unit "
-                         "convertible to %s (NUMBER UNIT)",
+        lsa_text_addf(t,
+                      "a number in SI units (%s), or a number and a unit "
+                      "convertible to %s (NUMBER UNIT)",
                       unit, unit);
     else
         lsa_text_addf(t, "a number (dimensionless), or a number and a "
@@ -52,10 +53,7 @@ static void add_expected_got(lsa_text *t, lsa_param_rule rule)
     lsa_text_addf(t, ", got ");
 }
 
-static void add_text(lsa_text *t, const char *s)
-{
-    lsa_text_quote(t, s, strlen(s));
-}
+static void add_text(lsa_text *t, const char *s) { lsa_text_quote(t, s, strlen(s)); }
 
 /* A number's spelling, shortened if long (the message stays whole). */
 static void add_number_text(lsa_text *t, const char *s)
@@ -70,15 +68,14 @@ static void add_number_text(lsa_text *t, const char *s)
 /* A hint for a few common mistakes in a number's spelling. */
 static void add_spelling_hint(lsa_text *t, const char *s)
 {
-    if (lsa_equal_nocase(s, "inf") || lsa_equal_nocase(s, "+inf")
-        || lsa_equal_nocase(s, "infinity"))
+    if (lsa_equal_nocase(s, "inf") || lsa_equal_nocase(s, "+inf") ||
+        lsa_equal_nocase(s, "infinity"))
         lsa_text_addf(t, " (YAML spells infinity .inf)");
     else if (lsa_equal_nocase(s, "nan"))
         lsa_text_addf(t, " (and NaN is never allowed)");
 }
 
-static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t,
-                  double *out)
+static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t, double *out)
 {
     lsa_diag_error(diag, src->pos, "%s", lsa_text_str(t));
     *out = NAN;
@@ -86,8 +83,8 @@ static int report(lsa_diag *diag, const lsa_value_src *src, const lsa_text *t,
 }
 
 /* A scalar that is not a number: what it may be written as instead. */
-static int not_a_number(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule, double *out)
+static int not_a_number(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -99,12 +96,11 @@ static int not_a_number(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int wrong_type(lsa_diag *diag, const lsa_value_src *src,
-                      const char *where, lsa_param_rule rule, double *out)
+static int wrong_type(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                      lsa_param_rule rule, double *out)
 {
     double ignored;
-    if (src->text && !src->quoted
-        && lsa_scalar_classify(src->text, &ignored) != LSA_SCALAR_NULL)
+    if (src->text && !src->quoted && lsa_scalar_classify(src->text, &ignored) != LSA_SCALAR_NULL)
         return not_a_number(diag, src, where, rule, out);
     lsa_text t;
     begin(&t, where, rule);
@@ -122,9 +118,8 @@ static int wrong_type(lsa_diag *diag, const lsa_value_src *src,
 }
 
 /* A value of a special spelling that is never or not here allowed. */
-static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
-                       const char *where, lsa_param_rule rule,
-                       const char *why, double *out)
+static int not_allowed(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                       lsa_param_rule rule, const char *why, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -134,8 +129,8 @@ static int not_allowed(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule, double *out)
+static int out_of_range(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -145,8 +140,8 @@ static int out_of_range(lsa_diag *diag, const lsa_value_src *src,
     return report(diag, src, &t, out);
 }
 
-static int not_integer(lsa_diag *diag, const lsa_value_src *src,
-                       const char *where, lsa_param_rule rule, double *out)
+static int not_integer(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                       lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -157,8 +152,8 @@ static int not_integer(lsa_diag *diag, const lsa_value_src *src,
 
 /* A number that is, or converted to, a subnormal or 0 without spelling
  * 0: the solver's arithmetic would lose it. */
-static int subnormal(lsa_diag *diag, const lsa_value_src *src,
-                     const char *where, lsa_param_rule rule, double *out)
+static int subnormal(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                     lsa_param_rule rule, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -168,9 +163,8 @@ static int subnormal(lsa_diag *diag, const lsa_value_src *src,
 }
 
 /* A finite number, or +inf where allowed. */
-static int check_number(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule, double v,
-                        double *out)
+static int check_number(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, double v, double *out)
 {
     const lamsa_param *p = rule.param;
     if (isinf(v) && (p->flags & LAMSA_PARAM_INF_OK)) {
@@ -181,20 +175,17 @@ static int check_number(lsa_diag *diag, const lsa_value_src *src,
         return subnormal(diag, src, where, rule, out);
     if (lsa_param_below_min(p, v) || lsa_param_above_max(p, v))
         return out_of_range(diag, src, where, rule, out);
-    if (rule.integer && floor(v) != v)
-        return not_integer(diag, src, where, rule, out);
+    if (rule.integer && floor(v) != v) return not_integer(diag, src, where, rule, out);
     *out = v;
     return 0;
 }
 
-static int read_boolean(lsa_diag *diag, const lsa_value_src *src,
-                        const char *where, lsa_param_rule rule,
-                        lsa_scalar_kind kind, double v, double *out)
+static int read_boolean(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                        lsa_param_rule rule, lsa_scalar_kind kind, double v, double *out)
 {
-    int ok = kind == LSA_SCALAR_TRUE || kind == LSA_SCALAR_FALSE
-             || (kind == LSA_SCALAR_NUMBER && (v == 0.0 || v == 1.0));
-    if (!ok)
-        return wrong_type(diag, src, where, rule, out);
+    int ok = kind == LSA_SCALAR_TRUE || kind == LSA_SCALAR_FALSE ||
+             (kind == LSA_SCALAR_NUMBER && (v == 0.0 || v == 1.0));
+    if (!ok) return wrong_type(diag, src, where, rule, out);
     *out = v;
     return 0;
 }
@@ -209,9 +200,8 @@ size_t lsa_value_unit_form(const char *s)
 }
 
 /* "<param> in <where>: " then the unit's problem, then the accepted forms. */
-static int unit_error(lsa_diag *diag, const lsa_value_src *src,
-                      const char *where, lsa_param_rule rule,
-                      lsa_unit_status status, const char *unit, double *out)
+static int unit_error(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                      lsa_param_rule rule, lsa_unit_status status, const char *unit, double *out)
 {
     lsa_text t;
     begin(&t, where, rule);
@@ -245,30 +235,25 @@ static int unit_error(lsa_diag *diag, const lsa_value_src *src,
 
 /* "NUMBER UNIT", converted to the parameter's unit, then checked as a bare
  * number would be. */
-static int read_with_unit(lsa_diag *diag, const lsa_value_src *src,
-                          const char *where, lsa_param_rule rule,
-                          size_t prefix, double *out)
+static int read_with_unit(lsa_diag *diag, const lsa_value_src *src, const char *where,
+                          lsa_param_rule rule, size_t prefix, double *out)
 {
     const char *text = src->text;
     const char *unit = text + prefix + strspn(text + prefix, " \t");
     double written = strtod(text, NULL); /* stops at the blank */
     double v = NAN;
-    lsa_unit_status status = isfinite(written)
-        ? lsa_unit_convert(written, unit, target_unit(rule), &v)
-        : LSA_UNIT_OK;
-    if (status != LSA_UNIT_OK)
-        return unit_error(diag, src, where, rule, status, unit, out);
+    lsa_unit_status status =
+        isfinite(written) ? lsa_unit_convert(written, unit, target_unit(rule), &v) : LSA_UNIT_OK;
+    if (status != LSA_UNIT_OK) return unit_error(diag, src, where, rule, status, unit, out);
     if (!isfinite(v))
-        return not_allowed(diag, src, where, rule,
-                           " (beyond the range of a double)", out);
+        return not_allowed(diag, src, where, rule, " (beyond the range of a double)", out);
     return check_number(diag, src, where, rule, v, out);
 }
 
-int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
-                   lsa_param_rule rule, double *out)
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, lsa_param_rule rule,
+                   double *out)
 {
-    if (!src->text || src->quoted)
-        return wrong_type(diag, src, where, rule, out);
+    if (!src->text || src->quoted) return wrong_type(diag, src, where, rule, out);
     double v;
     lsa_scalar_kind kind = lsa_scalar_classify(src->text, &v);
     if (rule.param->flags & LAMSA_PARAM_BOOLEAN)
@@ -282,20 +267,16 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
         return check_number(diag, src, where, rule, v, out);
     case LSA_SCALAR_NEG_INF:
         return not_allowed(diag, src, where, rule,
-                           (rule.param->flags & LAMSA_PARAM_INF_OK)
-                               ? " (only +.inf is)"
-                               : LSA_MUST_BE_FINITE,
+                           (rule.param->flags & LAMSA_PARAM_INF_OK) ? " (only +.inf is)"
+                                                                    : LSA_MUST_BE_FINITE,
                            out);
     case LSA_SCALAR_NAN:
         return not_allowed(diag, src, where, rule, "", out);
     case LSA_SCALAR_OVERFLOW:
-        return not_allowed(diag, src, where, rule,
-                           " (beyond the range of a double)", out);
+        return not_allowed(diag, src, where, rule, " (beyond the range of a double)", out);
     default:
         if (lsa_value_unit_form(src->text) > 0)
-            return read_with_unit(diag, src, where, rule,
-                                  lsa_value_unit_form(src->text), out);
+            return read_with_unit(diag, src, where, rule, lsa_value_unit_form(src->text), out);
         return wrong_type(diag, src, where, rule, out);
     }
 }
-

@@ -29,7 +29,7 @@ size_t lsa_value_unit_form(const char *text);
 /* Reads src as a value of `rule`: a bare number in the parameter's unit,
  * or "NUMBER UNIT" converted to it (units.h).  Returns 0 with *out set, or -1 after
  * reporting why to `diag` at src->pos (*out is then NaN). */
-int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where,
-                   lsa_param_rule rule, double *out);
+int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, lsa_param_rule rule,
+                   double *out);
 
 #endif

@@ -30,8 +30,7 @@ enum { THREADS = 8 };
 /* |a - b| within a few ulps of b. */
 static void assert_close(double a, double b)
 {
-    if (!(fabs(a - b) <= 1e-15 * fabs(b)))
-        fail_msg("%.17g is not %.17g", a, b);
+    if (!(fabs(a - b) <= 1e-15 * fabs(b))) fail_msg("%.17g is not %.17g", a, b);
 }
 
 static double converted(double value, const char *unit, const char *to)
@@ -84,16 +83,12 @@ static void test_conversion_errors(void **state)
     double out = 42;
     assert_int_equal(lsa_unit_convert(3, "mm", "kg", &out), LSA_UNIT_MISMATCH);
     assert_int_equal(lsa_unit_convert(3, "m", "", &out), LSA_UNIT_MISMATCH);
-    assert_int_equal(lsa_unit_convert(3, "gramm", "kg", &out),
-                     LSA_UNIT_UNKNOWN);
-    assert_int_equal(lsa_unit_convert(3, "g g g (", "kg", &out),
-                     LSA_UNIT_UNKNOWN);
+    assert_int_equal(lsa_unit_convert(3, "gramm", "kg", &out), LSA_UNIT_UNKNOWN);
+    assert_int_equal(lsa_unit_convert(3, "g g g (", "kg", &out), LSA_UNIT_UNKNOWN);
     assert_int_equal(lsa_unit_convert(10, "2 g", "kg", &out), LSA_UNIT_SCALED);
-    assert_int_equal(lsa_unit_convert(10, "1e-3 kg", "kg", &out),
-                     LSA_UNIT_SCALED);
+    assert_int_equal(lsa_unit_convert(10, "1e-3 kg", "kg", &out), LSA_UNIT_SCALED);
     assert_int_equal(lsa_unit_convert(10, "1", "", &out), LSA_UNIT_SCALED);
-    assert_int_equal(lsa_unit_convert(1, "kg @ 5", "kg", &out),
-                     LSA_UNIT_SCALED);
+    assert_int_equal(lsa_unit_convert(1, "kg @ 5", "kg", &out), LSA_UNIT_SCALED);
     assert_true(out == 42);
     assert_true(converted(200, "1/ms", "1/s") == 200000);
 }
@@ -130,8 +125,7 @@ static void test_table_a1_with_units(void **state)
     for (size_t i = 0; i < sizeof values / sizeof values[0]; i++) {
         double v = test_value(f, values[i].role, values[i].param);
         if (v != values[i].si)
-            fail_msg("%s: %.17g, expected %.17g", values[i].param, v,
-                     values[i].si);
+            fail_msg("%s: %.17g, expected %.17g", values[i].param, v, values[i].si);
     }
     lsa_pos mass = test_value_pos(f, LSA_ROLE_LOAD, "mass");
     assert_int_equal(mass.line, 9);
@@ -140,8 +134,7 @@ static void test_table_a1_with_units(void **state)
 static void test_set_with_unit(void **state)
 {
     test_fixture *f = *state;
-    const char *sets[] = {"load.mass=3 g", "latch.radius = 0.3 mm ",
-                          "latch.mu=5 %"};
+    const char *sets[] = {"load.mass=3 g", "latch.radius = 0.3 mm ", "latch.mu=5 %"};
     test_assert_loads(f, TABLE_A1, sets, 3);
     assert_true(test_value(f, LSA_ROLE_LOAD, "mass") == 0.003);
     assert_close(test_value(f, LSA_ROLE_LATCH, "radius"), 3e-4);
@@ -167,8 +160,7 @@ static const test_set_error set_errors[] = {
 
 static void test_set_unit_errors(void **state)
 {
-    test_assert_set_errors(state, TABLE_A1, set_errors,
-                           sizeof set_errors / sizeof set_errors[0]);
+    test_assert_set_errors(state, TABLE_A1, set_errors, sizeof set_errors / sizeof set_errors[0]);
 }
 
 /* A file's error names its position, the written unit and the SI one. */
@@ -184,8 +176,7 @@ static void test_file_unit_errors(void **state)
         "latch: {plugin: rounded_latch, radius: 2e-4, mass: 0.003, mu: 2 "
         "s}\n"
         "load: {plugin: point_mass, mass: 0.01}\n";
-    int status = test_load_text(f->registry, "u.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    int status = test_load_text(f->registry, "u.yaml", text, NULL, 0, &f->model, &f->diag);
     static const char *const expect[] = {
         "u.yaml:1:45: error: F_max in loading_motor (hill_muscle): cannot "
         "convert 'mm' to N (in '20 mm')",
@@ -216,8 +207,7 @@ static const char sweep_text[] =
 static const lsa_sweep_axis *axis(const test_fixture *f, const char *name)
 {
     for (size_t k = 0; k < f->model.sweep.naxes; k++)
-        if (strcmp(f->model.sweep.axes[k].name, name) == 0)
-            return &f->model.sweep.axes[k];
+        if (strcmp(f->model.sweep.axes[k].name, name) == 0) return &f->model.sweep.axes[k];
     fail_msg("no axis %s", name);
     return NULL;
 }
@@ -225,21 +215,17 @@ static const lsa_sweep_axis *axis(const test_fixture *f, const char *name)
 static void test_sweep_axes_with_units(void **state)
 {
     test_fixture *f = *state;
-    int status = test_load_text(f->registry, "s.yaml", sweep_text, NULL, 0,
-                                &f->model, &f->diag);
-    if (status != 0)
-        test_diag_print(&f->diag);
+    int status = test_load_text(f->registry, "s.yaml", sweep_text, NULL, 0, &f->model, &f->diag);
+    if (status != 0) test_diag_print(&f->diag);
     assert_int_equal(status, 0);
     /* logspace from 1e-5 kg to 1 kg: 1e-5 * (1e5)^(k/40) */
     const lsa_sweep_axis *mass = axis(f, "load.mass");
     assert_int_equal(mass->count, 41);
     assert_close(mass->values[0], 1e-5);
     assert_true(mass->values[40] == 1);
-    for (size_t k = 1; k < 40; k++)
-        assert_close(mass->values[k], 1e-5 * pow(1e5, (double)k / 40));
+    for (size_t k = 1; k < 40; k++) assert_close(mass->values[k], 1e-5 * pow(1e5, (double)k / 40));
     const lsa_sweep_axis *k0 = axis(f, "spring.k0");
-    assert_true(k0->values[0] == 1000 && k0->values[1] == 2000
-                && k0->values[2] == 3000);
+    assert_true(k0->values[0] == 1000 && k0->values[1] == 2000 && k0->values[2] == 3000);
     const lsa_sweep_axis *radius = axis(f, "latch.radius");
     assert_close(radius->values[0], 1e-4);
     assert_close(radius->values[1], 2e-4);
@@ -251,20 +237,18 @@ static void test_sweep_axes_with_units(void **state)
 static void test_sweep_unit_errors(void **state)
 {
     test_fixture *f = *state;
-    static const char text[] =
-        "sweep:\n"
-        "  load.mass: {logspace: [0.01 mm, 1 kg, 3]}\n"
-        "  spring.k0: [1000, 2 kN]\n"
-        "  s: {logspace: [-1 g, 1 g, 3]}\n"
-        "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
-        "0.01, r_act: 200}\n"
-        "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
-        "range: 0.005}\n"
-        "spring: {plugin: exponential_spring, l_c: 0.010}\n"
-        "latch: {plugin: rounded_latch, radius: 2e-4, mass: \"= 3 * s\"}\n"
-        "load: {plugin: point_mass}\n";
-    int status = test_load_text(f->registry, "e.yaml", text, NULL, 0,
-                                &f->model, &f->diag);
+    static const char text[] = "sweep:\n"
+                               "  load.mass: {logspace: [0.01 mm, 1 kg, 3]}\n"
+                               "  spring.k0: [1000, 2 kN]\n"
+                               "  s: {logspace: [-1 g, 1 g, 3]}\n"
+                               "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: "
+                               "0.01, r_act: 200}\n"
+                               "unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, "
+                               "range: 0.005}\n"
+                               "spring: {plugin: exponential_spring, l_c: 0.010}\n"
+                               "latch: {plugin: rounded_latch, radius: 2e-4, mass: \"= 3 * s\"}\n"
+                               "load: {plugin: point_mass}\n";
+    int status = test_load_text(f->registry, "e.yaml", text, NULL, 0, &f->model, &f->diag);
     static const char *const expect[] = {
         "e.yaml:2:26: error: mass in the sweep of load (point_mass): cannot "
         "convert 'mm' to kg (in '0.01 mm')",
@@ -291,8 +275,7 @@ static void *load_with_units(void *arg)
         lsa_diag_init(&diag);
         lsa_model m;
         const char *sets[] = {"load.mass=7 g"};
-        if (lsa_model_load(TABLE_A1_UNITS, t->registry, sets, 1, &m, &diag)
-            != 0) {
+        if (lsa_model_load(TABLE_A1_UNITS, t->registry, sets, 1, &m, &diag) != 0) {
             t->wrong++;
         } else {
             const lsa_model_component *load = &m.component[LSA_ROLE_LOAD];
@@ -312,8 +295,7 @@ static void test_threads(void **state)
     loader_thread work[THREADS];
     for (int i = 0; i < THREADS; i++) {
         work[i] = (loader_thread){f->registry, 0};
-        assert_int_equal(
-            pthread_create(&threads[i], NULL, load_with_units, &work[i]), 0);
+        assert_int_equal(pthread_create(&threads[i], NULL, load_with_units, &work[i]), 0);
     }
     int wrong = 0;
     for (int i = 0; i < THREADS; i++) {
@@ -338,6 +320,5 @@ int main(void)
         TEST_FIXTURE_TEST(test_sweep_unit_errors),
         TEST_FIXTURE_TEST(test_threads),
     };
-    return cmocka_run_group_tests(tests, test_fixture_group_setup,
-                                  test_fixture_group_teardown);
+    return cmocka_run_group_tests(tests, test_fixture_group_setup, test_fixture_group_teardown);
 }

@@ -36,8 +36,19 @@ static void open_registry(fixture *f)
     if (f->diag.errors) fail_with_diag(&f->diag, "opening the plugin registry");
 }
 
+/* LAMSA_TEST_METHOD=NAME runs every model of the test with that
+ * solver.method (the suites' runs with each backend, tests/solver). */
+static void choose_method(fixture *f)
+{
+    const char *method = getenv("LAMSA_TEST_METHOD");
+    if (method && lsa_solver_setting_store_name(&f->model.solver, lsa_solver_setting_find("method"),
+                                                method) != 0)
+        fail_msg("LAMSA_TEST_METHOD=%s is no solver.method", method);
+}
+
 static void create_system(fixture *f)
 {
+    choose_method(f);
     if (lsa_model_system_create(&f->system, &f->model, NULL, &f->diag) != 0)
         fail_with_diag(&f->diag, "creating the system");
     f->workspace = lsa_workspace_new();
@@ -57,8 +68,8 @@ void fixture_open(fixture *f, const char *model, const char *const *sets, size_t
 int fixture_try_open_text(fixture *f, const char *name, const char *text)
 {
     open_registry(f);
-    if (lsa_model_load_text(name, text, strlen(text), f->registry, NULL, 0, &f->model,
-                            &f->diag) != 0)
+    if (lsa_model_load_text(name, text, strlen(text), f->registry, NULL, 0, &f->model, &f->diag) !=
+        0)
         return -1;
     create_system(f);
     return 0;
@@ -71,10 +82,10 @@ void fixture_open_text(fixture *f, const char *name, const char *text)
 
 void fixture_run(fixture *f)
 {
-    assert_int_equal(lsa_simulate_lamsa(&f->system, &f->model.solver, f->workspace,
-                                        &f->lamsa, NULL), 0);
-    assert_int_equal(lsa_simulate_direct(&f->system, &f->model.solver, f->workspace,
-                                         &f->direct, NULL), 0);
+    assert_int_equal(
+        lsa_simulate_lamsa(&f->system, &f->model.solver, f->workspace, &f->lamsa, NULL), 0);
+    assert_int_equal(
+        lsa_simulate_direct(&f->system, &f->model.solver, f->workspace, &f->direct, NULL), 0);
 }
 
 void fixture_close(fixture *f)
