@@ -25,22 +25,14 @@ int lsa_role_of_name(const char *name)
 const char *lsa_status_name(lamsa_status s)
 {
     switch (s) {
-    case LAMSA_STATUS_OK:
-        return "ok";
-    case LAMSA_STATUS_LOADING_FAILED:
-        return "loading_failed";
-    case LAMSA_STATUS_LATCH_STUCK:
-        return "latch_stuck";
-    case LAMSA_STATUS_FRICTION_JAM:
-        return "friction_jam";
-    case LAMSA_STATUS_NO_FORCE:
-        return "no_force";
-    case LAMSA_STATUS_SOLVER_FAILED:
-        return "solver_failed";
-    case LAMSA_STATUS_PLUGIN_FAILED:
-        return "plugin_failed";
-    default:
-        return "error";
+    case LAMSA_STATUS_OK: return "ok";
+    case LAMSA_STATUS_LOADING_FAILED: return "loading_failed";
+    case LAMSA_STATUS_LATCH_STUCK: return "latch_stuck";
+    case LAMSA_STATUS_FRICTION_JAM: return "friction_jam";
+    case LAMSA_STATUS_NO_FORCE: return "no_force";
+    case LAMSA_STATUS_SOLVER_FAILED: return "solver_failed";
+    case LAMSA_STATUS_PLUGIN_FAILED: return "plugin_failed";
+    default: return "error";
     }
 }
 

@@ -63,15 +63,9 @@ int lsa_cmd_new_plugin(int argc, char **argv)
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            return LSA_EXIT_RESULT;
-        case 'p':
-            plugin_path = optarg;
-            break;
-        default:
-            fputs(usage, stderr);
-            return LSA_EXIT_BAD_INPUT;
+        case 'h': fputs(usage, lsa_cli_stdout()); return LSA_EXIT_RESULT;
+        case 'p': plugin_path = optarg; break;
+        default: fputs(usage, stderr); return LSA_EXIT_BAD_INPUT;
         }
     }
     int npos = argc - optind;

@@ -84,39 +84,21 @@ static int parse(int argc, char **argv, plot_options *o)
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            return 0;
-        case O_METRIC:
-            o->metric = optarg;
-            break;
-        case O_X:
-            o->x = optarg;
-            break;
-        case O_Y:
-            o->y = optarg;
-            break;
-        case O_BY:
-            o->by = optarg;
-            break;
-        case O_SYSTEM:
-            o->system = optarg;
-            break;
-        case O_ZONE:
-            o->zone = 1;
-            break;
-        case O_LINEAR:
-            o->linear = 1;
-            break;
+        case 'h': fputs(usage, lsa_cli_stdout()); return 0;
+        case O_METRIC: o->metric = optarg; break;
+        case O_X: o->x = optarg; break;
+        case O_Y: o->y = optarg; break;
+        case O_BY: o->by = optarg; break;
+        case O_SYSTEM: o->system = optarg; break;
+        case O_ZONE: o->zone = 1; break;
+        case O_LINEAR: o->linear = 1; break;
         case O_FORMAT:
             if (parse_format(optarg, o) != 0) {
                 fprintf(stderr, "lamsa: plot: --format '%s': use png, svg or png,svg\n", optarg);
                 return LSA_PLOT_BAD_INPUT;
             }
             break;
-        default:
-            fputs(usage, stderr);
-            return LSA_PLOT_BAD_INPUT;
+        default: fputs(usage, stderr); return LSA_PLOT_BAD_INPUT;
         }
         if (opt != O_FORMAT && opt != 'h') o->sweep_only = 1;
     }

@@ -42,21 +42,11 @@ static int parse(int argc, char **argv, plugins_cli *c)
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            return LSA_EXIT_RESULT;
-        case 'j':
-            c->json = 1;
-            break;
-        case 'p':
-            c->plugin_path = optarg;
-            break;
-        case 'I':
-            c->allow_insecure = 1;
-            break;
-        default:
-            fputs(usage, stderr);
-            return LSA_EXIT_BAD_INPUT;
+        case 'h': fputs(usage, lsa_cli_stdout()); return LSA_EXIT_RESULT;
+        case 'j': c->json = 1; break;
+        case 'p': c->plugin_path = optarg; break;
+        case 'I': c->allow_insecure = 1; break;
+        default: fputs(usage, stderr); return LSA_EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) {

@@ -65,30 +65,14 @@ static int parse(int argc, char **argv, options *o)
     optind = 1;
     for (int opt; (opt = getopt_long(argc, argv, "h", long_options, NULL)) != -1;) {
         switch (opt) {
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            return EXIT_RESULT;
-        case 'j':
-            o->json = 1;
-            break;
-        case 'P':
-            o->params[o->nparams++] = optarg;
-            break;
-        case 'H':
-            o->step_text = optarg;
-            break;
-        case 's':
-            o->sets[o->nsets++] = optarg;
-            break;
-        case 'p':
-            o->plugin_path = optarg;
-            break;
-        case 'I':
-            o->allow_insecure = 1;
-            break;
-        default:
-            fputs(usage, stderr);
-            return EXIT_BAD_INPUT;
+        case 'h': fputs(usage, lsa_cli_stdout()); return EXIT_RESULT;
+        case 'j': o->json = 1; break;
+        case 'P': o->params[o->nparams++] = optarg; break;
+        case 'H': o->step_text = optarg; break;
+        case 's': o->sets[o->nsets++] = optarg; break;
+        case 'p': o->plugin_path = optarg; break;
+        case 'I': o->allow_insecure = 1; break;
+        default: fputs(usage, stderr); return EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) o->model_path = argv[optind++];

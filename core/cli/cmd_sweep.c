@@ -52,30 +52,14 @@ static int parse(int argc, char **argv, sweep_cli *c)
     for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
         char *end;
         switch (opt) {
-        case 'o':
-            c->output = optarg;
-            break;
-        case 'r':
-            c->resume = 1;
-            break;
-        case 'f':
-            c->force = 1;
-            break;
-        case 'q':
-            c->quiet = 1;
-            break;
-        case 's':
-            c->sets[c->nsets++] = optarg;
-            break;
-        case 'p':
-            c->plugin_path = optarg;
-            break;
-        case 'I':
-            c->allow_insecure = 1;
-            break;
-        case 'i':
-            c->isolate = 1;
-            break;
+        case 'o': c->output = optarg; break;
+        case 'r': c->resume = 1; break;
+        case 'f': c->force = 1; break;
+        case 'q': c->quiet = 1; break;
+        case 's': c->sets[c->nsets++] = optarg; break;
+        case 'p': c->plugin_path = optarg; break;
+        case 'I': c->allow_insecure = 1; break;
+        case 'i': c->isolate = 1; break;
         case 'T':
             if (lsa_cli_parse_timeout(optarg, &c->point_timeout) != 0) return -1;
             break;
@@ -88,12 +72,8 @@ static int parse(int argc, char **argv, sweep_cli *c)
                 return -1;
             }
             break;
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            exit(LSA_EXIT_RESULT);
-        default:
-            fputs(usage, stderr);
-            return -1;
+        case 'h': fputs(usage, lsa_cli_stdout()); exit(LSA_EXIT_RESULT);
+        default: fputs(usage, stderr); return -1;
         }
     }
     if (optind != argc - 1) {

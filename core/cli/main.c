@@ -78,43 +78,23 @@ static int parse_args(int argc, char **argv, cli *c)
     if (!c->sets) return EXIT_INTERNAL;
     for (int opt; (opt = getopt_long(argc, argv, "ho:", options, NULL)) != -1;) {
         switch (opt) {
-        case 'h':
-            fputs(usage, lsa_cli_stdout());
-            exit(EXIT_RESULT);
+        case 'h': fputs(usage, lsa_cli_stdout()); exit(EXIT_RESULT);
         case 'V':
             fprintf(lsa_cli_stdout(), "lamsa %s (plugin ABI %u.%u)\n", LAMSA_VERSION,
                     LAMSA_ABI_MAJOR, LAMSA_ABI_MINOR);
             exit(EXIT_RESULT);
-        case 'j':
-            c->json = 1;
-            break;
-        case 'o':
-            c->output_dir = optarg;
-            break;
-        case 's':
-            c->sets[c->nsets++] = optarg;
-            break;
-        case 'p':
-            c->plugin_path = optarg;
-            break;
-        case 'm':
-            c->markdown = 1;
-            break;
-        case 'I':
-            c->allow_insecure = 1;
-            break;
-        case 'R':
-            c->require_ok = 1;
-            break;
-        case 'i':
-            c->isolate = 1;
-            break;
+        case 'j': c->json = 1; break;
+        case 'o': c->output_dir = optarg; break;
+        case 's': c->sets[c->nsets++] = optarg; break;
+        case 'p': c->plugin_path = optarg; break;
+        case 'm': c->markdown = 1; break;
+        case 'I': c->allow_insecure = 1; break;
+        case 'R': c->require_ok = 1; break;
+        case 'i': c->isolate = 1; break;
         case 'T':
             if (lsa_cli_parse_timeout(optarg, &c->point_timeout) != 0) return EXIT_BAD_INPUT;
             break;
-        default:
-            fputs(usage, stderr);
-            return EXIT_BAD_INPUT;
+        default: fputs(usage, stderr); return EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) c->command = argv[optind++];

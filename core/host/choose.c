@@ -37,14 +37,10 @@ static const char *describe(const lamsa_component *c)
         if (roles & LAMSA_ROLE_LOADING) return "a loading motor (it cannot unlatch)";
         if (roles & LAMSA_ROLE_UNLATCHING) return "an unlatching motor (it cannot load)";
         return "a motor with no role";
-    case LAMSA_KIND_SPRING:
-        return "a spring";
-    case LAMSA_KIND_LATCH:
-        return "a latch";
-    case LAMSA_KIND_LOAD:
-        return "a load";
-    default:
-        return "a component of unknown kind";
+    case LAMSA_KIND_SPRING: return "a spring";
+    case LAMSA_KIND_LATCH: return "a latch";
+    case LAMSA_KIND_LOAD: return "a load";
+    default: return "a component of unknown kind";
     }
 }
 

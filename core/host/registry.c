@@ -88,14 +88,10 @@ int lsa_role_accepts(lsa_role role, const lamsa_component *c)
         return c->kind == LAMSA_KIND_MOTOR && (c->motor->roles & LAMSA_ROLE_LOADING);
     case LSA_ROLE_UNLATCHING_MOTOR:
         return c->kind == LAMSA_KIND_MOTOR && (c->motor->roles & LAMSA_ROLE_UNLATCHING);
-    case LSA_ROLE_SPRING:
-        return c->kind == LAMSA_KIND_SPRING;
-    case LSA_ROLE_LATCH:
-        return c->kind == LAMSA_KIND_LATCH;
-    case LSA_ROLE_LOAD:
-        return c->kind == LAMSA_KIND_LOAD;
-    default:
-        return 0;
+    case LSA_ROLE_SPRING: return c->kind == LAMSA_KIND_SPRING;
+    case LSA_ROLE_LATCH: return c->kind == LAMSA_KIND_LATCH;
+    case LSA_ROLE_LOAD: return c->kind == LAMSA_KIND_LOAD;
+    default: return 0;
     }
 }
 
@@ -152,8 +148,7 @@ static const char *kind_problem(const lamsa_component *c)
         if (!c->load->effective_mass || !c->load->ema)
             return "load table lacks effective_mass or ema";
         return NULL;
-    default:
-        return "unknown component kind";
+    default: return "unknown component kind";
     }
 }
 

@@ -138,8 +138,7 @@ static int resolve_dotted(prepare *p, const char *name, lsa_expression_input *in
         if (role == p->e->role && param == p->e->param) return self_reference(p, name);
         *in = (lsa_expression_input){role, param, -1};
         return 0;
-    case LSA_REF_SKIP:
-        return -1; /* that section's error has been reported */
+    case LSA_REF_SKIP: return -1; /* that section's error has been reported */
     default: {
         lsa_text t;
         lsa_text_init(&t);

@@ -241,18 +241,13 @@ static int muparser_error(parse *p, int code, int pos)
     size_t len = strlen(p->text);
     size_t offset = pos < 0 || (size_t)pos > len ? len : (size_t)pos;
     switch (code) {
-    case ecMISSING_PARENS:
-        lsa_text_addf(p->why, "expected ')'");
-        return at(p, len);
-    case ecUNEXPECTED_EOF:
-        lsa_text_addf(p->why, "expected %s", OPERAND);
-        return at(p, len);
+    case ecMISSING_PARENS: lsa_text_addf(p->why, "expected ')'"); return at(p, len);
+    case ecUNEXPECTED_EOF: lsa_text_addf(p->why, "expected %s", OPERAND); return at(p, len);
     case ecEMPTY_EXPRESSION:
         lsa_text_addf(p->why, "the expression is empty");
         *p->where = 0;
         return -1;
-    case ecUNEXPECTED_PARENS:
-        return parenthesis(p, offset);
+    case ecUNEXPECTED_PARENS: return parenthesis(p, offset);
     case ecUNEXPECTED_VAL:
     case ecUNEXPECTED_VAR:
     case ecUNEXPECTED_FUN:
@@ -269,8 +264,7 @@ static int muparser_error(parse *p, int code, int pos)
         lsa_text_addf(p->why, "expected %s", OPERAND);
         return at(p, offset);
     case ecUNASSIGNABLE_TOKEN:
-    case ecINVALID_CHARACTERS_FOUND:
-        return unexpected_character(p, offset);
+    case ecINVALID_CHARACTERS_FOUND: return unexpected_character(p, offset);
     default:
         lsa_text_addf(p->why, "muParser cannot read it (its error %d)", code);
         return at(p, offset);

@@ -259,8 +259,7 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, 
     if (rule.param->flags & LAMSA_PARAM_BOOLEAN)
         return read_boolean(diag, src, where, rule, kind, v, out);
     switch (kind) {
-    case LSA_SCALAR_NUMBER:
-        return check_number(diag, src, where, rule, v, out);
+    case LSA_SCALAR_NUMBER: return check_number(diag, src, where, rule, v, out);
     case LSA_SCALAR_INF:
         if (!(rule.param->flags & LAMSA_PARAM_INF_OK))
             return not_allowed(diag, src, where, rule, LSA_MUST_BE_FINITE, out);
@@ -270,8 +269,7 @@ int lsa_value_read(lsa_diag *diag, const lsa_value_src *src, const char *where, 
                            (rule.param->flags & LAMSA_PARAM_INF_OK) ? " (only +.inf is)"
                                                                     : LSA_MUST_BE_FINITE,
                            out);
-    case LSA_SCALAR_NAN:
-        return not_allowed(diag, src, where, rule, "", out);
+    case LSA_SCALAR_NAN: return not_allowed(diag, src, where, rule, "", out);
     case LSA_SCALAR_OVERFLOW:
         return not_allowed(diag, src, where, rule, " (beyond the range of a double)", out);
     default:

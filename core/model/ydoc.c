@@ -122,14 +122,10 @@ lsa_pos lsa_ydoc_pos(const lsa_ydoc *y, const yaml_node_t *node)
 const char *lsa_ydoc_kind(const yaml_node_t *node)
 {
     switch (node->type) {
-    case YAML_MAPPING_NODE:
-        return "a mapping";
-    case YAML_SEQUENCE_NODE:
-        return "a sequence";
-    case YAML_SCALAR_NODE:
-        return "a scalar";
-    default:
-        return "nothing";
+    case YAML_MAPPING_NODE: return "a mapping";
+    case YAML_SEQUENCE_NODE: return "a sequence";
+    case YAML_SCALAR_NODE: return "a scalar";
+    default: return "nothing";
     }
 }
 
@@ -152,13 +148,11 @@ static int text_column(const yaml_node_t *node)
     size_t written = node->end_mark.index - node->start_mark.index;
     size_t n = node->data.scalar.length;
     switch (node->data.scalar.style) {
-    case YAML_PLAIN_SCALAR_STYLE:
-        return written == n ? (int)node->start_mark.column + 1 : 0;
+    case YAML_PLAIN_SCALAR_STYLE: return written == n ? (int)node->start_mark.column + 1 : 0;
     case YAML_SINGLE_QUOTED_SCALAR_STYLE:
     case YAML_DOUBLE_QUOTED_SCALAR_STYLE:
         return written == n + 2 ? (int)node->start_mark.column + 2 : 0;
-    default:
-        return 0;
+    default: return 0;
     }
 }
 

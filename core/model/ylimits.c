@@ -138,26 +138,19 @@ static int on_end(walk *w)
 static int on_event(walk *w, const yaml_event_t *e)
 {
     switch (e->type) {
-    case YAML_STREAM_END_EVENT:
-        return STOP;
+    case YAML_STREAM_END_EVENT: return STOP;
     case YAML_DOCUMENT_START_EVENT:
         free_anchors(w); /* anchors and counts are per document */
         w->total = 0;
         w->depth = 0;
         return GO_ON;
-    case YAML_ALIAS_EVENT:
-        return on_alias(w, e);
-    case YAML_SCALAR_EVENT:
-        return on_scalar(w, e);
-    case YAML_SEQUENCE_START_EVENT:
-        return on_start(w, e, e->data.sequence_start.anchor);
-    case YAML_MAPPING_START_EVENT:
-        return on_start(w, e, e->data.mapping_start.anchor);
+    case YAML_ALIAS_EVENT: return on_alias(w, e);
+    case YAML_SCALAR_EVENT: return on_scalar(w, e);
+    case YAML_SEQUENCE_START_EVENT: return on_start(w, e, e->data.sequence_start.anchor);
+    case YAML_MAPPING_START_EVENT: return on_start(w, e, e->data.mapping_start.anchor);
     case YAML_SEQUENCE_END_EVENT:
-    case YAML_MAPPING_END_EVENT:
-        return on_end(w);
-    default:
-        return GO_ON;
+    case YAML_MAPPING_END_EVENT: return on_end(w);
+    default: return GO_ON;
     }
 }
 

@@ -15,16 +15,11 @@
 const char *lsa_sens_method_name(lsa_sens_method m)
 {
     switch (m) {
-    case LSA_SENS_CENTRAL:
-        return "central";
-    case LSA_SENS_FORWARD:
-        return "forward";
-    case LSA_SENS_BACKWARD:
-        return "backward";
-    case LSA_SENS_FORWARD1:
-        return "forward_first_order";
-    case LSA_SENS_BACKWARD1:
-        return "backward_first_order";
+    case LSA_SENS_CENTRAL: return "central";
+    case LSA_SENS_FORWARD: return "forward";
+    case LSA_SENS_BACKWARD: return "backward";
+    case LSA_SENS_FORWARD1: return "forward_first_order";
+    case LSA_SENS_BACKWARD1: return "backward_first_order";
     }
     return "?";
 }
@@ -320,22 +315,12 @@ static void fill_cells(lsa_sensitivity *s, lsa_sens_param *sp)
             if (c->state != LSA_SENS_OK) continue;
             double d; /* g'(0), the derivative in the relative step */
             switch (sp->method) {
-            case LSA_SENS_CENTRAL:
-                d = (g[0] - g[1]) / (2 * h);
-                break;
+            case LSA_SENS_CENTRAL: d = (g[0] - g[1]) / (2 * h); break;
             /* differences from M0 first: bit-identical values give 0 */
-            case LSA_SENS_FORWARD:
-                d = (4 * (g[0] - m0) - (g[1] - m0)) / (2 * h);
-                break;
-            case LSA_SENS_BACKWARD:
-                d = (-4 * (g[0] - m0) + (g[1] - m0)) / (2 * h);
-                break;
-            case LSA_SENS_FORWARD1:
-                d = (g[0] - m0) / h;
-                break;
-            default:
-                d = (m0 - g[0]) / h;
-                break;
+            case LSA_SENS_FORWARD: d = (4 * (g[0] - m0) - (g[1] - m0)) / (2 * h); break;
+            case LSA_SENS_BACKWARD: d = (-4 * (g[0] - m0) + (g[1] - m0)) / (2 * h); break;
+            case LSA_SENS_FORWARD1: d = (g[0] - m0) / h; break;
+            default: d = (m0 - g[0]) / h; break;
             }
             c->elasticity = d / m0;
         }
@@ -507,8 +492,7 @@ void lsa_sensitivity_cell_reason(const lsa_sensitivity *s, size_t param, int sys
     const char *name = lsa_metric_table[m].name;
     buf[0] = '\0';
     switch (c->state) {
-    case LSA_SENS_OK:
-        break;
+    case LSA_SENS_OK: break;
     case LSA_SENS_ZERO_BASE:
         snprintf(buf, size, "%s = 0 at the base point: elasticity undefined", name);
         break;

@@ -55,30 +55,21 @@ const lsa_column_info lsa_sample_columns[LSA_SAMPLE_COLUMNS] = {
 const char *lsa_loading_limit_name(lsa_loading_limit limit)
 {
     switch (limit) {
-    case LSA_LIMIT_MOTOR:
-        return "motor";
-    case LSA_LIMIT_RANGE:
-        return "range";
-    case LSA_LIMIT_MAX_LATCHING_DIST:
-        return "max_latching_dist";
-    case LSA_LIMIT_FRICTION:
-        return "friction";
-    default:
-        return NULL;
+    case LSA_LIMIT_MOTOR: return "motor";
+    case LSA_LIMIT_RANGE: return "range";
+    case LSA_LIMIT_MAX_LATCHING_DIST: return "max_latching_dist";
+    case LSA_LIMIT_FRICTION: return "friction";
+    default: return NULL;
     }
 }
 
 const char *lsa_phase_name(lsa_phase_kind phase)
 {
     switch (phase) {
-    case LSA_PHASE_UNLATCHING:
-        return "unlatching";
-    case LSA_PHASE_ACTUATION:
-        return "actuation";
-    case LSA_PHASE_DIRECT:
-        return "direct";
-    default:
-        return "?";
+    case LSA_PHASE_UNLATCHING: return "unlatching";
+    case LSA_PHASE_ACTUATION: return "actuation";
+    case LSA_PHASE_DIRECT: return "direct";
+    default: return "?";
     }
 }
 

@@ -55,8 +55,7 @@ void lsa_result_takeoff(lsa_result *r, const lsa_system *sys, const lsa_phase_en
 static const char *end_reason_text(int reason, const lsa_budget *b, char *buf, size_t n)
 {
     switch (reason) {
-    case LSA_END_HORIZON:
-        return "no take-off within the integration bound";
+    case LSA_END_HORIZON: return "no take-off within the integration bound";
     case LSA_END_STEPS:
         snprintf(buf, n, "step budget exhausted (%ld integrator steps, solver.max_steps)",
                  b->max_steps);
@@ -67,12 +66,9 @@ static const char *end_reason_text(int reason, const lsa_budget *b, char *buf, s
                  "solver.max_evaluations)",
                  b->max_evaluations);
         return buf;
-    case LSA_END_NONFINITE:
-        return "the state became non-finite";
-    case LSA_END_OUTSIDE:
-        return "the phase ended at a state outside the model's domain";
-    default:
-        return "integration failed";
+    case LSA_END_NONFINITE: return "the state became non-finite";
+    case LSA_END_OUTSIDE: return "the phase ended at a state outside the model's domain";
+    default: return "integration failed";
     }
 }
 

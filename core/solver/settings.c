@@ -52,23 +52,12 @@ static const setting settings[SETTING_COUNT] = {
 void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)
 {
     switch (index) {
-    case RTOL:
-        s->rtol = v;
-        break;
-    case ATOL:
-        s->atol = v;
-        break;
-    case MAX_STEPS:
-        s->max_steps = (long)v;
-        break;
-    case MAX_EVALUATIONS:
-        s->max_evaluations = (long)v;
-        break;
-    case SAMPLES:
-        s->samples = (int)v;
-        break;
-    default:
-        break;
+    case RTOL: s->rtol = v; break;
+    case ATOL: s->atol = v; break;
+    case MAX_STEPS: s->max_steps = (long)v; break;
+    case MAX_EVALUATIONS: s->max_evaluations = (long)v; break;
+    case SAMPLES: s->samples = (int)v; break;
+    default: break;
     }
 }
 
@@ -112,18 +101,12 @@ lsa_param_rule lsa_solver_setting_rule(int index)
 double lsa_solver_setting_value(const lsa_solver_settings *s, int index)
 {
     switch (index) {
-    case RTOL:
-        return s->rtol;
-    case ATOL:
-        return s->atol;
-    case MAX_STEPS:
-        return (double)s->max_steps;
-    case MAX_EVALUATIONS:
-        return (double)s->max_evaluations;
-    case SAMPLES:
-        return s->samples;
-    default:
-        return 0.0;
+    case RTOL: return s->rtol;
+    case ATOL: return s->atol;
+    case MAX_STEPS: return (double)s->max_steps;
+    case MAX_EVALUATIONS: return (double)s->max_evaluations;
+    case SAMPLES: return s->samples;
+    default: return 0.0;
     }
 }
 

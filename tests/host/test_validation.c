@@ -110,18 +110,10 @@ static lamsa_component good_component(lamsa_kind kind, const char *name)
         .destroy = fake_destroy,
     };
     switch (kind) {
-    case LAMSA_KIND_MOTOR:
-        c.motor = &motor;
-        break;
-    case LAMSA_KIND_SPRING:
-        c.spring = &spring;
-        break;
-    case LAMSA_KIND_LATCH:
-        c.latch = &latch;
-        break;
-    case LAMSA_KIND_LOAD:
-        c.load = &load;
-        break;
+    case LAMSA_KIND_MOTOR: c.motor = &motor; break;
+    case LAMSA_KIND_SPRING: c.spring = &spring; break;
+    case LAMSA_KIND_LATCH: c.latch = &latch; break;
+    case LAMSA_KIND_LOAD: c.load = &load; break;
     }
     return c;
 }

@@ -196,14 +196,10 @@ static const builtin_row rows[] = {
 static int infinity_allowed(uint32_t kind, const char *name)
 {
     switch (kind) {
-    case LAMSA_KIND_MOTOR:
-        return !strcmp(name, "v_max") || !strcmp(name, "r_act");
-    case LAMSA_KIND_SPRING:
-        return !strcmp(name, "F_max") || !strcmp(name, "sigma_f");
-    case LAMSA_KIND_LATCH:
-        return !strcmp(name, "max_latching_dist");
-    default:
-        return 0;
+    case LAMSA_KIND_MOTOR: return !strcmp(name, "v_max") || !strcmp(name, "r_act");
+    case LAMSA_KIND_SPRING: return !strcmp(name, "F_max") || !strcmp(name, "sigma_f");
+    case LAMSA_KIND_LATCH: return !strcmp(name, "max_latching_dist");
+    default: return 0;
     }
 }
 
@@ -215,14 +211,10 @@ static lamsa_param domain_declaration(domain d)
     switch (d) {
     case POSITIVE:
         return (lamsa_param){.min = 0.0, .max = INFINITY, .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
-    case NON_NEGATIVE:
-        return (lamsa_param){.min = 0.0, .max = INFINITY};
-    case ANY_REAL:
-        return (lamsa_param){.min = -INFINITY, .max = INFINITY};
-    case FRACTION:
-        return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
-    case SWITCH:
-        return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_BOOLEAN};
+    case NON_NEGATIVE: return (lamsa_param){.min = 0.0, .max = INFINITY};
+    case ANY_REAL: return (lamsa_param){.min = -INFINITY, .max = INFINITY};
+    case FRACTION: return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_MIN_EXCLUSIVE};
+    case SWITCH: return (lamsa_param){.min = 0.0, .max = 1.0, .flags = LAMSA_PARAM_BOOLEAN};
     default:
         return (lamsa_param){.min = -half_pi,
                              .max = half_pi,

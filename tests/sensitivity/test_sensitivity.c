@@ -94,20 +94,13 @@ static double direct_metric(lsa_metric m, direct_params p)
 {
     double v = sqrt(2 * p.F * p.L / p.m);
     switch (m) {
-    case LSA_T_TO:
-        return sqrt(2 * p.L * p.m / p.F);
+    case LSA_T_TO: return sqrt(2 * p.L * p.m / p.F);
     case LSA_V_TO:
-    case LSA_V_MAX:
-        return v;
-    case LSA_A_MAX:
-        return p.F / p.m;
-    case LSA_KE_MAX:
-        return p.F * p.L;
-    case LSA_P_MAX:
-        return p.F * v;
-    default:
-        fail_msg("no closed form");
-        return NAN;
+    case LSA_V_MAX: return v;
+    case LSA_A_MAX: return p.F / p.m;
+    case LSA_KE_MAX: return p.F * p.L;
+    case LSA_P_MAX: return p.F * v;
+    default: fail_msg("no closed form"); return NAN;
     }
 }
 
@@ -182,24 +175,15 @@ static double release_metric(lsa_metric m, release_params p)
     double me = p.m + p.ms / 3, w = sqrt(p.k / me), v = p.L * w;
     switch (m) {
     case LSA_Y0:
-    case LSA_Y_UNLATCH:
-        return -p.L;
-    case LSA_T_TO:
-        return 2 * atan(1.0) / w; /* (pi/2) / omega */
+    case LSA_Y_UNLATCH: return -p.L;
+    case LSA_T_TO: return 2 * atan(1.0) / w; /* (pi/2) / omega */
     case LSA_V_TO:
-    case LSA_V_MAX:
-        return v;
-    case LSA_A_MAX:
-        return p.k * p.L / me;
-    case LSA_KE_MAX:
-        return 0.5 * p.m * v * v;
-    case LSA_P_MAX:
-        return 0.5 * p.m * p.L * p.L * w * w * w;
-    case LSA_E_SPRING:
-        return 0.5 * p.k * p.L * p.L;
-    default:
-        fail_msg("no closed form");
-        return NAN;
+    case LSA_V_MAX: return v;
+    case LSA_A_MAX: return p.k * p.L / me;
+    case LSA_KE_MAX: return 0.5 * p.m * v * v;
+    case LSA_P_MAX: return 0.5 * p.m * p.L * p.L * w * w * w;
+    case LSA_E_SPRING: return 0.5 * p.k * p.L * p.L;
+    default: fail_msg("no closed form"); return NAN;
     }
 }
 
@@ -224,41 +208,21 @@ static double release_exact(lsa_metric m, release_params p, int k)
     double ek, eL, eme, em = 0;
     switch (m) {
     case LSA_Y0:
-    case LSA_Y_UNLATCH:
-        ek = 0, eL = 1, eme = 0;
-        break;
-    case LSA_T_TO:
-        ek = -0.5, eL = 0, eme = 0.5;
-        break;
+    case LSA_Y_UNLATCH: ek = 0, eL = 1, eme = 0; break;
+    case LSA_T_TO: ek = -0.5, eL = 0, eme = 0.5; break;
     case LSA_V_TO:
-    case LSA_V_MAX:
-        ek = 0.5, eL = 1, eme = -0.5;
-        break;
-    case LSA_A_MAX:
-        ek = 1, eL = 1, eme = -1;
-        break;
-    case LSA_KE_MAX:
-        ek = 1, eL = 2, eme = -1, em = 1;
-        break;
-    case LSA_P_MAX:
-        ek = 1.5, eL = 2, eme = -1.5, em = 1;
-        break;
-    case LSA_E_SPRING:
-        ek = 1, eL = 2, eme = 0;
-        break;
-    default:
-        fail_msg("no closed form");
-        return NAN;
+    case LSA_V_MAX: ek = 0.5, eL = 1, eme = -0.5; break;
+    case LSA_A_MAX: ek = 1, eL = 1, eme = -1; break;
+    case LSA_KE_MAX: ek = 1, eL = 2, eme = -1, em = 1; break;
+    case LSA_P_MAX: ek = 1.5, eL = 2, eme = -1.5, em = 1; break;
+    case LSA_E_SPRING: ek = 1, eL = 2, eme = 0; break;
+    default: fail_msg("no closed form"); return NAN;
     }
     switch (k) {
-    case 0:
-        return ek;
-    case 1:
-        return eL;
-    case 2:
-        return em + eme * fm;
-    default:
-        return eme * fs;
+    case 0: return ek;
+    case 1: return eL;
+    case 2: return em + eme * fm;
+    default: return eme * fs;
     }
 }
 

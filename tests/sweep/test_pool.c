@@ -38,20 +38,14 @@ static void run_job(void *ctx, size_t job, void *out)
 {
     (void)ctx;
     switch (job % KINDS) {
-    case SEGFAULT:
-        raise(SIGSEGV);
-        break;
-    case EXIT:
-        exit(7);
-    case HANG:
-        spin();
-        break;
+    case SEGFAULT: raise(SIGSEGV); break;
+    case EXIT: exit(7);
+    case HANG: spin(); break;
     case CLOSE_AND_HANG: /* its socket too: the parent sees the end, not a death */
         for (int fd = 3; fd < 1024; fd++) close(fd);
         spin();
         break;
-    default:
-        break;
+    default: break;
     }
     *(reply *)out = (reply){job, 2.0 * (double)job};
 }

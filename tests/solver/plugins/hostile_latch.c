@@ -44,18 +44,13 @@ static int friction(const lamsa_instance *self, uint32_t which, double F, lamsa_
     f->force = 0.1 * F;
     f->slope = 0.1;
     switch (self->mode) {
-    case 0:
-        f->force = NAN;
-        return 0;
-    case 1:
-        f->force = -0.1 * F;
-        return 0;
+    case 0: f->force = NAN; return 0;
+    case 1: f->force = -0.1 * F; return 0;
     case 2:
         f->force = 0.1 * F * (8.0 - F);
         f->slope = 0.1 * (8.0 - 2.0 * F);
         return 0;
-    default:
-        return 1;
+    default: return 1;
     }
 }
 

@@ -68,17 +68,12 @@ static void destroy(lamsa_instance *self)
 static void fail(void)
 {
     switch (FAILURE) {
-    case SEGFAULT:
-        *nowhere = 1;
-        break;
-    case ABORT:
-        abort();
-    case EXIT:
-        exit(3);
+    case SEGFAULT: *nowhere = 1; break;
+    case ABORT: abort();
+    case EXIT: exit(3);
     case HANG:
         for (volatile unsigned long spin = 0;; spin++) continue;
-    default:
-        break;
+    default: break;
     }
 }
 
