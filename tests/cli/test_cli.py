@@ -100,16 +100,7 @@ class Run(unittest.TestCase):
         doc = json.loads(r.stdout)  # exactly one JSON document
         self.assertEqual(set(doc), {"model", "lamsa", "direct", "provenance"})
         self.assertEqual(doc["model"], "Cook et al. 2022, Table A1")
-        ref = reference_row(0.01, "fv+act")
-        for system in ("lamsa", "direct"):
-            self.assertEqual(doc[system]["status"], "ok")
-            metrics = doc[system]["metrics"]
-            for key, value in ref.items():
-                if key.startswith(system + "_"):
-                    name = key[len(system) + 1:]
-                    self.assertIn(name, metrics)
-                    self.assertTrue(close(metrics[name], float(value), 1e-6),
-                                    f"{system}.{name}: {metrics[name]} vs {value}")
+        self.assert_metrics_match(doc, reference_row(0.01, "fv+act"))
 
     def test_table_has_units_and_statuses(self):
         r = run("run", MODEL)
@@ -142,6 +133,7 @@ class Run(unittest.TestCase):
             for key, value in ref.items():
                 if key.startswith(system + "_"):
                     name = key[len(system) + 1:]
+                    self.assertIn(name, metrics)
                     self.assertTrue(close(metrics[name], float(value), 1e-6),
                                     f"{system}.{name}: {metrics[name]} vs {value}")
 
