@@ -16,6 +16,7 @@ host_sources = files(
   'host/trust.c',
   'host/dlopen_fd.c',
   'host/choose.c',
+  'host/param_names.c',
 )
 system_sources = files(
   'system/system.c',

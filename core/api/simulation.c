@@ -160,25 +160,14 @@ typedef struct named_value {
     int index; /* parameter or setting */
 } named_value;
 
-/* Every name `set` takes for this simulation, in one buffer (for a
- * suggestion). */
+/* "; did you mean 'latch.radius'?" for a near miss of a parameter. */
 static void suggest_name(const lamsa_simulation *sim, const char *name, lsa_text *t)
 {
-    char pool[4096];
-    size_t used = 0;
-    lsa_names names;
-    lsa_names_init(&names);
-    for (int r = 0; r < LSA_ROLE_COUNT; r++)
-        for (uint32_t i = 0; i < sim->component[r]->param_count; i++) {
-            int n = snprintf(pool + used, sizeof pool - used, "%s.%s", lsa_role_name((lsa_role)r),
-                             lsa_param_at(sim->component[r], i)->name);
-            if (n < 0 || (size_t)n >= sizeof pool - used) break;
-            lsa_names_add(&names, pool + used);
-            used += (size_t)n + 1;
-        }
-    const char *near = lsa_suggest(name, &names);
+    lsa_param_names pool;
+    lsa_param_names_init(&pool, sim->component);
+    const char *near = lsa_suggest(name, &pool.names);
     if (near) lsa_text_addf(t, "; did you mean '%s'?", near);
-    lsa_names_free(&names);
+    lsa_param_names_free(&pool);
 }
 
 static int unknown_name(lamsa_simulation *sim, const char *name)

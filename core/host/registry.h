@@ -15,6 +15,7 @@
 
 #include "base/diag.h"
 #include "base/names.h"
+#include "base/suggest.h"
 #include "base/text.h"
 #include "lamsa/plugin.h"
 
@@ -85,6 +86,16 @@ int lsa_role_accepts(lsa_role role, const lamsa_component *c);
  * file. */
 const lamsa_component *lsa_registry_choose(const lsa_registry *r, lsa_role role, const char *name,
                                            lsa_pos pos, lsa_diag *diag, const char **path);
+
+/* Every "role.param" of the components (NULL entries skipped), as
+ * candidates of a suggestion (base/suggest.h); without memory, none. */
+typedef struct lsa_param_names {
+    char *buf;
+    lsa_names names;
+} lsa_param_names;
+void lsa_param_names_init(lsa_param_names *p,
+                          const lamsa_component *const component[LSA_ROLE_COUNT]);
+void lsa_param_names_free(lsa_param_names *p);
 
 /* Appends "available: NAME, NAME" (the components that can fill role). */
 void lsa_text_available(lsa_text *t, const lsa_registry *r, lsa_role role);

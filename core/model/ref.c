@@ -15,65 +15,24 @@ void lsa_text_ref(lsa_text *t, const lsa_model *m, int role, int param)
                   lsa_param_at(c, (uint32_t)param)->name);
 }
 
-/* Every "role.param" of the model's components, in one buffer. */
-typedef struct ref_pool {
-    char *buf;
-    lsa_names names;
-} ref_pool;
-
-static size_t pool_size(const lsa_model *m)
+/* The candidates: every "role.param" of the model and `extra`. */
+static void pool_init(lsa_param_names *p, const lsa_model *m, const lsa_names *extra)
 {
-    size_t n = 0;
-    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
-        const lamsa_component *c = m->component[r].desc;
-        for (uint32_t i = 0; c && i < c->param_count; i++)
-            n += strlen(lsa_role_name((lsa_role)r)) + 2 + strlen(lsa_param_at(c, i)->name);
-    }
-    return n;
-}
-
-static void pool_fill(ref_pool *p, const lsa_model *m)
-{
-    char *dst = p->buf;
-    for (int r = 0; r < LSA_ROLE_COUNT; r++) {
-        const lamsa_component *c = m->component[r].desc;
-        for (uint32_t i = 0; c && i < c->param_count; i++) {
-            const char *role = lsa_role_name((lsa_role)r);
-            const char *param = lsa_param_at(c, i)->name;
-            size_t lr = strlen(role), lp = strlen(param);
-            memcpy(dst, role, lr);
-            dst[lr] = '.';
-            memcpy(dst + lr + 1, param, lp + 1);
-            lsa_names_add(&p->names, dst);
-            dst += lr + lp + 2;
-        }
-    }
-}
-
-/* The candidates; without memory, none (no suggestion). */
-static void pool_init(ref_pool *p, const lsa_model *m, const lsa_names *extra)
-{
-    lsa_names_init(&p->names);
-    p->buf = malloc(pool_size(m) + 1);
-    if (p->buf) pool_fill(p, m);
+    const lamsa_component *component[LSA_ROLE_COUNT];
+    for (int r = 0; r < LSA_ROLE_COUNT; r++) component[r] = m->component[r].desc;
+    lsa_param_names_init(p, component);
     for (size_t i = 0; extra && i < extra->count; i++) lsa_names_add(&p->names, extra->items[i]);
-}
-
-static void pool_free(ref_pool *p)
-{
-    lsa_names_free(&p->names);
-    free(p->buf);
 }
 
 /* "; did you mean 'load.mass'?" for a near miss of the whole name. */
 static int suggest_whole(const lsa_loader *ld, const char *name, const lsa_names *extra,
                          lsa_text *hint)
 {
-    ref_pool pool;
+    lsa_param_names pool;
     pool_init(&pool, ld->model, extra);
     const char *near = lsa_suggest(name, &pool.names);
     if (near) lsa_text_addf(hint, "; did you mean '%s'?", near);
-    pool_free(&pool);
+    lsa_param_names_free(&pool);
     return near != NULL;
 }
 
