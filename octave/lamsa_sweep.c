@@ -5,7 +5,8 @@
  * lamsa_v_to, "load.mass [kg]" -> load_mass): point (0-based, as the
  * CSV's), the axes, the coupled parameters, lamsa_status and
  * direct_status (cellstr; "bad_parameter" for a point that could not be
- * made), lamsa_*, direct_* and ratio_* (NaN where the CSV is empty).
+ * made), lamsa_loading_limit (cellstr: what set y0, '' where the spring
+ * was not loaded), lamsa_*, direct_* and ratio_* (NaN where the CSV is empty).
  *   s = lamsa_sweep('fig3.yaml', 'latch.mu', 0.1, struct('plugin_path', 'p'))
  * Errors: lamsa:model (FILE:LINE:COL), lamsa:usage. */
 #include "lamsa_mex.h"
@@ -18,6 +19,7 @@ typedef struct columns {
     double **metric[2]; /* per system, per metric index (NULL: not reported) */
     double **ratio;     /* per metric index (NULL: no ratio)                 */
     mxArray *status[2];
+    mxArray *loading_limit;
 } columns;
 
 static double *numeric(mxArray *out, const char *name, size_t points)
@@ -54,6 +56,8 @@ static void make_columns(mxArray *out, const lamsa_sweep *sw, columns *c)
         c->status[s] = mxCreateCellMatrix(n, 1);
         lamsa_mex_put(out, name, c->status[s]);
     }
+    c->loading_limit = mxCreateCellMatrix(n, 1);
+    lamsa_mex_put(out, "lamsa_loading_limit", c->loading_limit);
     for (int s = 0; s < 2; s++) {
         c->metric[s] = mxCalloc(metrics, sizeof *c->metric[s]);
         for (size_t m = 0; m < metrics; m++)
@@ -79,6 +83,8 @@ static void fill_results(const lamsa_sweep *sw, lamsa_simulation *sim, const lam
                 lamsa_simulation_metric(sim, (lamsa_system_kind)s, lamsa_metric_name(m, NULL),
                                         &c->metric[s][m][i]);
     }
+    mxSetCell(c->loading_limit, i,
+              mxCreateString(lamsa_simulation_loading_limit(sim, LAMSA_SYSTEM_LAMSA)));
     for (size_t m = 0; m < lamsa_metric_count(); m++)
         if (c->ratio[m]) lamsa_simulation_ratio(sim, lamsa_metric_name(m, NULL), &c->ratio[m][i]);
 }
@@ -95,6 +101,7 @@ static void run_point(lamsa_sweep *sw, size_t i, double *coord, columns *c)
         fill_results(sw, sim, st, i, c);
     } else {
         for (int s = 0; s < 2; s++) mxSetCell(c->status[s], i, mxCreateString("bad_parameter"));
+        mxSetCell(c->loading_limit, i, mxCreateString(""));
     }
     lamsa_simulation_free(sim);
 }

@@ -96,6 +96,15 @@ API_EXPORT const char *lamsa_simulation_reason(const lamsa_simulation *sim, lams
     return sim->result[which].reason;
 }
 
+API_EXPORT const char *lamsa_simulation_loading_limit(const lamsa_simulation *sim,
+                                                      lamsa_system_kind which)
+{
+    const char *limit = NULL;
+    if (valid_kind(which) && sim->ran[which])
+        limit = lsa_loading_limit_name(sim->result[which].loading_limit);
+    return limit ? limit : "";
+}
+
 /* ---- metrics and time-series columns by index ---- */
 
 API_EXPORT size_t lamsa_metric_count(void) { return LSA_METRIC_COUNT; }

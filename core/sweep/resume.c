@@ -1,9 +1,9 @@
 /* resume.c — continuing a stopped sweep: the file must hold this sweep's
  * header and rows 0..n-1 in order, every field of the form its column
  * has (a point number, the grid's coordinates, numbers or empty, status
- * names).  A partial last line (the run was stopped while writing it) is
- * cut off, so the sweep ends with every point exactly once; a damaged row
- * before it is an error naming its line and column. */
+ * names, a loading limit's name or empty).  A partial last line (the run was stopped while writing
+ * it) is cut off, so the sweep ends with every point exactly once; a damaged row before it is an
+ * error naming its line and column. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
@@ -68,6 +68,16 @@ static int is_status(const char *s, size_t len)
     return 0;
 }
 
+/* A loading limit's name, or empty (LaMSA did not load, bad_parameter). */
+static int is_loading_limit(const char *s, size_t len)
+{
+    for (int k = LSA_LIMIT_MOTOR; k <= LSA_LIMIT_FRICTION; k++) {
+        const char *name = lsa_loading_limit_name((lsa_loading_limit)k);
+        if (len == strlen(name) && strncmp(s, name, len) == 0) return 1;
+    }
+    return len == 0;
+}
+
 /* What is wrong with field k (s, len) of point `index`'s row, or NULL. */
 static const char *field_problem(const reader *r, size_t k, const char *s, size_t len, size_t index)
 {
@@ -89,6 +99,8 @@ static const char *field_problem(const reader *r, size_t k, const char *s, size_
                    : "the coordinate is not this point's in the sweep's grid";
     if (k >= statuses && k < statuses + STATUS_FIELDS)
         return is_status(s, len) ? NULL : "not a status name";
+    if (k == statuses + STATUS_FIELDS) /* lamsa.loading_limit */
+        return is_loading_limit(s, len) ? NULL : "not a loading limit's name";
     return len == 0 || parse_number(s, len, &v) == 0 ? NULL : "not a number";
 }
 

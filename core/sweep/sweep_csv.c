@@ -1,6 +1,6 @@
 /* sweep_csv.c — the sweep CSV (docs/sweeps.md): a header, then one row per
  * point: its index, axis coordinates, coupled parameters, both statuses,
- * every metric of both systems and the LaMSA/direct ratios. */
+ * what limited LaMSA's loading, every metric of both systems and the LaMSA/direct ratios. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdlib.h>
@@ -30,7 +30,7 @@ char *lsa_sweep_header(const lsa_model *m)
         lsa_sweep_coupled_name(m, e, name, sizeof name);
         fprintf(f, ",%s [%s]", name, lsa_sweep_unit(m, e->role, e->param));
     }
-    fputs(",lamsa.status,direct.status", f);
+    fputs(",lamsa.status,direct.status,lamsa.loading_limit", f);
     for (int i = 0; i < LSA_METRIC_COUNT; i++)
         fprintf(f, ",lamsa.%s [%s]", lsa_metric_table[i].name, lsa_metric_table[i].unit);
     for (size_t i = 0; i < NCOMPARED; i++)
@@ -82,6 +82,8 @@ int lsa_sweep_write_row(FILE *f, const lsa_model *m, const lsa_point_result *r)
         fprintf(f, ",%s,%s", lsa_status_name(r->lamsa.status), lsa_status_name(r->direct.status));
     else
         fputs(",bad_parameter,bad_parameter", f);
+    const char *limit = r->valid ? lsa_loading_limit_name(r->lamsa.loading_limit) : NULL;
+    fprintf(f, ",%s", limit ? limit : "");
     for (int i = 0; i < LSA_METRIC_COUNT; i++) metric_cell(f, &r->lamsa, (lsa_metric)i, r->valid);
     for (size_t i = 0; i < NCOMPARED; i++) metric_cell(f, &r->direct, compared[i], r->valid);
     for (size_t i = 0; i < NCOMPARED; i++) ratio_cell(f, r, compared[i]);

@@ -103,6 +103,12 @@ int lamsa_simulation_metric(const lamsa_simulation *sim, lamsa_system_kind which
 /* After a run: why its status is not ok ("" if it is). */
 const char *lamsa_simulation_reason(const lamsa_simulation *sim, lamsa_system_kind which);
 
+/* After a run: what set the loaded displacement y0 (docs/model.md §7
+ * loading_limit): "motor", "range", "max_latching_dist" or "friction";
+ * "" if the spring was not loaded (a loading failure, direct actuation,
+ * not run) — the sweep CSV's lamsa.loading_limit column. */
+const char *lamsa_simulation_loading_limit(const lamsa_simulation *sim, lamsa_system_kind which);
+
 /* After runs of both systems: LaMSA's value of metric `name` over direct
  * actuation's, for t_to direct's over LaMSA's (> 1: LaMSA does better; the
  * sweep CSV's ratio.* columns).  0, or -1 if either run lacks the metric

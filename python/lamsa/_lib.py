@@ -74,6 +74,7 @@ ENGINE_FUNCTIONS = {
     "lamsa_simulation_run": (c_int, [sim_p, c_int, c_int_p]),
     "lamsa_simulation_metric": (c_int, [sim_p, c_int, c_str, c_double_p]),
     "lamsa_simulation_reason": (c_str, [sim_p, c_int]),
+    "lamsa_simulation_loading_limit": (c_str, [sim_p, c_int]),
     "lamsa_status_name": (c_str, [c_int]),
     "lamsa_metric_count": (size_t, []),
     "lamsa_metric_name": (c_str, [size_t, c_char_pp]),

@@ -21,8 +21,9 @@ INVERTED = ("t_to",)
 BAD_PARAMETER = "bad_parameter"
 
 # One point's outcome: its axis values, coupled parameter values, the
-# (LaMSA, direct) statuses and the (LaMSA, direct) metric dicts.
-PointResult = namedtuple("PointResult", "coord coupled statuses metrics")
+# (LaMSA, direct) statuses, what limited LaMSA's loading ("" if nothing:
+# lamsa_simulation_loading_limit) and the (LaMSA, direct) metric dicts.
+PointResult = namedtuple("PointResult", "coord coupled statuses loading_limit metrics")
 
 
 class _Grid:
@@ -54,7 +55,7 @@ def _run_point(grid, point):
     CSV."""
     coord = grid.coordinates(point)
     bad = PointResult(coord, [float("nan")] * len(grid.coupled),
-                      (BAD_PARAMETER, BAD_PARAMETER), ({}, {}))
+                      (BAD_PARAMETER, BAD_PARAMETER), "", ({}, {}))
     sim = _lib.model.lamsa_sweep_simulation(grid.handle, point)
     if not sim:
         return bad
@@ -71,7 +72,8 @@ def _run_point(grid, point):
                 return bad
             statuses.append(_lib.text(_lib.engine.lamsa_status_name(status.value)))
             metrics.append(metrics_of(sim, which))
-        return PointResult(coord, coupled, tuple(statuses), tuple(metrics))
+        limit = _lib.text(_lib.engine.lamsa_simulation_loading_limit(sim, _lib.LAMSA))
+        return PointResult(coord, coupled, tuple(statuses), limit, tuple(metrics))
     finally:
         _lib.engine.lamsa_simulation_free(sim)
 
@@ -85,7 +87,8 @@ def _ratio(lamsa, direct, metric):
 
 def _columns(grid, results):
     """The CSV's columns, in its order, as NumPy arrays (NaN: an empty
-    cell)."""
+    numeric cell; the statuses and lamsa.loading_limit are str, "" where
+    the spring was not loaded)."""
     units = metric_units()
     cols = {"point": np.arange(len(results), dtype=np.int64)}
     for k, header in enumerate(grid.axes):
@@ -94,6 +97,7 @@ def _columns(grid, results):
         cols[header] = np.array([r.coupled[k] for r in results], dtype=float)
     for s, system in enumerate(("lamsa", "direct")):
         cols[f"{system}.status"] = np.array([r.statuses[s] for r in results], dtype=str)
+    cols["lamsa.loading_limit"] = np.array([r.loading_limit for r in results], dtype=str)
     nan = float("nan")
     for system, s, names in (("lamsa", 0, list(units)), ("direct", 1, COMPARED)):
         for m in names:

@@ -208,6 +208,8 @@ check(strcmp(id, 'lamsa:warning') && ~isempty(strfind(message, 'latch.radius')),
 check(isequal(s.s, [1; -1; 2]) && s.latch_radius(1) == 2.0e-4 && isnan(s.latch_radius(2)), ...
       'the coupled column');
 check(isequal(s.lamsa_status, {'ok'; 'bad_parameter'; 'ok'}), 'statuses of the coupled sweep');
+check(iscellstr(s.lamsa_loading_limit) && isempty(s.lamsa_loading_limit{2}) && ...
+      ~isempty(s.lamsa_loading_limit{1}), 'loading limits of the coupled sweep');
 same_as_cli(s, coupled, lamsa_exe);
 delete(coupled);
 

@@ -237,7 +237,7 @@ class SweepTest(TestAssertions):
         for k, header in enumerate(rows[0]):
             for i, line in enumerate(rows[1:]):
                 got, cell = table[header][i], line[k]
-                if header.endswith("status"):
+                if header.endswith("status") or header == "lamsa.loading_limit":
                     self.assertEqual(got, cell, f"{header} of point {i}")
                 elif cell == "":
                     self.assertTrue(math.isnan(got), f"{header} of point {i}: {got}")
@@ -249,6 +249,8 @@ class SweepTest(TestAssertions):
         table = self.assertCommandsCsv(SWEEP_TEXT)
         self.assertIn("latch.radius [m]", table)
         self.assertEqual(list(table["lamsa.status"]).count("bad_parameter"), 2)
+        for status, limit in zip(table["lamsa.status"], table["lamsa.loading_limit"]):
+            self.assertEqual(limit == "", status == "bad_parameter", (status, limit))
 
     def test_the_commands_csv_for_failing_components(self):
         # faulty_spring (tests/solver/plugins) returns prepare_status from

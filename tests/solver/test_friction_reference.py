@@ -10,7 +10,6 @@ Usage: test_friction_reference.py LAMSA_EXE SOURCE_ROOT
 (LAMSA_PLUGIN_PATH must reach soft_friction_latch.)
 """
 import json
-import math
 import os
 import subprocess
 import sys
@@ -18,22 +17,10 @@ import tempfile
 import unittest
 
 LAMSA, ROOT = (os.path.abspath(a) for a in sys.argv[1:3])
-REFERENCE = os.path.join(ROOT, "tests", "reference", "friction.json")
 RELATIVE = 1e-6
-SOLVER = "solver: {rtol: 1.0e-10, atol: 1.0e-14}\n"
-
-
-def yaml_value(v):
-    return ".inf" if v == math.inf else repr(v)
-
-
-def model_text(case):
-    lines = [f"name: {case['name']}"]
-    for role, component in case["model"].items():
-        fields = [f"plugin: {component['plugin']}"] + [
-            f"{k}: {yaml_value(v)}" for k, v in component.items() if k != "plugin"]
-        lines.append(f"{role}: {{{', '.join(fields)}}}")
-    return "\n".join(lines) + "\n" + SOLVER
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
+import friction_cases  # noqa: E402
 
 
 def close(got, expected):
@@ -46,15 +33,14 @@ class FrictionReference(unittest.TestCase):
     def run_case(self, case, directory):
         path = os.path.join(directory, case["name"] + ".yaml")
         with open(path, "w") as f:
-            f.write(model_text(case))
+            f.write(friction_cases.model_text(case))
         out = subprocess.run([LAMSA, "run", path, "--json"], capture_output=True, text=True,
                              timeout=120)
         self.assertEqual(out.returncode, 0, out.stderr)
         return json.loads(out.stdout)
 
     def test_every_case(self):
-        with open(REFERENCE) as f:
-            cases = json.load(f)
+        cases = friction_cases.load(ROOT)
         self.assertGreater(len(cases), 0)
         with tempfile.TemporaryDirectory() as directory:
             for case in cases:

@@ -1,6 +1,7 @@
+# solver_test_env: soft_friction_latch, for the loading_limit column.
 test('sweep', find_program('python3'),
   args : [files('test_sweep.py'), lamsa_exe, meson.project_source_root()],
-  env : test_env, depends : plugin_modules,
+  env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
   suite : ['sweep', 'script'], timeout : 600)
 
 test('isolate', find_program('python3'),

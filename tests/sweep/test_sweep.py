@@ -23,6 +23,7 @@ FIG3 = os.path.join(ROOT, "models", "cook2022-fig3.yaml")
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
 from fsize_limit import small_files_only  # noqa: E402
+import friction_cases  # noqa: E402
 
 
 def run(*args, **kw):
@@ -244,6 +245,7 @@ class OutputFile(unittest.TestCase):
             (field(3, "okay"), "field 4 'okay': not a status name"),
             (field(8, "1.2.3"), "field 9 '1.2.3': not a number"),
             (field(8, "nan"), "field 9 'nan': not a number"),
+            (field(5, "motors"), "field 6 'motors': not a loading limit's name"),
             (lambda lines: lines.insert(3, ""), ":4: error: cannot resume: the row of point 2 "
                                                 "has 1 field,"),
             (lambda lines: lines.insert(22, lines[21]), ":23: error: cannot resume: more "
@@ -308,6 +310,35 @@ class OutputFile(unittest.TestCase):
         self.assertFalse(os.path.islink(out + ".provenance.json"))
         with open(out + ".provenance.json") as f:
             json.load(f)
+
+
+class LoadingLimit(unittest.TestCase):
+    """The lamsa.loading_limit column against tests/reference/friction.json:
+    its fingersnap cases differ in the latch's friction coefficient alone,
+    one limited by friction, the other by the motor."""
+
+    def test_column_is_the_references(self):
+        cases = {c["name"]: c for c in friction_cases.load(ROOT)}
+        low, high = cases["fingersnap-mu0.07"], cases["fingersnap-mu0.09"]
+        want = [low["lamsa"]["loading_limit"], high["lamsa"]["loading_limit"]]
+        self.assertEqual(sorted(want), ["friction", "motor"])
+        with tempfile.TemporaryDirectory() as tmp:
+            model = os.path.join(tmp, "fingersnap.yaml")
+            with open(model, "w") as f:
+                f.write(friction_cases.model_text(low, {"latch.mu_s": '"= mu"', "latch.mu_k": '"= mu"'}) +
+                        "sweep:\n  mu: [0.07, 0.09, -1]\n")
+            out = os.path.join(tmp, "o.csv")
+            r = run("sweep", model, "-o", out, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            header = open(out).readline().strip().split(",")
+            self.assertEqual(header.index("lamsa.loading_limit"), header.index("direct.status") + 1)
+            data = rows(open(out).read())
+            self.assertEqual([x["lamsa.loading_limit"] for x in data[:2]], want)
+            # a negative friction coefficient: not a point (bad_parameter), no limit
+            self.assertEqual(data[2]["lamsa.status"], "bad_parameter")
+            self.assertEqual(data[2]["lamsa.loading_limit"], "")
+            r = run("sweep", model, "-o", out, "--resume", "--quiet")  # its cells resume
+            self.assertEqual(r.returncode, 0, r.stderr)
 
 
 class Behaviour(unittest.TestCase):
