@@ -122,7 +122,7 @@ lamsa_output = static_library('lamsa_output', output_sources, dependencies : mod
   kwargs : layer_options)
 output_dep = declare_dependency(link_with : lamsa_output, dependencies : model_dep)
 lamsa_sweep = static_library('lamsa_sweep', sweep_sources,
-  dependencies : [output_dep, openmp_dep], kwargs : layer_options)
+  dependencies : [output_dep, threads_dep], kwargs : layer_options)
 lamsa_sensitivity = static_library('lamsa_sensitivity', sensitivity_sources,
   dependencies : output_dep, kwargs : layer_options)
 lamsa_plot = static_library('lamsa_plot', plot_sources, dependencies : output_dep,

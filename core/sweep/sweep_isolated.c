@@ -39,6 +39,8 @@ typedef struct isolated_sweep {
     lsa_pool *pool;
     slot *slots;
     double *storage;
+    char *row; /* a row being written */
+    size_t row_capacity;
     size_t capacity, next_point, next_write, total;
     int next_system; /* of next_point: the next job to submit */
 } isolated_sweep;
@@ -62,14 +64,17 @@ static int setup(isolated_sweep *s, const lsa_model *m, size_t first, const lsa_
 {
     memset(s, 0, sizeof *s);
     s->model = m;
-    s->total = m->sweep.points;
+    s->total = o->end ? o->end : m->sweep.points;
     s->next_point = s->next_write = first;
     int workers = lsa_isolate_workers(o->threads);
     s->capacity = (size_t)workers * POINTS_PER_WORKER;
     size_t per_point = m->sweep.naxes + m->sweep.nexpressions + 2;
     s->slots = calloc(s->capacity, sizeof *s->slots);
+    s->row_capacity = lsa_sweep_row_capacity(m);
+    s->row = malloc(s->row_capacity);
     s->storage = calloc((s->capacity + 1) * per_point, sizeof *s->storage);
-    if (!s->slots || !s->storage || lsa_sweep_worker_init(&s->job.worker, m) != 0) return -1;
+    if (!s->slots || !s->storage || !s->row || lsa_sweep_worker_init(&s->job.worker, m) != 0)
+        return -1;
     for (size_t k = 0; k <= s->capacity; k++) {
         double *coord = s->storage + k * per_point;
         double *coupled = coord + m->sweep.naxes + 1;
@@ -90,6 +95,7 @@ static void teardown(isolated_sweep *s)
     for (size_t k = 0; s->slots && k < s->capacity; k++) lsa_point_result_free(&s->slots[k].r);
     free(s->slots);
     free(s->storage);
+    free(s->row);
 }
 
 /* Submits jobs while a worker is idle and the window has room.  The
@@ -124,8 +130,9 @@ static int write_done(isolated_sweep *s, FILE *out, lsa_sweep_totals *t, lsa_pro
 {
     size_t before = s->next_write;
     while (s->next_write < s->next_point && s->slots[s->next_write % s->capacity].pending == 0) {
-        if (lsa_sweep_emit(out, s->model, &s->slots[s->next_write % s->capacity].r, t) != 0)
-            return -1;
+        const lsa_point_result *r = &s->slots[s->next_write % s->capacity].r;
+        size_t len = lsa_sweep_format_row(s->row, s->row_capacity, s->model, r);
+        if (lsa_sweep_emit(out, s->row, len, lsa_point_failed(r), t) != 0) return -1;
         s->next_write++;
     }
     if (s->next_write == before) return 0;

@@ -1,122 +1,244 @@
-/* sweep_loop.c — the sweep's block loop: a block of points simulated in
- * parallel (OpenMP, one worker per thread), then written in grid order, so
- * the file is the same whatever the thread count and memory does not grow
- * with the number of points. */
-#include <omp.h>
+/* sweep_loop.c — the sweep's pipeline: worker threads take the planned
+ * points in order, simulate each and format its row into a slot of a
+ * ring; the calling thread hands the rows to the sink in that order as
+ * the slots fill.  Waits sleep on condition variables (no spinning at a
+ * block's end, none while the rows are written), memory is a window of
+ * POINTS_PER_THREAD points per thread, and the rows are the same
+ * whatever the thread count. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sweep/progress.h"
 #include "sweep/sweep_point.h"
 
-#define POINTS_PER_THREAD 32 /* a block: enough work to balance threads */
+#define POINTS_PER_THREAD 32 /* the window: enough to keep every thread busy */
 
-typedef struct block {
-    lsa_point_result *results;
-    double *coord, *coupled;
-    size_t capacity;
-} block;
+typedef struct slot {
+    size_t point, len;
+    int done, failed;
+    char *row;
+} slot;
 
-static int block_alloc(block *b, const lsa_model *m, size_t capacity)
+typedef struct pipeline {
+    const lsa_model *model;
+    const lsa_sweep_plan *plan;
+    pthread_mutex_t lock;
+    pthread_cond_t filled; /* a slot is done: the writer may go on      */
+    pthread_cond_t freed;  /* a slot was written: a point may be taken  */
+    slot *slots;
+    char *text;
+    size_t capacity, row_capacity;
+    size_t taken, written; /* points handed out, rows handed on         */
+    size_t next;           /* the next point to hand out                */
+    int stop;
+} pipeline;
+
+typedef struct worker_thread {
+    pipeline *p;
+    lsa_sweep_worker worker;
+    lsa_point_result result;
+    double *storage;
+    pthread_t thread;
+    int started;
+} worker_thread;
+
+size_t lsa_sweep_plan_next(const lsa_sweep_plan *plan, size_t p)
 {
-    b->capacity = capacity;
-    b->results = calloc(capacity, sizeof *b->results);
-    b->coord = calloc(capacity * (m->sweep.naxes + 1), sizeof *b->coord);
-    b->coupled = calloc(capacity * (m->sweep.nexpressions + 1), sizeof *b->coupled);
-    if (!b->results || !b->coord || !b->coupled) return -1;
-    for (size_t i = 0; i < capacity; i++) {
-        b->results[i].coord = b->coord + i * (m->sweep.naxes + 1);
-        b->results[i].coupled = b->coupled + i * (m->sweep.nexpressions + 1);
+    if (p < plan->first) p = plan->first;
+    size_t ranks = (size_t)plan->ranks, rank = (size_t)plan->rank;
+    if (ranks > 1) {
+        size_t chunk = p / plan->chunk, behind = (rank + ranks - chunk % ranks) % ranks;
+        if (behind) p = (chunk + behind) * plan->chunk;
     }
-    return 0;
+    return p < plan->end ? p : plan->end;
 }
 
-static void block_free(block *b)
+int lsa_point_failed(const lsa_point_result *r)
 {
-    for (size_t i = 0; b->results && i < b->capacity; i++) lsa_point_result_free(&b->results[i]);
-    free(b->results);
-    free(b->coord);
-    free(b->coupled);
+    return !r->valid || r->lamsa.status != LAMSA_STATUS_OK || r->direct.status != LAMSA_STATUS_OK;
 }
 
-static int thread_count(const lsa_sweep_options *o)
+/* Takes the next point into a free slot (waiting while the window is
+ * full); NULL once the plan is done or the sweep stops.  Locked. */
+static slot *take(pipeline *p)
 {
-    return o->threads > 0 ? o->threads : omp_get_num_procs();
+    while (!p->stop && p->next < p->plan->end && p->taken - p->written >= p->capacity)
+        pthread_cond_wait(&p->freed, &p->lock);
+    if (p->stop || p->next >= p->plan->end) return NULL;
+    slot *s = &p->slots[p->taken++ % p->capacity];
+    s->point = p->next;
+    p->next = lsa_sweep_plan_next(p->plan, p->next + 1);
+    return s;
 }
 
-/* Simulates points first..first+n-1 into b->results[0..n-1]. */
-static int simulate_block(lsa_sweep_worker *workers, block *b, size_t first, size_t n, int threads)
+static void *work(void *arg)
 {
-    int failed = 0;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(| : failed)
-    for (size_t i = 0; i < n; i++) {
-        lsa_sweep_worker *w = &workers[omp_get_thread_num()];
-        if (!w->workspace) {
-            failed |= 1;
+    worker_thread *w = arg;
+    pipeline *p = w->p;
+    pthread_mutex_lock(&p->lock);
+    for (slot *s; (s = take(p));) {
+        pthread_mutex_unlock(&p->lock);
+        lsa_sweep_point(&w->worker, s->point, &w->result);
+        s->len = lsa_sweep_format_row(s->row, p->row_capacity, p->model, &w->result);
+        s->failed = lsa_point_failed(&w->result);
+        lsa_point_result_free(&w->result);
+        pthread_mutex_lock(&p->lock);
+        s->done = 1;
+        pthread_cond_signal(&p->filled);
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+/* Hands the rows to the sink in order until every planned point is
+ * written or the sink refuses one.  The calling thread. */
+static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
+{
+    int rc = 0;
+    pthread_mutex_lock(&p->lock);
+    while (rc == 0 && !(p->next >= p->plan->end && p->written == p->taken)) {
+        slot *s = &p->slots[p->written % p->capacity];
+        if (!s->done) {
+            pthread_mutex_unlock(&p->lock);
+            rc = sink->idle(sink->ctx);
+            pthread_mutex_lock(&p->lock);
+            while (rc == 0 && !s->done) pthread_cond_wait(&p->filled, &p->lock);
             continue;
         }
-        lsa_sweep_point(w, first + i, &b->results[i]);
+        pthread_mutex_unlock(&p->lock);
+        rc = sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
+        pthread_mutex_lock(&p->lock);
+        s->done = 0;
+        p->written++;
+        pthread_cond_signal(&p->freed);
     }
-    return failed ? -1 : 0;
+    p->stop = 1;
+    pthread_cond_broadcast(&p->freed);
+    pthread_mutex_unlock(&p->lock);
+    return rc == 0 ? sink->idle(sink->ctx) : rc;
 }
 
-int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r, lsa_sweep_totals *t)
+static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan, int threads)
 {
-    if (lsa_sweep_write_row(out, m, r) != 0) return -1;
-    t->done++;
-    if (!r->valid || r->lamsa.status != LAMSA_STATUS_OK || r->direct.status != LAMSA_STATUS_OK)
-        t->failures++;
+    memset(p, 0, sizeof *p);
+    p->model = m;
+    p->plan = plan;
+    p->capacity = (size_t)threads * POINTS_PER_THREAD;
+    p->row_capacity = lsa_sweep_row_capacity(m);
+    p->next = lsa_sweep_plan_next(plan, plan->first);
+    p->slots = calloc(p->capacity, sizeof *p->slots);
+    p->text = malloc(p->capacity * p->row_capacity);
+    if (!p->slots || !p->text) return -1;
+    for (size_t k = 0; k < p->capacity; k++) p->slots[k].row = p->text + k * p->row_capacity;
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->filled, NULL);
+    pthread_cond_init(&p->freed, NULL);
     return 0;
 }
 
-static int write_block(FILE *out, const lsa_model *m, const block *b, size_t n, lsa_sweep_totals *t)
+static int start_worker(worker_thread *w, pipeline *p)
 {
-    for (size_t i = 0; i < n; i++)
-        if (lsa_sweep_emit(out, m, &b->results[i], t) != 0) return -1;
-    return fflush(out) == 0 ? 0 : -1;
+    const lsa_sweep *s = &p->model->sweep;
+    w->p = p;
+    w->storage = calloc(s->naxes + s->nexpressions + 2, sizeof *w->storage);
+    if (!w->storage || lsa_sweep_worker_init(&w->worker, p->model) != 0) return -1;
+    w->result.coord = w->storage;
+    w->result.coupled = w->storage + s->naxes + 1;
+    w->started = pthread_create(&w->thread, NULL, work, w) == 0;
+    return w->started ? 0 : -1;
 }
 
-static void free_workers(lsa_sweep_worker *workers, int threads)
+static void stop_workers(pipeline *p, worker_thread *w, int threads)
 {
-    for (int i = 0; workers && i < threads; i++) lsa_sweep_worker_free(&workers[i]);
-    free(workers);
+    pthread_mutex_lock(&p->lock);
+    p->stop = 1;
+    pthread_cond_broadcast(&p->freed);
+    pthread_mutex_unlock(&p->lock);
+    for (int i = 0; i < threads; i++) {
+        if (w[i].started) pthread_join(w[i].thread, NULL);
+        if (w[i].worker.model) lsa_sweep_worker_free(&w[i].worker);
+        lsa_point_result_free(&w[i].result);
+        free(w[i].storage);
+    }
 }
 
-static lsa_sweep_worker *make_workers(const lsa_model *m, int threads)
+static int thread_count(int threads)
 {
-    lsa_sweep_worker *workers = calloc((size_t)threads, sizeof *workers);
-    for (int i = 0; workers && i < threads; i++)
-        if (lsa_sweep_worker_init(&workers[i], m) != 0) {
-            free_workers(workers, threads);
-            return NULL;
-        }
-    return workers;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    return threads > 0 ? threads : cores > 0 ? (int)cores : 1;
+}
+
+int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threads,
+                       const lsa_sweep_sink *sink, lsa_diag *diag)
+{
+    threads = thread_count(threads);
+    pipeline p;
+    worker_thread *w = calloc((size_t)threads, sizeof *w);
+    int rc = w && setup(&p, m, plan, threads) == 0 ? 0 : -1;
+    for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p);
+    if (rc != 0)
+        lsa_diag_error(diag, (lsa_pos){0}, "cannot start the sweep's threads: %s",
+                       strerror(errno ? errno : ENOMEM));
+    if (rc == 0) rc = write_rows(&p, sink);
+    if (w && p.slots) {
+        stop_workers(&p, w, threads);
+        pthread_cond_destroy(&p.filled);
+        pthread_cond_destroy(&p.freed);
+        pthread_mutex_destroy(&p.lock);
+    }
+    if (w) {
+        free(p.slots);
+        free(p.text);
+    }
+    free(w);
+    return rc;
+}
+
+/* ---- one process: the rows into a FILE ---- */
+
+int lsa_sweep_emit(FILE *out, const char *row, size_t len, int failed, lsa_sweep_totals *t)
+{
+    if (len == 0 || fwrite(row, 1, len, out) != len) return -1;
+    t->done++;
+    t->failures += failed != 0;
+    return 0;
+}
+
+typedef struct file_sink {
+    FILE *out;
+    lsa_sweep_totals *totals;
+    lsa_progress progress;
+} file_sink;
+
+static int file_row(void *ctx, size_t point, const char *row, size_t len, int failed)
+{
+    file_sink *f = ctx;
+    if (lsa_sweep_emit(f->out, row, len, failed, f->totals) != 0) return -1;
+    lsa_progress_update(&f->progress, point + 1, f->totals->failures);
+    return 0;
+}
+
+static int file_idle(void *ctx)
+{
+    file_sink *f = ctx;
+    return fflush(f->out) == 0 ? 0 : -1;
 }
 
 int lsa_sweep_run(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
                   lsa_sweep_totals *totals, lsa_diag *diag)
 {
-    int threads = thread_count(o);
-    size_t total = m->sweep.points;
-    size_t capacity = o->block ? o->block : (size_t)threads * POINTS_PER_THREAD;
-    block b;
-    lsa_sweep_worker *workers = make_workers(m, threads);
-    int rc = workers && block_alloc(&b, m, capacity) == 0 ? 0 : -1;
-    if (rc != 0) lsa_diag_error(diag, (lsa_pos){0}, "out of memory for the sweep");
-    lsa_progress progress;
-    lsa_progress_start(&progress, o->progress, first, total);
-    for (size_t next = first; rc == 0 && next < total;) {
-        size_t n = total - next < capacity ? total - next : capacity;
-        if (simulate_block(workers, &b, next, n, threads) != 0 ||
-            write_block(out, m, &b, n, totals) != 0) {
-            lsa_diag_error(diag, (lsa_pos){0}, "writing the sweep's rows failed");
-            rc = -1;
-        }
-        next += n;
-        lsa_progress_update(&progress, next, totals->failures);
-    }
-    lsa_progress_finish(&progress);
-    if (workers) block_free(&b);
-    free_workers(workers, threads);
+    lsa_sweep_plan plan = {first, o->end ? o->end : m->sweep.points, 1, 0, 1};
+    file_sink f = {out, totals, {0}};
+    lsa_progress_start(&f.progress, o->progress, first, plan.end);
+    lsa_sweep_sink sink = {file_row, file_idle, &f};
+    size_t errors = diag->errors;
+    int rc = lsa_sweep_pipeline(m, &plan, o->threads, &sink, diag);
+    if (rc != 0 && diag->errors == errors)
+        lsa_diag_error(diag, (lsa_pos){0}, "writing the sweep's rows failed");
+    lsa_progress_finish(&f.progress);
     return rc;
 }

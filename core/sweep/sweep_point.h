@@ -31,7 +31,8 @@ enum { LSA_SWEEP_LAMSA = 0, LSA_SWEEP_DIRECT = 1, LSA_SWEEP_BOTH = 3 };
 void lsa_sweep_point_simulate(lsa_sweep_worker *w, unsigned systems,
                               const lsa_series *const *series, lsa_point_result *r);
 
-/* Writes r's row to out and counts it in t.  0, or -1 if writing failed. */
-int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r, lsa_sweep_totals *t);
+/* Writes a formatted row (lsa_sweep_format_row; len 0: it did not fit)
+ * to out and counts it in t.  0, or -1 if writing failed. */
+int lsa_sweep_emit(FILE *out, const char *row, size_t len, int failed, lsa_sweep_totals *t);
 
 #endif

@@ -1,6 +1,7 @@
 /* sweep_run.h — running a model's sweep: every grid point's
- * LaMSA and direct-actuation simulation, in parallel (OpenMP), streamed
- * to a CSV in grid order whatever the thread count, resumable.
+ * LaMSA and direct-actuation simulation, in parallel (worker threads;
+ * MPI ranks: sweep_mpi.h), streamed to a CSV in grid order whatever the
+ * thread or rank count, resumable.
  * Format of the CSV: docs/sweeps.md. */
 #ifndef LSA_SWEEP_RUN_H
 #define LSA_SWEEP_RUN_H
@@ -13,7 +14,7 @@
 
 typedef struct lsa_sweep_options {
     int threads;          /* 0: all cores                                 */
-    size_t block;         /* points simulated between writes; 0: default  */
+    size_t end;           /* the last point + 1 (--shard); 0: all points  */
     int progress;         /* print a progress line on stderr             */
     double point_timeout; /* --isolate: s per simulation (isolate.h)     */
 } lsa_sweep_options;
@@ -38,11 +39,45 @@ typedef struct lsa_sweep_totals {
 
 /* The CSV header line (with '\n') for the model's sweep; malloc'd. */
 char *lsa_sweep_header(const lsa_model *model);
-/* One row (with '\n') into f. */
-int lsa_sweep_write_row(FILE *f, const lsa_model *model, const lsa_point_result *r);
+/* The bytes a row of the model's sweep may take (with '\n' and a NUL). */
+size_t lsa_sweep_row_capacity(const lsa_model *model);
+/* One row (with '\n', NUL-terminated) into buf: its length, or 0 if it
+ * does not fit in `capacity` bytes. */
+size_t lsa_sweep_format_row(char *buf, size_t capacity, const lsa_model *model,
+                            const lsa_point_result *r);
+/* A point not ok in a system (the progress line's failures). */
+int lsa_point_failed(const lsa_point_result *r);
 
-/* Simulates points [first, model->sweep.points) and appends their rows to
- * `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
+/* The points a process simulates, in order: those of [first, end) whose
+ * chunk (point / chunk) is this rank's (chunk % ranks == rank).  Without
+ * MPI: rank 0 of 1, every point of [first, end). */
+typedef struct lsa_sweep_plan {
+    size_t first, end, chunk;
+    int rank, ranks;
+} lsa_sweep_plan;
+
+/* The first planned point >= p, or plan->end if there is none. */
+size_t lsa_sweep_plan_next(const lsa_sweep_plan *plan, size_t p);
+
+/* Where the rows go, one call at a time, in the plan's order: row() with
+ * each point's row (and whether it failed), idle() when no row is ready
+ * (flush what was written).  Each returns 0, or -1 to stop the sweep
+ * (with a message in the diag passed to lsa_sweep_pipeline). */
+typedef struct lsa_sweep_sink {
+    int (*row)(void *ctx, size_t point, const char *row, size_t len, int failed);
+    int (*idle)(void *ctx);
+    void *ctx;
+} lsa_sweep_sink;
+
+/* Simulates the plan's points on `threads` worker threads (0: one per
+ * core), each formatting its own rows, and hands the rows to the sink in
+ * the plan's order from the calling thread.  Every wait sleeps; memory
+ * is bounded (a window of points per thread).  0, or -1 (diag says why). */
+int lsa_sweep_pipeline(const lsa_model *model, const lsa_sweep_plan *plan, int threads,
+                       const lsa_sweep_sink *sink, lsa_diag *diag);
+
+/* Simulates points [first, end) (options->end, or every point) and
+ * appends their rows to `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
 int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out, const lsa_sweep_options *options,
                   lsa_sweep_totals *totals, lsa_diag *diag);
 
