@@ -58,6 +58,7 @@ sweep_sources = files(
   'sweep/progress.c',
   'sweep/resume.c',
   'sweep/sweep_file.c',
+  'sweep/sweep_merge.c',
 )
 sensitivity_sources = files(
   'sensitivity/sensitivity.c',

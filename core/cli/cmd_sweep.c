@@ -15,11 +15,17 @@
 #include "sweep/isolate.h"
 #include "sweep/sweep_run.h"
 
+#define LSA_MAX_SHARDS 1000000
+
 static const char usage[] =
     "usage: lamsa sweep MODEL.yaml [options]\n"
+    "       lamsa sweep --merge -o FILE SHARD.csv... [--force]\n"
     "  -o, --output FILE      write the CSV to FILE (default: standard output)\n"
     "  --resume               continue FILE where a killed sweep stopped\n"
     "  --force                overwrite FILE if it exists\n"
+    "  --shard K/N            only shard K (1..N) of N of the grid's points,\n"
+    "                         for --merge (batch job arrays)\n"
+    "  --merge                join the shard files SHARD.csv... into FILE\n"
     "  --threads N            threads, or worker processes with --isolate\n"
     "                         (default: all cores)\n"
     "  --quiet                no progress line on a terminal\n" LSA_CLI_ISOLATE_HELP
@@ -29,11 +35,53 @@ static const char usage[] =
 
 typedef struct sweep_cli {
     const char *model, *output, *plugin_path;
-    const char **sets;
-    size_t nsets;
-    int resume, force, quiet, threads, allow_insecure, isolate;
+    const char **sets, **shards;
+    size_t nsets, nshards;
+    size_t shard, nshard; /* --shard K/N; 0: all points */
+    int resume, force, quiet, threads, allow_insecure, isolate, merge;
     double point_timeout; /* 0: not given */
 } sweep_cli;
+
+/* --shard K/N: 1 <= K <= N. */
+static int parse_shard(const char *text, sweep_cli *c)
+{
+    char *end;
+    errno = 0;
+    unsigned long long k = strtoull(text, &end, 10), n = 0;
+    int ok = text[0] >= '0' && text[0] <= '9' && *end == '/' && end[1] >= '0' && end[1] <= '9';
+    if (ok) n = strtoull(end + 1, &end, 10);
+    if (!ok || *end || errno || k < 1 || n > LSA_MAX_SHARDS || k > n) {
+        fprintf(stderr,
+                "lamsa: --shard expects K/N, this job's shard K of N (1 <= K <= N <= %d), "
+                "got '%s'\n",
+                LSA_MAX_SHARDS, text);
+        return -1;
+    }
+    c->shard = (size_t)k;
+    c->nshard = (size_t)n;
+    return 0;
+}
+
+/* --merge -o FILE SHARD...: the shards are the arguments. */
+static int merge_arguments(int argc, char **argv, sweep_cli *c)
+{
+    const char *clash = c->resume    ? "--resume"
+                        : c->shard   ? "--shard"
+                        : c->isolate ? "--isolate"
+                        : c->nsets   ? "--set"
+                                     : NULL;
+    if (clash) {
+        fprintf(stderr, "lamsa: --merge joins finished shards: it takes no %s\n", clash);
+        return -1;
+    }
+    if (!c->output || optind == argc) {
+        fputs("lamsa: --merge needs --output FILE and the shard files to join\n", stderr);
+        return -1;
+    }
+    c->shards = (const char **)argv + optind;
+    c->nshards = (size_t)(argc - optind);
+    return 0;
+}
 
 static int parse(int argc, char **argv, sweep_cli *c)
 {
@@ -48,6 +96,8 @@ static int parse(int argc, char **argv, sweep_cli *c)
                                             {"allow-insecure-plugins", no_argument, 0, 'I'},
                                             {"isolate", no_argument, 0, 'i'},
                                             {"point-timeout", required_argument, 0, 'T'},
+                                            {"shard", required_argument, 0, 'S'},
+                                            {"merge", no_argument, 0, 'M'},
                                             {0, 0, 0, 0}};
     for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
         char *end;
@@ -60,6 +110,10 @@ static int parse(int argc, char **argv, sweep_cli *c)
         case 'p': c->plugin_path = optarg; break;
         case 'I': c->allow_insecure = 1; break;
         case 'i': c->isolate = 1; break;
+        case 'M': c->merge = 1; break;
+        case 'S':
+            if (parse_shard(optarg, c) != 0) return -1;
+            break;
         case 'T':
             if (lsa_cli_parse_timeout(optarg, &c->point_timeout) != 0) return -1;
             break;
@@ -76,6 +130,7 @@ static int parse(int argc, char **argv, sweep_cli *c)
         default: fputs(usage, stderr); return -1;
         }
     }
+    if (c->merge) return merge_arguments(argc, argv, c);
     if (optind != argc - 1) {
         fputs(optind < argc ? "lamsa: sweep takes one model file\n" : usage, stderr);
         return -1;
@@ -95,12 +150,13 @@ static int parse(int argc, char **argv, sweep_cli *c)
 /* The output stream: stdout, or the file (new, replaced or resumed),
  * locked, its header and record in place (lsa_sweep_open_file); *first
  * is the point to start from. */
-static FILE *open_output(const sweep_cli *c, const lsa_model *m, size_t *first, lsa_diag *d)
+static FILE *open_output(const sweep_cli *c, const lsa_model *m, lsa_sweep_range range,
+                         size_t *first, lsa_diag *d)
 {
-    *first = 0;
+    *first = range.begin;
     if (!c->output) return lsa_cli_stdout();
     lsa_sweep_mode mode = c->resume ? LSA_SWEEP_RESUME : c->force ? LSA_SWEEP_FORCE : LSA_SWEEP_NEW;
-    return lsa_sweep_open_file(c->output, m, mode, first, d);
+    return lsa_sweep_open_file(c->output, m, range, mode, first, d);
 }
 
 /* Flushes and closes the file, with a message naming it if a row (errno
@@ -128,8 +184,10 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
         lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
         return LSA_EXIT_BAD_INPUT;
     }
+    lsa_sweep_range range = {0, m->sweep.points};
+    if (c->nshard) range = lsa_sweep_shard(m, c->shard, c->nshard);
     size_t first;
-    FILE *out = open_output(c, m, &first, d);
+    FILE *out = open_output(c, m, range, &first, d);
     if (!out) return LSA_EXIT_BAD_INPUT;
     int to_stdout = out == lsa_cli_stdout();
     if (to_stdout) {
@@ -137,7 +195,7 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
         if (header) fputs(header, out);
         free(header);
     }
-    lsa_sweep_options o = {c->threads, 0, !c->quiet && isatty(STDERR_FILENO),
+    lsa_sweep_options o = {c->threads, range.end, !c->quiet && isatty(STDERR_FILENO),
                            c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
     lsa_sweep_totals totals = {0, 0};
     errno = 0;
@@ -150,13 +208,26 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
     return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_INTERNAL;
 }
 
+static int merge(const sweep_cli *c)
+{
+    lsa_diag d;
+    lsa_diag_init(&d);
+    int rc = lsa_sweep_merge(c->output, c->shards, c->nshards, c->force, &d);
+    lsa_cli_print_diag(&d);
+    lsa_diag_free(&d);
+    return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_BAD_INPUT;
+}
+
 int lsa_cmd_sweep(int argc, char **argv)
 {
     sweep_cli c = {0};
     c.sets = calloc((size_t)argc, sizeof *c.sets);
     if (!c.sets) return LSA_EXIT_INTERNAL;
     int rc = LSA_EXIT_BAD_INPUT;
-    if (parse(argc, argv, &c) == 0)
+    int parsed = parse(argc, argv, &c);
+    if (parsed == 0 && c.merge)
+        rc = merge(&c);
+    else if (parsed == 0)
         rc = lsa_cli_with_model(c.plugin_path, c.allow_insecure, c.model, c.sets, c.nsets,
                                 sweep_model, &c);
     free(c.sets);

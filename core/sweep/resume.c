@@ -21,9 +21,10 @@ typedef struct reader {
     const char *path;
     const lsa_model *model;
     lsa_diag *diag;
-    size_t fields; /* per row, as in the header */
-    double *coord; /* the grid's coordinates of the expected point */
-    int line;      /* of the row being read, 1-based */
+    lsa_sweep_range range; /* the points the file is to hold */
+    size_t fields;         /* per row, as in the header */
+    double *coord;         /* the grid's coordinates of the expected point */
+    int line;              /* of the row being read, 1-based */
 } reader;
 
 static int fail(lsa_diag *d, lsa_pos pos, const char *why)
@@ -118,8 +119,13 @@ static int check_row(reader *r, const char *line, size_t index)
     lsa_pos pos = {r->path, r->line, 0};
     lsa_text t;
     lsa_text_init(&t);
-    if (index >= r->model->sweep.points) {
+    if (index >= r->range.end && r->range.begin == 0 && r->range.end == r->model->sweep.points) {
         lsa_text_addf(&t, "more rows than the sweep's %zu points", r->model->sweep.points);
+        return damaged(r, pos, &t);
+    }
+    if (index >= r->range.end) {
+        lsa_text_addf(&t, "more rows than the shard's points %zu to %zu", r->range.begin,
+                      r->range.end - 1);
         return damaged(r, pos, &t);
     }
     size_t fields = count_fields(line);
@@ -145,15 +151,15 @@ static int check_row(reader *r, const char *line, size_t index)
     return 0;
 }
 
-/* Checks the complete rows after the header; *n counts them, *end is the
- * offset after the last.  A partial last line is left to be cut off. */
+/* Checks the complete rows after the header; *n is the point after the
+ * last, *end the offset after it.  A partial last line is left to be cut off. */
 static int check_rows(reader *r, size_t *n, long *end)
 {
     char *line = NULL;
     size_t cap = 0;
     ssize_t got;
     int rc = 0;
-    *n = 0;
+    *n = r->range.begin;
     *end = ftell(r->f);
     while (rc == 0 && (got = getline(&line, &cap, r->f)) > 0) {
         r->line++;
@@ -202,11 +208,11 @@ static int read_header(reader *r, const char *header)
     return rc;
 }
 
-int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *m, const char *header,
-                           size_t *n, long *keep, lsa_diag *d)
+int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *m, lsa_sweep_range range,
+                           const char *header, size_t *n, long *keep, lsa_diag *d)
 {
-    reader r = {f, path, m, d, count_fields(header), NULL, 0};
-    *n = 0;
+    reader r = {f, path, m, d, range, count_fields(header), NULL, 0};
+    *n = range.begin;
     *keep = 0;
     r.coord = calloc(m->sweep.naxes + 1, sizeof *r.coord);
     if (!r.coord) return fail(d, (lsa_pos){path, 0, 0}, "out of memory");

@@ -171,7 +171,7 @@ static FILE *start(const char *path, const char *record, const char *header, con
 
 /* The locked existing file: checked and continued at its end. */
 static FILE *resume(int fd, const char *path, const char *record, const char *header,
-                    const lsa_model *m, size_t *first, lsa_diag *d)
+                    const lsa_model *m, lsa_sweep_range range, size_t *first, lsa_diag *d)
 {
     FILE *f = fdopen(fd, "r+");
     if (!f) {
@@ -180,7 +180,7 @@ static FILE *resume(int fd, const char *path, const char *record, const char *he
         return NULL;
     }
     long keep;
-    if (lsa_sweep_resume_check(f, path, m, header, first, &keep, d) != 0 ||
+    if (lsa_sweep_resume_check(f, path, m, range, header, first, &keep, d) != 0 ||
         record_check(record, m, d) != 0 ||
         lsa_sweep_resume_continue(f, path, header, keep, d) != 0) {
         fclose(f);
@@ -189,10 +189,10 @@ static FILE *resume(int fd, const char *path, const char *record, const char *he
     return f;
 }
 
-FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_mode mode, size_t *first,
-                          lsa_diag *d)
+FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_range range,
+                          lsa_sweep_mode mode, size_t *first, lsa_diag *d)
 {
-    *first = 0;
+    *first = range.begin;
     char *header = lsa_sweep_header(m), *record = provenance_path(path);
     FILE *f = NULL;
     if (!header || !record) {
@@ -202,7 +202,7 @@ FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_mode m
     } else {
         int fd = open_locked(path, mode == LSA_SWEEP_RESUME ? O_RDWR : O_RDONLY, d);
         if (fd >= 0 && mode == LSA_SWEEP_RESUME) {
-            f = resume(fd, path, record, header, m, first, d);
+            f = resume(fd, path, record, header, m, range, first, d);
         } else if (fd != -2) {
             f = start(path, record, header, m, fd >= 0, d);
             if (fd >= 0) close(fd); /* the replaced file's lock */

@@ -57,6 +57,12 @@ size_t lsa_sweep_plan_next(const lsa_sweep_plan *plan, size_t p)
     return p < plan->end ? p : plan->end;
 }
 
+lsa_sweep_range lsa_sweep_shard(const lsa_model *m, size_t k, size_t n)
+{
+    size_t points = m->sweep.points;
+    return (lsa_sweep_range){(k - 1) * points / n, k * points / n};
+}
+
 int lsa_point_failed(const lsa_point_result *r)
 {
     return !r->valid || r->lamsa.status != LAMSA_STATUS_OK || r->direct.status != LAMSA_STATUS_OK;

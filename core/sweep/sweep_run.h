@@ -81,16 +81,27 @@ int lsa_sweep_pipeline(const lsa_model *model, const lsa_sweep_plan *plan, int t
 int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out, const lsa_sweep_options *options,
                   lsa_sweep_totals *totals, lsa_diag *diag);
 
+/* The points a file holds: [begin, end), every point of the sweep or
+ * one shard's (--shard K/N: lsa_sweep_shard). */
+typedef struct lsa_sweep_range {
+    size_t begin, end;
+} lsa_sweep_range;
+
+/* Shard k (1..n) of n of the model's points: a contiguous part of the
+ * grid, the parts in order covering it. */
+lsa_sweep_range lsa_sweep_shard(const lsa_model *model, size_t k, size_t n);
+
 /* Resuming, first: checks that f (open for reading and writing at its
  * start, named `path`) holds this sweep's header and complete rows
- * 0..n-1, every field of its column's form, and sets *n and *keep, the
+ * range.begin..n-1, every field of its column's form, and sets *n (the
+ * point to continue at) and *keep, the
  * bytes to keep: up to the last complete row (a partial last line, from a
  * killed run, is to be cut off), or 0 for an empty file or one holding
  * only a beginning of the header (n = 0; the header is to be written).
  * The file is not changed.  Returns 0, or -1 with a message (not this
  * sweep; a damaged row: its line and column). */
-int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *model, const char *header,
-                           size_t *n, long *keep, lsa_diag *diag);
+int lsa_sweep_resume_check(FILE *f, const char *path, const lsa_model *model, lsa_sweep_range range,
+                           const char *header, size_t *n, long *keep, lsa_diag *diag);
 /* Then: cuts f to `keep` bytes (writing the header if 0) and leaves it at
  * its end.  0, or -1 with a message. */
 int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, long keep,
@@ -114,7 +125,15 @@ typedef enum lsa_sweep_mode {
  * the file is changed) before any point runs; *first is the point to
  * start from.  NULL with a message (the file exists, another sweep writes
  * it, it is not this sweep's, it cannot be written). */
-FILE *lsa_sweep_open_file(const char *path, const lsa_model *model, lsa_sweep_mode mode,
-                          size_t *first, lsa_diag *diag);
+FILE *lsa_sweep_open_file(const char *path, const lsa_model *model, lsa_sweep_range range,
+                          lsa_sweep_mode mode, size_t *first, lsa_diag *diag);
+
+/* `lamsa sweep --merge -o path SHARD...`: the n shard files (with their
+ * records) of one sweep, which must hold every point exactly once, into
+ * path and its record, the file one process writes; path is replaced
+ * only if `force`.  0, or -1 with a message (another sweep's shard, a
+ * point missing or twice, an unfinished shard) and nothing written. */
+int lsa_sweep_merge(const char *path, const char *const *shards, size_t n, int force,
+                    lsa_diag *diag);
 
 #endif
