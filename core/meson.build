@@ -59,6 +59,7 @@ sweep_sources = files(
   'sweep/resume.c',
   'sweep/sweep_file.c',
   'sweep/sweep_merge.c',
+  'sweep/mpi_launch.c',
 )
 sensitivity_sources = files(
   'sensitivity/sensitivity.c',
@@ -89,9 +90,9 @@ lamsa_config.set_quoted('LAMSA_PLUGIN_BUILD_DIR', plugin_build_dir)
 lamsa_config.set_quoted('LAMSA_BUILD_CORE_DIR', meson.current_build_dir())
 configure_file(output : 'lamsa_config.h', configuration : lamsa_config)
 core_args = []
-openmp_dep = dependency('openmp')
+threads_dep = dependency('threads') # a context's messages are locked; the sweep's threads
 # Everything the layers use together (the fuzzer compiles them in one).
-core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, openmp_dep] + model_deps
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, threads_dep] + model_deps
 
 # One static library per layer, each linked to the layers below it only:
 # the engine (base, host, system, solver, and the C API over them) knows
@@ -107,7 +108,6 @@ lamsa_system = static_library('lamsa_system', system_sources, link_with : lamsa_
   dependencies : [m_dep], kwargs : engine_options)
 lamsa_solver = static_library('lamsa_solver', solver_sources, link_with : lamsa_system,
   dependencies : [m_dep, gsl_dep, sundials_dep], kwargs : engine_options)
-threads_dep = dependency('threads') # a context's messages are locked
 lamsa_api = static_library('lamsa_api', 'api/context.c', 'api/simulation.c', 'api/run.c',
   'api/components.c',
   link_with : lamsa_solver, dependencies : [m_dep, threads_dep], kwargs : engine_options)
@@ -122,8 +122,12 @@ model_dep = declare_dependency(link_with : lamsa_model,
 lamsa_output = static_library('lamsa_output', output_sources, dependencies : model_dep,
   kwargs : layer_options)
 output_dep = declare_dependency(link_with : lamsa_output, dependencies : model_dep)
+# MPI (meson option mpi) for `mpirun lamsa sweep`: the sweep layer alone
+# calls it; a build without it has sweep_mpi_none.c's answers.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+sweep_sources += files(mpi_dep.found() ? 'sweep/sweep_mpi.c' : 'sweep/sweep_mpi_none.c')
 lamsa_sweep = static_library('lamsa_sweep', sweep_sources,
-  dependencies : [output_dep, threads_dep], kwargs : layer_options)
+  dependencies : [output_dep, threads_dep, mpi_dep], kwargs : layer_options)
 lamsa_sensitivity = static_library('lamsa_sensitivity', sensitivity_sources,
   dependencies : output_dep, kwargs : layer_options)
 lamsa_plot = static_library('lamsa_plot', plot_sources, dependencies : output_dep,
@@ -160,7 +164,7 @@ liblamsa_model = shared_library('lamsa-model', 'model/model_api.c', 'model/sweep
 
 # The CLI, tests and benchmark use every layer's internal interfaces.
 liblamsa_dep = declare_dependency(link_with : [lamsa_sweep, lamsa_sensitivity, lamsa_plot],
-  dependencies : [output_dep, openmp_dep])
+  dependencies : [output_dep, threads_dep, mpi_dep])
 
 # Users of the public API (tests/api) link the shared libraries.
 liblamsa_public_dep = declare_dependency(link_with : liblamsa,

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "output/output.h"
 #include "sweep/isolate.h"
+#include "sweep/sweep_mpi.h"
 #include "sweep/sweep_run.h"
 
 #define LSA_MAX_SHARDS 1000000
@@ -39,6 +40,7 @@ typedef struct sweep_cli {
     size_t nsets, nshards;
     size_t shard, nshard; /* --shard K/N; 0: all points */
     int resume, force, quiet, threads, allow_insecure, isolate, merge;
+    int rank, ranks;      /* under mpirun (sweep_mpi.h); else 0 of 1 */
     double point_timeout; /* 0: not given */
 } sweep_cli;
 
@@ -177,6 +179,14 @@ static int close_output(FILE *out, const char *path, int error, lsa_diag *d)
     return bad ? -1 : 0;
 }
 
+/* --threads, or under mpirun this machine's cores shared by its ranks. */
+static int threads_per_rank(const sweep_cli *c)
+{
+    if (c->threads || c->ranks == 1) return c->threads;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN), each = cores / lsa_mpi_local_ranks();
+    return each > 1 ? (int)each : 1;
+}
+
 static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
 {
     const sweep_cli *c = ctx;
@@ -186,25 +196,33 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
     }
     lsa_sweep_range range = {0, m->sweep.points};
     if (c->nshard) range = lsa_sweep_shard(m, c->shard, c->nshard);
-    size_t first;
-    FILE *out = open_output(c, m, range, &first, d);
-    if (!out) return LSA_EXIT_BAD_INPUT;
+    size_t begin;
+    FILE *out = c->rank == 0 ? open_output(c, m, range, &begin, d) : NULL;
+    long long first = out ? (long long)begin : -1;
+    if (c->ranks > 1) lsa_mpi_share(&first); /* rank 0's file decides */
+    if (first < 0) return LSA_EXIT_BAD_INPUT;
     int to_stdout = out == lsa_cli_stdout();
     if (to_stdout) {
         char *header = lsa_sweep_header(m);
         if (header) fputs(header, out);
         free(header);
     }
-    lsa_sweep_options o = {c->threads, range.end, !c->quiet && isatty(STDERR_FILENO),
+    lsa_sweep_options o = {threads_per_rank(c), range.end,
+                           c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
                            c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
     lsa_sweep_totals totals = {0, 0};
     errno = 0;
-    int rc = c->isolate ? lsa_sweep_run_isolated(m, first, out, &o, &totals, d)
-                        : lsa_sweep_run(m, first, out, &o, &totals, d);
+    int rc = c->isolate     ? lsa_sweep_run_isolated(m, (size_t)first, out, &o, &totals, d)
+             : c->ranks > 1 ? lsa_sweep_run_mpi(m, (size_t)first, out, &o, &totals, d)
+                            : lsa_sweep_run(m, (size_t)first, out, &o, &totals, d);
     int error = errno;
-    if ((!to_stdout && close_output(out, c->output, error, d) != 0) ||
-        (to_stdout && fflush(out) != 0))
+    if (out && ((!to_stdout && close_output(out, c->output, error, d) != 0) ||
+                (to_stdout && fflush(out) != 0)))
         rc = -1;
+    if (rc != 0 && c->ranks > 1) { /* the other ranks would wait for this one */
+        lsa_cli_print_diag(d);
+        lsa_mpi_abort(LSA_EXIT_INTERNAL);
+    }
     return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_INTERNAL;
 }
 
@@ -218,18 +236,41 @@ static int merge(const sweep_cli *c)
     return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_BAD_INPUT;
 }
 
+/* Under mpirun: this rank's part.  0, or -1 with a message (on rank 0). */
+static int start_mpi(sweep_cli *c)
+{
+    lsa_diag d;
+    lsa_diag_init(&d);
+    int rc = lsa_mpi_start(&c->rank, &c->ranks, &d);
+    if (rc == 0 && c->isolate && c->ranks > 1) {
+        lsa_diag_error(&d, (lsa_pos){0},
+                       "--isolate does not run under mpirun: start one lamsa per machine "
+                       "(--shard K/N) or leave out --isolate");
+        rc = -1;
+    }
+    if (c->rank == 0) lsa_cli_print_diag(&d);
+    lsa_diag_free(&d);
+    return rc;
+}
+
 int lsa_cmd_sweep(int argc, char **argv)
 {
     sweep_cli c = {0};
     c.sets = calloc((size_t)argc, sizeof *c.sets);
     if (!c.sets) return LSA_EXIT_INTERNAL;
     int rc = LSA_EXIT_BAD_INPUT;
-    int parsed = parse(argc, argv, &c);
+    c.ranks = 1;
+    int parsed = parse(argc, argv, &c), mpi = parsed == 0 && !c.merge && lsa_mpi_launched();
+    if (mpi && start_mpi(&c) != 0) {
+        lsa_mpi_stop();
+        parsed = -1;
+    }
     if (parsed == 0 && c.merge)
         rc = merge(&c);
     else if (parsed == 0)
         rc = lsa_cli_with_model(c.plugin_path, c.allow_insecure, c.model, c.sets, c.nsets,
                                 sweep_model, &c);
+    if (mpi) lsa_mpi_stop();
     free(c.sets);
     return rc;
 }

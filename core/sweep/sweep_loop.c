@@ -10,12 +10,14 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "sweep/progress.h"
 #include "sweep/sweep_point.h"
 
 #define POINTS_PER_THREAD 32 /* the window: enough to keep every thread busy */
+#define IDLE_NS 5000000L     /* the writer's longest sleep: 5 ms            */
 
 typedef struct slot {
     size_t point, len;
@@ -100,6 +102,20 @@ static void *work(void *arg)
     return NULL;
 }
 
+/* Waits for a signal, or IDLE_NS at most (the sink's idle() then runs
+ * again: MPI progresses a message in flight only in calls to it). */
+static void wait_a_while(pthread_cond_t *c, pthread_mutex_t *lock)
+{
+    struct timespec until;
+    clock_gettime(CLOCK_REALTIME, &until);
+    until.tv_nsec += IDLE_NS;
+    if (until.tv_nsec >= 1000000000L) {
+        until.tv_sec++;
+        until.tv_nsec -= 1000000000L;
+    }
+    pthread_cond_timedwait(c, lock, &until);
+}
+
 /* Hands the rows to the sink in order until every planned point is
  * written or the sink refuses one.  The calling thread. */
 static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
@@ -112,7 +128,7 @@ static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
             pthread_mutex_unlock(&p->lock);
             rc = sink->idle(sink->ctx);
             pthread_mutex_lock(&p->lock);
-            while (rc == 0 && !s->done) pthread_cond_wait(&p->filled, &p->lock);
+            if (!s->done) wait_a_while(&p->filled, &p->lock);
             continue;
         }
         pthread_mutex_unlock(&p->lock);
