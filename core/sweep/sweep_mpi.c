@@ -17,9 +17,9 @@
 #include "sweep/sweep_mpi.h"
 #include "sweep/sweep_point.h"
 
-#define CHUNK 64        /* points per message: the same on every rank */
-#define ROWS_TAG 1      /* a chunk's rows                              */
-#define POLL_NS 200000L /* between tests of a pending message          */
+#define CHUNK 64                     /* points per message: the same on every rank */
+#define ROWS_TAG 1                   /* a chunk's rows                              */
+#define POLL_NS 200000L              /* between tests of a pending message          */
 #define COUNT_BYTES sizeof(uint64_t) /* a message: its failures, then rows */
 
 int lsa_mpi_start(int *rank, int *ranks, lsa_diag *d)
@@ -115,8 +115,7 @@ static int receive_until(receiver *r, size_t until)
         int owner = (int)(r->next / chunk % (size_t)r->plan->ranks), got = 0;
         MPI_Request request;
         MPI_Status status;
-        MPI_Irecv(r->buffer, (int)r->capacity, MPI_BYTE, owner, ROWS_TAG, MPI_COMM_WORLD,
-                  &request);
+        MPI_Irecv(r->buffer, (int)r->capacity, MPI_BYTE, owner, ROWS_TAG, MPI_COMM_WORLD, &request);
         wait_for(&request, &status);
         MPI_Get_count(&status, MPI_BYTE, &got);
         uint64_t failures;
@@ -164,11 +163,12 @@ static int run_root(const lsa_model *m, const lsa_sweep_plan *plan, FILE *out,
     return rc;
 }
 
-static int run_other(const lsa_model *m, const lsa_sweep_plan *plan,
-                     const lsa_sweep_options *o, lsa_diag *d)
+static int run_other(const lsa_model *m, const lsa_sweep_plan *plan, const lsa_sweep_options *o,
+                     lsa_diag *d)
 {
-    sender s = {plan, {NULL, NULL}, {COUNT_BYTES, COUNT_BYTES}, 0, 0,
-                {MPI_REQUEST_NULL, MPI_REQUEST_NULL}, 0};
+    sender s = {
+        plan, {NULL, NULL}, {COUNT_BYTES, COUNT_BYTES}, 0, 0, {MPI_REQUEST_NULL, MPI_REQUEST_NULL},
+        0};
     s.capacity = COUNT_BYTES + plan->chunk * lsa_sweep_row_capacity(m);
     s.buffer[0] = malloc(s.capacity);
     s.buffer[1] = malloc(s.capacity);
@@ -189,7 +189,8 @@ int lsa_sweep_run_mpi(const lsa_model *m, size_t first, FILE *out, const lsa_swe
     size_t errors = d->errors;
     int rc = plan.rank == 0 ? run_root(m, &plan, out, o, totals, d) : run_other(m, &plan, o, d);
     if (rc != 0 && d->errors == errors)
-        lsa_diag_error(d, (lsa_pos){0}, "%s", plan.rank == 0 ? "writing the sweep's rows failed"
-                                                            : "sending the sweep's rows failed");
+        lsa_diag_error(d, (lsa_pos){0}, "%s",
+                       plan.rank == 0 ? "writing the sweep's rows failed"
+                                      : "sending the sweep's rows failed");
     return rc;
 }

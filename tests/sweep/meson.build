@@ -11,3 +11,12 @@ test('isolate', find_program('python3'),
 
 test('pool', executable('test_pool', 'test_pool.c', dependencies : [liblamsa_dep, cmocka_dep]),
   suite : 'sweep', timeout : 60)
+
+# `mpirun lamsa sweep` (2 and 4 ranks, --oversubscribe): where MPI was built in.
+mpirun = find_program('mpirun', required : false)
+if mpi_dep.found() and mpirun.found()
+  test('mpi', find_program('python3'),
+    args : [files('test_mpi.py'), lamsa_exe, meson.project_source_root(), mpirun.full_path()],
+    env : test_env, depends : plugin_modules,
+    suite : ['sweep', 'script'], timeout : 600, is_parallel : false)
+endif

@@ -312,6 +312,102 @@ class OutputFile(unittest.TestCase):
             json.load(f)
 
 
+class Shards(unittest.TestCase):
+    """--shard K/N and --merge: N shard files merged are the one-process
+    file byte for byte; merge refuses what is not one whole sweep."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.model = small_model(self.tmp)  # 21 points: shards of 3 are 0-6, 7-13, 14-20
+        self.ref = os.path.join(self.tmp, "ref.csv")
+        self.assertEqual(run("sweep", self.model, "-o", self.ref).returncode, 0)
+
+    def shard(self, k, n=3, *args):
+        out = os.path.join(self.tmp, f"s{k}of{n}.csv")
+        r = run("sweep", self.model, "--shard", f"{k}/{n}", "-o", out, "--quiet", *args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return out
+
+    def merge(self, out, *shards):
+        return run("sweep", "--merge", "-o", os.path.join(self.tmp, out), *shards)
+
+    def read(self, name):
+        with open(os.path.join(self.tmp, name), "rb") as f:
+            return f.read()
+
+    def test_merged_shards_are_the_one_process_file(self):
+        for n in (3, 5):
+            shards = [self.shard(k, n) for k in range(1, n + 1)]
+            r = self.merge(f"m{n}.csv", *reversed(shards))  # any order
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(self.read(f"m{n}.csv"), self.read("ref.csv"))
+            self.assertEqual(self.read(f"m{n}.csv.provenance.json"),
+                             self.read("ref.csv.provenance.json"))
+        points = [int(x["point"]) for x in rows(self.read("s2of3.csv").decode())]
+        self.assertEqual(points, list(range(7, 14)))  # a contiguous part of the grid
+
+    def test_a_shard_resumes(self):
+        out = self.shard(2)
+        whole = self.read("s2of3.csv")
+        with open(out, "wb") as f:
+            f.write(whole[:whole.index(b"\n", len(whole) // 2) + 9])  # mid-row
+        r = run("sweep", self.model, "--shard", "2/3", "-o", out, "--resume")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(self.read("s2of3.csv"), whole)
+        r = run("sweep", self.model, "--shard", "3/3", "-o", out, "--resume")  # not its rows
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("the point number is not the next point's", r.stderr)
+
+    def test_merge_refuses_what_is_not_one_whole_sweep(self):
+        s1, s2, s3 = (self.shard(k) for k in (1, 2, 3))
+        other = os.path.join(self.tmp, "other.csv")
+        self.assertEqual(run("sweep", self.model, "--shard", "2/3", "-o", other, "--set",
+                             "unlatching_motor.F_max=0.3").returncode, 0)
+        cut = os.path.join(self.tmp, "cut.csv")
+        with open(s3, "rb") as f, open(cut, "wb") as g:
+            g.write(f.read()[:-20])  # a shard killed while writing
+        with open(s3 + ".provenance.json", "rb") as f, open(cut + ".provenance.json", "wb") as g:
+            g.write(f.read())
+        cases = [
+            ((s1, s3), "points 7 to 13 are in none of the shards given"),
+            ((s1, s2), "points 14 to 20 are in none of the shards given"),
+            ((s1, other, s3), "other.csv: error: a shard of another sweep than"),
+            ((s1, s2, s2, s3), "row of point 7 where point 14 belongs: the shards overlap"),
+            ((s1, s2, cut), "cut.csv:8: error: an incomplete last row"),
+            ((s1, s2, os.path.join(self.tmp, "none.csv")), "none.csv: error: cannot be opened"),
+            ((s1, self.model), "missing or not a sweep's record"),
+        ]
+        for shards, expect in cases:
+            with self.subTest(expect=expect):
+                r = self.merge("bad.csv", *shards)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(expect, r.stderr)
+                self.assertFalse(os.path.exists(os.path.join(self.tmp, "bad.csv")))
+                self.assertFalse(os.path.exists(os.path.join(self.tmp, "bad.csv.provenance.json")))
+        self.assertEqual(self.merge("ok.csv", s1, s2, s3).returncode, 0)
+        r = self.merge("ok.csv", s1, s2, s3)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("ok.csv: error: exists: --force overwrites it", r.stderr)
+        r = run("sweep", "--merge", "--force", "-o", os.path.join(self.tmp, "ok.csv"), s1, s2, s3)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_bad_arguments(self):
+        cases = [
+            (["sweep", self.model, "--shard", "3/2"], "--shard expects K/N"),
+            (["sweep", self.model, "--shard", "x"], "--shard expects K/N"),
+            (["sweep", self.model, "--shard", "0/2"], "--shard expects K/N"),
+            (["sweep", self.model, "--shard", "1/2x"], "--shard expects K/N"),
+            (["sweep", "--merge", "a.csv"], "--merge needs --output FILE"),
+            (["sweep", "--merge", "-o", "m.csv"], "--merge needs --output FILE"),
+            (["sweep", "--merge", "--shard", "1/2", "-o", "m.csv", "a.csv"], "it takes no --shard"),
+        ]
+        for args, expect in cases:
+            with self.subTest(args=args):
+                r = run(*args)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(expect, r.stderr)
+
+
 class LoadingLimit(unittest.TestCase):
     """The lamsa.loading_limit column against tests/reference/friction.json:
     its fingersnap cases differ in the latch's friction coefficient alone,
