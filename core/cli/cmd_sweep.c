@@ -183,8 +183,8 @@ static int close_output(FILE *out, const char *path, int error, lsa_diag *d)
 static int threads_per_rank(const sweep_cli *c)
 {
     if (c->threads || c->ranks == 1) return c->threads;
-    long cores = sysconf(_SC_NPROCESSORS_ONLN), each = cores / lsa_mpi_local_ranks();
-    return each > 1 ? (int)each : 1;
+    int each = lsa_sweep_threads(0) / lsa_mpi_local_ranks();
+    return each > 1 ? each : 1;
 }
 
 static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)

@@ -284,12 +284,6 @@ void lsa_pool_free(lsa_pool *p)
     free(p);
 }
 
-int lsa_isolate_workers(int threads)
-{
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    return threads > 0 ? threads : cores > 0 ? (int)cores : 1;
-}
-
 void lsa_result_plugin_failed(lsa_result *r, const char *failure)
 {
     lsa_result_reset(r);

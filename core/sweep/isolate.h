@@ -45,9 +45,6 @@ int lsa_pool_wait(lsa_pool *p, size_t *job, void *reply, char *failure, size_t f
 /* Ends every worker (killing those with a job) and reaps them. */
 void lsa_pool_free(lsa_pool *p);
 
-/* The worker count for --isolate: `threads`, or one per core (threads 0). */
-int lsa_isolate_workers(int threads);
-
 /* r becomes a result with status plugin_failed, the failure its reason;
  * no metrics. */
 void lsa_result_plugin_failed(lsa_result *r, const char *failure);

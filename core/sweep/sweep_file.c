@@ -18,8 +18,7 @@
 
 #define LOCK_TRIES 8 /* the file replaced (--force) between open and lock */
 
-/* FILE.provenance.json, the record beside a sweep's output FILE; malloc'd. */
-static char *provenance_path(const char *output)
+char *lsa_sweep_record_path(const char *output)
 {
     size_t size = strlen(output) + sizeof ".provenance.json";
     char *path = malloc(size);
@@ -57,15 +56,14 @@ static int record_write(const char *record, const lsa_model *m, lsa_diag *d)
  * settings.  A missing record (an older sweep) is written now.  0 or -1. */
 static int record_check(const char *record, const lsa_model *m, lsa_diag *d)
 {
-    char now[17], text[4096];
+    char now[17], then[17], text[4096];
     if (lsa_provenance_fingerprint(m, lsa_json_sweep, now) != 0) return -1;
     FILE *f = fopen(record, "r");
     if (!f) return record_write(record, m, d);
     size_t n = fread(text, 1, sizeof text - 1, f);
     fclose(f);
     text[n] = '\0';
-    const char *key = "\"fingerprint\": \"", *at = strstr(text, key);
-    if (at && strncmp(at + strlen(key), now, 16) == 0 && at[strlen(key) + 16] == '"') return 0;
+    if (lsa_sweep_record_fingerprint(text, then) == 0 && strcmp(then, now) == 0) return 0;
     lsa_diag_error(d, (lsa_pos){record, 0, 0},
                    "the sweep was started with other settings (a lamsa or plugin "
                    "version, a solver setting, a parameter value, or an axis or expression "
@@ -73,6 +71,18 @@ static int record_check(const char *record, const lsa_model *m, lsa_diag *d)
                    "mix them in one file; undo the change, or start again with --force",
                    now);
     return -1;
+}
+
+int lsa_sweep_record_fingerprint(const char *record, char out[17])
+{
+    const char *key = "\"fingerprint\": \"", *at = strstr(record, key);
+    if (!at) return -1;
+    at += strlen(key);
+    size_t n = strcspn(at, "\"");
+    if (n != 16 || at[n] != '"') return -1;
+    memcpy(out, at, 16);
+    out[16] = '\0';
+    return 0;
 }
 
 /* The existing file `path` opened with `flags` and locked: its descriptor;
@@ -193,7 +203,7 @@ FILE *lsa_sweep_open_file(const char *path, const lsa_model *m, lsa_sweep_range 
                           lsa_sweep_mode mode, size_t *first, lsa_diag *d)
 {
     *first = range.begin;
-    char *header = lsa_sweep_header(m), *record = provenance_path(path);
+    char *header = lsa_sweep_header(m), *record = lsa_sweep_record_path(path);
     FILE *f = NULL;
     if (!header || !record) {
         lsa_diag_error(d, (lsa_pos){0}, "out of memory");

@@ -66,7 +66,7 @@ static int setup(isolated_sweep *s, const lsa_model *m, size_t first, const lsa_
     s->model = m;
     s->total = o->end ? o->end : m->sweep.points;
     s->next_point = s->next_write = first;
-    int workers = lsa_isolate_workers(o->threads);
+    int workers = lsa_sweep_threads(o->threads);
     s->capacity = (size_t)workers * POINTS_PER_WORKER;
     size_t per_point = m->sweep.naxes + m->sweep.nexpressions + 2;
     s->slots = calloc(s->capacity, sizeof *s->slots);

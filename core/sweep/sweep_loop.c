@@ -188,7 +188,7 @@ static void stop_workers(pipeline *p, worker_thread *w, int threads)
     }
 }
 
-static int thread_count(int threads)
+int lsa_sweep_threads(int threads)
 {
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     return threads > 0 ? threads : cores > 0 ? (int)cores : 1;
@@ -197,7 +197,7 @@ static int thread_count(int threads)
 int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threads,
                        const lsa_sweep_sink *sink, lsa_diag *diag)
 {
-    threads = thread_count(threads);
+    threads = lsa_sweep_threads(threads);
     pipeline p;
     worker_thread *w = calloc((size_t)threads, sizeof *w);
     int rc = w && setup(&p, m, plan, threads) == 0 ? 0 : -1;

@@ -49,17 +49,16 @@ static char *read_all(const char *path)
     return text;
 }
 
-/* The value of "key": in a record, as text up to its end (a number or a
- * string's characters), into out; 0 or -1. */
-static int record_member(const char *record, const char *key, char *out, size_t size)
+/* The grid's number of points, from a record's "sweep" member; 0 or -1. */
+static int record_points(const char *record, size_t *points)
 {
-    const char *at = strstr(record, key);
+    const char *key = "\"order\": \"row-major\", \"points\": ", *at = strstr(record, key);
     if (!at) return -1;
-    at += strlen(key);
-    size_t n = strcspn(at, "\",}");
-    if (n == 0 || n >= size) return -1;
-    memcpy(out, at, n);
-    out[n] = '\0';
+    char *end;
+    errno = 0;
+    unsigned long long n = strtoull(at + strlen(key), &end, 10);
+    if (errno || (*end != ',' && *end != '}')) return -1;
+    *points = (size_t)n;
     return 0;
 }
 
@@ -95,10 +94,8 @@ static int point_of(const char *row, size_t *point)
 /* Opens a shard: its record, header and first row (its first point). */
 static int open_shard(shard *s, lsa_diag *d)
 {
-    size_t n = strlen(s->path) + sizeof ".provenance.json";
-    char *record = malloc(n);
+    char *record = lsa_sweep_record_path(s->path);
     if (!record) return -1;
-    snprintf(record, n, "%s.provenance.json", s->path);
     s->f = fopen(s->path, "r");
     if (!s->f) {
         lsa_diag_error(d, (lsa_pos){s->path, 0, 0}, "cannot be opened: %s", strerror(errno));
@@ -106,10 +103,9 @@ static int open_shard(shard *s, lsa_diag *d)
         return -1;
     }
     s->record = read_all(record);
-    char fingerprint[32];
+    char fingerprint[17];
     int rc = 0;
-    if (!s->record ||
-        record_member(s->record, "\"fingerprint\": \"", fingerprint, sizeof fingerprint) != 0) {
+    if (!s->record || lsa_sweep_record_fingerprint(s->record, fingerprint) != 0) {
         lsa_diag_error(d, (lsa_pos){record, 0, 0},
                        "missing or not a sweep's record: a shard of `lamsa sweep --shard K/N "
                        "-o FILE` has its record FILE.provenance.json beside it");
@@ -153,10 +149,10 @@ static int by_begin(const void *a, const void *b)
 /* The shards are of one sweep: fingerprints and headers equal. */
 static int same_sweep(shard *s, size_t n, lsa_diag *d)
 {
-    char first[32], other[32];
-    record_member(s[0].record, "\"fingerprint\": \"", first, sizeof first);
+    char first[17], other[17];
+    lsa_sweep_record_fingerprint(s[0].record, first); /* open_shard: each has one */
     for (size_t k = 1; k < n; k++) {
-        record_member(s[k].record, "\"fingerprint\": \"", other, sizeof other);
+        lsa_sweep_record_fingerprint(s[k].record, other);
         if (strcmp(first, other) != 0) {
             lsa_diag_error(d, (lsa_pos){s[k].path, 0, 0},
                            "a shard of another sweep than %s (its record's fingerprint is %s, "
@@ -224,10 +220,8 @@ static int merge_rows(shard *s, size_t n, FILE *out, size_t points, lsa_diag *d)
 static int publish(const char *path, const shard *s, size_t n, size_t points, int force,
                    lsa_diag *d)
 {
-    size_t len = strlen(path) + sizeof ".provenance.json";
-    char *record = malloc(len);
+    char *record = lsa_sweep_record_path(path);
     if (!record) return -1;
-    snprintf(record, len, "%s.provenance.json", path);
     lsa_atomic_file csv, prov;
     int rc = lsa_atomic_open(&prov, NULL, record, d);
     free(record);
@@ -260,16 +254,13 @@ int lsa_sweep_merge(const char *path, const char *const *paths, size_t n, int fo
         s[k].path = paths[k];
         rc = open_shard(&s[k], d);
     }
-    char points_text[32];
     size_t points = 0;
     if (rc == 0) rc = same_sweep(s, n, d);
-    if (rc == 0 && record_member(s[0].record, "\"row-major\", \"points\": ", points_text,
-                                 sizeof points_text) != 0) {
+    if (rc == 0 && record_points(s[0].record, &points) != 0) {
         lsa_diag_error(d, (lsa_pos){s[0].path, 0, 0}, "its record names no sweep grid");
         rc = -1;
     }
     if (rc == 0) {
-        points = (size_t)strtoull(points_text, NULL, 10);
         qsort(s, n, sizeof *s, by_begin);
         rc = publish(path, s, n, points, force, d);
     }

@@ -69,6 +69,10 @@ typedef struct lsa_sweep_sink {
     void *ctx;
 } lsa_sweep_sink;
 
+/* `threads`, or one per core (threads 0): the sweep's worker threads
+ * (worker processes with --isolate). */
+int lsa_sweep_threads(int threads);
+
 /* Simulates the plan's points on `threads` worker threads (0: one per
  * core), each formatting its own rows, and hands the rows to the sink in
  * the plan's order from the calling thread.  Every wait sleeps; memory
@@ -111,6 +115,13 @@ int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, lon
  * order, each with its CSV column, unit, kind and every value, and the
  * coupled parameters with their expressions (docs/sweeps.md). */
 void lsa_json_sweep(FILE *f, const lsa_model *model);
+
+/* FILE.provenance.json, the record beside a sweep's output FILE; malloc'd
+ * (NULL: out of memory). */
+char *lsa_sweep_record_path(const char *output);
+/* The 16 hex digits of a record's (its text's) "fingerprint" into out.
+ * 0, or -1 if it has none. */
+int lsa_sweep_record_fingerprint(const char *record, char out[17]);
 
 /* How `lamsa sweep -o FILE` treats an existing FILE. */
 typedef enum lsa_sweep_mode {
