@@ -68,6 +68,9 @@ class Mpi(unittest.TestCase):
         r = mpirun(2, "sweep", m, "--threads", "1")  # standard output, rank 0's
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(r.stdout.encode(), read(ref))
+        shard = lamsa("sweep", m, "--shard", "2/3")  # a shard's points, split between ranks
+        r = mpirun(4, "sweep", m, "--shard", "2/3")
+        self.assertEqual((r.returncode, r.stdout), (0, shard.stdout), r.stderr)
 
     def test_resume_a_cut_off_file_under_mpi(self):
         m = model(self.tmp, "  latch.mu: [0, 0.02, 0.2]\n  load.mass: {logspace: [1.0e-4, 1.0e-1, 70]}\n")

@@ -345,6 +345,9 @@ class Shards(unittest.TestCase):
                              self.read("ref.csv.provenance.json"))
         points = [int(x["point"]) for x in rows(self.read("s2of3.csv").decode())]
         self.assertEqual(points, list(range(7, 14)))  # a contiguous part of the grid
+        r = run("sweep", self.model, "--shard", "2/3", "--isolate", "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout.encode(), self.read("s2of3.csv"))
 
     def test_a_shard_resumes(self):
         out = self.shard(2)
