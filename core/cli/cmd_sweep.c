@@ -41,6 +41,7 @@ typedef struct sweep_cli {
     size_t shard, nshard; /* --shard K/N; 0: all points */
     int resume, force, quiet, threads, allow_insecure, isolate, merge;
     int rank, ranks;      /* under mpirun (sweep_mpi.h); else 0 of 1 */
+    int loaded;           /* this rank loaded the model (lsa_mpi_all) */
     double point_timeout; /* 0: not given */
 } sweep_cli;
 
@@ -189,7 +190,14 @@ static int threads_per_rank(const sweep_cli *c)
 
 static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
 {
-    const sweep_cli *c = ctx;
+    sweep_cli *c = ctx;
+    c->loaded = 1;
+    if (c->ranks > 1 && !lsa_mpi_all(1)) {
+        lsa_diag_error(d, (lsa_pos){m->file, 0, 0},
+                       "another MPI rank could not load the model or its plugins (run "
+                       "`lamsa run MODEL` on its machine to see why)");
+        return LSA_EXIT_BAD_INPUT;
+    }
     if (m->sweep.naxes == 0) {
         lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
         return LSA_EXIT_BAD_INPUT;
@@ -260,6 +268,8 @@ int lsa_cmd_sweep(int argc, char **argv)
     if (!c.sets) return LSA_EXIT_INTERNAL;
     int rc = LSA_EXIT_BAD_INPUT;
     c.ranks = 1;
+    if (lsa_mpi_launched() && lsa_mpi_env_rank() > 0 && !freopen("/dev/null", "w", stderr))
+        return LSA_EXIT_INTERNAL; /* rank 0 alone speaks */
     int parsed = parse(argc, argv, &c), mpi = parsed == 0 && !c.merge && lsa_mpi_launched();
     if (mpi && start_mpi(&c) != 0) {
         lsa_mpi_stop();
@@ -270,6 +280,7 @@ int lsa_cmd_sweep(int argc, char **argv)
     else if (parsed == 0)
         rc = lsa_cli_with_model(c.plugin_path, c.allow_insecure, c.model, c.sets, c.nsets,
                                 sweep_model, &c);
+    if (mpi && c.ranks > 1 && !c.loaded) lsa_mpi_all(0); /* this rank could not: tell them */
     if (mpi) lsa_mpi_stop();
     free(c.sets);
     return rc;

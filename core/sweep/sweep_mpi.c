@@ -44,6 +44,14 @@ void lsa_mpi_stop(void)
 
 void lsa_mpi_abort(int code) { MPI_Abort(MPI_COMM_WORLD, code); }
 
+int lsa_mpi_all(int ok)
+{
+    int all = 0;
+    ok = ok != 0;
+    MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return all;
+}
+
 void lsa_mpi_share(long long *value) { MPI_Bcast(value, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD); }
 
 /* MPI_Wait, sleeping between tests. */

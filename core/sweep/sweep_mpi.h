@@ -11,6 +11,9 @@
  * rank: OMPI_COMM_WORLD_SIZE, PMIX_RANK, PMI_RANK).  Otherwise MPI is
  * never initialised. */
 int lsa_mpi_launched(void);
+/* This process's rank as the launcher's environment names it (0 if it
+ * does not), known before MPI is initialised. */
+int lsa_mpi_env_rank(void);
 /* The ranks on this machine (OMPI_COMM_WORLD_LOCAL_SIZE, ...; 1 if not
  * told), to share its cores between them. */
 int lsa_mpi_local_ranks(void);
@@ -22,6 +25,9 @@ void lsa_mpi_stop(void);
 /* Ends every rank at once with `code` (a rank failed: the others would
  * wait for it). */
 void lsa_mpi_abort(int code);
+/* Whether every rank passes ok != 0 (each rank calls it once, at the
+ * same step). */
+int lsa_mpi_all(int ok);
 /* Rank 0's *value, on every rank. */
 void lsa_mpi_share(long long *value);
 

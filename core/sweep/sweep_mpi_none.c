@@ -18,6 +18,8 @@ void lsa_mpi_stop(void) {}
 
 void lsa_mpi_abort(int code) { exit(code); }
 
+int lsa_mpi_all(int ok) { return ok; }
+
 void lsa_mpi_share(long long *value) { (void)value; }
 
 int lsa_sweep_run_mpi(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,

@@ -105,6 +105,31 @@ class Mpi(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(read(out), read(self.one_process(m)))
 
+    def test_bad_input_is_said_once(self):
+        bad = os.path.join(self.tmp, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("name: x\nbad: [\n")
+        m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
+        for args, expect in (([bad], "bad.yaml:3:1: error: invalid YAML"),
+                             ([m, "--shard", "3/2"], "--shard expects K/N")):
+            r = mpirun(2, "sweep", *args)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertEqual(r.stderr.count(expect), 1, r.stderr)
+
+    def test_a_rank_that_cannot_load_the_model_stops_all(self):
+        m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
+        out = os.path.join(self.tmp, "none.csv")
+        ranks = [["-x", "LAMSA_PLUGIN_PATH=" + os.environ["LAMSA_PLUGIN_PATH"]],
+                 ["-x", "LAMSA_PLUGIN_PATH=" + self.tmp]]  # rank 1 finds no plugin
+        command = [MPIRUN, "--oversubscribe"]
+        for k, env in enumerate(ranks):
+            command += ([":"] if k else []) + ["-n", "1", "-x", "LAMSA_BUILTIN_PLUGIN_DIR=", *env,
+                                               LAMSA, "sweep", m, "-o", out]
+        r = subprocess.run(command, capture_output=True, text=True, timeout=120, env=ENV)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("error: another MPI rank could not load the model", r.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_isolate_is_refused_under_mpi(self):
         m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
         r = mpirun(2, "sweep", m, "--isolate")
