@@ -152,13 +152,13 @@ static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan, in
     p->capacity = (size_t)threads * POINTS_PER_THREAD;
     p->row_capacity = lsa_sweep_row_capacity(m);
     p->next = lsa_sweep_plan_next(plan, plan->first);
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->filled, NULL);
+    pthread_cond_init(&p->freed, NULL);
     p->slots = calloc(p->capacity, sizeof *p->slots);
     p->text = malloc(p->capacity * p->row_capacity);
     if (!p->slots || !p->text) return -1;
     for (size_t k = 0; k < p->capacity; k++) p->slots[k].row = p->text + k * p->row_capacity;
-    pthread_mutex_init(&p->lock, NULL);
-    pthread_cond_init(&p->filled, NULL);
-    pthread_cond_init(&p->freed, NULL);
     return 0;
 }
 
@@ -206,13 +206,11 @@ int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threa
         lsa_diag_error(diag, (lsa_pos){0}, "cannot start the sweep's threads: %s",
                        strerror(errno ? errno : ENOMEM));
     if (rc == 0) rc = write_rows(&p, sink);
-    if (w && p.slots) {
+    if (w) { /* setup ran: the lock exists */
         stop_workers(&p, w, threads);
         pthread_cond_destroy(&p.filled);
         pthread_cond_destroy(&p.freed);
         pthread_mutex_destroy(&p.lock);
-    }
-    if (w) {
         free(p.slots);
         free(p.text);
     }
