@@ -17,9 +17,9 @@
 #include "sweep/sweep_mpi.h"
 #include "sweep/sweep_point.h"
 
-#define CHUNK 64                     /* points per message: the same on every rank */
-#define ROWS_TAG 1                   /* a chunk's rows                              */
-#define POLL_NS 200000L              /* between tests of a pending message          */
+#define CHUNK 16        /* points per message (2 fill a thread's window), on every rank */
+#define ROWS_TAG 1      /* a chunk's rows */
+#define POLL_NS 500000L /* between tests of a pending message */
 #define COUNT_BYTES sizeof(uint64_t) /* a message: its failures, then rows */
 
 int lsa_mpi_start(int *rank, int *ranks, lsa_diag *d)
