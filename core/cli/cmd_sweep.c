@@ -28,7 +28,8 @@ static const char usage[] =
     "                         for --merge (batch job arrays)\n"
     "  --merge                join the shard files SHARD.csv... into FILE\n"
     "  --threads N            threads, or worker processes with --isolate\n"
-    "                         (default: all cores)\n"
+    "                         (default: all cores; under mpirun, shared by\n"
+    "                         the ranks on a machine)\n"
     "  --quiet                no progress line on a terminal\n" LSA_CLI_ISOLATE_HELP
     "  --set ROLE.PARAM=VALUE override a parameter (repeatable)\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched "
@@ -180,6 +181,23 @@ static int close_output(FILE *out, const char *path, int error, lsa_diag *d)
     return bad ? -1 : 0;
 }
 
+/* Rank 0's output (every rank's: the point to start from, -1 if the
+ * output could not be opened): open_output, and the header on stdout. */
+static long long start_output(const sweep_cli *c, const lsa_model *m, lsa_sweep_range range,
+                              FILE **out, lsa_diag *d)
+{
+    size_t begin;
+    *out = c->rank == 0 ? open_output(c, m, range, &begin, d) : NULL;
+    long long first = *out ? (long long)begin : -1;
+    if (c->ranks > 1) lsa_mpi_share(&first); /* rank 0's file decides */
+    if (first >= 0 && *out == lsa_cli_stdout()) {
+        char *header = lsa_sweep_header(m);
+        if (header) fputs(header, *out);
+        free(header);
+    }
+    return first;
+}
+
 /* --threads, or under mpirun this machine's cores shared by its ranks. */
 static int threads_per_rank(const sweep_cli *c)
 {
@@ -204,17 +222,10 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
     }
     lsa_sweep_range range = {0, m->sweep.points};
     if (c->nshard) range = lsa_sweep_shard(m, c->shard, c->nshard);
-    size_t begin;
-    FILE *out = c->rank == 0 ? open_output(c, m, range, &begin, d) : NULL;
-    long long first = out ? (long long)begin : -1;
-    if (c->ranks > 1) lsa_mpi_share(&first); /* rank 0's file decides */
+    FILE *out = NULL;
+    long long first = start_output(c, m, range, &out, d);
     if (first < 0) return LSA_EXIT_BAD_INPUT;
     int to_stdout = out == lsa_cli_stdout();
-    if (to_stdout) {
-        char *header = lsa_sweep_header(m);
-        if (header) fputs(header, out);
-        free(header);
-    }
     lsa_sweep_options o = {threads_per_rank(c), range.end,
                            c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
                            c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
