@@ -1,8 +1,8 @@
 /* sweep_loop.c — the sweep's pipeline: worker threads take the planned
  * points in order, simulate each and format its row into a slot of a
  * ring; the calling thread hands the rows to the sink in that order as
- * the slots fill.  Waits sleep on condition variables (no spinning at a
- * block's end, none while the rows are written), memory is a window of
+ * the slots fill (with one thread and one process, it does it all).  Waits sleep on condition
+ * variables (no spinning at a block's end, none while the rows are written), memory is a window of
  * POINTS_PER_THREAD points per thread, and the rows are the same
  * whatever the thread count. */
 #define _POSIX_C_SOURCE 200809L
@@ -83,6 +83,15 @@ static slot *take(pipeline *p)
     return s;
 }
 
+/* Simulates the slot's point and formats its row into the slot. */
+static void fill(worker_thread *w, slot *s)
+{
+    lsa_sweep_point(&w->worker, s->point, &w->result);
+    s->len = lsa_sweep_format_row(s->row, w->p->row_capacity, w->p->model, &w->result);
+    s->failed = lsa_point_failed(&w->result);
+    lsa_point_result_free(&w->result);
+}
+
 static void *work(void *arg)
 {
     worker_thread *w = arg;
@@ -90,10 +99,7 @@ static void *work(void *arg)
     pthread_mutex_lock(&p->lock);
     for (slot *s; (s = take(p));) {
         pthread_mutex_unlock(&p->lock);
-        lsa_sweep_point(&w->worker, s->point, &w->result);
-        s->len = lsa_sweep_format_row(s->row, p->row_capacity, p->model, &w->result);
-        s->failed = lsa_point_failed(&w->result);
-        lsa_point_result_free(&w->result);
+        fill(w, s);
         pthread_mutex_lock(&p->lock);
         s->done = 1;
         pthread_cond_signal(&p->filled);
@@ -144,6 +150,23 @@ static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
     return rc == 0 ? sink->idle(sink->ctx) : rc;
 }
 
+/* One thread: the calling thread simulates each point and hands its row
+ * on, flushing once per window (no second thread, so that malloc keeps
+ * its single-threaded path). */
+static int run_inline(pipeline *p, worker_thread *w, const lsa_sweep_sink *sink)
+{
+    int rc = 0;
+    for (size_t k = 1; rc == 0 && p->next < p->plan->end; k++) {
+        slot *s = &p->slots[0];
+        s->point = p->next;
+        p->next = lsa_sweep_plan_next(p->plan, p->next + 1);
+        fill(w, s);
+        rc = sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
+        if (rc == 0 && k % p->capacity == 0) rc = sink->idle(sink->ctx);
+    }
+    return rc == 0 ? sink->idle(sink->ctx) : rc;
+}
+
 static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan, int threads)
 {
     memset(p, 0, sizeof *p);
@@ -162,7 +185,8 @@ static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan, in
     return 0;
 }
 
-static int start_worker(worker_thread *w, pipeline *p)
+/* A worker: its thread started if `spawn`. */
+static int start_worker(worker_thread *w, pipeline *p, int spawn)
 {
     const lsa_sweep *s = &p->model->sweep;
     w->p = p;
@@ -170,6 +194,7 @@ static int start_worker(worker_thread *w, pipeline *p)
     if (!w->storage || lsa_sweep_worker_init(&w->worker, p->model) != 0) return -1;
     w->result.coord = w->storage;
     w->result.coupled = w->storage + s->naxes + 1;
+    if (!spawn) return 0;
     w->started = pthread_create(&w->thread, NULL, work, w) == 0;
     return w->started ? 0 : -1;
 }
@@ -200,12 +225,13 @@ int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threa
     threads = lsa_sweep_threads(threads);
     pipeline p;
     worker_thread *w = calloc((size_t)threads, sizeof *w);
+    int spawn = threads > 1 || plan->ranks > 1; /* MPI: the writer waits apart */
     int rc = w && setup(&p, m, plan, threads) == 0 ? 0 : -1;
-    for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p);
+    for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p, spawn);
     if (rc != 0)
         lsa_diag_error(diag, (lsa_pos){0}, "cannot start the sweep's threads: %s",
                        strerror(errno ? errno : ENOMEM));
-    if (rc == 0) rc = write_rows(&p, sink);
+    if (rc == 0) rc = spawn ? write_rows(&p, sink) : run_inline(&p, w, sink);
     if (w) { /* setup ran: the lock exists */
         stop_workers(&p, w, threads);
         pthread_cond_destroy(&p.filled);
