@@ -30,6 +30,7 @@ solver_sources = files(
   'solver/phase.c',
   'solver/budget.c',
   'solver/loading.c',
+  'solver/motor_hold.c',
   'solver/unlatching.c',
   'solver/actuation.c',
   'solver/lamsa.c',

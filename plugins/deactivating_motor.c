@@ -1,25 +1,25 @@
 /*
  * deactivating_motor — an unlatching motor that holds a latch too steep for
- * friction (y_L'(0) > μ) and releases it by deactivating (model.md §6.1):
+ * friction and releases it by deactivating (model.md §6.1):
  *
  *   F(t) = F_hold e^(-r_deact t),
- *   F_hold = F_sp(y0) (μ cos θ0 - sin θ0)/(cos θ0 + μ sin θ0),
- *   θ0 = atan(y_L'(0)),
  *
  * F_hold < 0: it pushes the latch in, against the spring's outward push
- * through the sloped contact.
+ * through the sloped contact, just hard enough to keep it at rest.
  *
  * Why it must be prepared.  F_hold is not a parameter of the motor: it is
  * the force that keeps the latch static at the end of loading, so it
  * depends on the spring force at the loaded displacement, on the latch's
- * slope at x = 0 and on the friction coefficient — on the loaded system as
- * a whole, which no single component's parameters determine and which only
- * exists once loading has found y0.  The ABI hands exactly this context to
- * `prepare` (lamsa_loaded_state: spring_force, latch_slope, mu); the motor
- * stores F_hold there, and its force is undefined (NaN) until it has been
- * prepared.  The motor declares LAMSA_MOTOR_HOLDS_LATCH, which exempts it
- * from the host's μ ≥ y_L'(0) loading test (model.md §2) and from the t = 0
- * stuck test (model.md §3): it starts in exact balance by construction.
+ * slope at x = 0 and on its friction — on the loaded system as a whole,
+ * which no single component's parameters determine and which only exists
+ * once loading has found y0.  The host computes it (F_deact: a closed form
+ * for Coulomb friction, F_sp(y0)(μ - y_L'(0))/(1 + μ y_L'(0)), a root under
+ * a friction law, model.md §9.4) and hands it to `prepare` in
+ * lamsa_loaded_state.holding_force; the motor's force is undefined (NaN)
+ * until it has been prepared.  The motor declares LAMSA_MOTOR_HOLDS_LATCH,
+ * which exempts it from the host's μ ≥ y_L'(0) loading test (model.md §2)
+ * and from the t = 0 stuck test (model.md §3): it starts in exact balance
+ * by construction.
  */
 #include <lamsa/sdk/instance.h>
 
@@ -47,41 +47,24 @@ static lamsa_instance *create(const lamsa_host *host, const double *values)
     return lamsa_instance_copy(host, &motor, sizeof motor);
 }
 
-/* F_hold = F_sp(y0)(μ cos θ0 - sin θ0)/(cos θ0 + μ sin θ0), θ0 = atan(y_L'(0)):
- * the motor force for which eq. (2) gives ẍ = 0 at x = 0, ẋ = 0, with
- * friction opposing the outward slide (model.md §6.1; paper eqs. B.6, B.7).
- * Evaluated divided through by cos θ0 (tan θ0 = y_L'(0)), as
- * F_sp (μ - y_L')/(1 + μ y_L'): μ - y_L' is exact near the friction limit,
- * so F_hold keeps its sign however close y_L'(0) is to μ. */
-static double holding_force(double spring_force, double slope, double mu)
-{
-    return spring_force * (mu - slope) / (1.0 + mu * slope);
-}
-
-/* Whether the loaded state carries field f (it has since 1.0). */
+/* Whether the loaded state carries field f (holding_force since 1.2). */
 #define HAS(s, f) LAMSA_STRUCT_HAS_FIELD(lamsa_loaded_state, s, f)
 
+/* F_hold is the host's F_deact: the motor force that keeps the latch at
+ * rest at x = 0 against the loaded spring, with friction (Coulomb's or the
+ * latch's law) opposing the outward slide (model.md §6.1, §9.4). */
 static lamsa_status prepare(lamsa_instance *self, const lamsa_loaded_state *loaded)
 {
     self->f_hold = NAN;
-    if (!HAS(loaded, spring_force) || !HAS(loaded, latch_slope) || !HAS(loaded, mu)) {
+    if (!HAS(loaded, holding_force) || !isfinite(loaded->holding_force)) {
         self->host->error(self->host->context, NULL,
-                          "the host's loaded state lacks the spring force, "
-                          "latch slope or friction coefficient");
+                          "the host's loaded state lacks a finite holding force");
         return LAMSA_STATUS_ERROR;
     }
-    double slope = loaded->latch_slope, mu = loaded->mu;
-    if (!isfinite(loaded->spring_force) || !isfinite(slope) || !isfinite(mu)) {
-        self->host->error(self->host->context, NULL,
-                          "non-finite loaded state (F_sp = %g N, y_L'(0) = %g, "
-                          "mu = %g)",
-                          loaded->spring_force, slope, mu);
-        return LAMSA_STATUS_ERROR;
-    }
-    /* y_L'(0) ≤ μ: friction alone holds the latch, and deactivating cannot
+    /* F_deact ≥ 0: friction alone holds the latch, and deactivating cannot
      * release it (model.md §6.1; the reference's test is inverted [fix]). */
-    if (slope <= mu) return LAMSA_STATUS_LATCH_STUCK;
-    self->f_hold = holding_force(loaded->spring_force, slope, mu);
+    if (loaded->holding_force >= 0) return LAMSA_STATUS_LATCH_STUCK;
+    self->f_hold = loaded->holding_force;
     return LAMSA_STATUS_OK;
 }
 
@@ -115,7 +98,7 @@ static const lamsa_component descriptor = {
     LAMSA_COMPONENT_HEAD,
     .kind = LAMSA_KIND_MOTOR,
     .name = "deactivating_motor",
-    .version = "1.0.0",
+    .version = "1.1.0",
     .summary = "Unlatching motor holding a steep latch, released by "
                "exponential deactivation",
     .citation = "Cook et al. 2022 Integr. Org. Biol. 4:obac032 (lamsa "

@@ -6,6 +6,7 @@
 #include "solver/actuation.h"
 #include "solver/budget.h"
 #include "solver/loading.h"
+#include "solver/motor_hold.h"
 #include "solver/report.h"
 #include "solver/roots.h"
 #include "solver/unlatching.h"
@@ -43,6 +44,20 @@ static int prepare_may_decide(lamsa_status s)
     return s == LAMSA_STATUS_OK || s == LAMSA_STATUS_LATCH_STUCK;
 }
 
+/* F_deact for a motor that holds the latch (motor_hold.h); 1 with the
+ * result's status set if the friction law fails. */
+static int holding_force(lsa_run *run, double slope0)
+{
+    const lsa_system *sys = run->sys;
+    if (!(lsa_unlatching_motor(sys)->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH)) return 0;
+    lsa_law_error err = {{0}, 0};
+    if (lsa_motor_holding_force(sys, run->loaded.spring_force, slope0, &run->context.holding_force,
+                                &err) == 0)
+        return 0;
+    lsa_result_status(run->result, LAMSA_STATUS_SOLVER_FAILED, "end of loading: %s", err.text);
+    return 1;
+}
+
 static int prepare_components(lsa_run *run)
 {
     const lsa_system *sys = run->sys;
@@ -55,7 +70,9 @@ static int prepare_components(lsa_run *run)
                                         g.slope,
                                         sys->latch.mu,
                                         m_eff,
-                                        sys->latch.mass};
+                                        sys->latch.mass,
+                                        NAN};
+    if (holding_force(run, g.slope) != 0) return 1;
     run->result->effective_mass = m_eff;
     for (int r = 0; r < LSA_ROLE_COUNT; r++) {
         const lsa_part *p = &sys->part[r];

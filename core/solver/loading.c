@@ -125,13 +125,17 @@ static int friction_limit(const lsa_system *sys, lsa_loaded *out)
     lamsa_latch_geometry g;
     if (!sys->friction_law) return 0;
     if (um->desc->motor->flags & LAMSA_MOTOR_HOLDS_LATCH) {
-        /* Its holding force F_deact would solve §9.4's balance with φ_s;
-         * the motor computes a Coulomb one from the loaded state's mu. */
+        /* The motor holds the latch (F_hold = ∞, model.md §9.4) with the
+         * host's F_deact, which a motor built before ABI 1.2 does not read:
+         * it computes a Coulomb one from the loaded state's mu. */
+        if (um->desc->abi_minor >= 2) return 0;
         out->status = LAMSA_STATUS_SOLVER_FAILED;
         snprintf(out->reason, sizeof out->reason,
-                 "unlatching_motor (%s) holds the latch with a force for Coulomb friction; "
-                 "with a latch that has a friction law (%s) this is not supported",
-                 um->desc->name, sys->part[LSA_ROLE_LATCH].desc->name);
+                 "unlatching_motor (%s, ABI 1.%u) holds the latch with a force for Coulomb "
+                 "friction; a latch with a friction law (%s) needs a motor built against ABI "
+                 "1.2, which reads lamsa_loaded_state.holding_force",
+                 um->desc->name, (unsigned)um->desc->abi_minor,
+                 sys->part[LSA_ROLE_LATCH].desc->name);
         return -1;
     }
     if (lsa_latch_geometry(sys, 0.0, &g) != 0 || !(g.slope > 0))

@@ -91,10 +91,7 @@ static void read_properties(lsa_system *sys)
     sys->latch.max_latching_dist = 1.0 / 0.0;
     const lamsa_latch_api *api = latch->desc->latch;
     api->properties(latch->self, &sys->latch);
-    sys->friction_law =
-        api->struct_size >= offsetof(lamsa_latch_api, friction) + sizeof api->friction
-            ? api->friction
-            : NULL;
+    sys->friction_law = lsa_latch_law_of(api);
     const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
     sys->spring_mass = spring->desc->spring->mass(spring->self);
     const lsa_part *load = &sys->part[LSA_ROLE_LOAD];

@@ -37,6 +37,10 @@ typedef struct lsa_part {
     double breakpoints[LSA_MAX_BREAKPOINTS];
 } lsa_part;
 
+/* A latch's friction law (lamsa_latch_api.friction, ABI 1.2). */
+typedef int (*lsa_friction_fn)(const lamsa_instance *self, uint32_t which, double normal_force,
+                               lamsa_friction *f);
+
 typedef struct lsa_system {
     lsa_part part[LSA_ROLE_COUNT];
     lamsa_latch_properties latch; /* m_L, μ, v0, latching distances, width */
@@ -44,8 +48,7 @@ typedef struct lsa_system {
     double ema;                   /* load's effective mechanical advantage */
     /* The latch's friction law (ABI 1.2), or NULL: Coulomb with latch.mu
      * (model.md §9). */
-    int (*friction_law)(const lamsa_instance *self, uint32_t which, double normal_force,
-                        lamsa_friction *f);
+    lsa_friction_fn friction_law;
 } lsa_system;
 
 /* What a system is made of: per role a component and its parameter values
@@ -97,6 +100,15 @@ static inline int lsa_latch_geometry(const lsa_system *s, double x, lamsa_latch_
 {
     const lsa_part *p = &s->part[LSA_ROLE_LATCH];
     return p->desc->latch->geometry(p->self, x, g);
+}
+
+/* A latch table's friction law: its `friction` where the table is of ABI
+ * 1.2 or later and sets it, else NULL (Coulomb with mu, model.md §9). */
+static inline lsa_friction_fn lsa_latch_law_of(const lamsa_latch_api *api)
+{
+    return api->struct_size >= offsetof(lamsa_latch_api, friction) + sizeof api->friction
+               ? api->friction
+               : NULL;
 }
 
 /* φ_s or φ_k (LAMSA_FRICTION_*) of the latch's law at F_N (model.md §9);

@@ -154,6 +154,12 @@ typedef struct lamsa_loaded_state {
     double mu;             /* latch–load kinetic friction coefficient      */
     double effective_mass; /* m_eff = m_load + m_spring/3, kg             */
     double latch_mass;     /* m_L, kg                                      */
+    /* 1.2: the force with which an unlatching motor that declares
+     * LAMSA_MOTOR_HOLDS_LATCH keeps the latch at rest at x = 0, N:
+     * F_deact of model.md §6.1 (Coulomb) and §9.4 (the latch's friction
+     * law; this is why the host computes it); ≥ 0 where friction alone
+     * holds the latch.  NaN for other motors. */
+    double holding_force;
 } lamsa_loaded_state;
 
 /* ------------------------------------------------------------------ */

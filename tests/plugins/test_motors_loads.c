@@ -374,16 +374,19 @@ static void test_two_part_domain_and_create(void **state)
 /* deactivating_motor (model.md §6.1)                                   */
 /* ------------------------------------------------------------------ */
 
-static lamsa_loaded_state loaded_state(double spring_force, double slope, double mu)
+/* A loaded state whose host computed F_deact = holding (the closed forms
+ * and the root under a law are the host's: test_friction.c). */
+static lamsa_loaded_state loaded_state(double holding)
 {
     return (lamsa_loaded_state){
         .struct_size = sizeof(lamsa_loaded_state),
         .y0 = -0.002,
-        .spring_force = spring_force,
-        .latch_slope = slope,
-        .mu = mu,
+        .spring_force = 4.45,
+        .latch_slope = 1.0 / sqrt(3.0),
+        .mu = 0.2,
         .effective_mass = 0.01,
         .latch_mass = 0.003,
+        .holding_force = holding,
     };
 }
 
@@ -408,23 +411,12 @@ static void test_deactivating_hold(void **state)
     expect_nan(deact(m, 1e-3));
     assert_true(component(DEACT)->motor->range(m) == INFINITY);
 
-    /* A rounded latch entered at u = R/2: y_L'(0) = 1/√3, θ0 = 30°;
-     * μ = 0.2 < 1/√3.  F_hold = F (0.2 cos 30° - sin 30°)/(cos 30° +
-     * 0.2 sin 30°). */
-    double F = 4.45, slope = 1.0 / sqrt(3.0), mu = 0.2;
-    lamsa_loaded_state s = loaded_state(F, slope, mu);
+    /* F_hold is the host's holding force, pushing the latch in. */
+    const double f_hold = -1.7;
+    lamsa_loaded_state s = loaded_state(f_hold);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
     assert_int_equal(harness_last_errors.count, 0);
-    double c = sqrt(3.0) / 2.0, sn = 0.5;
-    double f_hold = F * (mu * c - sn) / (c + mu * sn);
-    expect_close(deact(m, 0.0), f_hold, 1e-14);
-    assert_true(f_hold < 0.0); /* pushing the latch in */
-    /* It balances eq. (2) at rest (s = +1): F_um (1 + μ y') + F_sp (y' - μ)
-     * = 0, so ẍ(0) = 0. */
-    double hold = deact(m, 0.0);
-    expect_near(hold * (1.0 + mu * slope) + F * (slope - mu), 0.0, 1e-14 * F);
-    /* ... and is the same as the slope form F (μ - y')/(1 + μ y'). */
-    expect_close(hold, F * (mu - slope) / (1.0 + mu * slope), 1e-14);
+    assert_true(deact(m, 0.0) == f_hold);
     /* F(t) = F_hold e^(-r_deact t). */
     const double ts[] = {1e-6, 1e-4, 1e-3, 2e-3, 0.01, 0.1};
     for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++)
@@ -438,24 +430,16 @@ static void test_deactivating_hold(void **state)
     expect_close(component(DEACT)->motor->force(m, 1e-3, 1e-4, 2.0, NULL), f_hold * exp(-0.5),
                  1e-14);
 
-    /* Re-preparing replaces F_hold: frictionless 3-4-5 latch, slope 0.75,
-     * F_hold = -F tan θ0 = -0.75 F. */
-    s = loaded_state(10.0, 0.75, 0.0);
+    /* Re-preparing replaces F_hold. */
+    s = loaded_state(-7.5);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
-    expect_close(deact(m, 0.0), -7.5, 1e-14);
     expect_close(deact(m, 0.002), -7.5 * exp(-1.0), 1e-14);
-    /* A very steep latch, y' = 100, μ = 0.5 (F_hold → -F/μ as y' → ∞). */
-    s = loaded_state(2.0, 100.0, 0.5);
-    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
-    c = 1.0 / sqrt(1.0 + 1e4);
-    sn = 100.0 * c;
-    expect_close(deact(m, 0.0), 2.0 * (0.5 * c - sn) / (c + 0.5 * sn), 1e-13);
     destroy(DEACT, m);
 
     /* Another rate. */
     const named_value slow[] = {{"r_deact", 20.0}, END_VALUES};
     m = make(DEACT, slow);
-    s = loaded_state(4.45, 1.0 / sqrt(3.0), 0.2);
+    s = loaded_state(f_hold);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
     expect_close(deact(m, 0.05), f_hold * exp(-1.0), 1e-14);
     destroy(DEACT, m);
@@ -466,25 +450,29 @@ static void test_deactivating_stuck(void **state)
     (void)state;
     const named_value set[] = {{"r_deact", 500.0}, END_VALUES};
     lamsa_instance *m = make(DEACT, set);
-    /* y_L'(0) ≤ μ: friction alone holds the latch; deactivating cannot
+    /* F_deact ≥ 0: friction alone holds the latch; deactivating cannot
      * release it (model.md §6.1, the reference's inverted test [fix]). */
-    lamsa_loaded_state s = loaded_state(4.45, 0.1, 0.2);
-    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
-    assert_int_equal(harness_last_errors.count, 0);
-    s = loaded_state(4.45, 0.2, 0.2); /* exactly at the friction limit */
-    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
-    s = loaded_state(4.45, 0.0, 0.0); /* a flat latch, frictionless */
-    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
-    s = loaded_state(4.45, -0.3, 0.0); /* sloping the other way */
-    assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
-    /* Just steeper than friction: holds (with a tiny negative force). */
-    s = loaded_state(4.45, nextafter(0.2, 1.0), 0.2);
+    const double alone[] = {0.0, -0.0, 1e-300, 3.0};
+    for (size_t i = 0; i < sizeof alone / sizeof alone[0]; i++) {
+        lamsa_loaded_state s = loaded_state(alone[i]);
+        assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_LATCH_STUCK);
+        assert_int_equal(harness_last_errors.count, 0);
+    }
+    /* The least push holds. */
+    lamsa_loaded_state s = loaded_state(-1e-300);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_OK);
-    assert_true(deact(m, 0.0) < 0.0 && deact(m, 0.0) > -1e-12);
-    /* A non-finite loaded state is an error, reported. */
-    s = loaded_state(NAN, 0.5, 0.2);
+    assert_true(deact(m, 0.0) == -1e-300);
+    /* A non-finite holding force, or a host without one, is an error. */
+    const double broken[] = {NAN, INFINITY, -INFINITY};
+    for (size_t i = 0; i < sizeof broken / sizeof broken[0]; i++) {
+        s = loaded_state(broken[i]);
+        assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_ERROR);
+        assert_true(harness_last_errors.count >= 1 && strlen(harness_last_errors.message) > 0);
+        expect_nan(deact(m, 0.0));
+    }
+    s = loaded_state(-1.0);
+    s.struct_size = offsetof(lamsa_loaded_state, holding_force);
     assert_int_equal(prepare(DEACT, m, &s), LAMSA_STATUS_ERROR);
-    assert_true(harness_last_errors.count >= 1 && strlen(harness_last_errors.message) > 0);
     expect_nan(deact(m, 0.0));
     destroy(DEACT, m);
 }

@@ -7,7 +7,7 @@ fixture_dep = declare_dependency(link_with : fixture_lib,
 # Test-only plugins, in a directory of their own added to the plugin path.
 solver_test_plugins = []
 foreach name : ['faulty_spring', 'point_mass_v1_0', 'declaring', 'hostile_latch',
-             'rounded_latch_v1_1']
+             'rounded_latch_v1_1', 'deactivating_motor_v1_1']
   solver_test_plugins += shared_module(name, 'plugins/' + name + '.c',
     name_prefix : '', include_directories : inc, dependencies : m_dep,
     gnu_symbol_visibility : 'hidden')

@@ -14,6 +14,7 @@
 
 #include "fixture.h"
 #include "lamsa/sdk/friction.h"
+#include "solver/motor_hold.h"
 
 #define TABLE_A1 "models/cook2022-table-a1.yaml"
 #define DEGREE (3.14159265358979323846 / 180.0)
@@ -313,24 +314,134 @@ static void hostile_law_is_a_status(void **state)
     }
 }
 
-/* A deactivating motor computes its holding force for Coulomb friction:
- * with a law it is refused, naming both, not simulated wrongly. */
-static void deactivating_motor_with_a_law_is_refused(void **state)
+/* ---- the deactivating motor's holding force F_deact (§6.1, §9.4) ---- */
+
+/* Table A1 with a soft latch held by unlatching motor `motor`. */
+static void open_deactivating(fixture *f, const char *motor, double mu_s, double n)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "name: deactivating\n"
+             "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010,"
+             " L_initial: 0.010, r_act: 200}\n"
+             "unlatching_motor: {plugin: %s, r_deact: 500}\n"
+             "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20,"
+             " mass: 2.0e-5}\n"
+             "latch: {plugin: soft_friction_latch, radius: 2.0e-4, runway: -1.0e-4,"
+             " mu_s: %.17g, n: %.17g, N0: 1, mass: 0.003}\n"
+             "load: {plugin: point_mass, mass: 0.01}\n"
+             "solver: {rtol: 1.0e-10, atol: 1.0e-14}\n",
+             motor, mu_s, n);
+    fixture_open_text(f, "deactivating", text);
+}
+
+static double holding_force(const lsa_system *sys, double F, double slope)
+{
+    double force = NAN;
+    lsa_law_error err = {{0}, 0};
+    int rc = lsa_motor_holding_force(sys, F, slope, &force, &err);
+    if (rc != 0) fail_msg("F_deact(%g N, slope %g): %s", F, slope, err.text);
+    assert_false(err.set);
+    return force;
+}
+
+/* Coulomb: F_deact = F (μ cos θ0 - sin θ0)/(cos θ0 + μ sin θ0), which
+ * balances eq. (2) at rest, F_um (1 + μ y') + F (y' - μ) = 0. */
+static void coulomb_holding_force(void **state)
 {
     (void)state;
     fixture f;
-    fixture_open_text(&f, "deactivating",
-                      "name: deactivating\n"
-                      "loading_motor: {plugin: hill_muscle, F_max: 20, v_max: 5, L_opt: 0.010,"
-                      " L_initial: 0.010, r_act: 200}\n"
-                      "unlatching_motor: {plugin: deactivating_motor, r_deact: 500}\n"
-                      "spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20}\n"
-                      "latch: {plugin: soft_friction_latch, radius: 2.0e-4, runway: -1.0e-4,"
-                      " mu_s: 0.2, mass: 0.003}\n"
-                      "load: {plugin: point_mass, mass: 0.01}\n");
+    fixture_open(&f, "tests/solver/models/steep-deactivating.yaml", NULL, 0);
+    lsa_system *sys = &f.system;
+    /* θ0 = 30° (a rounded latch entered at u = R/2), μ = 0.2. */
+    sys->latch.mu = 0.2;
+    double c = sqrt(3.0) / 2.0, sn = 0.5, F = 4.45;
+    double hold = holding_force(sys, F, 1.0 / sqrt(3.0));
+    assert_close(hold, F * (0.2 * c - sn) / (c + 0.2 * sn), 1e-14, "F_deact at 30 degrees");
+    assert_true(hold < 0); /* pushing the latch in */
+    /* Frictionless 3-4-5 latch: -F tan θ0; a very steep one, → -F/μ. */
+    sys->latch.mu = 0.0;
+    assert_close(holding_force(sys, 10.0, 0.75), -7.5, 1e-14, "frictionless F_deact");
+    sys->latch.mu = 0.5;
+    c = 1.0 / sqrt(1.0 + 1e4);
+    sn = 100.0 * c;
+    assert_close(holding_force(sys, 2.0, 100.0), 2.0 * (0.5 * c - sn) / (c + 0.5 * sn), 1e-13,
+                 "steep F_deact");
+    /* y_L'(0) ≤ μ: friction alone holds (≥ 0); just steeper: a tiny push. */
+    sys->latch.mu = 0.2;
+    assert_true(holding_force(sys, F, 0.1) > 0);
+    assert_true(holding_force(sys, F, 0.2) >= 0);
+    double tiny = holding_force(sys, F, nextafter(0.2, 1.0));
+    assert_true(tiny < 0 && tiny > -1e-12);
+    fixture_close(&f);
+}
+
+/* Under the soft law the holding force solves
+ *   F cos θ0 + F_sp sin θ0 = μ_s N (N/N0)^n,  N = F_sp cos θ0 - F sin θ0
+ * in [-F_sp tan θ0, 0] (§9.4); n = 0 is Coulomb's closed form with μ_s. */
+static void soft_law_holding_force(void **state)
+{
+    (void)state;
+    const double F_sp = 4.45;
+    fixture f;
+    open_deactivating(&f, "deactivating_motor", 0.05, -0.35);
+    lamsa_latch_geometry g;
+    assert_int_equal(lsa_latch_geometry(&f.system, 0.0, &g), 0);
+    double slope = g.slope, cos0 = 1.0 / sqrt(1.0 + slope * slope), sin0 = slope * cos0;
+    assert_true(slope > 0.3 && slope < 1.0);
+    double hold = holding_force(&f.system, F_sp, slope);
+    double normal = F_sp * cos0 - hold * sin0;
+    assert_true(hold < 0 && hold > -F_sp * slope);
+    assert_close(hold * cos0 + F_sp * sin0, 0.05 * normal * pow(normal, -0.35), 1e-12,
+                 "soft-law F_deact balance");
+    fixture_close(&f);
+    const double mu_s[] = {0.0, 0.05, 0.2, 0.6};
+    for (size_t i = 0; i < sizeof mu_s / sizeof mu_s[0]; i++) {
+        open_deactivating(&f, "deactivating_motor", mu_s[i], 0.0);
+        double coulomb = F_sp * (mu_s[i] - slope) / (1.0 + mu_s[i] * slope);
+        hold = holding_force(&f.system, F_sp, slope);
+        if (coulomb >= 0) /* friction alone holds */
+            assert_true(hold == 0.0);
+        else
+            assert_close(hold, coulomb, 1e-13, "n = 0 F_deact is Coulomb's");
+        fixture_close(&f);
+    }
+}
+
+/* The motor releases a soft latch: the run conserves energy (§9.5) with
+ * W_um < 0 (the motor pushed in while it held), and a latch whose static
+ * friction alone holds (n = 0, μ_s > y_L'(0)) is latch_stuck. */
+static void deactivating_motor_releases_a_soft_latch(void **state)
+{
+    (void)state;
+    fixture f;
+    open_deactivating(&f, "deactivating_motor", 0.05, -0.35);
+    fixture_run(&f);
+    const lsa_result *r = &f.lamsa;
+    assert_int_equal(r->status, LAMSA_STATUS_OK);
+    assert_true(r->value[LSA_W_UM] < 0 && r->value[LSA_W_FRICTION] > 0);
+    double m_L = f.system.latch.mass;
+    double lhs = 0.5 * r->effective_mass * r->ydot_takeoff * r->ydot_takeoff +
+                 0.5 * m_L * r->xdot_unlatch * r->xdot_unlatch + r->value[LSA_W_FRICTION];
+    assert_close(lhs, r->value[LSA_E_SPRING] + r->value[LSA_W_UM], 1e-9, "energy balance");
+    fixture_close(&f);
+    open_deactivating(&f, "deactivating_motor", 0.9, 0.0);
+    fixture_run(&f);
+    assert_int_equal(f.lamsa.status, LAMSA_STATUS_LATCH_STUCK);
+    assert_non_null(strstr(f.lamsa.reason, "deactivating_motor"));
+    fixture_close(&f);
+}
+
+/* A holding motor built against ABI 1.1 computes a Coulomb holding force
+ * from the loaded state's mu: with a law it is refused, naming both. */
+static void holding_motor_of_abi_1_1_with_a_law_is_refused(void **state)
+{
+    (void)state;
+    fixture f;
+    open_deactivating(&f, "deactivating_motor_v1_1", 0.05, -0.35);
     fixture_run(&f);
     assert_int_equal(f.lamsa.status, LAMSA_STATUS_SOLVER_FAILED);
-    assert_non_null(strstr(f.lamsa.reason, "deactivating_motor"));
+    assert_non_null(strstr(f.lamsa.reason, "deactivating_motor_v1_1, ABI 1.1"));
     assert_non_null(strstr(f.lamsa.reason, "soft_friction_latch"));
     fixture_close(&f);
 }
@@ -388,7 +499,10 @@ int main(void)
         cmocka_unit_test(finger_snap_corner_maximum),
         cmocka_unit_test(friction_jam_coulomb_and_law),
         cmocka_unit_test(hostile_law_is_a_status),
-        cmocka_unit_test(deactivating_motor_with_a_law_is_refused),
+        cmocka_unit_test(coulomb_holding_force),
+        cmocka_unit_test(soft_law_holding_force),
+        cmocka_unit_test(deactivating_motor_releases_a_soft_latch),
+        cmocka_unit_test(holding_motor_of_abi_1_1_with_a_law_is_refused),
         cmocka_unit_test(fold_below_every_double),
         cmocka_unit_test(friction_limited_start_on_the_steep_part),
     };
