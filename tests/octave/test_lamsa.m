@@ -240,6 +240,26 @@ for fn = {@lamsa_run, @lamsa_sweep}
 end
 delete(bad);
 
+%% Values with units (docs/model-format.md 4.1): '1 g' is the reference's
+%% 0.001 kg row; a unit of another dimension is an error naming both units.
+for i = 1:numel(rows)
+  row = rows{i};
+  value = @(name) str2double(row{column_of(header, name)});
+  if value('load_mass') ~= 0.001 || value('r_act') ~= 200 || value('v_max') ~= 5, continue; end
+  r = lamsa_run(table_a1, 'load.mass', '1 g');
+  check(strcmp(r.status, 'ok'), 'load.mass = 1 g: %s', r.status);
+  check_close(r.metrics.v_to, value('lamsa_v_to'), 'v_to at 1 g');
+  check_close(r.direct.metrics.v_to, value('direct_v_to'), 'direct v_to at 1 g');
+end
+try
+  lamsa_run(table_a1, 'load.mass', '3 mm');
+  check(false, 'load.mass = 3 mm did not fail');
+catch e
+  check(strcmp(e.identifier, 'lamsa:model'), 'identifier %s', e.identifier);
+  check(~isempty(strfind(e.message, '''mm''')) && ~isempty(strfind(e.message, 'kg')), ...
+        'message "%s" lacks the units', e.message);
+end
+
 %% Bad arguments: lamsa:usage.
 calls = {{table_a1, 'load.mass'}, {table_a1, 'load.mass', [1 2]}, {42}, ...
          {table_a1, struct('colour', 1)}, {table_a1, 'load.mass', NaN}};

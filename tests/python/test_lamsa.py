@@ -292,6 +292,60 @@ sweep: {spring.prepare_status: [0, 2, -1, 99]}
         self.assertIn("6/6 points", err.getvalue())
 
 
+class UnitsTest(TestAssertions):
+    """Values with units (docs/model-format.md section 4.1) in set=, in model
+    text and on sweep axes give the reference's numbers for the SI values."""
+
+    def reference_row(self, load_mass):
+        return next(row for row in reference_rows()
+                    if row["load_mass"] == load_mass and row["motor"] == "fv+act")
+
+    def assertReference(self, result, row):
+        for system, r in (("lamsa", result.lamsa), ("direct", result.direct)):
+            self.assertEqual(r.status, "ok")
+            for name, value in reference_metrics(row, system).items():
+                self.assertClose(r.metrics[name], value, f"{system} {name}")
+
+    def test_a_set_with_a_unit(self):
+        row = self.reference_row(0.001)
+        self.assertReference(lamsa.run(TABLE_A1, set={"load.mass": "1 g"}, series=False), row)
+
+    def test_model_text_with_units(self):
+        text = (SYSTEM_TEXT.replace("radius: 2.0e-4", "radius: 0.2 mm")
+                .replace("v_max: 5,", "v_max: 5 m/s,")
+                + "load: {plugin: point_mass, mass: 10 g}\n")
+        self.assertReference(lamsa.run(text, series=False), self.reference_row(0.01))
+
+    def test_a_wrong_dimension_names_both_units(self):
+        with self.assertRaises(lamsa.ModelError) as caught:
+            lamsa.run(TABLE_A1, set={"load.mass": "3 mm"})
+        self.assertIn("'mm'", caught.exception.message)
+        self.assertIn("kg", caught.exception.message)
+        text = SYSTEM_TEXT + "load: {plugin: point_mass, mass: 3 mm}\n"
+        with self.assertRaises(lamsa.ModelError) as caught:
+            lamsa.run(text)
+        e = caught.exception
+        self.assertEqual(e.line, text.count("\n"))
+        self.assertEqual(e.column, text.rindex("3 mm") - text.rindex("\n", 0, text.rindex("3 mm")))
+
+    def test_a_sweep_axis_with_units(self):
+        text = SYSTEM_TEXT + """\
+load: {plugin: point_mass, mass: 0.01}
+sweep:
+  load.mass: {logspace: [0.1 g, 100 g, 4]}
+"""
+        table = lamsa.sweep(text, progress=False)
+        np.testing.assert_allclose(np.asarray(table["load.mass [kg]"]),
+                                   np.logspace(-4, -1, 4), rtol=1e-15)
+        for i, mass in enumerate((0.0001, 0.001, 0.01, 0.1)):
+            row = self.reference_row(mass)
+            units = lamsa.metric_units()
+            for system in ("lamsa", "direct"):
+                for name, value in reference_metrics(row, system).items():
+                    self.assertClose(table[f"{system}.{name} [{units[name]}]"][i], value,
+                                     f"{system} {name} at {mass} kg")
+
+
 class PluginTest(TestAssertions):
     """point_mass_v1_0 (tests/solver/plugins): a point mass built as a
     plugin of ABI 1.0 is, in a directory of its own."""
