@@ -1,29 +1,60 @@
 #!/bin/sh
-# Sweep throughput and memory: points per second at 1 and 2
-# threads, peak RSS for 1e5 and 1e6 points, wall time of a 1000 x 1000
-# LaMSA-zone map (load mass x spring stiffness, Table A1, default
-# tolerances).  Not a test: wall time depends on the machine and its load.
+# Sweep throughput and memory on the LaMSA-zone map
+# (models/lamsa-zone-mass-stiffness.yaml: spring stiffness x load mass,
+# Table A1, default tolerances; every point runs LaMSA and direct
+# actuation).  Not a test: wall time depends on the machine and its load.
 #   bench/bench_sweep.sh BUILD/core/lamsa [quick]
-# "quick" skips the 1e6-point runs (about 2 x 4 minutes on 2 cores).
+#   bench/bench_sweep.sh BUILD/core/lamsa map NKxNM [METHOD]
+# The first: points per second at 1 and 2 threads (2000 points), peak RSS
+# for 1e5 points and for the 1000 x 1000 map ("quick" skips the 1e6-point
+# run, about 2 x 4 minutes on 2 cores).  "map NKxNM": the map at NK
+# stiffnesses x NM masses, once on 1 thread and once on 2, each with its
+# wall time, CPU time (user + system), peak RSS, and the 2-thread
+# efficiency, wall(1 thread) / (2 wall(2 threads)), and the ratio of
+# their CPU times (the work the second thread adds); METHOD is the
+# integrator backend, solver.method (arkode, the default, or dopri5).
 set -eu
-lamsa="$1"; quick="${2:-}"
+lamsa="$1"; mode="${2:-}"
 here=$(cd "$(dirname "$0")/.." && pwd)
+zone="$here/models/lamsa-zone-mass-stiffness.yaml"
+[ -x /usr/bin/time ] || { echo "bench_sweep.sh: /usr/bin/time not found (Debian package time)" >&2; exit 2; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-model() { # model NK NM: NK spring stiffnesses x NM load masses
-    sed -e '/^solver:/d' "$here/models/cook2022-table-a1.yaml" > "$tmp/m-$1x$2.yaml"
-    printf 'sweep:\n  spring.k0: {logspace: [200, 20000, %s]}\n  load.mass: {logspace: [1.0e-5, 1.0, %s]}\n' \
-        "$1" "$2" >> "$tmp/m-$1x$2.yaml"
-    echo "$tmp/m-$1x$2.yaml"
+method=arkode
+model() { # model NK NM: the zone map at NK spring stiffnesses x NM load masses
+    out="$tmp/m-$1x$2.yaml"
+    sed -e "s/^\(  spring\.k0: {logspace: \[[^]]*, \)[0-9]*\]}/\1$1]}/" \
+        -e "s/^\(  load\.mass: {logspace: \[[^]]*, \)[0-9]*\]}/\1$2]}/" "$zone" > "$out"
+    grep -q "^  spring\.k0: {logspace: \[.*, $1\]}" "$out" && grep -q "^  load\.mass: {logspace: \[.*, $2\]}" "$out" || {
+        echo "bench_sweep.sh: $zone: no spring.k0 and load.mass logspace axes to resize" >&2
+        exit 2
+    }
+    echo "$out"
 }
-measure() { # measure MODEL THREADS -> "seconds peak_kib"
-    /usr/bin/time -f '%e %M' -o "$tmp/time" "$lamsa" sweep "$1" --threads "$2" --quiet -o "$tmp/out.csv" --force
+measure() { # measure MODEL THREADS -> "wall_s user_s sys_s peak_kib"
+    /usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$lamsa" sweep "$1" --threads "$2" --quiet -o "$tmp/out.csv" --force \
+        --set solver.method=$method
     cat "$tmp/time"
 }
-rate() { # rate MODEL THREADS POINTS
+rate() { # rate MODEL THREADS POINTS -> one line; sets $wall and $cpu
     set -- "$1" "$2" "$3" $(measure "$1" "$2")
-    awk -v p="$3" -v s="$4" -v m="$5" -v t="$2" \
-        'BEGIN { printf "threads %s: %d points in %.2f s = %.0f points/s (LaMSA + direct each), peak RSS %d KiB\n", t, p, s, p / s, m }'
+    wall=$4; cpu=$(awk -v u="$5" -v y="$6" 'BEGIN { print u + y }')
+    awk -v p="$3" -v s="$4" -v u="$5" -v y="$6" -v m="$7" -v t="$2" \
+        'BEGIN { printf "threads %s: %d points in %.2f s wall, %.2f s CPU = %.0f points/s (LaMSA + direct each), peak RSS %d KiB\n", t, p, s, u + y, p / s, m }'
 }
+if [ "$mode" = map ]; then
+    grid="${3:?bench_sweep.sh: map needs a grid NKxNM, e.g. 100x100}"
+    nk=${grid%x*}; nm=${grid#*x}; method=${4:-arkode}
+    case "$nk$nm" in *[!0-9]*|'') echo "bench_sweep.sh: grid '$grid' is not NKxNM" >&2; exit 2 ;; esac
+    m=$(model "$nk" "$nm")
+    echo "the LaMSA-zone map at $nk x $nm ($((nk * nm)) points), integrator $method:"
+    rate "$m" 1 $((nk * nm)); wall1=$wall; cpu1=$cpu
+    rate "$m" 2 $((nk * nm)); wall2=$wall; cpu2=$cpu
+    # CPU(2)/CPU(1): the work added by running on two threads; on a
+    # machine shared with other jobs the wall times also measure them
+    awk -v a="$wall1" -v b="$wall2" -v c="$cpu1" -v d="$cpu2" \
+        'BEGIN { printf "2-thread efficiency: %.1f %% (speed-up %.2f); CPU time 2 threads / 1: %.2f\n", 100 * a / (2 * b), a / b, d / c }'
+    exit 0
+fi
 m=$(model 50 40)
 echo "throughput (2000 points):"
 rate "$m" 1 2000
@@ -31,7 +62,7 @@ rate "$m" 2 2000
 m=$(model 250 400)
 echo "1e5 points:"
 rate "$m" 2 100000
-if [ "$quick" != quick ]; then
+if [ "$mode" != quick ]; then
     m=$(model 1000 1000)
     echo "1e6 points, the 1000 x 1000 LaMSA-zone map:"
     rate "$m" 2 1000000

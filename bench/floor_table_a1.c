@@ -43,6 +43,9 @@
 #ifndef LAMSA_BENCH_MODEL
 #define LAMSA_BENCH_MODEL "models/cook2022-table-a1.yaml"
 #endif
+#ifndef LAMSA_BENCH_PLUGIN_DIR
+#define LAMSA_BENCH_PLUGIN_DIR "plugins"
+#endif
 
 /* The phases' integration loop is inlined into each phase, so that its
  * right-hand side is a direct, inlined call. */
@@ -839,7 +842,8 @@ static const char usage[] =
     "  --runs N            simulate N more times after the first (callgrind counts)\n"
     "  --no-compare        do not run lamsa (only the floor's own simulations)\n"
     "  --max-rel R         largest relative difference accepted (default 1e-9)\n"
-    "  --plugin-path DIRS  plugin directories for lamsa (default $LAMSA_PLUGIN_PATH)\n"
+    "  --plugin-path DIRS  plugin directories (default $LAMSA_PLUGIN_PATH, else\n"
+    "                      " LAMSA_BENCH_PLUGIN_DIR ")\n"
     "exit status: 0 the floor agrees with lamsa, 1 it does not (or a run failed),\n"
     "2 bad arguments or a model this program does not implement\n";
 
@@ -909,7 +913,11 @@ int main(int argc, char **argv)
 {
     options o;
     if (parse_args(argc, argv, &o) != 0) return 2;
-    lamsa_context *ctx = lamsa_context_new(o.plugin_path);
+    /* as bench_simulate: this build's plugins unless told otherwise */
+    const char *dirs = o.plugin_path;
+    if (!dirs || !*dirs) dirs = getenv("LAMSA_PLUGIN_PATH");
+    if (!dirs || !*dirs) dirs = LAMSA_BENCH_PLUGIN_DIR;
+    lamsa_context *ctx = lamsa_context_new(dirs);
     table_a1 p;
     lamsa_simulation *sim = ctx ? open_model(ctx, &o, &p) : NULL;
     if (!sim) {

@@ -61,7 +61,8 @@ benchmark('contact', bench_contact,
 # limit is 1e-8.
 floor_table_a1 = executable('floor_table_a1', 'floor_table_a1.c',
   dependencies : [liblamsa_model_public_dep, m_dep],
-  c_args : ['-DLAMSA_BENCH_MODEL="' + bench_model + '"'],
+  c_args : ['-DLAMSA_BENCH_MODEL="' + bench_model + '"',
+            '-DLAMSA_BENCH_PLUGIN_DIR="' + plugin_build_dir + '"'],
   install : false)
 foreach method, limit : {'dopri5' : '1e-9', 'arkode' : '1e-8'}
   test('floor-' + method, floor_table_a1, args : ['--method', method, '--max-rel', limit],
