@@ -837,7 +837,8 @@ static const char usage[] =
     "  --tolerance T       model (the file's solver: rtol, atol; default) or default\n"
     "                      (docs/model.md §7: 1e-8, 1e-12)\n"
     "  --method NAME       lamsa's integrator backend for the comparison, arkode or\n"
-    "                      dopri5 (default the model's)\n"
+    "                      dopri5 (default dopri5: the floor's own method, so the\n"
+    "                      two take the same steps)\n"
     "  --system S          lamsa or direct (default both)\n"
     "  --runs N            simulate N more times after the first (callgrind counts)\n"
     "  --no-compare        do not run lamsa (only the floor's own simulations)\n"
@@ -849,7 +850,7 @@ static const char usage[] =
 
 static int parse_args(int argc, char **argv, options *o)
 {
-    *o = (options){LAMSA_BENCH_MODEL, NULL, NULL, 0, -1, 0, 1, 1e-9};
+    *o = (options){LAMSA_BENCH_MODEL, "dopri5", NULL, 0, -1, 0, 1, 1e-9};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0) {
@@ -901,7 +902,7 @@ static lamsa_simulation *open_model(lamsa_context *ctx, const options *o, table_
     if (o->tolerance_default) /* model.md §7 */
         bad = lamsa_simulation_set(sim, "solver.rtol", 1e-8) != 0 ||
               lamsa_simulation_set(sim, "solver.atol", 1e-12) != 0;
-    if (!bad && o->method) bad = lamsa_simulation_set_name(sim, "solver.method", o->method) != 0;
+    if (!bad) bad = lamsa_simulation_set_name(sim, "solver.method", o->method) != 0;
     if (bad || read_system(sim, p) != 0) {
         lamsa_simulation_free(sim);
         return NULL;
