@@ -30,6 +30,10 @@ n=${2:-10}
 [ $# -ge 1 ] && shift
 [ $# -ge 1 ] && shift
 [ "${1:-}" = "--" ] && shift
+[ -z "$floor" ] || [ $# -eq 0 ] || {
+    echo "callgrind-count.sh: --floor counts the default model only (no bench_simulate options)" >&2
+    exit 2
+}
 
 command -v valgrind >/dev/null || { echo "callgrind-count.sh: valgrind not found" >&2; exit 2; }
 for exe in "$bench" ${floor:+"$floor"}; do
