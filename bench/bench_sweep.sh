@@ -32,7 +32,7 @@ model() { # model NK NM: the zone map at NK spring stiffnesses x NM load masses
 }
 measure() { # measure MODEL THREADS -> "wall_s user_s sys_s peak_kib"
     /usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$lamsa" sweep "$1" --threads "$2" --quiet -o "$tmp/out.csv" --force \
-        --set solver.method=$method
+        --set solver.method="$method"
     cat "$tmp/time"
 }
 rate() { # rate MODEL THREADS POINTS -> one line; sets $wall and $cpu
