@@ -47,9 +47,14 @@ output_sources = files(
   'output/csv.c',
   'output/atomic_file.c',
   'output/describe.c',
+  'output/mat_file.c',
+  'output/mat_result.c',
+  'output/sample_spool.c',
 )
 sweep_sources = files(
+  'sweep/sweep_columns.c',
   'sweep/sweep_csv.c',
+  'sweep/sweep_mat.c',
   'sweep/sweep_record.c',
   'sweep/sweep_point.c',
   'sweep/sweep_loop.c',
@@ -90,8 +95,11 @@ lamsa_config.set_quoted('LAMSA_BUILD_CORE_DIR', meson.current_build_dir())
 configure_file(output : 'lamsa_config.h', configuration : lamsa_config)
 core_args = []
 openmp_dep = dependency('openmp')
+# .mat files (output/mat_file.c): libmatio (Debian libmatio-dev), an
+# application's dependency, never the engine's (tests/api/check_exports.sh).
+matio_dep = dependency('matio')
 # Everything the layers use together (the fuzzer compiles them in one).
-core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, openmp_dep] + model_deps
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, openmp_dep, matio_dep] + model_deps
 
 # One static library per layer, each linked to the layers below it only:
 # the engine (base, host, system, solver, and the C API over them) knows
@@ -119,9 +127,9 @@ lamsa_model = static_library('lamsa_model', model_sources,
   dependencies : [engine_dep, yaml_dep] + model_deps, kwargs : layer_options)
 model_dep = declare_dependency(link_with : lamsa_model,
   dependencies : [engine_dep, yaml_dep] + model_deps)
-lamsa_output = static_library('lamsa_output', output_sources, dependencies : model_dep,
-  kwargs : layer_options)
-output_dep = declare_dependency(link_with : lamsa_output, dependencies : model_dep)
+lamsa_output = static_library('lamsa_output', output_sources,
+  dependencies : [model_dep, matio_dep], kwargs : layer_options)
+output_dep = declare_dependency(link_with : lamsa_output, dependencies : [model_dep, matio_dep])
 lamsa_sweep = static_library('lamsa_sweep', sweep_sources,
   dependencies : [output_dep, openmp_dep], kwargs : layer_options)
 lamsa_sensitivity = static_library('lamsa_sensitivity', sensitivity_sources,

@@ -1,9 +1,7 @@
 /* json_string.c — JSON string literals, always valid UTF-8 (json_string.h). */
 #include "json_string.h"
 
-/* Length of the well-formed UTF-8 sequence at s (RFC 3629, section 4:
- * no overlong forms, no surrogates, nothing above U+10FFFF), 0 if none. */
-static size_t utf8_length(const unsigned char *s)
+size_t lsa_utf8_length(const unsigned char *s)
 {
     unsigned char c = s[0];
     size_t n = c < 0x80                 ? 1
@@ -36,7 +34,7 @@ void lsa_json_string(FILE *f, const char *text)
     const unsigned char *s = (const unsigned char *)text;
     fputc('"', f);
     while (*s) {
-        size_t n = utf8_length(s);
+        size_t n = lsa_utf8_length(s);
         if (n == 0)
             fputs("\\ufffd", f);
         else if (*s == '"' || *s == '\\')

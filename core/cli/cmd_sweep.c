@@ -7,18 +7,21 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "output/output.h"
 #include "sweep/isolate.h"
+#include "sweep/sweep_mat.h"
 #include "sweep/sweep_run.h"
 
 static const char usage[] =
     "usage: lamsa sweep MODEL.yaml [options]\n"
-    "  -o, --output FILE      write the CSV to FILE (default: standard output)\n"
-    "  --resume               continue FILE where a killed sweep stopped\n"
+    "  -o, --output FILE      write the CSV to FILE (default: standard output);\n"
+    "                         FILE.mat: a MATLAB/Octave file, written at the end\n"
+    "  --resume               continue FILE where a killed sweep stopped (CSV only)\n"
     "  --force                overwrite FILE if it exists\n"
     "  --threads N            threads, or worker processes with --isolate\n"
     "                         (default: all cores)\n"
@@ -34,6 +37,13 @@ typedef struct sweep_cli {
     int resume, force, quiet, threads, allow_insecure, isolate;
     double point_timeout; /* 0: not given */
 } sweep_cli;
+
+/* -o FILE.mat (any case): a .mat file (sweep_mat.h), not the CSV. */
+static int is_mat(const char *path)
+{
+    size_t n = path ? strlen(path) : 0;
+    return n > 4 && strcasecmp(path + n - 4, ".mat") == 0;
+}
 
 static int parse(int argc, char **argv, sweep_cli *c)
 {
@@ -89,6 +99,13 @@ static int parse(int argc, char **argv, sweep_cli *c)
         fputs("lamsa: --resume needs --output FILE\n", stderr);
         return -1;
     }
+    if (c->resume && is_mat(c->output)) {
+        fprintf(stderr,
+                "lamsa: --resume cannot continue %s: a .mat file is written whole when the "
+                "sweep ends; sweep to a .csv file to resume after a kill\n",
+                c->output);
+        return -1;
+    }
     return 0;
 }
 
@@ -121,6 +138,34 @@ static int close_output(FILE *out, const char *path, int error, lsa_diag *d)
     return bad ? -1 : 0;
 }
 
+static lsa_sweep_options options_of(const sweep_cli *c)
+{
+    return (lsa_sweep_options){c->threads, 0, !c->quiet && isatty(STDERR_FILENO),
+                               c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
+}
+
+static int run_sweep(const sweep_cli *c, const lsa_model *m, size_t first,
+                     const lsa_sweep_sink *out, lsa_diag *d)
+{
+    lsa_sweep_options o = options_of(c);
+    lsa_sweep_totals totals = {0, 0};
+    return c->isolate ? lsa_sweep_run_isolated(m, first, out, &o, &totals, d)
+                      : lsa_sweep_run(m, first, out, &o, &totals, d);
+}
+
+/* -o FILE.mat: every point, then the file written whole. */
+static int sweep_to_mat(const sweep_cli *c, const lsa_model *m, lsa_diag *d)
+{
+    lsa_sweep_mat mat;
+    if (lsa_sweep_mat_open(&mat, c->output, m, c->force, d) != 0) return LSA_EXIT_BAD_INPUT;
+    lsa_sweep_sink sink = lsa_sweep_mat_sink(&mat);
+    if (run_sweep(c, m, 0, &sink, d) != 0) {
+        lsa_sweep_mat_abort(&mat);
+        return LSA_EXIT_INTERNAL;
+    }
+    return lsa_sweep_mat_close(&mat, c->force, d) == 0 ? LSA_EXIT_RESULT : LSA_EXIT_INTERNAL;
+}
+
 static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
 {
     const sweep_cli *c = ctx;
@@ -128,6 +173,7 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
         lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
         return LSA_EXIT_BAD_INPUT;
     }
+    if (is_mat(c->output)) return sweep_to_mat(c, m, d);
     size_t first;
     FILE *out = open_output(c, m, &first, d);
     if (!out) return LSA_EXIT_BAD_INPUT;
@@ -137,12 +183,9 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
         if (header) fputs(header, out);
         free(header);
     }
-    lsa_sweep_options o = {c->threads, 0, !c->quiet && isatty(STDERR_FILENO),
-                           c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
-    lsa_sweep_totals totals = {0, 0};
+    lsa_sweep_sink sink = lsa_sweep_csv_sink(out);
     errno = 0;
-    int rc = c->isolate ? lsa_sweep_run_isolated(m, first, out, &o, &totals, d)
-                        : lsa_sweep_run(m, first, out, &o, &totals, d);
+    int rc = run_sweep(c, m, first, &sink, d);
     int error = errno;
     if ((!to_stdout && close_output(out, c->output, error, d) != 0) ||
         (to_stdout && fflush(out) != 0))

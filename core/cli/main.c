@@ -42,6 +42,8 @@ static const char usage[] =
     "options of run:\n"
     "  --json                 print one JSON object with both systems' statuses and metrics\n"
     "  -o, --output DIR       write timeseries-lamsa.csv, timeseries-direct.csv, metrics.json\n"
+    "  --format csv|mat       with -o: those three files (csv, the default), or one\n"
+    "                         MATLAB/Octave file DIR/lamsa.mat (mat)\n"
     "  --set ROLE.PARAM=VALUE override a model parameter (repeatable), e.g. --set latch.mu=0.1\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched first\n"
     "                         (then $LAMSA_PLUGIN_PATH, then the built-in directory)\n"
@@ -51,7 +53,7 @@ static const char usage[] =
     "             3 with --require-ok when a status is not ok\n";
 
 typedef struct cli {
-    const char *command, *model_path, *plugin_path, *output_dir;
+    const char *command, *model_path, *plugin_path, *output_dir, *format;
     int json, markdown, allow_insecure, require_ok, isolate;
     double point_timeout; /* 0: not given */
     const char **sets;
@@ -73,6 +75,7 @@ static int parse_args(int argc, char **argv, cli *c)
                                             {"require-ok", no_argument, 0, 'R'},
                                             {"isolate", no_argument, 0, 'i'},
                                             {"point-timeout", required_argument, 0, 'T'},
+                                            {"format", required_argument, 0, 'F'},
                                             {0, 0, 0, 0}};
     c->sets = calloc((size_t)argc, sizeof *c->sets);
     if (!c->sets) return EXIT_INTERNAL;
@@ -85,6 +88,7 @@ static int parse_args(int argc, char **argv, cli *c)
             exit(EXIT_RESULT);
         case 'j': c->json = 1; break;
         case 'o': c->output_dir = optarg; break;
+        case 'F': c->format = optarg; break;
         case 's': c->sets[c->nsets++] = optarg; break;
         case 'p': c->plugin_path = optarg; break;
         case 'm': c->markdown = 1; break;
@@ -109,6 +113,11 @@ static int parse_args(int argc, char **argv, cli *c)
     }
     if (c->point_timeout && !c->isolate) {
         fputs("lamsa: --point-timeout needs --isolate\n", stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (c->format && (!c->output_dir || (strcmp(c->format, "csv") && strcmp(c->format, "mat")))) {
+        fprintf(stderr, "lamsa: %s\n",
+                c->output_dir ? "--format expects csv or mat" : "--format needs -o DIR");
         return EXIT_BAD_INPUT;
     }
     return -1;
@@ -163,14 +172,35 @@ static int describe(const cli *c)
 
 /* ---- run ---- */
 
+/* -o DIR's files: the CSV files and metrics.json (--format csv), or
+ * DIR/lamsa.mat (--format mat) with each system's series kept whole. */
 typedef struct run_outputs {
-    lsa_csv lamsa_csv, direct_csv;
+    lsa_csv lamsa_csv, direct_csv;       /* csv */
+    lsa_spool lamsa_spool, direct_spool; /* mat */
+    lsa_atomic_file mat;                 /* mat: lamsa.mat's temporary */
     lsa_series lamsa_series, direct_series;
-    int open;
+    int open, mat_format;
 } run_outputs;
 
-static int open_outputs(const char *dir, run_outputs *o, lsa_diag *d)
+/* lamsa.mat's temporary (made now: an unwritable DIR fails before the
+ * simulation) and the two series' spools. */
+static int open_mat(const char *dir, int samples, run_outputs *o, lsa_diag *d)
 {
+    if (lsa_atomic_open(&o->mat, dir, "lamsa.mat", d) != 0) return -1;
+    if (lsa_spool_open(&o->lamsa_spool, d) != 0 || lsa_spool_open(&o->direct_spool, d) != 0) {
+        lsa_spool_close(&o->lamsa_spool);
+        lsa_atomic_abort(&o->mat);
+        return -1;
+    }
+    o->lamsa_series = (lsa_series){samples, lsa_spool_row, &o->lamsa_spool};
+    o->direct_series = (lsa_series){samples, lsa_spool_row, &o->direct_spool};
+    o->open = o->mat_format = 1;
+    return 0;
+}
+
+static int open_outputs(const cli *c, int samples, run_outputs *o, lsa_diag *d)
+{
+    const char *dir = c->output_dir;
     memset(o, 0, sizeof *o);
     if (!dir) return 0;
     /* another run may create it at the same time: EEXIST is fine if it is
@@ -181,13 +211,48 @@ static int open_outputs(const char *dir, run_outputs *o, lsa_diag *d)
                        errno == EEXIST ? "it exists and is not a directory" : strerror(errno));
         return -1;
     }
+    if (c->format && strcmp(c->format, "mat") == 0) return open_mat(dir, samples, o, d);
     if (lsa_csv_open(&o->lamsa_csv, dir, "timeseries-lamsa.csv", d) != 0) return -1;
     if (lsa_csv_open(&o->direct_csv, dir, "timeseries-direct.csv", d) != 0) {
         lsa_atomic_abort(&o->lamsa_csv.file);
         return -1;
     }
+    o->lamsa_series = (lsa_series){samples, lsa_csv_row, &o->lamsa_csv};
+    o->direct_series = (lsa_series){samples, lsa_csv_row, &o->direct_csv};
     o->open = 1;
     return 0;
+}
+
+/* A system's kept rows; none when its worker process failed (--isolate:
+ * what it wrote may stop mid-row). */
+static int read_rows(lsa_spool *s, const lsa_result *r, lsa_samples *rows, lsa_diag *d)
+{
+    if (r->status != LAMSA_STATUS_PLUGIN_FAILED) return lsa_spool_read(s, rows, d);
+    *rows = (lsa_samples){malloc(sizeof *rows->rows), 0};
+    return 0;
+}
+
+/* lamsa.mat written, read back and named; on a failure (or !ok) its
+ * temporary is removed. */
+static void close_mat(run_outputs *o, int ok, const lsa_model *model, const lsa_result *lamsa,
+                      const lsa_result *direct, lsa_diag *d, int *rc)
+{
+    lsa_samples a = {0}, b = {0};
+    int bad = !ok || read_rows(&o->lamsa_spool, lamsa, &a, d) != 0 ||
+              read_rows(&o->direct_spool, direct, &b, d) != 0;
+    lsa_mat *vars = bad ? NULL : lsa_mat_run(model, lamsa, &a, direct, &b);
+    if (!bad && !vars) {
+        lsa_diag_error(d, (lsa_pos){o->mat.path, 0, 0}, "cannot be written: out of memory");
+        bad = 1;
+    }
+    bad = bad || lsa_mat_write(&o->mat, vars, d) != 0 || lsa_atomic_publish(&o->mat, 1, d) != 0;
+    lsa_mat_free(vars);
+    free(a.rows);
+    free(b.rows);
+    lsa_atomic_abort(&o->mat);
+    lsa_spool_close(&o->lamsa_spool);
+    lsa_spool_close(&o->direct_spool);
+    if (bad && ok) *rc = EXIT_INTERNAL;
 }
 
 /* metrics.json's temporary, written and closed; 0 or -1 with a message. */
@@ -208,6 +273,10 @@ static void close_outputs(run_outputs *o, int ok, const char *dir, const lsa_mod
                           const lsa_result *lamsa, const lsa_result *direct, lsa_diag *d, int *rc)
 {
     if (!o->open) return;
+    if (o->mat_format) {
+        close_mat(o, ok, model, lamsa, direct, d, rc);
+        return;
+    }
     lsa_atomic_file metrics = {0};
     int bad = lsa_csv_close(&o->lamsa_csv, d) != 0;
     bad |= lsa_csv_close(&o->direct_csv, d) != 0;
@@ -252,7 +321,8 @@ static int simulate_isolated(const cli *c, const lsa_model *model, lsa_diag *d, 
     double timeout = c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT;
     if (lsa_run_isolated(model, series, timeout, lamsa, direct, d) != 0)
         return d->errors ? EXIT_BAD_INPUT : EXIT_INTERNAL;
-    if (out->open && restart_failed_series(c->output_dir, out, lamsa, direct, d) != 0)
+    if (out->open && !out->mat_format &&
+        restart_failed_series(c->output_dir, out, lamsa, direct, d) != 0)
         return EXIT_INTERNAL;
     return EXIT_RESULT;
 }
@@ -260,8 +330,6 @@ static int simulate_isolated(const cli *c, const lsa_model *model, lsa_diag *d, 
 static int simulate_both(const cli *c, const lsa_model *model, lsa_diag *d, run_outputs *out,
                          lsa_result *lamsa, lsa_result *direct)
 {
-    out->lamsa_series = (lsa_series){model->solver.samples, lsa_csv_row, &out->lamsa_csv};
-    out->direct_series = (lsa_series){model->solver.samples, lsa_csv_row, &out->direct_csv};
     if (c->isolate) return simulate_isolated(c, model, d, out, lamsa, direct);
     lsa_system sys;
     if (lsa_model_system_create(&sys, model, NULL, d) != 0) return EXIT_BAD_INPUT;
@@ -297,7 +365,7 @@ static int run_loaded(const lsa_model *model, void *ctx, lsa_diag *d)
     if (point_zero_invalid(model, d)) return EXIT_BAD_INPUT;
     lsa_result lamsa = {0}, direct = {0};
     run_outputs out = {0};
-    int rc = open_outputs(c->output_dir, &out, d) == 0
+    int rc = open_outputs(c, model->solver.samples, &out, d) == 0
                  ? simulate_both(c, model, d, &out, &lamsa, &direct)
                  : EXIT_INTERNAL;
     close_outputs(&out, rc == EXIT_RESULT, c->output_dir, model, &lamsa, &direct, d, &rc);

@@ -9,6 +9,7 @@
 #include "host/registry.h"
 #include "model/model.h"
 #include "output/atomic_file.h"
+#include "output/mat_file.h"
 #include "solver/simulate.h"
 
 /* {"status": S, "metrics": {...}[, "message": M]}: the metrics that exist
@@ -55,5 +56,31 @@ int lsa_csv_row(const lsa_sample *row, void *csv); /* an lsa_sample_fn */
 /* Closes the temporary (still unnamed); 0, or -1 with a message naming
  * the file (a row, the flush or the sync failed). */
 int lsa_csv_close(lsa_csv *c, lsa_diag *d);
+
+/* A time series kept whole (for a .mat file, sample_spool.c): rows
+ * appended to an unnamed temporary file, which a worker process (`run
+ * --isolate`) inherits and writes too. */
+typedef struct lsa_spool {
+    FILE *f;
+    int error; /* errno of the first row that could not be written */
+} lsa_spool;
+typedef struct lsa_samples {
+    lsa_sample *rows; /* malloc'd */
+    size_t n;
+} lsa_samples;
+int lsa_spool_open(lsa_spool *s, lsa_diag *d);         /* 0, or -1 with a message */
+int lsa_spool_row(const lsa_sample *row, void *spool); /* an lsa_sample_fn */
+/* Every row written, into *out (free out->rows).  0, or -1 with a message. */
+int lsa_spool_read(lsa_spool *s, lsa_samples *out, lsa_diag *d);
+void lsa_spool_close(lsa_spool *s);
+
+/* The content of .mat results (mat_result.c, mat_file.h): NULL when out
+ * of memory.  The provenance as a struct (lsa_json_provenance's members;
+ * extra's only in the fingerprint). */
+lsa_mat *lsa_mat_provenance(const lsa_model *model, lsa_json_extra *extra);
+/* `lamsa run -o DIR --format mat`'s variables: model, lamsa, direct,
+ * provenance and units (docs/cli.md). */
+lsa_mat *lsa_mat_run(const lsa_model *model, const lsa_result *lamsa, const lsa_samples *lamsa_rows,
+                     const lsa_result *direct, const lsa_samples *direct_rows);
 
 #endif

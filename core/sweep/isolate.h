@@ -55,7 +55,7 @@ void lsa_result_plugin_failed(lsa_result *r, const char *failure);
 /* `lamsa sweep --isolate` (sweep_isolated.c): lsa_sweep_run with each
  * simulation in a worker process (options->threads of them, 0: one per
  * core), at most options->point_timeout s each. */
-int lsa_sweep_run_isolated(const lsa_model *model, size_t first, FILE *out,
+int lsa_sweep_run_isolated(const lsa_model *model, size_t first, const lsa_sweep_sink *out,
                            const lsa_sweep_options *options, lsa_sweep_totals *totals,
                            lsa_diag *diag);
 

@@ -120,7 +120,8 @@ static int submit(isolated_sweep *s, lsa_diag *d)
 }
 
 /* Writes the points done from next_write on.  0, or -1 if writing failed. */
-static int write_done(isolated_sweep *s, FILE *out, lsa_sweep_totals *t, lsa_progress *progress)
+static int write_done(isolated_sweep *s, const lsa_sweep_sink *out, lsa_sweep_totals *t,
+                      lsa_progress *progress)
 {
     size_t before = s->next_write;
     while (s->next_write < s->next_point && s->slots[s->next_write % s->capacity].pending == 0) {
@@ -130,7 +131,7 @@ static int write_done(isolated_sweep *s, FILE *out, lsa_sweep_totals *t, lsa_pro
     }
     if (s->next_write == before) return 0;
     lsa_progress_update(progress, s->next_write, t->failures);
-    return fflush(out) == 0 ? 0 : -1;
+    return out->flush(out->ctx);
 }
 
 /* One job's end into its point's slot. */
@@ -155,8 +156,8 @@ static void record(isolated_sweep *s, size_t job, const system_reply *reply, con
     }
 }
 
-int lsa_sweep_run_isolated(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
-                           lsa_sweep_totals *totals, lsa_diag *d)
+int lsa_sweep_run_isolated(const lsa_model *m, size_t first, const lsa_sweep_sink *out,
+                           const lsa_sweep_options *o, lsa_sweep_totals *totals, lsa_diag *d)
 {
     isolated_sweep s;
     int rc = setup(&s, m, first, o);

@@ -60,20 +60,22 @@ static int simulate_block(lsa_sweep_worker *workers, block *b, size_t first, siz
     return failed ? -1 : 0;
 }
 
-int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r, lsa_sweep_totals *t)
+int lsa_sweep_emit(const lsa_sweep_sink *out, const lsa_model *m, const lsa_point_result *r,
+                   lsa_sweep_totals *t)
 {
-    if (lsa_sweep_write_row(out, m, r) != 0) return -1;
+    if (out->row(out->ctx, m, r) != 0) return -1;
     t->done++;
     if (!r->valid || r->lamsa.status != LAMSA_STATUS_OK || r->direct.status != LAMSA_STATUS_OK)
         t->failures++;
     return 0;
 }
 
-static int write_block(FILE *out, const lsa_model *m, const block *b, size_t n, lsa_sweep_totals *t)
+static int write_block(const lsa_sweep_sink *out, const lsa_model *m, const block *b, size_t n,
+                       lsa_sweep_totals *t)
 {
     for (size_t i = 0; i < n; i++)
         if (lsa_sweep_emit(out, m, &b->results[i], t) != 0) return -1;
-    return fflush(out) == 0 ? 0 : -1;
+    return out->flush(out->ctx);
 }
 
 static void free_workers(lsa_sweep_worker *workers, int threads)
@@ -93,8 +95,8 @@ static lsa_sweep_worker *make_workers(const lsa_model *m, int threads)
     return workers;
 }
 
-int lsa_sweep_run(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
-                  lsa_sweep_totals *totals, lsa_diag *diag)
+int lsa_sweep_run(const lsa_model *m, size_t first, const lsa_sweep_sink *out,
+                  const lsa_sweep_options *o, lsa_sweep_totals *totals, lsa_diag *diag)
 {
     int threads = thread_count(o);
     size_t total = m->sweep.points;

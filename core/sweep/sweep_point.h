@@ -31,7 +31,8 @@ enum { LSA_SWEEP_LAMSA = 0, LSA_SWEEP_DIRECT = 1, LSA_SWEEP_BOTH = 3 };
 void lsa_sweep_point_simulate(lsa_sweep_worker *w, unsigned systems,
                               const lsa_series *const *series, lsa_point_result *r);
 
-/* Writes r's row to out and counts it in t.  0, or -1 if writing failed. */
-int lsa_sweep_emit(FILE *out, const lsa_model *m, const lsa_point_result *r, lsa_sweep_totals *t);
+/* Gives r's row to out and counts it in t.  0, or -1 if writing failed. */
+int lsa_sweep_emit(const lsa_sweep_sink *out, const lsa_model *m, const lsa_point_result *r,
+                   lsa_sweep_totals *t);
 
 #endif

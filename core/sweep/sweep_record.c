@@ -8,7 +8,7 @@
 #include "output/output.h"
 #include "sweep/sweep_run.h"
 
-static const char *kind_name(lsa_axis_spacing s)
+const char *lsa_sweep_axis_kind(lsa_axis_spacing s)
 {
     return s == LSA_AXIS_LINSPACE ? "linspace" : s == LSA_AXIS_LOGSPACE ? "logspace" : "list";
 }
@@ -31,7 +31,7 @@ static void json_column(FILE *f, const char *name, const char *unit)
 static void json_axis(FILE *f, const lsa_model *m, const lsa_sweep_axis *a)
 {
     json_column(f, a->name, lsa_sweep_unit(m, a->role, a->param));
-    fprintf(f, ", \"kind\": \"%s\", \"count\": %zu, \"values\": [", kind_name(a->spacing),
+    fprintf(f, ", \"kind\": \"%s\", \"count\": %zu, \"values\": [", lsa_sweep_axis_kind(a->spacing),
             a->count);
     for (size_t i = 0; i < a->count; i++) {
         fputs(i ? ", " : "", f);

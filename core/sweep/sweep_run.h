@@ -36,15 +36,52 @@ typedef struct lsa_sweep_totals {
     size_t done, failures; /* failures: points not ok in a system   */
 } lsa_sweep_totals;
 
+/* The columns of a sweep's result, in order (sweep_columns.c; docs/sweeps.md,
+ * "The CSV"): point, the axes, the coupled parameters, the two statuses,
+ * LaMSA's metrics, direct actuation's compared ones, their ratios. */
+typedef enum lsa_sweep_column_kind {
+    LSA_COLUMN_POINT,
+    LSA_COLUMN_AXIS,
+    LSA_COLUMN_COUPLED,
+    LSA_COLUMN_STATUS,
+    LSA_COLUMN_LAMSA,
+    LSA_COLUMN_DIRECT,
+    LSA_COLUMN_RATIO
+} lsa_sweep_column_kind;
+typedef struct lsa_sweep_column {
+    lsa_sweep_column_kind kind;
+    size_t index; /* the axis, coupled parameter, system (0: LaMSA) or metric's */
+} lsa_sweep_column;
+size_t lsa_sweep_column_count(const lsa_model *model);
+lsa_sweep_column lsa_sweep_column_at(const lsa_model *model, size_t k);
+/* The column's name ("load.mass", "lamsa.status") and SI unit (NULL for
+ * none: point, the statuses, the ratios; "-" for a free variable). */
+void lsa_sweep_column_name(const lsa_model *model, lsa_sweep_column c, char *name, size_t size,
+                           const char **unit);
+/* Point r's cell: a status name, or NULL with the number in *v (NaN: the
+ * metric does not exist for the status, or the point is bad_parameter). */
+const char *lsa_sweep_cell(const lsa_model *model, lsa_sweep_column c, const lsa_point_result *r,
+                           double *v);
+
 /* The CSV header line (with '\n') for the model's sweep; malloc'd. */
 char *lsa_sweep_header(const lsa_model *model);
 /* One row (with '\n') into f. */
 int lsa_sweep_write_row(FILE *f, const lsa_model *model, const lsa_point_result *r);
 
-/* Simulates points [first, model->sweep.points) and appends their rows to
+/* Where a sweep's rows go, in grid order: `row` takes one, `flush` ends a
+ * block of them (each 0, or -1 if writing failed). */
+typedef struct lsa_sweep_sink {
+    int (*row)(void *ctx, const lsa_model *model, const lsa_point_result *r);
+    int (*flush)(void *ctx);
+    void *ctx;
+} lsa_sweep_sink;
+/* The CSV's rows (lsa_sweep_write_row) into `out`. */
+lsa_sweep_sink lsa_sweep_csv_sink(FILE *out);
+
+/* Simulates points [first, model->sweep.points) and gives their rows to
  * `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
-int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out, const lsa_sweep_options *options,
-                  lsa_sweep_totals *totals, lsa_diag *diag);
+int lsa_sweep_run(const lsa_model *model, size_t first, const lsa_sweep_sink *out,
+                  const lsa_sweep_options *options, lsa_sweep_totals *totals, lsa_diag *diag);
 
 /* Resuming, first: checks that f (open for reading and writing at its
  * start, named `path`) holds this sweep's header and complete rows
@@ -65,6 +102,8 @@ int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, lon
  * order, each with its CSV column, unit, kind and every value, and the
  * coupled parameters with their expressions (docs/sweeps.md). */
 void lsa_json_sweep(FILE *f, const lsa_model *model);
+/* An axis's kind as the model gives it: "list", "linspace" or "logspace". */
+const char *lsa_sweep_axis_kind(lsa_axis_spacing spacing);
 
 /* How `lamsa sweep -o FILE` treats an existing FILE. */
 typedef enum lsa_sweep_mode {

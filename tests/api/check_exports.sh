@@ -2,7 +2,8 @@
 # The shared libraries' boundaries (core/liblamsa.map, liblamsa-model.map):
 # - liblamsa exports the lamsa_* API of <lamsa/lamsa.h> (version LAMSA_1)
 #   and the engine's lsa_* functions for liblamsa-model (LAMSA_PRIVATE),
-#   nothing else, and needs no YAML, OpenMP, muParser or UDUNITS library;
+#   nothing else, and needs no YAML, OpenMP, muParser, UDUNITS or matio
+#   library (matio writes .mat files: the output layer's, never the engine's);
 # - liblamsa-model exports the lamsa_* API of <lamsa/model.h> only
 #   (LAMSA_MODEL_1), needs liblamsa, and holds no copy of the engine.
 engine="$1" model="$2"
@@ -15,11 +16,11 @@ $bad"
 api=$(defined "$engine" | grep -c '@@LAMSA_1$')
 [ "$api" -ge 13 ] || fail "expected the lamsa_* API of <lamsa/lamsa.h>, found $api symbols"
 needs=$(readelf -d "$engine" | grep NEEDED)
-for lib in yaml gomp muparser udunits; do
+for lib in yaml gomp muparser udunits matio; do
     ! echo "$needs" | grep -q "$lib" || fail "liblamsa needs lib$lib: $needs"
 done
-! nm -D --undefined-only "$engine" | grep -q -e ' yaml_' -e ' GOMP_' -e ' omp_' \
-    || fail "liblamsa calls into YAML or OpenMP"
+! nm -D --undefined-only "$engine" | grep -q -e ' yaml_' -e ' GOMP_' -e ' omp_' -e ' Mat_' \
+    || fail "liblamsa calls into YAML, OpenMP or matio"
 
 bad=$(defined "$model" | grep -v '^lamsa_[a-z_]*@@LAMSA_MODEL_1$' || true)
 [ -z "$bad" ] || fail "liblamsa-model exports symbols outside its API:

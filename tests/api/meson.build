@@ -26,7 +26,7 @@ if valgrind.found() and get_option('b_sanitize') == 'none'
 endif
 
 # liblamsa exports its API (and the engine for liblamsa-model), and needs
-# no YAML, OpenMP or muParser; liblamsa-model exports its API only and
+# no YAML, OpenMP, muParser or matio; liblamsa-model exports its API only and
 # holds no copy of the engine.
 test('api_exports', find_program('sh'),
   args : [files('check_exports.sh'), liblamsa, liblamsa_model],
