@@ -79,10 +79,12 @@ pkg.generate(liblamsa,
   name : 'lamsa',
   filebase : 'lamsa',
   description : 'Embed the lamsa LaMSA simulator (C API <lamsa/lamsa.h>)')
+# octavedir: the installed MEX functions lamsa_run, lamsa_sweep (octave/).
 pkg.generate(liblamsa_model,
   name : 'lamsa-model',
   filebase : 'lamsa-model',
   requires : 'lamsa = ' + meson.project_version(),
+  variables : ['octavedir=${prefix}/' + octave_install_dir],
   description : 'Run lamsa model files (C API <lamsa/model.h>)')
 install_subdir('docs', install_dir : get_option('datadir') / 'doc' / 'lamsa',
   strip_directory : true)

@@ -17,12 +17,12 @@
 typedef struct matvar_t lsa_mat;
 
 /* Values, each malloc'd (free with lsa_mat_free); NULL when out of memory. */
-lsa_mat *lsa_mat_struct(void);                        /* 1x1, no fields yet       */
-lsa_mat *lsa_mat_number(double v);                    /* 1x1 double               */
-lsa_mat *lsa_mat_column(const double *v, size_t n);   /* n x 1 double, copied     */
-lsa_mat *lsa_mat_string(const char *text);            /* char, 1 x len ('' 0x0)   */
+lsa_mat *lsa_mat_struct(void);                                /* 1x1, no fields yet       */
+lsa_mat *lsa_mat_number(double v);                            /* 1x1 double               */
+lsa_mat *lsa_mat_column(const double *v, size_t n);           /* n x 1 double, copied     */
+lsa_mat *lsa_mat_string(const char *text);                    /* char, 1 x len ('' 0x0)   */
 lsa_mat *lsa_mat_strings(const char *const *texts, size_t n); /* n x 1 cellstr    */
-lsa_mat *lsa_mat_empty(void);                         /* [], 0x0 double           */
+lsa_mat *lsa_mat_empty(void);                                 /* [], 0x0 double           */
 /* A 1 x n struct array with fields `fields` (NULL-terminated), each
  * element's set with lsa_mat_set. */
 lsa_mat *lsa_mat_struct_array(size_t n, const char *const *fields);

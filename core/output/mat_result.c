@@ -151,7 +151,8 @@ static lsa_mat *units(const lsa_model *model)
     for (int k = 0; !bad && k < LSA_METRIC_COUNT; k++)
         bad = lsa_mat_put(m, lsa_metric_table[k].name, lsa_mat_string(lsa_metric_table[k].unit));
     for (int j = 0; !bad && j < LSA_SAMPLE_COLUMNS; j++)
-        bad = lsa_mat_put(t, lsa_sample_columns[j].name, lsa_mat_string(lsa_sample_columns[j].unit));
+        bad =
+            lsa_mat_put(t, lsa_sample_columns[j].name, lsa_mat_string(lsa_sample_columns[j].unit));
     if (!bad) bad = lsa_mat_put(t, LSA_PHASE_COLUMN, lsa_mat_string(""));
     if (!bad) {
         bad = lsa_mat_put(s, "metrics", m) != 0;

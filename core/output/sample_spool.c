@@ -30,7 +30,8 @@ int lsa_spool_read(lsa_spool *s, lsa_samples *out, lsa_diag *d)
     long size = s->error || fseek(s->f, 0, SEEK_END) != 0 ? -1 : ftell(s->f);
     size_t n = size > 0 ? (size_t)size / sizeof *out->rows : 0;
     out->rows = size >= 0 ? malloc((n ? n : 1) * sizeof *out->rows) : NULL;
-    if (out->rows && fseek(s->f, 0, SEEK_SET) == 0 && fread(out->rows, sizeof *out->rows, n, s->f) == n) {
+    if (out->rows && fseek(s->f, 0, SEEK_SET) == 0 &&
+        fread(out->rows, sizeof *out->rows, n, s->f) == n) {
         out->n = n;
         return 0;
     }

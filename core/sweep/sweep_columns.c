@@ -19,7 +19,7 @@ size_t lsa_sweep_column_count(const lsa_model *m)
 
 lsa_sweep_column lsa_sweep_column_at(const lsa_model *m, size_t k)
 {
-    const size_t sizes[] = {1, m->sweep.naxes, m->sweep.nexpressions, 2, LSA_METRIC_COUNT,
+    const size_t sizes[] = {1,         m->sweep.naxes, m->sweep.nexpressions, 2, LSA_METRIC_COUNT,
                             NCOMPARED, NCOMPARED};
     int kind = 0;
     while (k >= sizes[kind]) k -= sizes[kind++];
@@ -34,9 +34,8 @@ static lsa_metric metric_of(lsa_sweep_column c)
 void lsa_sweep_column_name(const lsa_model *m, lsa_sweep_column c, char *name, size_t size,
                            const char **unit)
 {
-    static const char *const prefix[] = {[LSA_COLUMN_LAMSA] = "lamsa",
-                                         [LSA_COLUMN_DIRECT] = "direct",
-                                         [LSA_COLUMN_RATIO] = "ratio"};
+    static const char *const prefix[] = {
+        [LSA_COLUMN_LAMSA] = "lamsa", [LSA_COLUMN_DIRECT] = "direct", [LSA_COLUMN_RATIO] = "ratio"};
     *unit = NULL;
     if (c.kind == LSA_COLUMN_POINT) {
         snprintf(name, size, "point");

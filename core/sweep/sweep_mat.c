@@ -33,7 +33,10 @@ static int keep_block(void *ctx)
     return 0;
 }
 
-lsa_sweep_sink lsa_sweep_mat_sink(lsa_sweep_mat *s) { return (lsa_sweep_sink){keep_row, keep_block, s}; }
+lsa_sweep_sink lsa_sweep_mat_sink(lsa_sweep_mat *s)
+{
+    return (lsa_sweep_sink){keep_row, keep_block, s};
+}
 
 int lsa_sweep_mat_open(lsa_sweep_mat *s, const char *path, const lsa_model *m, int replace,
                        lsa_diag *d)
@@ -70,10 +73,10 @@ static lsa_mat *columns(const lsa_sweep_mat *s, int units)
         const char *unit, *const *words = s->words + k * s->points;
         lsa_sweep_column c = lsa_sweep_column_at(s->model, k);
         lsa_sweep_column_name(s->model, c, name, sizeof name, &unit);
-        lsa_mat *v = units                         ? lsa_mat_string(unit ? unit : "")
-                     : c.kind == LSA_COLUMN_STATUS ? lsa_mat_strings(words, s->points)
-                                                   : lsa_mat_column(s->numbers + k * s->points,
-                                                                    s->points);
+        lsa_mat *v = units ? lsa_mat_string(unit ? unit : "")
+                     : c.kind == LSA_COLUMN_STATUS
+                         ? lsa_mat_strings(words, s->points)
+                         : lsa_mat_column(s->numbers + k * s->points, s->points);
         if (lsa_mat_put(out, name, v) != 0) {
             lsa_mat_free(out);
             return NULL;

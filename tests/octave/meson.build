@@ -15,3 +15,15 @@ if mex_files.length() > 0 and octave_cli.found()
     depends : [mex_files, plugin_modules, lamsa_exe],
     suite : ['octave', 'script'], timeout : 120)
 endif
+
+# The installed MEX functions (test_installed.py): lamsa installed into a
+# temporary prefix with its own build, then loaded by octave-cli from
+# `pkg-config --variable=octavedir lamsa-model` alone.  TMPDIR: as for
+# tests/sdk (plugins below /tmp are refused).
+if mex_files.length() > 0 and octave_cli.found()
+  test('octave_installed', find_program('python3'),
+    args : [files('test_installed.py'), meson.project_source_root(), octave_cli.full_path()],
+    env : environment({'MESON' : find_program('meson').full_path(),
+                       'TMPDIR' : meson.current_build_dir()}),
+    suite : ['octave', 'script'], timeout : 600)
+endif
