@@ -187,7 +187,8 @@ typedef struct run_outputs {
 static int open_mat(const char *dir, int samples, run_outputs *o, lsa_diag *d)
 {
     if (lsa_atomic_open(&o->mat, dir, "lamsa.mat", d) != 0) return -1;
-    if (lsa_spool_open(&o->lamsa_spool, d) != 0 || lsa_spool_open(&o->direct_spool, d) != 0) {
+    if (lsa_spool_open(&o->lamsa_spool, o->mat.path, d) != 0 ||
+        lsa_spool_open(&o->direct_spool, o->mat.path, d) != 0) {
         lsa_spool_close(&o->lamsa_spool);
         lsa_atomic_abort(&o->mat);
         return -1;
@@ -225,9 +226,10 @@ static int open_outputs(const cli *c, int samples, run_outputs *o, lsa_diag *d)
 
 /* A system's kept rows; none when its worker process failed (--isolate:
  * what it wrote may stop mid-row). */
-static int read_rows(lsa_spool *s, const lsa_result *r, lsa_samples *rows, lsa_diag *d)
+static int read_rows(lsa_spool *s, const char *path, const lsa_result *r, lsa_samples *rows,
+                     lsa_diag *d)
 {
-    if (r->status != LAMSA_STATUS_PLUGIN_FAILED) return lsa_spool_read(s, rows, d);
+    if (r->status != LAMSA_STATUS_PLUGIN_FAILED) return lsa_spool_read(s, path, rows, d);
     *rows = (lsa_samples){malloc(sizeof *rows->rows), 0};
     return 0;
 }
@@ -238,11 +240,14 @@ static void close_mat(run_outputs *o, int ok, const lsa_model *model, const lsa_
                       const lsa_result *direct, lsa_diag *d, int *rc)
 {
     lsa_samples a = {0}, b = {0};
-    int bad = !ok || read_rows(&o->lamsa_spool, lamsa, &a, d) != 0 ||
-              read_rows(&o->direct_spool, direct, &b, d) != 0;
+    const char *path = o->mat.path;
+    int bad = lsa_spool_failed(&o->lamsa_spool, path, d) != 0 ||
+              lsa_spool_failed(&o->direct_spool, path, d) != 0;
+    bad = bad || !ok || read_rows(&o->lamsa_spool, path, lamsa, &a, d) != 0 ||
+          read_rows(&o->direct_spool, path, direct, &b, d) != 0;
     lsa_mat *vars = bad ? NULL : lsa_mat_run(model, lamsa, &a, direct, &b);
     if (!bad && !vars) {
-        lsa_diag_error(d, (lsa_pos){o->mat.path, 0, 0}, "cannot be written: out of memory");
+        lsa_diag_error(d, (lsa_pos){path, 0, 0}, "cannot be written: out of memory");
         bad = 1;
     }
     bad = bad || lsa_mat_write(&o->mat, vars, d) != 0 || lsa_atomic_publish(&o->mat, 1, d) != 0;
@@ -252,7 +257,7 @@ static void close_mat(run_outputs *o, int ok, const lsa_model *model, const lsa_
     lsa_atomic_abort(&o->mat);
     lsa_spool_close(&o->lamsa_spool);
     lsa_spool_close(&o->direct_spool);
-    if (bad && ok) *rc = EXIT_INTERNAL;
+    if (bad && (ok || *rc == EXIT_INTERNAL)) *rc = EXIT_INTERNAL;
 }
 
 /* metrics.json's temporary, written and closed; 0 or -1 with a message. */

@@ -68,10 +68,15 @@ typedef struct lsa_samples {
     lsa_sample *rows; /* malloc'd */
     size_t n;
 } lsa_samples;
-int lsa_spool_open(lsa_spool *s, lsa_diag *d);         /* 0, or -1 with a message */
+/* The temporary beside the output file `beside`.  0, or -1 with a message. */
+int lsa_spool_open(lsa_spool *s, const char *beside, lsa_diag *d);
 int lsa_spool_row(const lsa_sample *row, void *spool); /* an lsa_sample_fn */
-/* Every row written, into *out (free out->rows).  0, or -1 with a message. */
-int lsa_spool_read(lsa_spool *s, lsa_samples *out, lsa_diag *d);
+/* If a row could not be written: -1 with a message naming `path`, the
+ * output file; else 0. */
+int lsa_spool_failed(const lsa_spool *s, const char *path, lsa_diag *d);
+/* Every row written, into *out (free out->rows).  0, or -1 with a message
+ * naming `path`. */
+int lsa_spool_read(lsa_spool *s, const char *path, lsa_samples *out, lsa_diag *d);
 void lsa_spool_close(lsa_spool *s);
 
 /* The content of .mat results (mat_result.c, mat_file.h): NULL when out

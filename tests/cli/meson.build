@@ -16,3 +16,8 @@ test('stdout', python,
   args : [files('test_stdout.py'), lamsa_exe, meson.project_source_root(), failing_plugin_dir],
   env : test_env, depends : [plugin_modules, failing_plugin_modules],
   suite : ['cli', 'script'], timeout : 120)
+
+test('mat', python,
+  args : [files('test_mat.py'), lamsa_exe, meson.project_source_root()],
+  env : test_env, depends : plugin_modules,
+  suite : ['cli', 'script'], timeout : 120)
