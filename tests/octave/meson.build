@@ -1,7 +1,8 @@
 # lamsa_run and lamsa_sweep (octave/) under octave-cli: test_lamsa.m adds
 # the built MEX files to its path and compares with tests/reference/ and
-# with the lamsa command's own JSON and CSV.  Only where mkoctfile built
-# them (octave/meson.build).
+# with the lamsa command's own JSON and CSV, and the .mat files the command
+# writes, loaded by Octave's load.  Only where mkoctfile built them
+# (octave/meson.build).
 octave_cli = find_program('octave-cli', required : false)
 if mex_files.length() > 0 and octave_cli.found()
   test('octave', octave_cli,
@@ -11,8 +12,9 @@ if mex_files.length() > 0 and octave_cli.found()
       'LAMSA_MEX_DIR' : meson.project_build_root() / 'octave',
       'LAMSA_EXE' : lamsa_exe.full_path(),
       'LD_LIBRARY_PATH' : meson.project_build_root() / 'core',
+      'LAMSA_FAILING_PLUGIN_DIR' : failing_plugin_dir,
     }),
-    depends : [mex_files, plugin_modules, lamsa_exe],
+    depends : [mex_files, plugin_modules, failing_plugin_modules, lamsa_exe],
     suite : ['octave', 'script'], timeout : 120)
 endif
 

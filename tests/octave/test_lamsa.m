@@ -4,7 +4,13 @@
 % for the same model, the time series ending at take-off, the Fig. 3 sweep
 % against tests/reference/fig3.csv and equal to `lamsa sweep`'s CSV, as is
 % a sweep with a coupled parameter and a point out of range, a bad model
-% raising lamsa:model at its FILE:LINE:COL, ∞ in and out, bad arguments.  Any failed check is an error: octave-cli exits non-zero.
+% raising lamsa:model at its FILE:LINE:COL, ∞ in and out, bad arguments.
+% The .mat files of `lamsa run -o DIR --format mat` and `lamsa sweep -o
+% FILE.mat`, loaded by load(): equal to the MEX functions' structs and, cell
+% for cell and bit for bit, to the CSV files, JSON and record of the same
+% runs, their units those of the CSV headers; Table A1 against the
+% reference, a stuck latch and a crashed plugin (--isolate).  Any failed
+% check is an error: octave-cli exits non-zero.
 1;
 
 function check(ok, varargin)
@@ -92,6 +98,152 @@ function same_as_cli(s, model, lamsa_exe)
         check(isequaln(s.(name)(i), str2double(written)), '%s(%d): %.17g, CSV %s', name, i, ...
               s.(name)(i), written);
       end
+    end
+  end
+end
+
+% `lamsa sweep MODEL -o FILE.mat`, loaded: its sweep is s (lamsa_sweep's
+% struct) and cell for cell the command's CSV (same_as_cli), its units
+% those of the CSV's header, its provenance the fingerprint and grid of the
+% CSV's record FILE.csv.provenance.json.
+function same_mat_as_cli(s, model, lamsa_exe)
+  mat_file = [tempname() '.mat'];
+  [rc, text] = system(sprintf('"%s" sweep "%s" -o "%s" --quiet 2>&1', lamsa_exe, model, mat_file));
+  check(rc == 0, 'lamsa sweep -o FILE.mat failed: %s', text);
+  m = load(mat_file);
+  delete(mat_file);
+  check(isequal(fieldnames(m), {'model'; 'sweep'; 'units'; 'provenance'}), 'the .mat variables');
+  check(isequaln(m.sweep, s), 'the .mat sweep differs from the struct of lamsa_sweep');
+  same_as_cli(m.sweep, model, lamsa_exe);
+  csv_file = [tempname() '.csv'];
+  [rc, text] = system(sprintf('"%s" sweep "%s" -o "%s" --quiet 2>&1', lamsa_exe, model, csv_file));
+  check(rc == 0, 'lamsa sweep failed: %s', text);
+  [~, header] = read_csv(csv_file);
+  record = fileread([csv_file '.provenance.json']);
+  delete(csv_file);
+  delete([csv_file '.provenance.json']);
+  fields = fieldnames(m.units);
+  check(isequal(fields, fieldnames(s)), 'the fields of units are not the columns');
+  for k = 1:numel(header)
+    unit = regexp(header{k}, ' \[(.*)\]$', 'tokens', 'once');
+    if isempty(unit), unit = {''}; end
+    check(strcmp(m.units.(fields{k}), unit{1}), 'unit of %s: %s', header{k}, m.units.(fields{k}));
+  end
+  check(strcmp(m.provenance.fingerprint, json_string(record, 'fingerprint')), 'fingerprint');
+  check(m.provenance.sweep.points == numel(s.point), 'points');
+  axes = regexp(record, ['"name": "([^"]*)", "column": "([^"]*)", "unit": "([^"]*)", ' ...
+                         '"kind": "(\w+)", "count": \d+, "values": \[([^\]]*)\]'], 'tokens');
+  check(numel(axes) == numel(m.provenance.sweep.axes), '%d axes', numel(m.provenance.sweep.axes));
+  for k = 1:numel(axes)
+    mine = m.provenance.sweep.axes(k);
+    values = str2double(strrep(strsplit(axes{k}{5}, ', '), '"', ''));
+    check(strcmp(mine.name, axes{k}{1}) && strcmp(mine.column, axes{k}{2}) && ...
+          strcmp(mine.unit, axes{k}{3}) && strcmp(mine.kind, axes{k}{4}) && ...
+          isequal(mine.values, values(:)), 'axis %d (%s) differs from the record', k, mine.name);
+  end
+  coupled = regexp(record, '"unit": "([^"]*)", "expression": "([^"]*)"', 'tokens');
+  check(numel(coupled) == numel(m.provenance.sweep.coupled), 'coupled parameters');
+  for k = 1:numel(coupled)
+    check(strcmp(m.provenance.sweep.coupled(k).expression, coupled{k}{2}), 'expression %d', k);
+  end
+end
+
+% DIR/lamsa.mat of `lamsa run ARGS -o DIR --format mat`, loaded, and the
+% text of metrics.json and the directory of `lamsa run ARGS -o DIR2`.
+function [m, json, csv_dir] = run_both(lamsa_exe, args)
+  mat_dir = tempname();
+  csv_dir = tempname();
+  [rc, text] = system(sprintf('"%s" run %s -o "%s" --format mat 2>&1', lamsa_exe, args, mat_dir));
+  check(rc == 0, 'lamsa run --format mat failed: %s', text);
+  m = load(fullfile(mat_dir, 'lamsa.mat'));
+  check(isequal(fieldnames(m), {'model'; 'lamsa'; 'direct'; 'provenance'; 'units'}), ...
+        'the .mat variables');
+  remove_directory(mat_dir);
+  [rc, text] = system(sprintf('"%s" run %s -o "%s" 2>&1', lamsa_exe, args, csv_dir));
+  check(rc == 0, 'lamsa run -o failed: %s', text);
+  json = fileread(fullfile(csv_dir, 'metrics.json'));
+end
+
+function remove_directory(dir)
+  confirm_recursive_rmdir(false, 'local');
+  rmdir(dir, 's');
+end
+
+% m, a loaded lamsa.mat, is cell for cell metrics.json (json) and the
+% time-series CSV files in csv_dir: statuses, reasons, loading limits,
+% every metric bit for bit, every series column (its name and unit the
+% CSV header's), the provenance.
+function same_run_as_cli(m, json, csv_dir)
+  check(strcmp(m.model, json_string(json, 'model')), 'model %s', m.model);
+  systems = {'lamsa', 'direct'};
+  for s = 1:2
+    mine = m.(systems{s});
+    theirs = json_object(json, systems{s});
+    check(strcmp(mine.status, json_string(theirs, 'status')), '%s status', systems{s});
+    if strcmp(mine.status, 'ok')
+      check(isempty(mine.reason), '%s: a reason for ok', systems{s});
+    else
+      check(strcmp(mine.reason, json_string(theirs, 'message')), '%s reason', systems{s});
+    end
+    if isempty(strfind(theirs, '"loading_limit"'))
+      check(isempty(mine.loading_limit), '%s loading_limit', systems{s});
+    else
+      check(strcmp(mine.loading_limit, json_string(theirs, 'loading_limit')), 'loading_limit');
+    end
+    metrics = json_numbers(json_object(theirs, 'metrics'));
+    names = fieldnames(mine.metrics);
+    finite = names(cellfun(@(n) isfinite(mine.metrics.(n)), names));
+    check(isequal(sort(finite), sort(fieldnames(metrics))), '%s metric names', systems{s});
+    for k = 1:numel(finite)
+      check(mine.metrics.(finite{k}) == metrics.(finite{k}), '%s.%s: %.17g, JSON %.17g', ...
+            systems{s}, finite{k}, mine.metrics.(finite{k}), metrics.(finite{k}));
+    end
+    [rows, header] = read_csv(fullfile(csv_dir, sprintf('timeseries-%s.csv', systems{s})));
+    columns = fieldnames(mine.series);
+    check(numel(columns) == numel(header), '%s: %d series columns', systems{s}, numel(columns));
+    for k = 1:numel(header)
+      name = regexprep(header{k}, ' \[.*\]$', '');
+      unit = regexp(header{k}, ' \[(.*)\]$', 'tokens', 'once');
+      if isempty(unit), unit = {''}; end
+      check(strcmp(columns{k}, name), 'series column %d is %s, CSV %s', k, columns{k}, header{k});
+      check(strcmp(m.units.series.(name), unit{1}), 'unit of %s', header{k});
+      column = mine.series.(name);
+      check(numel(column) == numel(rows) && size(column, 2) == 1, '%s: %d rows', name, ...
+            numel(column));
+      for i = 1:numel(rows)
+        if iscell(column)
+          check(strcmp(column{i}, rows{i}{k}), '%s(%d)', name, i);
+        else
+          check(isequaln(column(i), str2double(rows{i}{k})), '%s(%d): %.17g, CSV %s', ...
+                name, i, column(i), rows{i}{k});
+        end
+      end
+    end
+  end
+  provenance = json_object(json, 'provenance');
+  for key = {'lamsa', 'abi', 'fingerprint', 'model_file'}
+    check(strcmp(m.provenance.(key{1}), json_string(provenance, key{1})), 'provenance.%s', key{1});
+  end
+  solver = json_object(provenance, 'solver');
+  check(strcmp(m.provenance.solver.method, json_string(solver, 'method')), 'solver method');
+  numbers = json_numbers(solver);
+  for key = fieldnames(numbers)'
+    check(m.provenance.solver.(key{1}) == numbers.(key{1}), 'solver.%s', key{1});
+  end
+  roles = fieldnames(m.provenance.components);
+  check(numel(roles) == 5, '%d roles', numel(roles));
+  for k = 1:numel(roles)
+    theirs = json_object(provenance, roles{k});
+    mine = m.provenance.components.(roles{k});
+    for key = {'plugin', 'version', 'abi', 'file'}
+      check(strcmp(mine.(key{1}), json_string(theirs, key{1})), '%s.%s', roles{k}, key{1});
+    end
+    params = json_numbers(json_object(theirs, 'parameters'));
+    check(isequal(fieldnames(mine.parameters), fieldnames(params)), '%s parameters', roles{k});
+    check(isequal(fieldnames(m.units.parameters.(roles{k})), fieldnames(params)), ...
+          '%s parameter units', roles{k});
+    for name = fieldnames(params)'
+      check(isequaln(mine.parameters.(name{1}), params.(name{1})), '%s.%s', roles{k}, name{1});
     end
   end
 end
@@ -188,6 +340,7 @@ for i = 1:numel(ref)
   end
 end
 same_as_cli(s, fig3, lamsa_exe);
+same_mat_as_cli(s, fig3, lamsa_exe);
 
 %% A coupled parameter and a point out of range: the columns and cells of
 %% the command's CSV, 'bad_parameter' with a warning.
@@ -209,6 +362,7 @@ check(isequal(s.s, [1; -1; 2]) && s.latch_radius(1) == 2.0e-4 && isnan(s.latch_r
       'the coupled column');
 check(isequal(s.lamsa_status, {'ok'; 'bad_parameter'; 'ok'}), 'statuses of the coupled sweep');
 same_as_cli(s, coupled, lamsa_exe);
+same_mat_as_cli(s, coupled, lamsa_exe);
 delete(coupled);
 
 %% A sweep variable named as another column: its field gets _2.
@@ -271,4 +425,47 @@ for k = 1:numel(calls)
     check(strcmp(e.identifier, 'lamsa:usage'), 'bad call %d: %s (%s)', k, e.identifier, e.message);
   end
 end
+%% lamsa run -o DIR --format mat: cell for cell the CSV files and
+%% metrics.json of the same run, ∞ (v_max) given; a stuck latch; Table A1
+%% against the reference; the MEX function's struct.
+for args = {'--set loading_motor.v_max=.inf', '--set latch.mu=0.1'}
+  [m, json, csv_dir] = run_both(lamsa_exe, sprintf('"%s" %s', table_a1, args{1}));
+  same_run_as_cli(m, json, csv_dir);
+  remove_directory(csv_dir);
+end
+check(strcmp(m.lamsa.status, 'latch_stuck') && ~isempty(m.lamsa.reason) && ...
+      ~isfield(m.lamsa.metrics, 't_to'), 'the stuck latch: %s', m.lamsa.status);
+[m, json, csv_dir] = run_both(lamsa_exe, sprintf('"%s"', table_a1));
+remove_directory(csv_dir);
+[rows, header] = read_csv(fullfile(root, 'tests', 'reference', 'table-a1.csv'));
+row = rows{cellfun(@(r) str2double(r{1}) == 0.01 && strcmp(r{2}, 'fv+act'), rows)};
+for k = 1:numel(header)
+  parts = regexp(header{k}, '^(lamsa|direct)_(.*)$', 'tokens', 'once');
+  if isempty(parts), continue; end
+  check_close(m.(parts{1}).metrics.(parts{2}), str2double(row{k}), ['lamsa.mat ' header{k}]);
+end
+r = lamsa_run(table_a1);
+check(isequaln(m.lamsa.metrics, r.metrics) && isequaln(m.direct.metrics, r.direct.metrics) && ...
+      isequaln(m.lamsa.series, r.series) && isequaln(m.direct.series, r.direct.series), ...
+      'lamsa.mat differs from lamsa_run');
+check(isequaln(m.provenance.components, r.provenance.components), 'provenance vs lamsa_run');
+check(strcmp(m.units.metrics.v_to, 'm/s') && strcmp(m.units.metrics.t_to, 's') && ...
+      strcmp(m.units.parameters.load.mass, 'kg') && strcmp(m.units.parameters.spring.k0, 'N/m'), ...
+      'units (docs/components.md, model.md §7)');
+
+%% --isolate with a plugin that crashes: plugin_failed, no metrics, an
+%% empty series; the other system's result as without the crash.
+crashing = [tempname() '.yaml'];
+f = fopen(crashing, 'w');
+fputs(f, strrep(fileread(fullfile(root, 'tests', 'plugins', 'broken', 'failing', 'model.yaml')), ...
+                'SPRING', 'segfault_spring'));
+fclose(f);
+[m, json, csv_dir] = run_both(lamsa_exe, sprintf('"%s" --isolate --set spring.crash=1 --plugin-path "%s"', ...
+                                                 crashing, getenv('LAMSA_FAILING_PLUGIN_DIR')));
+same_run_as_cli(m, json, csv_dir);
+remove_directory(csv_dir);
+delete(crashing);
+check(strcmp(m.lamsa.status, 'plugin_failed') && isempty(fieldnames(m.lamsa.metrics)) && ...
+      isempty(m.lamsa.series.t) && iscell(m.lamsa.series.phase), 'the crashed system');
+check(strcmp(m.direct.status, 'ok') && numel(m.direct.series.t) > 10, 'the other system');
 printf('test_lamsa: all checks passed\n');
