@@ -142,13 +142,10 @@ static int write_variables(const lsa_atomic_file *a, lsa_mat *vars)
                                MAT_FT_MAT5);
     if (!mat) return -1;
     int rc = 0;
-    char *const *names = Mat_VarGetStructFieldnames(vars);
     for (unsigned k = 0; rc == 0 && k < Mat_VarGetNumberOfFields(vars); k++) {
+        /* a field's value carries its name (Mat_VarSetStructFieldByName) */
         lsa_mat *v = Mat_VarGetStructFieldByIndex(vars, k, 0);
-        v->name = strdup(names[k]);
         rc = v->name && Mat_VarWrite(mat, v, MAT_COMPRESSION_ZLIB) == 0 ? 0 : -1;
-        free(v->name);
-        v->name = NULL;
     }
     if (Mat_Close(mat) != 0) rc = -1;
     return rc;
