@@ -5,6 +5,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,25 +34,38 @@ lsa_mat *lsa_mat_number(double v) { return lsa_mat_column(&v, 1); }
 
 lsa_mat *lsa_mat_empty(void) { return lsa_mat_column(NULL, 0); }
 
-/* UTF-8 (libmatio's MAT_T_UINT8 text is mis-sized when compressed): a
- * byte that does not begin a well-formed sequence becomes U+FFFD, as in
- * JSON (json_string.h); dims count characters. */
+/* The code point of the well-formed UTF-8 sequence of n bytes at s. */
+static uint32_t code_point(const unsigned char *s, size_t n)
+{
+    static const unsigned char lead_bits[] = {0, 0x7F, 0x1F, 0x0F, 0x07};
+    uint32_t c = s[0] & lead_bits[n];
+    for (size_t i = 1; i < n; i++) c = c << 6 | (s[i] & 0x3Fu);
+    return c;
+}
+
+/* Text as MATLAB keeps it, UTF-16 code units (miUINT16, which Octave
+ * reads back as UTF-8; libmatio's 8-bit text is mis-sized when
+ * compressed, and Octave counts miUTF8 in bytes where MATLAB counts
+ * characters): a byte that does not begin a well-formed UTF-8 sequence
+ * becomes U+FFFD, as in JSON (json_string.h). */
 lsa_mat *lsa_mat_string(const char *text)
 {
-    static const char replacement[] = "\xEF\xBF\xBD";
-    char *utf8 = malloc(3 * strlen(text) + 1), *out = utf8;
-    size_t chars = 0;
-    for (const unsigned char *s = (const unsigned char *)text; utf8 && *s; chars++) {
+    size_t units = 0;
+    uint16_t *utf16 = malloc((2 * strlen(text) + 1) * sizeof *utf16);
+    for (const unsigned char *s = (const unsigned char *)text; utf16 && *s;) {
         size_t n = lsa_utf8_length(s);
-        memcpy(out, n ? (const char *)s : replacement, n ? n : 3);
-        out += n ? n : 3;
+        uint32_t c = n ? code_point(s, n) : 0xFFFD;
+        if (c > 0xFFFF) { /* a surrogate pair (RFC 2781, section 2.1) */
+            utf16[units++] = (uint16_t)(0xD800 + ((c - 0x10000) >> 10));
+            c = 0xDC00 + ((c - 0x10000) & 0x3FF);
+        }
+        utf16[units++] = (uint16_t)c;
         s += n ? n : 1;
     }
-    if (!utf8) return NULL;
-    *out = '\0';
-    size_t dims[2] = {chars ? 1 : 0, chars};
-    lsa_mat *v = Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UTF8, 2, dims, utf8, 0);
-    free(utf8);
+    if (!utf16) return NULL;
+    size_t dims[2] = {units ? 1 : 0, units};
+    lsa_mat *v = Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT16, 2, dims, utf16, 0);
+    free(utf16);
     return v;
 }
 

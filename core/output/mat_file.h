@@ -4,7 +4,7 @@
  * built as a tree — structs, numbers, column vectors, strings, cell arrays
  * of strings — then written whole to a temporary beside the file
  * (atomic_file.h), read back, and given its name by lsa_atomic_publish.
- * ±∞ and NaN are stored as they are. */
+ * ±∞ and NaN are stored as they are; text as UTF-16, as MATLAB keeps it. */
 #ifndef LSA_OUTPUT_MAT_FILE_H
 #define LSA_OUTPUT_MAT_FILE_H
 

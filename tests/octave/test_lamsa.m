@@ -468,4 +468,15 @@ delete(crashing);
 check(strcmp(m.lamsa.status, 'plugin_failed') && isempty(fieldnames(m.lamsa.metrics)) && ...
       isempty(m.lamsa.series.t) && iscell(m.lamsa.series.phase), 'the crashed system');
 check(strcmp(m.direct.status, 'ok') && numel(m.direct.series.t) > 10, 'the other system');
+%% Text beyond ASCII (a model name, a character beyond U+FFFF too): the
+%% same characters as the JSON's UTF-8 (the .mat keeps UTF-16, as MATLAB).
+named = [tempname() '.yaml'];
+f = fopen(named, 'w');
+fputs(f, strrep(fileread(table_a1), 'name: Cook et al. 2022, Table A1', 'name: "Küken – 🦐"'));
+fclose(f);
+[m, json, csv_dir] = run_both(lamsa_exe, sprintf('"%s"', named));
+same_run_as_cli(m, json, csv_dir);
+remove_directory(csv_dir);
+delete(named);
+check(strcmp(m.model, 'Küken – 🦐'), 'the model name: %s', m.model);
 printf('test_lamsa: all checks passed\n');
