@@ -170,12 +170,13 @@ lsa_mat *lsa_mat_run(const lsa_model *model, const lsa_result *lamsa, const lsa_
                      const lsa_result *direct, const lsa_samples *direct_rows)
 {
     lsa_mat *vars = lsa_mat_struct();
-    int bad = !vars || lsa_mat_put(vars, "model", lsa_mat_string(model->name)) != 0 ||
-              lsa_mat_put(vars, "lamsa", system_result(lamsa, lamsa_rows->rows, lamsa_rows->n)) ||
-              lsa_mat_put(vars, "direct",
-                          system_result(direct, direct_rows->rows, direct_rows->n)) != 0 ||
-              lsa_mat_put(vars, "provenance", lsa_mat_provenance(model, NULL)) != 0 ||
-              lsa_mat_put(vars, "units", units(model)) != 0;
+    int bad =
+        !vars || lsa_mat_put(vars, "model", lsa_mat_string(model->name)) != 0 ||
+        lsa_mat_put(vars, "lamsa", system_result(lamsa, lamsa_rows->rows, lamsa_rows->n)) != 0 ||
+        lsa_mat_put(vars, "direct", system_result(direct, direct_rows->rows, direct_rows->n)) !=
+            0 ||
+        lsa_mat_put(vars, "provenance", lsa_mat_provenance(model, NULL)) != 0 ||
+        lsa_mat_put(vars, "units", units(model)) != 0;
     if (bad) lsa_mat_free(vars);
     return bad ? NULL : vars;
 }

@@ -55,10 +55,8 @@ void lsa_sweep_column_name(const lsa_model *m, lsa_sweep_column c, char *name, s
     }
 }
 
-const char *lsa_sweep_cell(const lsa_model *m, lsa_sweep_column c, const lsa_point_result *r,
-                           double *v)
+const char *lsa_sweep_cell(lsa_sweep_column c, const lsa_point_result *r, double *v)
 {
-    (void)m;
     const lsa_result *system = c.kind == LSA_COLUMN_LAMSA ? &r->lamsa : &r->direct;
     *v = NAN;
     switch (c.kind) {

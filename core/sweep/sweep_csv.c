@@ -41,7 +41,7 @@ int lsa_sweep_write_row(FILE *f, const lsa_model *m, const lsa_point_result *r)
 {
     for (size_t k = 0; k < lsa_sweep_column_count(m); k++) {
         double v;
-        const char *word = lsa_sweep_cell(m, lsa_sweep_column_at(m, k), r, &v);
+        const char *word = lsa_sweep_cell(lsa_sweep_column_at(m, k), r, &v);
         if (k) fputc(',', f);
         if (word)
             fputs(word, f);

@@ -20,7 +20,7 @@ static int keep_row(void *ctx, const lsa_model *m, const lsa_point_result *r)
     lsa_sweep_mat *s = ctx;
     for (size_t k = 0; k < s->columns; k++) {
         double v;
-        const char *word = lsa_sweep_cell(m, lsa_sweep_column_at(m, k), r, &v);
+        const char *word = lsa_sweep_cell(lsa_sweep_column_at(m, k), r, &v);
         s->numbers[k * s->points + r->index] = v;
         s->words[k * s->points + r->index] = word;
     }

@@ -60,8 +60,7 @@ void lsa_sweep_column_name(const lsa_model *model, lsa_sweep_column c, char *nam
                            const char **unit);
 /* Point r's cell: a status name, or NULL with the number in *v (NaN: the
  * metric does not exist for the status, or the point is bad_parameter). */
-const char *lsa_sweep_cell(const lsa_model *model, lsa_sweep_column c, const lsa_point_result *r,
-                           double *v);
+const char *lsa_sweep_cell(lsa_sweep_column c, const lsa_point_result *r, double *v);
 
 /* The CSV header line (with '\n') for the model's sweep; malloc'd. */
 char *lsa_sweep_header(const lsa_model *model);
