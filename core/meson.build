@@ -30,6 +30,7 @@ solver_sources = files(
   'solver/phase.c',
   'solver/budget.c',
   'solver/loading.c',
+  'solver/motor_hold.c',
   'solver/unlatching.c',
   'solver/actuation.c',
   'solver/lamsa.c',
@@ -46,9 +47,14 @@ output_sources = files(
   'output/csv.c',
   'output/atomic_file.c',
   'output/describe.c',
+  'output/mat_file.c',
+  'output/mat_result.c',
+  'output/sample_spool.c',
 )
 sweep_sources = files(
+  'sweep/sweep_columns.c',
   'sweep/sweep_csv.c',
+  'sweep/sweep_mat.c',
   'sweep/sweep_record.c',
   'sweep/sweep_point.c',
   'sweep/sweep_loop.c',
@@ -91,8 +97,11 @@ lamsa_config.set_quoted('LAMSA_BUILD_CORE_DIR', meson.current_build_dir())
 configure_file(output : 'lamsa_config.h', configuration : lamsa_config)
 core_args = []
 threads_dep = dependency('threads') # a context's messages are locked; the sweep's threads
+# .mat files (output/mat_file.c): libmatio (Debian libmatio-dev), an
+# application's dependency, never the engine's (tests/api/check_exports.sh).
+matio_dep = dependency('matio')
 # Everything the layers use together (the fuzzer compiles them in one).
-core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, threads_dep] + model_deps
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, threads_dep, matio_dep] + model_deps
 
 # One static library per layer, each linked to the layers below it only:
 # the engine (base, host, system, solver, and the C API over them) knows
@@ -119,9 +128,9 @@ lamsa_model = static_library('lamsa_model', model_sources,
   dependencies : [engine_dep, yaml_dep] + model_deps, kwargs : layer_options)
 model_dep = declare_dependency(link_with : lamsa_model,
   dependencies : [engine_dep, yaml_dep] + model_deps)
-lamsa_output = static_library('lamsa_output', output_sources, dependencies : model_dep,
-  kwargs : layer_options)
-output_dep = declare_dependency(link_with : lamsa_output, dependencies : model_dep)
+lamsa_output = static_library('lamsa_output', output_sources,
+  dependencies : [model_dep, matio_dep], kwargs : layer_options)
+output_dep = declare_dependency(link_with : lamsa_output, dependencies : [model_dep, matio_dep])
 # MPI (meson option mpi) for `mpirun lamsa sweep`: the sweep layer alone
 # calls it; a build without it has sweep_mpi_none.c's answers.
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))

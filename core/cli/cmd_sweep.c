@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "cli/cli_common.h"
@@ -14,6 +15,7 @@
 #include "output/output.h"
 #include "sweep/isolate.h"
 #include "sweep/sweep_mpi.h"
+#include "sweep/sweep_mat.h"
 #include "sweep/sweep_run.h"
 
 #define LSA_MAX_SHARDS 1000000
@@ -21,8 +23,9 @@
 static const char usage[] =
     "usage: lamsa sweep MODEL.yaml [options]\n"
     "       lamsa sweep --merge -o FILE SHARD.csv... [--force]\n"
-    "  -o, --output FILE      write the CSV to FILE (default: standard output)\n"
-    "  --resume               continue FILE where a killed sweep stopped\n"
+    "  -o, --output FILE      write the CSV to FILE (default: standard output);\n"
+    "                         FILE.mat: a MATLAB/Octave file, written at the end\n"
+    "  --resume               continue FILE where a killed sweep stopped (CSV only)\n"
     "  --force                overwrite FILE if it exists\n"
     "  --shard K/N            only shard K (1..N) of N of the grid's points,\n"
     "                         for --merge (batch job arrays)\n"
@@ -45,6 +48,13 @@ typedef struct sweep_cli {
     int loaded;           /* this rank loaded the model (lsa_mpi_all) */
     double point_timeout; /* 0: not given */
 } sweep_cli;
+
+/* -o FILE.mat (any case): a .mat file (sweep_mat.h), not the CSV. */
+static int is_mat(const char *path)
+{
+    size_t n = path ? strlen(path) : 0;
+    return n > 4 && strcasecmp(path + n - 4, ".mat") == 0;
+}
 
 /* --shard K/N: 1 <= K <= N. */
 static int parse_shard(const char *text, sweep_cli *c)
@@ -80,6 +90,10 @@ static int merge_arguments(int argc, char **argv, sweep_cli *c)
     }
     if (!c->output || optind == argc) {
         fputs("lamsa: --merge needs --output FILE and the shard files to join\n", stderr);
+        return -1;
+    }
+    if (is_mat(c->output)) {
+        fputs("lamsa: --merge writes the CSV: give -o FILE.csv\n", stderr);
         return -1;
     }
     c->shards = (const char **)argv + optind;
@@ -148,6 +162,17 @@ static int parse(int argc, char **argv, sweep_cli *c)
         fputs("lamsa: --resume needs --output FILE\n", stderr);
         return -1;
     }
+    if (c->resume && is_mat(c->output)) {
+        fprintf(stderr,
+                "lamsa: --resume cannot continue %s: a .mat file is written whole when the "
+                "sweep ends; sweep to a .csv file to resume after a kill\n",
+                c->output);
+        return -1;
+    }
+    if (c->shard && is_mat(c->output)) {
+        fputs("lamsa: --shard writes a part of the CSV, for --merge: give -o PART.csv\n", stderr);
+        return -1;
+    }
     return 0;
 }
 
@@ -206,6 +231,43 @@ static int threads_per_rank(const sweep_cli *c)
     return each > 1 ? each : 1;
 }
 
+static lsa_sweep_options options_of(const sweep_cli *c, size_t end)
+{
+    return (lsa_sweep_options){threads_per_rank(c), end,
+                               c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
+                               c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
+}
+
+/* Points [first, end) (0: every point) into `out` (the CSV's or a .mat's
+ * sink), on this process. */
+static int run_sweep(const sweep_cli *c, const lsa_model *m, size_t first, size_t end,
+                     const lsa_sweep_sink *out, lsa_diag *d)
+{
+    lsa_sweep_options o = options_of(c, end);
+    lsa_sweep_totals totals = {0, 0};
+    return c->isolate ? lsa_sweep_run_isolated(m, first, out, &o, &totals, d)
+                      : lsa_sweep_run(m, first, out, &o, &totals, d);
+}
+
+/* -o FILE.mat: every point, then the file written whole. */
+static int sweep_to_mat(const sweep_cli *c, const lsa_model *m, lsa_diag *d)
+{
+    lsa_sweep_mat mat;
+    if (c->ranks > 1) {
+        lsa_diag_error(d, (lsa_pos){c->output, 0, 0},
+                       "a .mat file is written by one process: under mpirun, sweep to a "
+                       ".csv file");
+        return LSA_EXIT_BAD_INPUT;
+    }
+    if (lsa_sweep_mat_open(&mat, c->output, m, c->force, d) != 0) return LSA_EXIT_BAD_INPUT;
+    lsa_sweep_sink sink = lsa_sweep_mat_sink(&mat);
+    if (run_sweep(c, m, 0, 0, &sink, d) != 0) {
+        lsa_sweep_mat_abort(&mat);
+        return LSA_EXIT_INTERNAL;
+    }
+    return lsa_sweep_mat_close(&mat, c->force, d) == 0 ? LSA_EXIT_RESULT : LSA_EXIT_INTERNAL;
+}
+
 static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
 {
     sweep_cli *c = ctx;
@@ -220,20 +282,19 @@ static int sweep_model(const lsa_model *m, void *ctx, lsa_diag *d)
         lsa_diag_error(d, (lsa_pos){m->file, 0, 0}, "the model has no sweep: section");
         return LSA_EXIT_BAD_INPUT;
     }
+    if (is_mat(c->output)) return sweep_to_mat(c, m, d);
     lsa_sweep_range range = {0, m->sweep.points};
     if (c->nshard) range = lsa_sweep_shard(m, c->shard, c->nshard);
     FILE *out = NULL;
     long long first = start_output(c, m, range, &out, d);
     if (first < 0) return LSA_EXIT_BAD_INPUT;
     int to_stdout = out == lsa_cli_stdout();
-    lsa_sweep_options o = {threads_per_rank(c), range.end,
-                           c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
-                           c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
+    lsa_sweep_options o = options_of(c, range.end);
     lsa_sweep_totals totals = {0, 0};
+    lsa_sweep_sink sink = lsa_sweep_csv_sink(out);
     errno = 0;
-    int rc = c->isolate     ? lsa_sweep_run_isolated(m, (size_t)first, out, &o, &totals, d)
-             : c->ranks > 1 ? lsa_sweep_run_mpi(m, (size_t)first, out, &o, &totals, d)
-                            : lsa_sweep_run(m, (size_t)first, out, &o, &totals, d);
+    int rc = c->ranks > 1 ? lsa_sweep_run_mpi(m, (size_t)first, out, &o, &totals, d)
+                          : run_sweep(c, m, (size_t)first, range.end, &sink, d);
     int error = errno;
     if (out && ((!to_stdout && close_output(out, c->output, error, d) != 0) ||
                 (to_stdout && fflush(out) != 0)))

@@ -1,19 +1,13 @@
 /* sweep_csv.c — the sweep CSV (docs/sweeps.md): a header, then one row per
- * point: its index, axis coordinates, coupled parameters, both statuses,
- * what limited LaMSA's loading, every metric of both systems and the LaMSA/direct ratios. */
+ * point, its cells in the columns of sweep_columns.c, each row formatted
+ * by the thread that simulated its point. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/diag.h"
 #include "sweep/sweep_run.h"
-
-/* Metrics compared with direct actuation (lsa_metric_ratio). */
-static const lsa_metric compared[] = {LSA_T_TO,  LSA_V_TO,   LSA_V_MAX,
-                                      LSA_A_MAX, LSA_KE_MAX, LSA_P_MAX};
-#define NCOMPARED (sizeof compared / sizeof *compared)
 
 char *lsa_sweep_header(const lsa_model *m)
 {
@@ -21,25 +15,13 @@ char *lsa_sweep_header(const lsa_model *m)
     size_t len = 0;
     FILE *f = open_memstream(&text, &len);
     if (!f) return NULL;
-    fputs("point", f);
-    for (size_t k = 0; k < m->sweep.naxes; k++) {
-        const lsa_sweep_axis *a = &m->sweep.axes[k];
-        fprintf(f, ",%s [%s]", a->name, lsa_sweep_unit(m, a->role, a->param));
+    for (size_t k = 0; k < lsa_sweep_column_count(m); k++) {
+        char name[160];
+        const char *unit;
+        lsa_sweep_column_name(m, lsa_sweep_column_at(m, k), name, sizeof name, &unit);
+        fprintf(f, "%s%s", k ? "," : "", name);
+        if (unit) fprintf(f, " [%s]", unit);
     }
-    for (size_t k = 0; k < m->sweep.nexpressions; k++) {
-        const lsa_expression *e = &m->sweep.expressions[k];
-        char name[128];
-        lsa_sweep_coupled_name(m, e, name, sizeof name);
-        fprintf(f, ",%s [%s]", name, lsa_sweep_unit(m, e->role, e->param));
-    }
-    fputs(",lamsa.status,direct.status,lamsa.loading_limit", f);
-    for (int i = 0; i < LSA_METRIC_COUNT; i++)
-        fprintf(f, ",lamsa.%s [%s]", lsa_metric_table[i].name, lsa_metric_table[i].unit);
-    for (size_t i = 0; i < NCOMPARED; i++)
-        fprintf(f, ",direct.%s [%s]", lsa_metric_table[compared[i]].name,
-                lsa_metric_table[compared[i]].unit);
-    for (size_t i = 0; i < NCOMPARED; i++)
-        fprintf(f, ",ratio.%s", lsa_metric_table[compared[i]].name);
     fputc('\n', f);
     if (fclose(f) != 0) {
         free(text);
@@ -68,59 +50,59 @@ static void addf(row_text *t, const char *format, ...)
         t->at += n;
 }
 
-/* A number; "inf" for ∞ (a parameter may be), empty when absent or NaN. */
-static void cell(row_text *t, double v, int present)
+/* A number; "inf" for ∞ (a parameter may be), empty when absent (NaN). */
+static void cell(row_text *t, double v)
 {
-    if (present && isfinite(v))
-        addf(t, ",%.17g", v);
-    else if (present && isinf(v))
-        addf(t, "%s", v > 0 ? ",inf" : ",-inf");
-    else
-        addf(t, ",");
-}
-
-static void metric_cell(row_text *t, const lsa_result *r, lsa_metric m, int valid)
-{
-    cell(t, r->value[m], valid && lsa_result_has(r, m));
-}
-
-static void ratio_cell(row_text *t, const lsa_point_result *r, lsa_metric m)
-{
-    double ratio = 0;
-    cell(t, ratio, r->valid && lsa_metric_ratio(&r->lamsa, &r->direct, m, &ratio) == 0);
-}
-
-static void coordinates(row_text *t, const lsa_model *m, const lsa_point_result *r)
-{
-    for (size_t k = 0; k < m->sweep.naxes; k++) cell(t, r->coord[k], 1);
-    for (size_t k = 0; k < m->sweep.nexpressions; k++) cell(t, r->coupled[k], r->valid);
+    if (isfinite(v))
+        addf(t, "%.17g", v);
+    else if (isinf(v))
+        addf(t, "%s", v > 0 ? "inf" : "-inf");
 }
 
 /* Widest cells: a %.17g number ("-1.2345678901234567e-308", 24 bytes and
- * its comma), a status or limit name; the point number (20 digits). */
+ * its comma), a status or limit name, the point number (20 digits). */
 #define CELL_BYTES 32
 
 size_t lsa_sweep_row_capacity(const lsa_model *m)
 {
-    size_t cells = m->sweep.naxes + m->sweep.nexpressions + 3 + LSA_METRIC_COUNT + 2 * NCOMPARED;
-    return (cells + 1) * CELL_BYTES + 2;
+    return (lsa_sweep_column_count(m) + 1) * CELL_BYTES + 2;
 }
 
 size_t lsa_sweep_format_row(char *buf, size_t capacity, const lsa_model *m,
                             const lsa_point_result *r)
 {
     row_text t = {buf, buf + capacity, 0};
-    addf(&t, "%zu", r->index);
-    coordinates(&t, m, r);
-    if (r->valid)
-        addf(&t, ",%s,%s", lsa_status_name(r->lamsa.status), lsa_status_name(r->direct.status));
-    else
-        addf(&t, ",bad_parameter,bad_parameter");
-    const char *limit = r->valid ? lsa_loading_limit_name(r->lamsa.loading_limit) : NULL;
-    addf(&t, ",%s", limit ? limit : "");
-    for (int i = 0; i < LSA_METRIC_COUNT; i++) metric_cell(&t, &r->lamsa, (lsa_metric)i, r->valid);
-    for (size_t i = 0; i < NCOMPARED; i++) metric_cell(&t, &r->direct, compared[i], r->valid);
-    for (size_t i = 0; i < NCOMPARED; i++) ratio_cell(&t, r, compared[i]);
+    for (size_t k = 0; k < lsa_sweep_column_count(m); k++) {
+        double v;
+        const char *word = lsa_sweep_cell(lsa_sweep_column_at(m, k), r, &v);
+        if (k) addf(&t, ",");
+        if (word)
+            addf(&t, "%s", word);
+        else
+            cell(&t, v);
+    }
     addf(&t, "\n");
     return t.truncated ? 0 : (size_t)(t.at - buf);
+}
+
+static int csv_format(void *out, const lsa_model *m, const lsa_point_result *r, char *buf,
+                      size_t capacity, size_t *len)
+{
+    (void)out;
+    *len = lsa_sweep_format_row(buf, capacity, m, r);
+    return *len ? 0 : -1;
+}
+
+static int csv_row(void *out, size_t point, const char *row, size_t len, int failed)
+{
+    (void)point;
+    (void)failed;
+    return fwrite(row, 1, len, out) == len ? 0 : -1;
+}
+
+static int csv_flush(void *out) { return fflush(out) == 0 ? 0 : -1; }
+
+lsa_sweep_sink lsa_sweep_csv_sink(FILE *out)
+{
+    return (lsa_sweep_sink){csv_format, csv_row, csv_flush, out};
 }

@@ -21,13 +21,14 @@
 
 typedef struct slot {
     size_t point, len;
-    int done, failed;
+    int done, failed, bad; /* bad: its row did not fit */
     char *row;
 } slot;
 
 typedef struct pipeline {
     const lsa_model *model;
     const lsa_sweep_plan *plan;
+    const lsa_sweep_sink *sink;
     pthread_mutex_t lock;
     pthread_cond_t filled; /* a slot is done: the writer may go on      */
     pthread_cond_t freed;  /* a slot was written: a point may be taken  */
@@ -83,11 +84,14 @@ static slot *take(pipeline *p)
     return s;
 }
 
-/* Simulates the slot's point and formats its row into the slot. */
+/* Simulates the slot's point and formats its row into the slot (the
+ * sink's format()). */
 static void fill(worker_thread *w, slot *s)
 {
+    const lsa_sweep_sink *sink = w->p->sink;
     lsa_sweep_point(&w->worker, s->point, &w->result);
-    s->len = lsa_sweep_format_row(s->row, w->p->row_capacity, w->p->model, &w->result);
+    s->bad =
+        sink->format(sink->ctx, w->p->model, &w->result, s->row, w->p->row_capacity, &s->len) != 0;
     s->failed = lsa_point_failed(&w->result);
     lsa_point_result_free(&w->result);
 }
@@ -138,7 +142,7 @@ static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
             continue;
         }
         pthread_mutex_unlock(&p->lock);
-        rc = sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
+        rc = s->bad ? -1 : sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
         pthread_mutex_lock(&p->lock);
         s->done = 0;
         p->written++;
@@ -161,17 +165,19 @@ static int run_inline(pipeline *p, worker_thread *w, const lsa_sweep_sink *sink)
         s->point = p->next;
         p->next = lsa_sweep_plan_next(p->plan, p->next + 1);
         fill(w, s);
-        rc = sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
+        rc = s->bad ? -1 : sink->row(sink->ctx, s->point, s->row, s->len, s->failed);
         if (rc == 0 && k % p->capacity == 0) rc = sink->idle(sink->ctx);
     }
     return rc == 0 ? sink->idle(sink->ctx) : rc;
 }
 
-static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan, int threads)
+static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan,
+                 const lsa_sweep_sink *sink, int threads)
 {
     memset(p, 0, sizeof *p);
     p->model = m;
     p->plan = plan;
+    p->sink = sink;
     p->capacity = (size_t)threads * POINTS_PER_THREAD;
     p->row_capacity = lsa_sweep_row_capacity(m);
     p->next = lsa_sweep_plan_next(plan, plan->first);
@@ -226,7 +232,7 @@ int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threa
     pipeline p;
     worker_thread *w = calloc((size_t)threads, sizeof *w);
     int spawn = threads > 1 || plan->ranks > 1; /* MPI: the writer waits apart */
-    int rc = w && setup(&p, m, plan, threads) == 0 ? 0 : -1;
+    int rc = w && setup(&p, m, plan, sink, threads) == 0 ? 0 : -1;
     for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p, spawn);
     if (rc != 0)
         lsa_diag_error(diag, (lsa_pos){0}, "cannot start the sweep's threads: %s",
@@ -244,47 +250,60 @@ int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threa
     return rc;
 }
 
-/* ---- one process: the rows into a FILE ---- */
+/* ---- one process: the rows counted, then to the sweep's sink ---- */
 
-int lsa_sweep_emit(FILE *out, const char *row, size_t len, int failed, lsa_sweep_totals *t)
+int lsa_sweep_emit(const lsa_sweep_sink *out, const lsa_model *m, const lsa_point_result *r,
+                   char *buf, size_t capacity, lsa_sweep_totals *t)
 {
-    if (len == 0 || fwrite(row, 1, len, out) != len) return -1;
+    size_t len;
+    if (out->format(out->ctx, m, r, buf, capacity, &len) != 0 ||
+        out->row(out->ctx, r->index, buf, len, lsa_point_failed(r)) != 0)
+        return -1;
     t->done++;
-    t->failures += failed != 0;
+    t->failures += lsa_point_failed(r) != 0;
     return 0;
 }
 
-typedef struct file_sink {
-    FILE *out;
+typedef struct counting_sink {
+    const lsa_sweep_sink *out;
     lsa_sweep_totals *totals;
     lsa_progress progress;
-} file_sink;
+} counting_sink;
 
-static int file_row(void *ctx, size_t point, const char *row, size_t len, int failed)
+static int count_format(void *ctx, const lsa_model *m, const lsa_point_result *r, char *buf,
+                        size_t capacity, size_t *len)
 {
-    file_sink *f = ctx;
-    if (lsa_sweep_emit(f->out, row, len, failed, f->totals) != 0) return -1;
-    lsa_progress_update(&f->progress, point + 1, f->totals->failures);
+    const counting_sink *c = ctx;
+    return c->out->format(c->out->ctx, m, r, buf, capacity, len);
+}
+
+static int count_row(void *ctx, size_t point, const char *row, size_t len, int failed)
+{
+    counting_sink *c = ctx;
+    if (c->out->row(c->out->ctx, point, row, len, failed) != 0) return -1;
+    c->totals->done++;
+    c->totals->failures += failed != 0;
+    lsa_progress_update(&c->progress, point + 1, c->totals->failures);
     return 0;
 }
 
-static int file_idle(void *ctx)
+static int count_idle(void *ctx)
 {
-    file_sink *f = ctx;
-    return fflush(f->out) == 0 ? 0 : -1;
+    counting_sink *c = ctx;
+    return c->out->idle(c->out->ctx);
 }
 
-int lsa_sweep_run(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
-                  lsa_sweep_totals *totals, lsa_diag *diag)
+int lsa_sweep_run(const lsa_model *m, size_t first, const lsa_sweep_sink *out,
+                  const lsa_sweep_options *o, lsa_sweep_totals *totals, lsa_diag *diag)
 {
     lsa_sweep_plan plan = {first, o->end ? o->end : m->sweep.points, 1, 0, 1};
-    file_sink f = {out, totals, {0}};
-    lsa_progress_start(&f.progress, o->progress, first, plan.end);
-    lsa_sweep_sink sink = {file_row, file_idle, &f};
+    counting_sink c = {out, totals, {0}};
+    lsa_progress_start(&c.progress, o->progress, first, plan.end);
+    lsa_sweep_sink sink = {count_format, count_row, count_idle, &c};
     size_t errors = diag->errors;
     int rc = lsa_sweep_pipeline(m, &plan, o->threads, &sink, diag);
     if (rc != 0 && diag->errors == errors)
         lsa_diag_error(diag, (lsa_pos){0}, "writing the sweep's rows failed");
-    lsa_progress_finish(&f.progress);
+    lsa_progress_finish(&c.progress);
     return rc;
 }

@@ -5,7 +5,8 @@
  * between its own rows in grid order: the file is the one-process file,
  * byte for byte.  Only the calling thread calls MPI (MPI_THREAD_FUNNELED),
  * and every wait for a message sleeps between tests (no CPU spent in a
- * busy MPI wait). */
+ * busy MPI wait).  The rows are the CSV's (lsa_sweep_csv_sink's format(),
+ * which needs no context). */
 #define _POSIX_C_SOURCE 200809L
 #include <mpi.h>
 #include <stdint.h>
@@ -142,8 +143,9 @@ static int receive_until(receiver *r, size_t until)
 static int receive_row(void *ctx, size_t point, const char *row, size_t len, int failed)
 {
     receiver *r = ctx;
-    if (receive_until(r, point) != 0 || lsa_sweep_emit(r->out, row, len, failed, r->totals) != 0)
-        return -1;
+    if (receive_until(r, point) != 0 || fwrite(row, 1, len, r->out) != len) return -1;
+    r->totals->done++;
+    r->totals->failures += failed != 0;
     r->next = point + 1;
     lsa_progress_update(&r->progress, r->next, r->totals->failures);
     return 0;
@@ -162,7 +164,7 @@ static int run_root(const lsa_model *m, const lsa_sweep_plan *plan, FILE *out,
     r.capacity = COUNT_BYTES + plan->chunk * lsa_sweep_row_capacity(m);
     r.buffer = malloc(r.capacity);
     lsa_progress_start(&r.progress, o->progress, plan->first, plan->end);
-    lsa_sweep_sink sink = {receive_row, receive_idle, &r};
+    lsa_sweep_sink sink = {lsa_sweep_csv_sink(out).format, receive_row, receive_idle, &r};
     int rc = r.buffer ? lsa_sweep_pipeline(m, plan, o->threads, &sink, d) : -1;
     if (rc == 0) rc = receive_until(&r, plan->end);
     if (rc == 0) rc = receive_idle(&r);
@@ -180,7 +182,7 @@ static int run_other(const lsa_model *m, const lsa_sweep_plan *plan, const lsa_s
     s.capacity = COUNT_BYTES + plan->chunk * lsa_sweep_row_capacity(m);
     s.buffer[0] = malloc(s.capacity);
     s.buffer[1] = malloc(s.capacity);
-    lsa_sweep_sink sink = {send_row, send_idle, &s};
+    lsa_sweep_sink sink = {lsa_sweep_csv_sink(NULL).format, send_row, send_idle, &s};
     int rc = s.buffer[0] && s.buffer[1] ? lsa_sweep_pipeline(m, plan, o->threads, &sink, d) : -1;
     for (int k = 0; k < 2; k++) wait_for(&s.request[k], MPI_STATUS_IGNORE);
     free(s.buffer[0]);

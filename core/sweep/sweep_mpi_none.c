@@ -25,5 +25,6 @@ void lsa_mpi_share(long long *value) { (void)value; }
 int lsa_sweep_run_mpi(const lsa_model *m, size_t first, FILE *out, const lsa_sweep_options *o,
                       lsa_sweep_totals *totals, lsa_diag *d)
 {
-    return lsa_sweep_run(m, first, out, o, totals, d);
+    lsa_sweep_sink sink = lsa_sweep_csv_sink(out);
+    return lsa_sweep_run(m, first, &sink, o, totals, d);
 }

@@ -31,8 +31,10 @@ enum { LSA_SWEEP_LAMSA = 0, LSA_SWEEP_DIRECT = 1, LSA_SWEEP_BOTH = 3 };
 void lsa_sweep_point_simulate(lsa_sweep_worker *w, unsigned systems,
                               const lsa_series *const *series, lsa_point_result *r);
 
-/* Writes a formatted row (lsa_sweep_format_row; len 0: it did not fit)
- * to out and counts it in t.  0, or -1 if writing failed. */
-int lsa_sweep_emit(FILE *out, const char *row, size_t len, int failed, lsa_sweep_totals *t);
+/* Gives r's row to out (formatted into buf, `capacity` bytes: the sink's
+ * format(), then its row()) and counts it in t.  0, or -1 if writing
+ * failed. */
+int lsa_sweep_emit(const lsa_sweep_sink *out, const lsa_model *m, const lsa_point_result *r,
+                   char *buf, size_t capacity, lsa_sweep_totals *t);
 
 #endif

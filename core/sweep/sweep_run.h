@@ -37,6 +37,36 @@ typedef struct lsa_sweep_totals {
     size_t done, failures; /* failures: points not ok in a system   */
 } lsa_sweep_totals;
 
+/* The columns of a sweep's result, in order (sweep_columns.c; docs/sweeps.md,
+ * "The CSV"): point, the axes, the coupled parameters, the two statuses,
+ * what limited LaMSA's loading, LaMSA's metrics, direct actuation's
+ * compared ones, their ratios. */
+typedef enum lsa_sweep_column_kind {
+    LSA_COLUMN_POINT,
+    LSA_COLUMN_AXIS,
+    LSA_COLUMN_COUPLED,
+    LSA_COLUMN_STATUS,
+    LSA_COLUMN_LOADING_LIMIT,
+    LSA_COLUMN_LAMSA,
+    LSA_COLUMN_DIRECT,
+    LSA_COLUMN_RATIO
+} lsa_sweep_column_kind;
+typedef struct lsa_sweep_column {
+    lsa_sweep_column_kind kind;
+    size_t index; /* the axis, coupled parameter, system (0: LaMSA) or metric's */
+} lsa_sweep_column;
+size_t lsa_sweep_column_count(const lsa_model *model);
+lsa_sweep_column lsa_sweep_column_at(const lsa_model *model, size_t k);
+/* The column's name ("load.mass", "lamsa.status") and SI unit (NULL for
+ * none: point, the statuses, the loading limit, the ratios; "-" for a free
+ * variable). */
+void lsa_sweep_column_name(const lsa_model *model, lsa_sweep_column c, char *name, size_t size,
+                           const char **unit);
+/* Point r's cell: a word (a status, a loading limit's name, "" where the
+ * spring was not loaded), or NULL with the number in *v (NaN: the metric
+ * does not exist for the status, or the point is bad_parameter). */
+const char *lsa_sweep_cell(lsa_sweep_column c, const lsa_point_result *r, double *v);
+
 /* The CSV header line (with '\n') for the model's sweep; malloc'd. */
 char *lsa_sweep_header(const lsa_model *model);
 /* The bytes a row of the model's sweep may take (with '\n' and a NUL). */
@@ -59,15 +89,22 @@ typedef struct lsa_sweep_plan {
 /* The first planned point >= p, or plan->end if there is none. */
 size_t lsa_sweep_plan_next(const lsa_sweep_plan *plan, size_t p);
 
-/* Where the rows go, one call at a time, in the plan's order: row() with
- * each point's row (and whether it failed), idle() when no row is ready
- * (flush what was written).  Each returns 0, or -1 to stop the sweep
- * (with a message in the diag passed to lsa_sweep_pipeline). */
+/* Where a sweep's rows go.  format() runs on the worker thread that
+ * simulated r: its row into buf (*len bytes, handed to row() later), or
+ * r's cells kept at its index (a .mat: *len = 0); 0, or -1 if the row
+ * does not fit in `capacity`.  Then, one call at a time in the plan's
+ * order: row() with each point's bytes (and whether it failed), idle()
+ * when no row is ready (flush what was written).  Each returns 0, or -1
+ * to stop the sweep. */
 typedef struct lsa_sweep_sink {
+    int (*format)(void *ctx, const lsa_model *model, const lsa_point_result *r, char *buf,
+                  size_t capacity, size_t *len);
     int (*row)(void *ctx, size_t point, const char *row, size_t len, int failed);
     int (*idle)(void *ctx);
     void *ctx;
 } lsa_sweep_sink;
+/* The CSV's rows (lsa_sweep_format_row) into `out`. */
+lsa_sweep_sink lsa_sweep_csv_sink(FILE *out);
 
 /* `threads`, or one per core (threads 0): the sweep's worker threads
  * (worker processes with --isolate). */
@@ -81,9 +118,10 @@ int lsa_sweep_pipeline(const lsa_model *model, const lsa_sweep_plan *plan, int t
                        const lsa_sweep_sink *sink, lsa_diag *diag);
 
 /* Simulates points [first, end) (options->end, or every point) and
- * appends their rows to `out` in order.  Returns 0, or -1 if writing failed (diag says why). */
-int lsa_sweep_run(const lsa_model *model, size_t first, FILE *out, const lsa_sweep_options *options,
-                  lsa_sweep_totals *totals, lsa_diag *diag);
+ * gives their rows to `out` in order.  Returns 0, or -1 if writing
+ * failed (diag says why). */
+int lsa_sweep_run(const lsa_model *model, size_t first, const lsa_sweep_sink *out,
+                  const lsa_sweep_options *options, lsa_sweep_totals *totals, lsa_diag *diag);
 
 /* The points a file holds: [begin, end), every point of the sweep or
  * one shard's (--shard K/N: lsa_sweep_shard). */
@@ -115,6 +153,8 @@ int lsa_sweep_resume_continue(FILE *f, const char *path, const char *header, lon
  * order, each with its CSV column, unit, kind and every value, and the
  * coupled parameters with their expressions (docs/sweeps.md). */
 void lsa_json_sweep(FILE *f, const lsa_model *model);
+/* An axis's kind as the model gives it: "list", "linspace" or "logspace". */
+const char *lsa_sweep_axis_kind(lsa_axis_spacing spacing);
 
 /* FILE.provenance.json, the record beside a sweep's output FILE; malloc'd
  * (NULL: out of memory). */
