@@ -110,8 +110,10 @@ class Mpi(unittest.TestCase):
         with open(bad, "w") as f:
             f.write("name: x\nbad: [\n")
         m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
+        mat = os.path.join(self.tmp, "m.mat")
         for args, expect in (([bad], "bad.yaml:3:1: error: invalid YAML"),
-                             ([m, "--shard", "3/2"], "--shard expects K/N")):
+                             ([m, "--shard", "3/2"], "--shard expects K/N"),
+                             ([m, "-o", mat], "a .mat file is written by one process")):
             r = mpirun(2, "sweep", *args)
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertEqual(r.stderr.count(expect), 1, r.stderr)

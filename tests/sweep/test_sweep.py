@@ -403,6 +403,8 @@ class Shards(unittest.TestCase):
             (["sweep", "--merge", "a.csv"], "--merge needs --output FILE"),
             (["sweep", "--merge", "-o", "m.csv"], "--merge needs --output FILE"),
             (["sweep", "--merge", "--shard", "1/2", "-o", "m.csv", "a.csv"], "it takes no --shard"),
+            (["sweep", "--merge", "-o", "m.mat", "a.csv"], "--merge writes the CSV"),
+            (["sweep", self.model, "--shard", "1/2", "-o", "p.mat"], "--shard writes a part of the CSV"),
         ]
         for args, expect in cases:
             with self.subTest(args=args):
