@@ -14,6 +14,7 @@
 #define GRID_POINTS 120 /* log grid over GRID_DECADES below the bound */
 #define GRID_DECADES 12.0
 #define UNBOUNDED_SEARCH 1e3 /* m: search limit when every bound is ∞     */
+#define ENERGY_RTOL 1e-13    /* E_spring's relative tolerance             */
 
 /* Relaxed spring force (t = ∞, ẏ = 0). */
 static double relaxed_spring_force(const lsa_system *sys, double y)
@@ -41,43 +42,75 @@ static double loading_bound(const lsa_system *sys)
     return fmin(b, lsa_motor_range(lsa_loading_motor(sys)));
 }
 
+/* The grid's point i, -bound 10^(-GRID_DECADES (1 - i/GRID_POINTS)). */
+static double grid_point(double bound, int i)
+{
+    return -bound * pow(10.0, -GRID_DECADES * (1.0 - (double)i / GRID_POINTS));
+}
+
+/* f at grid point i: 1 if it is positive, 0 if not, -2 if NaN. */
+static int positive_at(double (*f_of)(double, void *), void *ctx, double bound, int i, double *y)
+{
+    *y = grid_point(bound, i);
+    double f = f_of(*y, ctx);
+    return isnan(f) ? -2 : f > 0;
+}
+
+/* The first grid point after `from`, in steps of `stride` up to point
+ * `to`, where f is not positive (1, *i that point), none (0) or NaN
+ * (-2, *y there). */
+static int first_not_positive(double (*f_of)(double, void *), void *ctx, double bound, int from,
+                              int stride, int to, int *i, double *y)
+{
+    for (*i = from + stride; *i <= to; *i += stride) {
+        int p = positive_at(f_of, ctx, bound, *i, y);
+        if (p != 1) return p == 0 ? 1 : -2;
+    }
+    *i = to;
+    return 0;
+}
+
 /* Scans |y| on a log grid up to `bound` for the first y where f(y) stops
- * being positive; returns 1 with a bracket on it, 0 if none, -1 if f is
+ * being positive: first its points a decade apart, then the points of the
+ * first decade that ends not positive (a sign change between two grid
+ * points of one earlier decade that returns to positive by the decade's
+ * end is not seen).  Returns 1 with a bracket on it, 0 if none, -1 if f is
  * not positive at the grid's first point, -2 if f is NaN (at *y_hi). */
 static int first_sign_change(double (*f_of)(double, void *), void *ctx, double bound, double *y_lo,
                              double *y_hi)
 {
-    double prev_y = -bound * pow(10.0, -GRID_DECADES);
-    double prev_f = f_of(prev_y, ctx);
-    *y_hi = prev_y;
-    if (isnan(prev_f)) return -2;
-    if (!(prev_f > 0)) return -1;
-    for (int i = 1; i <= GRID_POINTS; i++) {
-        double y = -bound * pow(10.0, -GRID_DECADES * (1.0 - (double)i / GRID_POINTS));
-        double f = f_of(y, ctx);
-        *y_hi = y;
-        if (isnan(f)) return -2;
-        if (!(f > 0)) {
-            *y_lo = prev_y;
-            *y_hi = y;
-            return 1;
-        }
-        prev_y = y;
-    }
-    return 0;
+    const int decade = GRID_POINTS / (int)GRID_DECADES;
+    int p = positive_at(f_of, ctx, bound, 0, y_hi);
+    if (p != 1) return p == 0 ? -1 : -2;
+    int end, hit;
+    int found = first_not_positive(f_of, ctx, bound, 0, decade, GRID_POINTS, &end, y_hi);
+    if (found != 1) return found;
+    found = first_not_positive(f_of, ctx, bound, end - decade, 1, end - 1, &hit, y_hi);
+    if (found == -2) return -2;
+    if (found == 0) hit = end; /* the decade's end, not positive */
+    *y_hi = grid_point(bound, hit);
+    *y_lo = grid_point(bound, hit - 1);
+    return 1;
 }
 
 static double integrand(double y, void *params) { return relaxed_spring_force(params, y); }
 
-/* E_spring = ∫_{y0}^0 F_sp dy, relaxed (model.md §7). */
+/* E_spring = ∫_{y0}^0 F_sp dy, relaxed (model.md §7): GSL's non-adaptive
+ * Gauss–Kronrod rules (QNG, no workspace to allocate), and QAGS where they
+ * do not reach the tolerance. */
 static double stored_energy(const lsa_system *sys, double y0)
 {
-    gsl_integration_workspace *w = gsl_integration_workspace_alloc(256);
-    if (!w) return NAN;
     gsl_function f = {integrand, (void *)(uintptr_t)sys};
     double result = NAN, error = 0;
+    size_t evaluations = 0;
     lsa_gsl_errors_off();
-    gsl_integration_qags(&f, y0, 0.0, 0.0, 1e-13, 256, w, &result, &error);
+    if (gsl_integration_qng(&f, y0, 0.0, 0.0, ENERGY_RTOL, &result, &error, &evaluations) ==
+        GSL_SUCCESS)
+        return result;
+    gsl_integration_workspace *w = gsl_integration_workspace_alloc(256);
+    if (!w) return NAN;
+    result = NAN;
+    gsl_integration_qags(&f, y0, 0.0, 0.0, ENERGY_RTOL, 256, w, &result, &error);
     gsl_integration_workspace_free(w);
     return result;
 }
