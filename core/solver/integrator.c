@@ -45,6 +45,7 @@ const lsa_integrator_type *lsa_integrator_type_of(const lsa_integrator *it) { re
 int lsa_integrator_start(lsa_integrator *it, const lsa_problem *p, double t0, const double *u0,
                          double rtol, double atol)
 {
+    if (p->nquantities > 0 && !it->type->locates_extrema) return -1;
     return it->type->start(it->state, p, t0, u0, rtol, atol);
 }
 
@@ -79,4 +80,10 @@ const char *lsa_integrator_error(const lsa_integrator *it) { return it->type->er
 int lsa_integrator_left_domain(const lsa_integrator *it)
 {
     return it->type->left_domain(it->state);
+}
+
+size_t lsa_integrator_extrema(const lsa_integrator *it, const double **rows)
+{
+    *rows = NULL;
+    return it->type->extrema ? it->type->extrema(it->state, rows) : 0;
 }

@@ -16,8 +16,13 @@
  * the model's domain (a trial stage past an event: the step is retried
  * smaller), < 0 for an unrecoverable failure. */
 typedef int (*lsa_rhs_fn)(double t, const double *u, double *dudt, void *ctx);
-/* Event functions g_k(t, u); an event is a sign change of a g_k. */
+/* Event functions g_k(t, u); an event is a sign change of a g_k.  For a
+ * problem with quantities (nquantities > 0) g continues with their values
+ * M_j(t, u), after the nevents event functions. */
 typedef int (*lsa_event_fn)(double t, const double *u, double *g, void *ctx);
+/* Both at once, in one evaluation: du/dt as lsa_rhs_fn (and its return
+ * code) and the event functions g_k, set also outside the domain. */
+typedef int (*lsa_rhs_events_fn)(double t, const double *u, double *dudt, double *g, void *ctx);
 
 typedef struct lsa_problem {
     size_t dim;
@@ -27,9 +32,17 @@ typedef struct lsa_problem {
     const int *directions; /* per event: +1 rising only, -1 falling only,
                               0 both; NULL: all 0 */
     void *ctx;
-    double time_scale;         /* rough duration: sets the first step */
-    const double *atol_factor; /* per component: its absolute tolerance
-                                  is atol times this (NULL: atol for all) */
+    double time_scale;            /* rough duration: sets the first step */
+    const double *atol_factor;    /* per component: its absolute tolerance
+                                     is atol times this (NULL: atol for all) */
+    lsa_rhs_events_fn rhs_events; /* optional: a backend that evaluates f
+                                     at a step's end (FSAL) gets the events
+                                     there from the same evaluation */
+    /* Quantities whose extrema inside the steps the backend locates
+     * (only a backend whose type says locates_extrema; others take 0):
+     * senses[j] = +1 for a maximum of M_j, -1 for a minimum. */
+    size_t nquantities;
+    const int *senses;
 } lsa_problem;
 
 typedef enum lsa_step_result {
@@ -56,6 +69,10 @@ typedef struct lsa_integrator_type {
     long (*rhs_evals)(const void *state);
     const char *(*error)(const void *state);
     int (*left_domain)(const void *state);
+    /* Locates extrema of a problem's quantities itself (nquantities > 0
+     * allowed); then extrema() gives those the last step call found. */
+    int locates_extrema;
+    size_t (*extrema)(const void *state, const double **rows);
 } lsa_integrator_type;
 
 extern const lsa_integrator_type *const lsa_integrator_arkode, *const lsa_integrator_dopri5;
@@ -98,5 +115,11 @@ const char *lsa_integrator_error(const lsa_integrator *it);
  * reporting states outside the domain (> 0) that the backend could not
  * step around — a step end or its stages past an end of the phase. */
 int lsa_integrator_left_domain(const lsa_integrator *it);
+/* The extrema of the problem's quantities that the last step call located
+ * (a backend that locates_extrema; 0 for others): their number, and in
+ * *rows that many rows of nquantities values, every quantity at the time
+ * of one extremum (each row a point of the trajectory, before or inside
+ * the piece the call returned). */
+size_t lsa_integrator_extrema(const lsa_integrator *it, const double **rows);
 
 #endif

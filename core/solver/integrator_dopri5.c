@@ -22,16 +22,24 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "solver/phase.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_machine.h>
+#include <gsl/gsl_min.h>
 
-#define MAX_EVENTS (LSA_MAX_TERMINAL + LSA_TRACK_COUNT)
+#include "solver/phase.h"
+#include "solver/roots.h"
+
+#define MAX_EVENTS (LSA_MAX_TERMINAL + LSA_TRACK_COUNT) /* events and quantities */
+#define MAX_QUANTITIES LSA_TRACK_COUNT
 
 /* Step-size control (DOPRI5's defaults, HNW §II.4 and vol. II §IV.2). */
 #define SAFETY 0.9
-#define FAC_MIN 0.2                     /* smallest step ratio after a step */
-#define FAC_MAX 10.0                    /* largest step ratio after a step  */
-#define PI_BETA 0.04                    /* β of the PI controller (Lund stabilisation) */
-#define PI_ALPHA (0.2 - 0.75 * PI_BETA) /* 1/5 - 0.75 β, DOPRI5's expo1 */
+#define FAC_MIN 0.2  /* smallest step ratio after a step */
+#define FAC_MAX 10.0 /* largest step ratio after a step  */
+/* β = 0.04 of the PI controller (Lund stabilisation) and α = 1/5 - 0.75 β
+ * = 0.17, DOPRI5's expo1: 4 and 17 times PI_ROOT, so that err^α and err^β
+ * cost one pow (pi_ratio). */
+#define PI_ROOT 0.01
 #define FACOLD_MIN 1e-4
 #define MAX_REJECTIONS 40 /* consecutive error-test failures of one step */
 /* A stage outside the domain: the step is retried DOMAIN_SHRINK times
@@ -67,23 +75,35 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
 typedef struct dopri5_state {
     lsa_problem p;
     double rtol, atol[LSA_MAX_DIM];
-    double h_max;       /* 0: none                                   */
-    double h;           /* the next step to try (0: not chosen yet)  */
-    double facold;      /* the PI controller's last error            */
-    int rejected;       /* the last attempt was rejected             */
-    int domain_retries; /* steps retried outside the domain since
-                           the start                                 */
+    double h_max;        /* 0: none                                   */
+    double h;            /* the next step to try (0: not chosen yet)  */
+    double facold_beta;  /* the PI controller's last error, ^β        */
+    double facold_floor; /* FACOLD_MIN^β                             */
+    int rejected;        /* the last attempt was rejected             */
+    int domain_retries;  /* steps retried outside the domain since
+                            the start                                 */
     /* the current state: the end of the last accepted step */
     double t, u[LSA_MAX_DIM], f[LSA_MAX_DIM];
     int have_f; /* f = f(t, u) (FSAL)                         */
-    /* the last accepted step [t_old, t] and its dense output */
-    double t_old, h_step;
-    double cont[5][LSA_MAX_DIM];
+    /* the last accepted step [t_old, t] and its dense output, and the
+     * one before it, [t_prev, t_old] (when have_prev) */
+    double t_old, h_step, t_prev, h_prev;
+    double dense[2][5][LSA_MAX_DIM];
+    int cur, have_prev; /* dense[cur] is the last step's        */
+    /* extrema: the quantities at the last three accepted step ends (or
+     * the start, or a located event), oldest first; those found */
+    double sample_t[3], sample_m[3][MAX_QUANTITIES];
+    int nsamples;
+    double found[MAX_QUANTITIES * MAX_QUANTITIES]; /* rows of nquantities */
+    size_t nfound;
+    gsl_min_fminimizer *minimizer;
+    double f_old[LSA_MAX_DIM]; /* f at t_old: the re-step's first stage */
     /* events: values and reference signs where the next piece starts */
     double g_lo[MAX_EVENTS], g_end[MAX_EVENTS];
     int sign_lo[MAX_EVENTS];
     int fired[MAX_EVENTS];
     int have_g;      /* g_lo holds the values at t_report          */
+    int have_g_end;  /* g_end holds the values at t (FSAL)         */
     int pending;     /* (t_report, t] of the step not yet returned */
     double t_report; /* where the next piece starts                */
     double t_piece;  /* where the last returned piece started      */
@@ -92,9 +112,28 @@ typedef struct dopri5_state {
     char error[160];
 } dopri5_state;
 
-static void *dopri5_alloc(void) { return calloc(1, sizeof(dopri5_state)); }
+static void *dopri5_alloc(void)
+{
+    dopri5_state *s = calloc(1, sizeof *s);
+    if (!s) return NULL;
+    s->minimizer = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    if (!s->minimizer) {
+        free(s);
+        return NULL;
+    }
+    return s;
+}
 
-static void dopri5_free(void *state) { free(state); }
+static void dopri5_free(void *state)
+{
+    dopri5_state *s = state;
+    if (!s) return;
+    gsl_min_fminimizer_free(s->minimizer);
+    free(s);
+}
+
+/* The event functions and quantities: the length of a g vector. */
+static size_t event_count(const dopri5_state *s) { return s->p.nevents + s->p.nquantities; }
 
 static int failure(dopri5_state *s, const char *what)
 {
@@ -103,13 +142,27 @@ static int failure(dopri5_state *s, const char *what)
     return -1;
 }
 
+/* err^α and err^β from r = err^PI_ROOT. */
+static double power17(double r)
+{
+    double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    return r8 * r8 * r;
+}
+
+static double power4(double r)
+{
+    double r2 = r * r;
+    return r2 * r2;
+}
+
 static int dopri5_start(void *state, const lsa_problem *p, double t0, const double *u0, double rtol,
                         double atol)
 {
     dopri5_state *s = state;
     s->error[0] = '\0';
     s->left_domain = 0;
-    if (p->dim > LSA_MAX_DIM || p->nevents > MAX_EVENTS)
+    if (p->dim > LSA_MAX_DIM || p->nevents + p->nquantities > MAX_EVENTS ||
+        p->nquantities > MAX_QUANTITIES)
         return failure(s, "more states or events than the fixed arrays hold");
     s->p = *p;
     s->rtol = rtol;
@@ -118,8 +171,11 @@ static int dopri5_start(void *state, const lsa_problem *p, double t0, const doub
     s->t = s->t_old = s->t_report = s->t_piece = t0;
     memcpy(s->u, u0, p->dim * sizeof *u0);
     s->h_max = s->h = s->h_step = 0.0;
-    s->facold = FACOLD_MIN;
+    s->facold_floor = power4(pow(FACOLD_MIN, PI_ROOT));
+    s->facold_beta = s->facold_floor;
     s->rejected = s->have_f = s->have_g = s->pending = s->domain_retries = 0;
+    s->have_prev = s->nsamples = 0;
+    s->nfound = 0;
     memset(s->fired, 0, sizeof s->fired);
     return 0;
 }
@@ -133,51 +189,60 @@ static int rhs(dopri5_state *s, double t, const double *u, double *dudt)
 /* ---- one step (HNW §II.4, DOPRI5) ---- */
 
 typedef struct stages {
-    double k[7][LSA_MAX_DIM]; /* k[0] = f(t, u) ... k[6] = f(t + h, u_new) */
+    double k[7][LSA_MAX_DIM]; /* k[j] = k_{j+1} for j ≥ 1 (k[6] = f(t + h,
+                                 u_new)); k_1 is s->f */
     double u_new[LSA_MAX_DIM];
+    double g[MAX_EVENTS]; /* the events at u_new, when have_g */
+    int have_g;
 } stages;
 
-/* u + h Σ_j a_j k_j over the first m stages. */
-static void stage_state(const dopri5_state *s, double h, const stages *st, const double *a, int m,
-                        double *out)
+/* f at the step's end (the FSAL stage), with the events there from the
+ * same evaluation where the problem offers both at once. */
+static int end_stage(dopri5_state *s, double t_new, stages *st)
 {
-    for (size_t i = 0; i < s->p.dim; i++) {
-        double sum = 0.0;
-        for (int j = 0; j < m; j++) sum += a[j] * st->k[j][i];
-        out[i] = s->u[i] + h * sum;
-    }
+    st->have_g = s->p.rhs_events != NULL && event_count(s) > 0;
+    if (!st->have_g) return rhs(s, t_new, st->u_new, st->k[6]);
+    s->rhs_evals++;
+    return s->p.rhs_events(t_new, st->u_new, st->k[6], st->g, s->p.ctx);
 }
 
-/* Stages 2–7 from (s->t, s->u) with k[0] = s->f; the new state at t_new
- * (t + h, or the stop time exactly).  Returns the right-hand side's code
- * (0, > 0 outside the domain, < 0 failure). */
+/* Stages 2–7 from (s->t, s->u) with k_1 = s->f; the new state at t_new
+ * (t + h, or the stop time exactly), each stage's sum in the order of
+ * HNW Table II.5.2's row.  Returns the right-hand side's code (0, > 0
+ * outside the domain, < 0 failure). */
 static int compute_stages(dopri5_state *s, double h, double t_new, stages *st)
 {
-    static const double rows[5][6] = {
-        {a21}, {a31, a32}, {a41, a42, a43}, {a51, a52, a53, a54}, {a61, a62, a63, a64, a65}};
-    static const double nodes[5] = {c2, c3, c4, c5, 1.0};
-    static const double b[6] = {b1, 0.0, b3, b4, b5, b6};
-    double y[LSA_MAX_DIM];
-    memcpy(st->k[0], s->f, s->p.dim * sizeof *y);
-    for (int m = 1; m <= 5; m++) {
-        stage_state(s, h, st, rows[m - 1], m, y);
-        double t = m == 5 ? t_new : s->t + nodes[m - 1] * h;
-        int rc = rhs(s, t, y, st->k[m]);
-        if (rc != 0) return rc;
-    }
-    stage_state(s, h, st, b, 6, st->u_new);
-    return rhs(s, t_new, st->u_new, st->k[6]);
+    const size_t n = s->p.dim;
+    const double *u = s->u, *k1 = s->f;
+    double *k2 = st->k[1], *k3 = st->k[2], *k4 = st->k[3], *k5 = st->k[4], *k6 = st->k[5];
+    double y[LSA_MAX_DIM] = {0};
+    int rc;
+    for (size_t i = 0; i < n; i++) y[i] = u[i] + h * (a21 * k1[i]);
+    if ((rc = rhs(s, s->t + c2 * h, y, k2)) != 0) return rc;
+    for (size_t i = 0; i < n; i++) y[i] = u[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    if ((rc = rhs(s, s->t + c3 * h, y, k3)) != 0) return rc;
+    for (size_t i = 0; i < n; i++) y[i] = u[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    if ((rc = rhs(s, s->t + c4 * h, y, k4)) != 0) return rc;
+    for (size_t i = 0; i < n; i++)
+        y[i] = u[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+    if ((rc = rhs(s, s->t + c5 * h, y, k5)) != 0) return rc;
+    for (size_t i = 0; i < n; i++)
+        y[i] = u[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+    if ((rc = rhs(s, t_new, y, k6)) != 0) return rc;
+    for (size_t i = 0; i < n; i++)
+        st->u_new[i] = u[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+    return end_stage(s, t_new, st);
 }
 
 /* The error of the step in the norm of HNW (4.11): the RMS over components
  * of e_i / (atol_i + rtol max(|u_i|, |u_new_i|)). */
 static double error_norm(const dopri5_state *s, double h, const stages *st)
 {
-    static const double e[7] = {e1, 0.0, e3, e4, e5, e6, e7};
+    const double *k1 = s->f;
     double sum = 0.0;
     for (size_t i = 0; i < s->p.dim; i++) {
-        double err = 0.0;
-        for (int j = 0; j < 7; j++) err += e[j] * st->k[j][i];
+        double err = e1 * k1[i] + e3 * st->k[2][i] + e4 * st->k[3][i] + e5 * st->k[4][i] +
+                     e6 * st->k[5][i] + e7 * st->k[6][i];
         double scale = s->atol[i] + s->rtol * fmax(fabs(s->u[i]), fabs(st->u_new[i]));
         double r = h * err / scale;
         sum += r * r;
@@ -185,18 +250,31 @@ static double error_norm(const dopri5_state *s, double h, const stages *st)
     return sqrt(sum / (double)s->p.dim);
 }
 
-/* The dense output of the accepted step (HNW §II.6, DOPRI5's CONTD5). */
+/* The dense output of the accepted step (HNW §II.6, DOPRI5's CONTD5),
+ * into the slot of the last step. */
 static void set_dense(dopri5_state *s, double h, const stages *st)
 {
+    double(*cont)[LSA_MAX_DIM] = s->dense[s->cur];
     for (size_t i = 0; i < s->p.dim; i++) {
-        double diff = st->u_new[i] - s->u[i], bspl = h * st->k[0][i] - diff;
-        s->cont[0][i] = s->u[i];
-        s->cont[1][i] = diff;
-        s->cont[2][i] = bspl;
-        s->cont[3][i] = diff - h * st->k[6][i] - bspl;
-        s->cont[4][i] = h * (d1 * st->k[0][i] + d3 * st->k[2][i] + d4 * st->k[3][i] +
-                             d5 * st->k[4][i] + d6 * st->k[5][i] + d7 * st->k[6][i]);
+        const double k1 = s->f[i];
+        double diff = st->u_new[i] - s->u[i], bspl = h * k1 - diff;
+        cont[0][i] = s->u[i];
+        cont[1][i] = diff;
+        cont[2][i] = bspl;
+        cont[3][i] = diff - h * st->k[6][i] - bspl;
+        cont[4][i] = h * (d1 * k1 + d3 * st->k[2][i] + d4 * st->k[3][i] + d5 * st->k[4][i] +
+                          d6 * st->k[5][i] + d7 * st->k[6][i]);
     }
+}
+
+/* The last step becomes the one before the next (its dense output stays
+ * in its slot). */
+static void keep_previous_dense(dopri5_state *s)
+{
+    s->have_prev = s->h_step > 0;
+    s->t_prev = s->t_old;
+    s->h_prev = s->h_step;
+    s->cur ^= 1;
 }
 
 static double limit_step(const dopri5_state *s, double h)
@@ -240,26 +318,32 @@ static double initial_step(dopri5_state *s, double room)
 
 /* The PI controller (HNW vol. II §IV.2; DOPRI5's FAC11 / FACOLD^β): the
  * ratio h / h_new, err^α / err_old^β / safety, within [1/FAC_MAX, 1/FAC_MIN]. */
-static double pi_ratio(double err, double facold)
+static double pi_ratio(double err_alpha, double facold_beta)
 {
-    double fac = pow(err, PI_ALPHA) / pow(facold, PI_BETA) / SAFETY;
+    double fac = err_alpha / facold_beta / SAFETY;
     return fmax(1.0 / FAC_MAX, fmin(1.0 / FAC_MIN, fac));
 }
 
-/* After an accepted step of size h: the new state, its dense output, the
- * next step. */
-static void accept(dopri5_state *s, double h, double t_new, double err, const stages *st)
+/* After an accepted step of size h with error err (err_root = err^PI_ROOT):
+ * the new state, its dense output, the events at its end if the last stage
+ * gave them, the next step. */
+static void accept(dopri5_state *s, double h, double t_new, double err, double err_root,
+                   const stages *st)
 {
-    double h_new = h / pi_ratio(err, s->facold);
+    double h_new = h / pi_ratio(power17(err_root), s->facold_beta);
     if (s->rejected) h_new = fmin(h_new, h); /* no growth right after a rejection */
-    s->facold = fmax(err, FACOLD_MIN);
+    s->facold_beta = err > FACOLD_MIN ? power4(err_root) : s->facold_floor;
     s->rejected = 0;
+    keep_previous_dense(s);
     set_dense(s, h, st);
     s->t_old = s->t;
     s->h_step = h;
     s->t = t_new;
+    memcpy(s->f_old, s->f, s->p.dim * sizeof *s->f);
     memcpy(s->u, st->u_new, s->p.dim * sizeof *s->u);
     memcpy(s->f, st->k[6], s->p.dim * sizeof *s->f);
+    s->have_g_end = st->have_g;
+    if (st->have_g) memcpy(s->g_end, st->g, event_count(s) * sizeof *s->g_end);
     s->h = limit_step(s, h_new);
 }
 
@@ -308,16 +392,16 @@ static int advance(dopri5_state *s, double t_stop)
             }
             continue;
         }
-        double err = error_norm(s, h, &st);
+        double err = error_norm(s, h, &st), err_root = pow(err, PI_ROOT);
         if (err <= 1.0) {
             double planned = s->h;
-            accept(s, h, t_new, err, &st);
+            accept(s, h, t_new, err, err_root, &st);
             /* a step cut short by the stop time says little about the next */
             if (to_stop && h < planned) s->h = fmax(s->h, limit_step(s, planned));
             return 0;
         }
         s->rejected = 1;
-        s->h = h / fmin(1.0 / FAC_MIN, pow(err, PI_ALPHA) / SAFETY);
+        s->h = h / fmin(1.0 / FAC_MIN, power17(err_root) / SAFETY);
         if (!(err == err) || ++rejections > MAX_REJECTIONS)
             return failure(s, "error test failed repeatedly");
     }
@@ -325,14 +409,20 @@ static int advance(dopri5_state *s, double t_stop)
 
 /* ---- dense output ---- */
 
+/* The continuous extension on the step [t0, t0 + h] of coefficients cont. */
+static void interpolate_on(const dopri5_state *s, const double (*cont)[LSA_MAX_DIM], double t0,
+                           double h, double t, double *u)
+{
+    double theta = (t - t0) / h, theta1 = 1.0 - theta;
+    for (size_t i = 0; i < s->p.dim; i++)
+        u[i] = cont[0][i] +
+               theta * (cont[1][i] +
+                        theta1 * (cont[2][i] + theta * (cont[3][i] + theta1 * cont[4][i])));
+}
+
 static void interpolate(const dopri5_state *s, double t, double *u)
 {
-    double theta = (t - s->t_old) / s->h_step, theta1 = 1.0 - theta;
-    for (size_t i = 0; i < s->p.dim; i++)
-        u[i] =
-            s->cont[0][i] +
-            theta * (s->cont[1][i] +
-                     theta1 * (s->cont[2][i] + theta * (s->cont[3][i] + theta1 * s->cont[4][i])));
+    interpolate_on(s, (const double(*)[LSA_MAX_DIM])s->dense[s->cur], s->t_old, s->h_step, t, u);
 }
 
 /* The state at t in the last step; the ends exactly as computed. */
@@ -341,9 +431,19 @@ static void state_at(const dopri5_state *s, double t, double *u)
     if (t == s->t)
         memcpy(u, s->u, s->p.dim * sizeof *u);
     else if (t == s->t_old)
-        memcpy(u, s->cont[0], s->p.dim * sizeof *u);
+        memcpy(u, s->dense[s->cur][0], s->p.dim * sizeof *u);
     else
         interpolate(s, t, u);
+}
+
+/* The state at t in the last two steps. */
+static void state_at_two(const dopri5_state *s, double t, double *u)
+{
+    if (t >= s->t_old || !s->have_prev)
+        state_at(s, t, u);
+    else
+        interpolate_on(s, (const double(*)[LSA_MAX_DIM])s->dense[s->cur ^ 1], s->t_prev, s->h_prev,
+                       t, u);
 }
 
 static int dopri5_dense(void *state, double t, double *u)
@@ -362,7 +462,7 @@ static int dopri5_dense(void *state, double t, double *u)
 
 static int events_at(dopri5_state *s, double t, const double *u, double *g)
 {
-    if (s->p.nevents == 0) return 0;
+    if (event_count(s) == 0) return 0;
     if (s->p.events(t, u, g, s->p.ctx) < 0) return failure(s, "an event function failed");
     return 0;
 }
@@ -434,7 +534,7 @@ static int narrow(dopri5_state *s, bracket *b, double t, const double *g)
         b->hi = t;
     else
         b->lo = t;
-    memcpy(root_below ? b->g_hi : b->g_lo, g, s->p.nevents * sizeof *g);
+    memcpy(root_below ? b->g_hi : b->g_lo, g, event_count(s) * sizeof *g);
     return root_below;
 }
 
@@ -474,6 +574,137 @@ static void restart_signs(dopri5_state *s, const double *g)
     }
 }
 
+/* ---- extrema of the quantities ---- */
+
+/* Brent's method on the dense output of the last two steps stops when the
+ * bracket is this fraction of the samples' span, or twice the method's
+ * own resolution in t (GSL's, sqrt(ε) |t|): an extremum's value depends
+ * on its time quadratically, so the metric is then exact to ~1e-14 of its
+ * curvature term. */
+#define POLISH_TOLERANCE 1e-7
+#define POLISH_ITERATIONS 60
+
+typedef struct polish {
+    dopri5_state *s;
+    size_t q;
+    double sense;
+    double best;                /* -sense M_q at the best point so far */
+    double row[MAX_QUANTITIES]; /* every quantity there                */
+    int failed;
+} polish;
+
+/* -sense M_q(t) on the dense output; remembers the best point's row. */
+static double polish_value(double t, void *ctx)
+{
+    polish *p = ctx;
+    dopri5_state *s = p->s;
+    double u[LSA_MAX_DIM], g[MAX_EVENTS];
+    state_at_two(s, t, u);
+    if (p->failed || s->p.events(t, u, g, s->p.ctx) < 0) {
+        p->failed = 1;
+        return NAN;
+    }
+    const double *m = g + s->p.nevents;
+    double v = -p->sense * m[p->q];
+    if (v < p->best) {
+        p->best = v;
+        memcpy(p->row, m, s->p.nquantities * sizeof *m);
+    }
+    return v;
+}
+
+/* The extremum of M_q between the first and last of the three samples,
+ * whose middle one is the best: Brent's minimisation (GSL) of -sense M_q
+ * from that bracket; the row found goes to s->found.  -1 if an evaluation
+ * failed (the problem's budget, a non-finite value). */
+static int polish_extremum(dopri5_state *s, size_t q, double sense)
+{
+    const size_t nq = s->p.nquantities;
+    polish p = {s, q, sense, -sense * s->sample_m[1][q], {0}, 0};
+    memcpy(p.row, s->sample_m[1], nq * sizeof *p.row);
+    gsl_function F = {polish_value, &p};
+    double lo = s->sample_t[0], hi = s->sample_t[2];
+    double tol =
+        fmax(POLISH_TOLERANCE * (hi - lo), 2 * GSL_SQRT_DBL_EPSILON * fabs(s->sample_t[1]));
+    lsa_gsl_errors_off();
+    /* a tie with the earlier sample is no bracket: that sample is kept */
+    if (gsl_min_fminimizer_set_with_values(s->minimizer, &F, s->sample_t[1], p.best, lo,
+                                           -sense * s->sample_m[0][q], hi,
+                                           -sense * s->sample_m[2][q]) == GSL_SUCCESS)
+        for (int i = 0; i < POLISH_ITERATIONS && !p.failed; i++)
+            if (gsl_min_fminimizer_iterate(s->minimizer) != GSL_SUCCESS ||
+                gsl_min_test_interval(gsl_min_fminimizer_x_lower(s->minimizer),
+                                      gsl_min_fminimizer_x_upper(s->minimizer), tol,
+                                      0.0) == GSL_SUCCESS)
+                break;
+    if (p.failed) return -1;
+    memcpy(s->found + s->nfound * nq, p.row, nq * sizeof *p.row);
+    s->nfound++;
+    return 0;
+}
+
+/* The quantities g[nevents...] at t, the end of an accepted step (or the
+ * start, or a located event): the middle of the last three samples is a
+ * best sample of M_q where sense M_q there is at least the one before and
+ * beyond the one after, and the extremum lies between those two: only
+ * then is there work (polish_extremum).  -1 if that failed. */
+static int take_sample(dopri5_state *s, double t, const double *g)
+{
+    const size_t nq = s->p.nquantities;
+    if (nq == 0) return 0;
+    if (s->nsamples == 3) {
+        memmove(s->sample_t, s->sample_t + 1, 2 * sizeof *s->sample_t);
+        memmove(s->sample_m[0], s->sample_m[1], 2 * sizeof s->sample_m[0]);
+        s->nsamples = 2;
+    }
+    s->sample_t[s->nsamples] = t;
+    memcpy(s->sample_m[s->nsamples], g + s->p.nevents, nq * sizeof *g);
+    if (++s->nsamples < 3) return 0;
+    for (size_t q = 0; q < nq; q++) {
+        double sense = s->p.senses ? s->p.senses[q] : 1.0;
+        double a = sense * s->sample_m[0][q], b = sense * s->sample_m[1][q],
+               c = sense * s->sample_m[2][q];
+        if (b >= a && b > c && polish_extremum(s, q, sense) != 0) return -1;
+    }
+    return 0;
+}
+
+/* ---- a clean re-step to a located event ---- */
+
+/* One step from the start of the last one, (t_old, u_old), of size
+ * t_e - t_old, so that the state at the located event t_e is a step's end
+ * rather than a value of the interpolant (an error of the method's order,
+ * not of the dense output's).  The controller's state is that of the
+ * step it replaces.  0 with g the events there, or -1 with nothing
+ * changed (a stage outside the domain, a failed error test). */
+static int restep_to(dopri5_state *s, double t_e, double *g)
+{
+    if (!(t_e > s->t_old && t_e < s->t)) return -1;
+    const size_t n = s->p.dim;
+    double t_end = s->t, u_end[LSA_MAX_DIM], f_end[LSA_MAX_DIM];
+    memcpy(u_end, s->u, n * sizeof *u_end);
+    memcpy(f_end, s->f, n * sizeof *f_end);
+    s->t = s->t_old;
+    memcpy(s->u, s->dense[s->cur][0], n * sizeof *s->u);
+    memcpy(s->f, s->f_old, n * sizeof *s->f);
+    double h = t_e - s->t_old;
+    stages st;
+    if (compute_stages(s, h, t_e, &st) != 0 || !(error_norm(s, h, &st) <= 1.0) ||
+        (!st.have_g && events_at(s, t_e, st.u_new, st.g) != 0)) {
+        s->t = t_end;
+        memcpy(s->u, u_end, n * sizeof *s->u);
+        memcpy(s->f, f_end, n * sizeof *s->f);
+        return -1;
+    }
+    set_dense(s, h, &st);
+    s->h_step = h;
+    s->t = t_e;
+    memcpy(s->u, st.u_new, n * sizeof *s->u);
+    memcpy(s->f, st.k[6], n * sizeof *s->f);
+    memcpy(g, st.g, event_count(s) * sizeof *g);
+    return 0;
+}
+
 /* ---- one call: the next piece of the current step ---- */
 
 static void deliver(const dopri5_state *s, double t_at, double *t, double *u)
@@ -489,19 +720,27 @@ static lsa_step_result next_piece(dopri5_state *s, double t_end, int at_stop, do
     s->t_piece = s->t_report;
     if (s->p.nevents > 0 && any_crossed(s, s->g_end)) {
         bracket b = {.lo = s->t_report, .hi = t_end};
-        memcpy(b.g_lo, s->g_lo, s->p.nevents * sizeof *b.g_lo);
-        memcpy(b.g_hi, s->g_end, s->p.nevents * sizeof *b.g_hi);
+        memcpy(b.g_lo, s->g_lo, event_count(s) * sizeof *b.g_lo);
+        memcpy(b.g_hi, s->g_end, event_count(s) * sizeof *b.g_hi);
         if (locate(s, &b) != 0) return LSA_STEP_FAILED;
         for (size_t k = 0; k < s->p.nevents; k++)
             s->fired[k] = crossed(s, k, b.g_hi[k]) ? -s->sign_lo[k] : 0;
-        restart_signs(s, b.g_hi);
+        restart_signs(s, b.g_hi); /* the crossed side, whatever the re-step's values */
+        double g_at[MAX_EVENTS];
+        const double *g = b.g_hi;
+        if (restep_to(s, b.hi, g_at) == 0) { /* the step now ends at the event */
+            s->pending = 0;
+            g = g_at;
+        }
         s->t_report = b.hi;
+        if (take_sample(s, b.hi, g) != 0) return LSA_STEP_FAILED;
         deliver(s, b.hi, t, u);
         return LSA_STEP_EVENT;
     }
     restart_signs(s, s->g_end);
     s->pending = 0;
     s->t_report = t_end;
+    if (take_sample(s, t_end, s->g_end) != 0) return LSA_STEP_FAILED;
     deliver(s, t_end, t, u);
     return at_stop ? LSA_STEP_STOP : LSA_STEP_OK;
 }
@@ -522,6 +761,7 @@ static lsa_step_result dopri5_step(void *state, double t_stop, double *t, double
 {
     dopri5_state *s = state;
     s->left_domain = 0;
+    s->nfound = 0;
     double now = s->pending ? s->t_report : s->t;
     if (t_stop <= now) { /* already there: no step */
         s->t_piece = now;
@@ -530,12 +770,13 @@ static lsa_step_result dopri5_step(void *state, double t_stop, double *t, double
     }
     if (!s->pending) {
         if (!s->have_g) { /* the events where the integration starts */
-            if (events_at(s, s->t, s->u, s->g_lo) != 0) return LSA_STEP_FAILED;
+            if (events_at(s, s->t, s->u, s->g_lo) != 0 || take_sample(s, s->t, s->g_lo) != 0)
+                return LSA_STEP_FAILED;
             restart_signs(s, s->g_lo);
             s->have_g = 1;
         }
         if (advance(s, t_stop) != 0) return LSA_STEP_FAILED;
-        if (events_at(s, s->t, s->u, s->g_end) != 0) return LSA_STEP_FAILED;
+        if (!s->have_g_end && events_at(s, s->t, s->u, s->g_end) != 0) return LSA_STEP_FAILED;
         s->t_report = s->t_old;
         s->pending = 1;
     } else if (t_stop < s->t) {
@@ -589,6 +830,13 @@ static int dopri5_left_domain(const void *state)
     return s->left_domain;
 }
 
+static size_t dopri5_extrema(const void *state, const double **rows)
+{
+    const dopri5_state *s = state;
+    *rows = s->found;
+    return s->nfound;
+}
+
 const lsa_integrator_type lsa_integrator_dopri5_type = {
     .name = "dopri5",
     .alloc = dopri5_alloc,
@@ -603,5 +851,7 @@ const lsa_integrator_type lsa_integrator_dopri5_type = {
     .rhs_evals = dopri5_rhs_evals,
     .error = dopri5_error,
     .left_domain = dopri5_left_domain,
+    .locates_extrema = 1,
+    .extrema = dopri5_extrema,
 };
 const lsa_integrator_type *const lsa_integrator_dopri5 = &lsa_integrator_dopri5_type;

@@ -27,7 +27,10 @@ void lsa_tracker_update(lsa_tracker *tr, const lsa_observation *o)
 typedef struct driver {
     const lsa_phase *ph;
     size_t ntracked;
-    double delta; /* time step of the central difference */
+    int backend_extrema; /* the backend locates the tracked quantities'
+                            extrema (their values are its quantities);
+                            else their derivatives are events */
+    double delta;        /* time step of the central difference */
     double rtol, atol;
     double t_last; /* the last clean piece end and its state */
     double u_last[LSA_MAX_DIM];
@@ -68,6 +71,19 @@ static void add_candidate(driver *d, lsa_tracker *tr, const lsa_observation *o)
     d->pending[d->npending++] = *o;
 }
 
+/* The extrema the backend located in the last step call, as candidates. */
+static void add_extrema(lsa_integrator *it, driver *d, lsa_tracker *tr)
+{
+    const double *rows;
+    size_t n = lsa_integrator_extrema(it, &rows);
+    for (size_t i = 0; i < n; i++) {
+        lsa_observation o;
+        o.track[LSA_TRACK_F_UM] = INFINITY; /* where it is not tracked */
+        memcpy(o.track, rows + i * d->ntracked, d->ntracked * sizeof *rows);
+        add_candidate(d, tr, &o);
+    }
+}
+
 static size_t tracked_count(const lsa_phase *ph)
 {
     return ph->track_f_um ? LSA_TRACK_COUNT : LSA_TRACK_F_UM;
@@ -90,16 +106,15 @@ static int observe_shifted(const lsa_phase *ph, double t, const double *u, const
  * difference above round-off in the phase's first tiny steps.  Only its sign changes
  * matter: an extremum's value is evaluated exactly where the root lies, and
  * a time error of O(δ) enters the metric as O(δ²).  Two evaluations of the
- * equations of motion per call.  A non-finite value (a NaN state) stops the
- * integration: a root search on NaN never ends. */
-static int driver_events(double t, const double *u, double *g, void *ctx)
+ * equations of motion per call, the first of which also gives du/dt at
+ * (t, u) into f.  Returns 0, 1 where (t, u) is outside the domain, or -1 when the integration must
+ * stop: a non-finite value (a NaN state; a root search on NaN never ends) or the budget spent. */
+static int events_and_rates(driver *d, double t, const double *u, double *g, double *f)
 {
-    driver *d = ctx;
     const lsa_phase *ph = d->ph;
-    double f[LSA_MAX_DIM];
     lsa_observation centre, shifted;
     if (spend(d, 2) != 0) return -1;
-    int inside = ph->observe(ph->ctx, t, u, &centre, f) == 0;
+    int inside = ph->observe(ph->ctx, t, u, &centre, f) == 0, outside = !inside;
     for (size_t k = 0; k < ph->nterminal; k++) g[k] = centre.event[k];
     double *dM = g + ph->nterminal, h = d->delta;
     if (inside && observe_shifted(ph, t, u, f, h, &shifted) != 0) {
@@ -121,7 +136,52 @@ static int driver_events(double t, const double *u, double *g, void *ctx)
             d->stop = LSA_END_NONFINITE;
             return -1;
         }
-    return 0;
+    return outside;
+}
+
+static int driver_events(double t, const double *u, double *g, void *ctx)
+{
+    double f[LSA_MAX_DIM];
+    return events_and_rates(ctx, t, u, g, f) < 0 ? -1 : 0;
+}
+
+/* The events and du/dt at a step's end in one go: the rates are those
+ * driver_rhs gives (observe() computes them as rhs() does). */
+static int driver_rhs_events(double t, const double *u, double *dudt, double *g, void *ctx)
+{
+    return events_and_rates(ctx, t, u, g, dudt);
+}
+
+/* For a backend that locates extrema: the terminal events, then the
+ * tracked quantities, from one evaluation (and du/dt into f unless it is
+ * NULL).  Outside the domain the quantities are the worst values they can
+ * have, so that no extremum lies there.  Returns as events_and_rates. */
+static int events_and_quantities(driver *d, double t, const double *u, double *g, double *f)
+{
+    const lsa_phase *ph = d->ph;
+    lsa_observation o;
+    if (spend(d, 1) != 0) return -1;
+    int outside = ph->observe(ph->ctx, t, u, &o, f) != 0;
+    for (size_t k = 0; k < ph->nterminal; k++) g[k] = o.event[k];
+    double *M = g + ph->nterminal;
+    for (size_t k = 0; k < d->ntracked; k++)
+        M[k] = !outside ? o.track[k] : k == LSA_TRACK_F_UM ? DBL_MAX : -DBL_MAX;
+    for (size_t k = 0; k < ph->nterminal + d->ntracked; k++)
+        if (!isfinite(g[k])) {
+            d->stop = LSA_END_NONFINITE;
+            return -1;
+        }
+    return outside;
+}
+
+static int driver_quantities(double t, const double *u, double *g, void *ctx)
+{
+    return events_and_quantities(ctx, t, u, g, NULL) < 0 ? -1 : 0;
+}
+
+static int driver_rhs_quantities(double t, const double *u, double *dudt, double *g, void *ctx)
+{
+    return events_and_quantities(ctx, t, u, g, dudt);
 }
 
 static int driver_rhs(double t, const double *u, double *dudt, void *ctx)
@@ -192,10 +252,20 @@ static lsa_step_result take_step(lsa_integrator *it, driver *d, double t_stop, d
 static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol, double atol,
                  int *dirs)
 {
-    size_t nevents = ph->nterminal + d->ntracked;
+    static const int senses[LSA_TRACK_COUNT] = {1, 1, 1, 1, -1}; /* F_um: its minimum */
+    size_t nevents = ph->nterminal + (d->backend_extrema ? 0 : d->ntracked);
     for (size_t k = 0; k < nevents; k++) dirs[k] = k < ph->nterminal ? ph->directions[k] : 0;
-    lsa_problem p = {ph->dim, driver_rhs, nevents,        driver_events,
-                     dirs,    d,          ph->time_scale, ph->atol_factor};
+    lsa_problem p = {.dim = ph->dim,
+                     .rhs = driver_rhs,
+                     .nevents = nevents,
+                     .events = d->backend_extrema ? driver_quantities : driver_events,
+                     .directions = dirs,
+                     .ctx = d,
+                     .time_scale = ph->time_scale,
+                     .atol_factor = ph->atol_factor,
+                     .rhs_events = d->backend_extrema ? driver_rhs_quantities : driver_rhs_events,
+                     .nquantities = d->backend_extrema ? d->ntracked : 0,
+                     .senses = senses};
     return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);
 }
 
@@ -379,6 +449,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
     driver d = blank;
     d.ph = ph;
     d.ntracked = tracked_count(ph);
+    d.backend_extrema = lsa_integrator_type_of(it)->locates_extrema;
     d.delta = 1e-8 * ph->time_scale;
     d.rtol = rtol;
     d.atol = atol;
@@ -413,6 +484,7 @@ int lsa_run_phase(lsa_integrator *it, const lsa_phase *ph, double rtol, double a
             break;
         }
         if (ph->accepted) ph->accepted(ph->ctx, t, u);
+        add_extrema(it, &d, tr);
         double h = fabs(lsa_integrator_last_step(it));
         if (h > 0) d.delta = fmax(1e-6 * h, 1e-8 * ph->time_scale);
         int over = handle_piece(it, &d, r, t, u, tr, end);

@@ -83,7 +83,7 @@ static lsa_step_result step_past_ordinary(lsa_integrator *it, double t_stop, dou
 static void oscillator_errors(double h, double *step_error, double *dense_error)
 {
     counter c = {0, 0, INFINITY, 0};
-    lsa_problem p = {2, oscillator, 0, NULL, NULL, &c, 1.0, NULL};
+    lsa_problem p = {2, oscillator, 0, NULL, NULL, &c, 1.0, NULL, NULL, 0, NULL};
     double u[2] = {1.0, 0.0}, t = 0.0;
     /* loose tolerances: the steps are the limit h throughout */
     lsa_integrator *it = start(&p, u, 1e-2, 1e-2);
@@ -128,7 +128,7 @@ static void exponential_decay_within_tolerance(void **state)
     const double rtols[3] = {1e-6, 1e-8, 1e-10};
     for (int k = 0; k < 3; k++) {
         counter c = {0, 0, INFINITY, 0};
-        lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL};
+        lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL, NULL, 0, NULL};
         double u[1] = {1.0}, t = 0.0;
         lsa_integrator *it = start(&p, u, rtols[k], 1e-300);
         while (t < 5.0) assert_true(lsa_integrator_step(it, 5.0, &t, u) >= 0);
@@ -147,7 +147,7 @@ static void event_located_to_full_precision(void **state)
     (void)state;
     counter c = {0, 0, INFINITY, 2.0};
     int up = +1;
-    lsa_problem p = {1, cubic, 1, level_event, &up, &c, 1.0, NULL};
+    lsa_problem p = {1, cubic, 1, level_event, &up, &c, 1.0, NULL, NULL, 0, NULL};
     double u[1] = {0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-8, 1e-12);
     assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
@@ -164,7 +164,7 @@ static void event_located_to_full_precision(void **state)
 static void first_crossing(int dir, double t_expected, int flag)
 {
     counter c = {0, 0, INFINITY, 0.0};
-    lsa_problem p = {2, oscillator, 1, level_event, &dir, &c, 1.0, NULL};
+    lsa_problem p = {2, oscillator, 1, level_event, &dir, &c, 1.0, NULL, NULL, 0, NULL};
     double u[2] = {1.0, 0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-12, 1e-14);
     assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
@@ -189,7 +189,7 @@ static void stop_times(void **state)
 {
     (void)state;
     counter c = {0, 0, INFINITY, 0};
-    lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL};
+    lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL, NULL, 0, NULL};
     double u[1] = {1.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-10, 1e-14);
     const double stops[3] = {0.3, 0.30000000000000004, 2.0};
@@ -214,7 +214,7 @@ static void domain_retry(void **state)
     (void)state;
     counter c = {0, 0, 1.05, 1.0};
     int up = +1;
-    lsa_problem p = {1, cubic, 1, level_event, &up, &c, 10.0, NULL};
+    lsa_problem p = {1, cubic, 1, level_event, &up, &c, 10.0, NULL, NULL, 0, NULL};
     double u[1] = {0.0}, t = 0.0;
     lsa_integrator *it = start(&p, u, 1e-8, 1e-12);
     assert_int_equal(step_past_ordinary(it, 10.0, &t, u), LSA_STEP_EVENT);
@@ -222,7 +222,7 @@ static void domain_retry(void **state)
     assert_true(c.outside > 0); /* some stage did cross the wall */
 
     counter wall = {0, 0, 1.0, 5.0};
-    lsa_problem q = {1, cubic, 1, level_event, &up, &wall, 10.0, NULL};
+    lsa_problem q = {1, cubic, 1, level_event, &up, &wall, 10.0, NULL, NULL, 0, NULL};
     u[0] = 0.0;
     t = 0.0;
     assert_int_equal(lsa_integrator_start(it, &q, 0.0, u, 1e-8, 1e-12), 0);
@@ -239,7 +239,7 @@ static void dense_output_bounds(void **state)
 {
     (void)state;
     counter c = {0, 0, INFINITY, 0};
-    lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL};
+    lsa_problem p = {1, decay, 0, NULL, NULL, &c, 1.0, NULL, NULL, 0, NULL};
     double u[1] = {1.0}, t = 0.0, v[1];
     lsa_integrator *it = start(&p, u, 1e-8, 1e-12);
     assert_int_equal(lsa_integrator_step(it, 1.0, &t, u), LSA_STEP_OK);
