@@ -93,6 +93,8 @@ typedef struct dopri5_state {
     /* extrema: the quantities at the last three accepted step ends (or
      * the start, or a located event), oldest first; those found */
     double sample_t[3], sample_m[3][MAX_QUANTITIES];
+    double *sample[3]; /* rows of sample_m, oldest first */
+    double sense[MAX_QUANTITIES];
     int nsamples;
     double found[MAX_QUANTITIES * MAX_QUANTITIES]; /* rows of nquantities */
     size_t nfound;
@@ -101,6 +103,8 @@ typedef struct dopri5_state {
     /* events: values and reference signs where the next piece starts */
     double g_lo[MAX_EVENTS], g_end[MAX_EVENTS];
     int sign_lo[MAX_EVENTS];
+    int armed[MAX_EVENTS];     /* a crossing from sign_lo is one it reports */
+    int direction[MAX_EVENTS]; /* the problem's directions (0: none given) */
     int fired[MAX_EVENTS];
     int have_g;      /* g_lo holds the values at t_report          */
     int have_g_end;  /* g_end holds the values at t (FSAL)         */
@@ -175,6 +179,9 @@ static int dopri5_start(void *state, const lsa_problem *p, double t0, const doub
     s->facold_beta = s->facold_floor;
     s->rejected = s->have_f = s->have_g = s->pending = s->domain_retries = 0;
     s->have_prev = s->nsamples = 0;
+    for (int j = 0; j < 3; j++) s->sample[j] = s->sample_m[j];
+    for (size_t q = 0; q < p->nquantities; q++) s->sense[q] = p->senses ? p->senses[q] : 1.0;
+    for (size_t k = 0; k < p->nevents; k++) s->direction[k] = p->directions ? p->directions[k] : 0;
     s->nfound = 0;
     memset(s->fired, 0, sizeof s->fired);
     return 0;
@@ -192,7 +199,8 @@ typedef struct stages {
     double k[7][LSA_MAX_DIM]; /* k[j] = k_{j+1} for j ≥ 1 (k[6] = f(t + h,
                                  u_new)); k_1 is s->f */
     double u_new[LSA_MAX_DIM];
-    double g[MAX_EVENTS]; /* the events at u_new, when have_g */
+    double y[LSA_MAX_DIM]; /* the state of the stage being evaluated */
+    double g[MAX_EVENTS];  /* the events at u_new, when have_g */
     int have_g;
 } stages;
 
@@ -215,7 +223,7 @@ static int compute_stages(dopri5_state *s, double h, double t_new, stages *st)
     const size_t n = s->p.dim;
     const double *u = s->u, *k1 = s->f;
     double *k2 = st->k[1], *k3 = st->k[2], *k4 = st->k[3], *k5 = st->k[4], *k6 = st->k[5];
-    double y[LSA_MAX_DIM] = {0};
+    double *y = st->y;
     int rc;
     for (size_t i = 0; i < n; i++) y[i] = u[i] + h * (a21 * k1[i]);
     if ((rc = rhs(s, s->t + c2 * h, y, k2)) != 0) return rc;
@@ -474,10 +482,7 @@ static int sign_of(double v) { return (v > 0) - (v < 0); }
  * it reports? */
 static int crossed(const dopri5_state *s, size_t k, double g)
 {
-    int from = s->sign_lo[k];
-    if (from == 0 || (g != 0.0 && sign_of(g) == from)) return 0;
-    int dir = s->p.directions ? s->p.directions[k] : 0;
-    return dir == 0 || dir == -from;
+    return s->armed[k] && !(g * s->sign_lo[k] > 0); /* NaN: crossed */
 }
 
 static int any_crossed(const dopri5_state *s, const double *g)
@@ -570,7 +575,8 @@ static void restart_signs(dopri5_state *s, const double *g)
 {
     for (size_t k = 0; k < s->p.nevents; k++) {
         s->g_lo[k] = g[k];
-        s->sign_lo[k] = sign_of(g[k]);
+        int from = s->sign_lo[k] = sign_of(g[k]);
+        s->armed[k] = from != 0 && s->direction[k] * from <= 0; /* 0: both ways */
     }
 }
 
@@ -582,7 +588,7 @@ static void restart_signs(dopri5_state *s, const double *g)
  * on its time quadratically, so the metric is then exact to ~1e-14 of its
  * curvature term. */
 #define POLISH_TOLERANCE 1e-7
-#define POLISH_ITERATIONS 60
+#define POLISH_ITERATIONS 12
 
 typedef struct polish {
     dopri5_state *s;
@@ -620,8 +626,9 @@ static double polish_value(double t, void *ctx)
 static int polish_extremum(dopri5_state *s, size_t q, double sense)
 {
     const size_t nq = s->p.nquantities;
-    polish p = {s, q, sense, -sense * s->sample_m[1][q], {0}, 0};
-    memcpy(p.row, s->sample_m[1], nq * sizeof *p.row);
+    const double *const *m = (const double *const *)s->sample;
+    polish p = {s, q, sense, -sense * m[1][q], {0}, 0};
+    memcpy(p.row, m[1], nq * sizeof *p.row);
     gsl_function F = {polish_value, &p};
     double lo = s->sample_t[0], hi = s->sample_t[2];
     double tol =
@@ -629,8 +636,7 @@ static int polish_extremum(dopri5_state *s, size_t q, double sense)
     lsa_gsl_errors_off();
     /* a tie with the earlier sample is no bracket: that sample is kept */
     if (gsl_min_fminimizer_set_with_values(s->minimizer, &F, s->sample_t[1], p.best, lo,
-                                           -sense * s->sample_m[0][q], hi,
-                                           -sense * s->sample_m[2][q]) == GSL_SUCCESS)
+                                           -sense * m[0][q], hi, -sense * m[2][q]) == GSL_SUCCESS)
         for (int i = 0; i < POLISH_ITERATIONS && !p.failed; i++)
             if (gsl_min_fminimizer_iterate(s->minimizer) != GSL_SUCCESS ||
                 gsl_min_test_interval(gsl_min_fminimizer_x_lower(s->minimizer),
@@ -652,19 +658,22 @@ static int take_sample(dopri5_state *s, double t, const double *g)
 {
     const size_t nq = s->p.nquantities;
     if (nq == 0) return 0;
-    if (s->nsamples == 3) {
-        memmove(s->sample_t, s->sample_t + 1, 2 * sizeof *s->sample_t);
-        memmove(s->sample_m[0], s->sample_m[1], 2 * sizeof s->sample_m[0]);
-        s->nsamples = 2;
-    }
-    s->sample_t[s->nsamples] = t;
-    memcpy(s->sample_m[s->nsamples], g + s->p.nevents, nq * sizeof *g);
-    if (++s->nsamples < 3) return 0;
+    double *m = s->sample[0]; /* the oldest row takes the new sample */
+    s->sample[0] = s->sample[1];
+    s->sample[1] = s->sample[2];
+    s->sample[2] = m;
+    s->sample_t[0] = s->sample_t[1];
+    s->sample_t[1] = s->sample_t[2];
+    s->sample_t[2] = t;
+    const double *M = g + s->p.nevents;
+    for (size_t q = 0; q < nq; q++) m[q] = M[q];
+    if (s->nsamples < 3 && ++s->nsamples < 3) return 0;
+    const double *a = s->sample[0], *b = s->sample[1];
     for (size_t q = 0; q < nq; q++) {
-        double sense = s->p.senses ? s->p.senses[q] : 1.0;
-        double a = sense * s->sample_m[0][q], b = sense * s->sample_m[1][q],
-               c = sense * s->sample_m[2][q];
-        if (b >= a && b > c && polish_extremum(s, q, sense) != 0) return -1;
+        double sense = s->sense[q];
+        if (sense * b[q] >= sense * a[q] && sense * b[q] > sense * m[q] &&
+            polish_extremum(s, q, sense) != 0)
+            return -1;
     }
     return 0;
 }

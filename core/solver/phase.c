@@ -162,15 +162,20 @@ static int events_and_quantities(driver *d, double t, const double *u, double *g
     lsa_observation o;
     if (spend(d, 1) != 0) return -1;
     int outside = ph->observe(ph->ctx, t, u, &o, f) != 0;
-    for (size_t k = 0; k < ph->nterminal; k++) g[k] = o.event[k];
+    double probe = 0.0; /* stays 0 unless a value is NaN or infinite (v · 0) */
+    for (size_t k = 0; k < ph->nterminal; k++) {
+        g[k] = o.event[k];
+        probe += g[k] * 0.0;
+    }
     double *M = g + ph->nterminal;
-    for (size_t k = 0; k < d->ntracked; k++)
+    for (size_t k = 0; k < d->ntracked; k++) {
         M[k] = !outside ? o.track[k] : k == LSA_TRACK_F_UM ? DBL_MAX : -DBL_MAX;
-    for (size_t k = 0; k < ph->nterminal + d->ntracked; k++)
-        if (!isfinite(g[k])) {
-            d->stop = LSA_END_NONFINITE;
-            return -1;
-        }
+        probe += M[k] * 0.0;
+    }
+    if (probe != 0.0) {
+        d->stop = LSA_END_NONFINITE;
+        return -1;
+    }
     return outside;
 }
 

@@ -55,6 +55,7 @@ void lsa_unlatching_init(lsa_unlatching *c, const lsa_system *sys, double y0)
     c->friction_work = c->has_law || sys->latch.mu > 0 ? LSA_U_CONTACT_STATES + c->ns + c->nm : 0;
     c->force_scale = lsa_spring_force(sys, INFINITY, y0, 0.0, NULL);
     c->jam_t = NAN;
+    c->observed_steep = -1;
     set_tolerances(c);
 }
 
@@ -360,11 +361,17 @@ static double sliding_speed(const double *u, const lsa_contact *q)
 }
 
 /* The largest sliding speed, from the kinematics alone (no forces: this
- * runs at every accepted step). */
+ * runs at every accepted step), or the last observed state's where u is
+ * that state (the step's last stage evaluated it). */
 static void contact_accepted(void *ctx, double t, const double *u)
 {
     (void)t;
     lsa_unlatching *c = ctx;
+    if (c->observed_steep == c->steep && c->observed[0] == u[LSA_U_Q] &&
+        c->observed[1] == u[LSA_U_QDOT]) {
+        c->fastest = fmax(c->fastest, c->observed[2]);
+        return;
+    }
     lsa_contact q;
     lamsa_latch_geometry g;
     double p, kappa;
@@ -378,7 +385,7 @@ static void contact_accepted(void *ctx, double t, const double *u)
  * form, the surface turning steep (a change of coordinates, not an end).
  * Outside the domain (past an end) the load counts as released. */
 static void contact_events(const lsa_unlatching *c, const double *u, const lsa_contact *q,
-                           int outside, double *g)
+                           int outside, double speed, double *g)
 {
     double width = c->sys->latch.max_width;
     g[LSA_EV_CONTACT_LOST] = outside ? -1.0 : c->has_law ? q->margin : q->normal_y;
@@ -388,7 +395,7 @@ static void contact_events(const lsa_unlatching *c, const double *u, const lsa_c
         g[LSA_EV_EDGE] = isfinite(width) ? u[LSA_U_Q] - width : -1.0;
     g[LSA_EV_SPRING_SLACK] = outside ? 1.0 : q->spring_force;
     g[LSA_EV_LATCH_REST] = outside ? u[LSA_U_QDOT] /* ẋ, or ẏ = ẋ/p with p > 0 */
-                                   : sliding_speed(u, q) - REST_FRACTION * c->fastest;
+                                   : speed - REST_FRACTION * c->fastest;
     g[LSA_EV_STEEP] = c->steep || !c->can_switch || outside ? -1.0 : fabs(q->slope) - 1.0;
 }
 
@@ -408,8 +415,13 @@ static int contact_observe(void *ctx, double t, const double *u, lsa_observation
     lsa_unlatching *c = ctx;
     lsa_contact q;
     int outside = lsa_contact_eval(c, t, u, &q) != 0;
-    contact_events(c, u, &q, outside, o->event);
+    double speed = outside ? 0.0 : sliding_speed(u, &q);
+    contact_events(c, u, &q, outside, speed, o->event);
     if (outside) return 1;
+    c->observed_steep = c->steep;
+    c->observed[0] = u[LSA_U_Q];
+    c->observed[1] = u[LSA_U_QDOT];
+    c->observed[2] = speed;
     if (dudt) contact_rates(c, t, u, &q, dudt);
     lsa_sample *row = &o->row;
     *row = (lsa_sample){.t = t,

@@ -48,6 +48,10 @@ typedef struct lsa_unlatching {
     const char *nan_source;          /* first component that returned NaN   */
     double fastest;                  /* largest sliding speed so far, m/s (at the
                                         accepted states)                         */
+    double observed[3];              /* q, q̇ and the sliding speed of the last
+                                        state observe() saw inside the domain
+                                        (a step's end: its last stage)           */
+    int observed_steep;              /* the form of that state, -1: none          */
     double atol_factor[LSA_MAX_DIM]; /* the states' absolute tolerances,
                                         in units of atol             */
 } lsa_unlatching;
