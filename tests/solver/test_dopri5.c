@@ -184,6 +184,48 @@ static void event_directions(void **state)
     first_crossing(0, PI / 2, -1);      /* either: the first            */
 }
 
+/* Quantities x = cos t (its minima) and sin t = -v (its maxima). */
+static int oscillator_quantities(double t, const double *u, double *g, void *ctx)
+{
+    (void)t;
+    (void)ctx;
+    g[0] = u[0];
+    g[1] = -u[1];
+    return 0;
+}
+
+/* The extrema of quantities inside the steps: on [0, 10] cos t has minima
+ * at π and 3π, sin t maxima at π/2 and 5π/2 (the start, a maximum of
+ * cos t, is no interior extremum); each is reported once, with the value
+ * of its quantity exact to the dense output's accuracy. */
+static void extrema_of_quantities(void **state)
+{
+    (void)state;
+    counter c = {0, 0, INFINITY, 0.0};
+    static const int senses[2] = {-1, +1};
+    lsa_problem p = {2, oscillator, 0, oscillator_quantities, NULL, &c, 1.0, NULL, NULL, 2, senses};
+    double u[2] = {1.0, 0.0}, t = 0.0;
+    lsa_integrator *it = start(&p, u, 1e-12, 1e-14);
+    int minima = 0, maxima = 0;
+    while (t < 10.0) {
+        assert_true(lsa_integrator_step(it, 10.0, &t, u) >= 0);
+        const double *rows;
+        size_t n = lsa_integrator_extrema(it, &rows);
+        for (size_t i = 0; i < n; i++) {
+            const double *m = rows + 2 * i;
+            if (fabs(m[0] + 1.0) < 1e-12)
+                minima++;
+            else if (fabs(m[1] - 1.0) < 1e-12)
+                maxima++;
+            else
+                fail_msg("an extremum row (%.17g, %.17g) is neither", m[0], m[1]);
+        }
+    }
+    assert_int_equal(minima, 2);
+    assert_int_equal(maxima, 2);
+    lsa_integrator_free(it);
+}
+
 /* Steps never pass a stop time, reach it exactly, and go on after it. */
 static void stop_times(void **state)
 {
@@ -267,6 +309,7 @@ int main(void)
         cmocka_unit_test(exponential_decay_within_tolerance),
         cmocka_unit_test(event_located_to_full_precision),
         cmocka_unit_test(event_directions),
+        cmocka_unit_test(extrema_of_quantities),
         cmocka_unit_test(stop_times),
         cmocka_unit_test(domain_retry),
         cmocka_unit_test(dense_output_bounds),

@@ -128,6 +128,42 @@ static void constant_force_direct_actuation(void **state)
     fixture_close(&f);
 }
 
+/* ∫_0^L F(y) dy for the loading motor at rest and full activation, by
+ * Simpson's rule on 2^16 intervals (F smooth on [0, L]: exact to ~1e-18). */
+static double motor_work(const lsa_system *sys, double L)
+{
+    const lsa_part *motor = lsa_loading_motor(sys);
+    const int n = 1 << 16;
+    double h = L / n, sum = 0.0;
+    for (int i = 0; i <= n; i++) {
+        double w = i == 0 || i == n ? 1.0 : i % 2 ? 4.0 : 2.0;
+        sum += w * lsa_motor_force(motor, INFINITY, i * h, 0.0, NULL);
+    }
+    return sum * h / 3.0;
+}
+
+/* Direct actuation by a force of position only (the Table A1 muscle with
+ * v_max = r_act = ∞) takes off at the end of its range, where the force
+ * stops depending on y (docs/solver.md): by the work-energy theorem
+ * ½ m v_to² = ∫_0^range F dy.  The step that locates the range end has
+ * stages past it; dopri5 re-steps to the located end, so that v_to is a
+ * step's end (2.6e-11 off at rtol 1e-10; it was 2.4e-9 from the
+ * interpolant), ARKODE's is its interpolant's (5e-10). */
+static void takeoff_at_range_end_by_work(void **state)
+{
+    (void)state;
+    const char *sets[] = {"loading_motor.v_max=.inf", "loading_motor.r_act=.inf"};
+    fixture f;
+    fixture_open(&f, TABLE_A1, sets, 2);
+    fixture_run(&f);
+    assert_int_equal(f.direct.status, LAMSA_STATUS_OK);
+    double range = lsa_motor_range(lsa_loading_motor(&f.system)), m = 0.01;
+    double v = sqrt(2 * motor_work(&f.system, range) / m);
+    int restepped = f.model.solver.method == lsa_integrator_dopri5;
+    assert_close(f.direct.value[LSA_V_TO], v, restepped ? 1e-10 : 2e-9, "v_to");
+    fixture_close(&f);
+}
+
 static lamsa_status lamsa_status_with(const char *const *sets, size_t n, fixture *f)
 {
     fixture_open(f, TABLE_A1, sets, n);
@@ -389,6 +425,7 @@ int main(void)
         cmocka_unit_test(friction_dissipates),
         cmocka_unit_test(loading_motor_dynamics_do_not_matter),
         cmocka_unit_test(constant_force_direct_actuation),
+        cmocka_unit_test(takeoff_at_range_end_by_work),
         cmocka_unit_test(latch_stuck_by_friction),
         cmocka_unit_test(loading_failed_below_min_latching_dist),
         cmocka_unit_test(loading_failed_latch_too_steep),
