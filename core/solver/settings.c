@@ -46,7 +46,7 @@ static const setting settings[SETTING_COUNT] = {
                  "Integrator backend: arkode (SUNDIALS ARKODE) or dopri5 (lamsa's own "
                  "Dormand-Prince 5(4))."},
                 0,
-                "arkode"},
+                "dopri5"},
 };
 
 void lsa_solver_setting_store(lsa_solver_settings *s, int index, double v)

@@ -87,7 +87,7 @@ int lamsa_simulation_get(lamsa_simulation *sim, const char *name, double *value)
  * "solver.method" to "dopri5" or "arkode" (docs/solver.md).  0, or -1 (a
  * message of the context says why; nothing changed). */
 int lamsa_simulation_set_name(lamsa_simulation *sim, const char *name, const char *value);
-/* The current value of such a setting ("arkode"), or NULL (a message says
+/* The current value of such a setting ("dopri5"), or NULL (a message says
  * why: an unknown name, or one that takes a number). */
 const char *lamsa_simulation_get_name(lamsa_simulation *sim, const char *name);
 

@@ -191,9 +191,9 @@ static void chooses_the_integrator_by_name(void **state)
     lamsa_context *ctx = lamsa_context_new(NULL);
     lamsa_simulation *sim = table_a1_simulation(ctx);
     lamsa_status s = LAMSA_STATUS_ERROR;
-    assert_string_equal(lamsa_simulation_get_name(sim, "solver.method"), "arkode");
-    assert_int_equal(lamsa_simulation_set_name(sim, "solver.method", "dopri5"), 0);
     assert_string_equal(lamsa_simulation_get_name(sim, "solver.method"), "dopri5");
+    assert_int_equal(lamsa_simulation_set_name(sim, "solver.method", "arkode"), 0);
+    assert_string_equal(lamsa_simulation_get_name(sim, "solver.method"), "arkode");
     assert_null(lamsa_simulation_get_name(sim, "solver.rtol"));
     assert_int_equal(lamsa_simulation_run(sim, LAMSA_SYSTEM_LAMSA, &s), 0);
     assert_int_equal(s, LAMSA_STATUS_OK);

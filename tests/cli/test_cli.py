@@ -233,7 +233,7 @@ class Provenance(unittest.TestCase):
         self.assertNotEqual(docs["arkode"]["provenance"]["fingerprint"],
                             docs["dopri5"]["provenance"]["fingerprint"])
         default = json.loads(run("run", MODEL, "--json").stdout)
-        self.assertEqual(default["provenance"]["solver"]["method"], "arkode")
+        self.assertEqual(default["provenance"]["solver"]["method"], "dopri5")
         r = run("run", MODEL, "--set", "solver.method=rk4")
         self.assertEqual(r.returncode, 2)
         self.assertIn("method in solver: expected one of arkode, dopri5, got 'rk4'", r.stderr)

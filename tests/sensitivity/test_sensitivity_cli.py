@@ -39,7 +39,7 @@ class Json(unittest.TestCase):
         d = self.doc
         self.assertEqual(set(d), {"model", "step", "rtol", "integrator", "base", "parameters",
                                   "elasticities", "skipped"})
-        self.assertEqual(d["integrator"], "arkode")  # solver.method's default
+        self.assertEqual(d["integrator"], "dopri5")  # solver.method's default
         self.assertEqual(d["model"], "linear spring, instantaneous release")
         self.assertAlmostEqual(d["step"], 1e-3, delta=1e-12)  # cbrt(10 rtol), rtol 1e-10
         self.assertEqual(set(d["base"]), {"lamsa", "direct"})

@@ -24,16 +24,16 @@ solver_test_env = environment(test_env_vars +
 
 # Each suite runs with every integrator backend (LAMSA_TEST_METHOD sets
 # solver.method for each model the fixture opens; the plain run is the
-# default, arkode).
-solver_test_dopri5_env = environment(test_env_vars +
+# default, dopri5).
+solver_test_arkode_env = environment(test_env_vars +
   {'LAMSA_PLUGIN_PATH' : plugin_build_dir + ':' + meson.current_build_dir(),
-   'LAMSA_TEST_METHOD' : 'dopri5'})
+   'LAMSA_TEST_METHOD' : 'arkode'})
 foreach t : ['reference', 'invariants', 'components', 'random_models', 'regressions', 'friction',
            'component_limits']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : fixture_dep)
   test(t, exe, env : solver_test_env, depends : [plugin_modules, solver_test_plugins],
     suite : 'solver', timeout : 300)
-  test(t + '-dopri5', exe, env : solver_test_dopri5_env,
+  test(t + '-arkode', exe, env : solver_test_arkode_env,
     depends : [plugin_modules, solver_test_plugins], suite : 'solver', timeout : 300)
 endforeach
 

@@ -491,7 +491,7 @@ class Behaviour(unittest.TestCase):
     def test_point_out_of_budget_is_a_row(self):
         """A point that exhausts its work budget (docs/solver.md) is a
         solver_failed row; the sweep goes on to the points after it."""
-        model = table_a1_with(self.tmp, "atol: 1.0e-14}", "atol: 1.0e-14, max_evaluations: 3000}",
+        model = table_a1_with(self.tmp, "atol: 1.0e-14}", "atol: 1.0e-14, max_evaluations: 1200}",
                               "unlatching_motor.v_max: [1, 1.0e-3, 1]")
         r = run("sweep", model, "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)
