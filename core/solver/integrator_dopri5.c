@@ -9,11 +9,19 @@
  * output.
  *
  * Events are sign changes of the problem's functions between the ends of
- * each accepted step, located on the dense output by the Illinois method
- * (a regula falsi that halves the weight of a retained end) to a few ulps
- * of t.  Like ARKODE's root finding, a step call returns each event of a
- * step in turn (the "piece" from the previous return to it), then the rest
- * of the step. */
+ * each accepted step (their values there come from the last stage when
+ * the problem gives both at once), located on the dense output by the
+ * Illinois method (a regula falsi that halves the weight of a retained
+ * end) to a few ulps of t; then the step is taken again from its start
+ * exactly to the event, whose state is that step's end.  Where that
+ * re-step fails, like ARKODE's root finding, a step call returns each event
+ * of a step in turn (the "piece" from the previous return to it), then the
+ * rest of the step.
+ *
+ * Extrema of the problem's quantities: every step end is a sample; where
+ * the middle of the last three is the best, Brent's minimisation on the
+ * dense output of the last two steps locates the extremum between the
+ * outer two (docs/solver.md, "Extrema"). */
 #include "solver/integrator_backend.h"
 
 #include <float.h>

@@ -98,7 +98,15 @@ static void read_properties(lsa_system *sys)
     const lsa_part *spring = &sys->part[LSA_ROLE_SPRING];
     sys->spring_mass = spring->desc->spring->mass(spring->self);
     const lsa_part *load = &sys->part[LSA_ROLE_LOAD];
-    sys->ema = load->desc->load->ema(load->self);
+    const lamsa_load_api *load_api = load->desc->load;
+    sys->ema = load_api->ema(load->self);
+    size_t size = load_api->struct_size;
+    sys->geometric_force =
+        size > offsetof(lamsa_load_api, geometric_force) ? load_api->geometric_force : NULL;
+    sys->end_kinematics =
+        size > offsetof(lamsa_load_api, end_kinematics) ? load_api->end_kinematics : NULL;
+    sys->kinetic_energy =
+        size > offsetof(lamsa_load_api, kinetic_energy) ? load_api->kinetic_energy : NULL;
 }
 
 /* The solver's state vector has room for LSA_MAX_COMPONENT_STATES. */
@@ -151,10 +159,8 @@ void lsa_system_destroy(lsa_system *sys)
 void lsa_end_kinematics(const lsa_system *s, double y, double ydot, double yddot,
                         lamsa_end_kinematics *out)
 {
-    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
-    const lamsa_load_api *api = p->desc->load;
-    if (api->struct_size > offsetof(lamsa_load_api, end_kinematics) && api->end_kinematics) {
-        api->end_kinematics(p->self, y, ydot, yddot, out);
+    if (s->end_kinematics) {
+        s->end_kinematics(s->part[LSA_ROLE_LOAD].self, y, ydot, yddot, out);
         return;
     }
     /* model.md §6.4, point_mass: displacement y/EMA, v = ẏ/EMA, a = ÿ/EMA */
@@ -163,9 +169,6 @@ void lsa_end_kinematics(const lsa_system *s, double y, double ydot, double yddot
 
 double lsa_load_kinetic_energy(const lsa_system *s, double y, double ydot)
 {
-    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
-    const lamsa_load_api *api = p->desc->load;
-    if (api->struct_size > offsetof(lamsa_load_api, kinetic_energy) && api->kinetic_energy)
-        return api->kinetic_energy(p->self, y, ydot);
+    if (s->kinetic_energy) return s->kinetic_energy(s->part[LSA_ROLE_LOAD].self, y, ydot);
     return 0.5 * lsa_load_mass(s, y) * ydot * ydot; /* model.md §7 KE_max */
 }

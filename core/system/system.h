@@ -46,6 +46,12 @@ typedef struct lsa_system {
      * (model.md §9). */
     int (*friction_law)(const lamsa_instance *self, uint32_t which, double normal_force,
                         lamsa_friction *f);
+    /* The load's optional functions (ABI 1.1), or NULL: read once here,
+     * not at every evaluation (a point mass has none). */
+    double (*geometric_force)(const lamsa_instance *self, double y, double ydot);
+    void (*end_kinematics)(const lamsa_instance *self, double y, double ydot, double yddot,
+                           lamsa_end_kinematics *out);
+    double (*kinetic_energy)(const lamsa_instance *self, double y, double ydot);
 } lsa_system;
 
 /* What a system is made of: per role a component and its parameter values
@@ -119,11 +125,7 @@ static inline double lsa_load_mass(const lsa_system *s, double y)
  * point mass). */
 static inline double lsa_load_geometric_force(const lsa_system *s, double y, double ydot)
 {
-    const lsa_part *p = &s->part[LSA_ROLE_LOAD];
-    const lamsa_load_api *api = p->desc->load;
-    return api->struct_size > offsetof(lamsa_load_api, geometric_force) && api->geometric_force
-               ? api->geometric_force(p->self, y, ydot)
-               : 0.0;
+    return s->geometric_force ? s->geometric_force(s->part[LSA_ROLE_LOAD].self, y, ydot) : 0.0;
 }
 
 /* The load's range (ABI 1.1; +inf for a 1.0 plugin or without one). */

@@ -10,8 +10,9 @@
  * 2e-6; in fact they differ by at most 1.4e-7, in direct actuation's KE_max
  * at a take-off at the end of the motor's range (Table A1, 1 g, v_max = ∞),
  * where ARKODE's v_to is 7e-8 off the reference (its root found to ~100
- * ulps of t on a step whose later stages overshoot the range) and dopri5's
- * 6e-10; everywhere else they agree to ~1e-8.  5e-7 keeps that case with a
+ * ulps of t on a step whose later stages overshoot the range, the state
+ * its interpolant's) and dopri5's 5e-11 (re-stepped to the located end);
+ * everywhere else they agree to ~1e-8.  5e-7 keeps that case with a
  * margin and fails a backend error of the default tolerances' order (the
  * metrics move by ~1e-6 between rtol 1e-10 and 1e-8).
  */
