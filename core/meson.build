@@ -25,6 +25,7 @@ solver_sources = files(
   'solver/integrator.c',
   'solver/integrator_arkode.c',
   'solver/integrator_dopri5.c',
+  'solver/extrema.c',
   'solver/roots.c',
   'solver/contact_law.c',
   'solver/phase.c',

@@ -30,15 +30,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_machine.h>
-#include <gsl/gsl_min.h>
-
+#include "solver/extrema.h"
 #include "solver/phase.h"
-#include "solver/roots.h"
 
 #define MAX_EVENTS (LSA_MAX_TERMINAL + LSA_TRACK_COUNT) /* events and quantities */
-#define MAX_QUANTITIES LSA_TRACK_COUNT
 
 /* Step-size control (DOPRI5's defaults, HNW §II.4 and vol. II §IV.2). */
 #define SAFETY 0.9
@@ -97,16 +92,8 @@ typedef struct dopri5_state {
      * one before it, [t_prev, t_old] (when have_prev) */
     double t_old, h_step, t_prev, h_prev;
     double dense[2][5][LSA_MAX_DIM];
-    int cur, have_prev; /* dense[cur] is the last step's        */
-    /* extrema: the quantities at the last three accepted step ends (or
-     * the start, or a located event), oldest first; those found */
-    double sample_t[3], sample_m[3][MAX_QUANTITIES];
-    double *sample[3]; /* rows of sample_m, oldest first */
-    double sense[MAX_QUANTITIES];
-    int nsamples;
-    double found[MAX_QUANTITIES * MAX_QUANTITIES]; /* rows of nquantities */
-    size_t nfound;
-    gsl_min_fminimizer *minimizer;
+    int cur, have_prev;        /* dense[cur] is the last step's        */
+    lsa_extrema extrema;       /* of the problem's quantities */
     double f_old[LSA_MAX_DIM]; /* f at t_old: the re-step's first stage */
     /* events: values and reference signs where the next piece starts */
     double g_lo[MAX_EVENTS], g_end[MAX_EVENTS];
@@ -128,8 +115,7 @@ static void *dopri5_alloc(void)
 {
     dopri5_state *s = calloc(1, sizeof *s);
     if (!s) return NULL;
-    s->minimizer = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-    if (!s->minimizer) {
+    if (lsa_extrema_init(&s->extrema) != 0) {
         free(s);
         return NULL;
     }
@@ -140,7 +126,7 @@ static void dopri5_free(void *state)
 {
     dopri5_state *s = state;
     if (!s) return;
-    gsl_min_fminimizer_free(s->minimizer);
+    lsa_extrema_free(&s->extrema);
     free(s);
 }
 
@@ -174,7 +160,7 @@ static int dopri5_start(void *state, const lsa_problem *p, double t0, const doub
     s->error[0] = '\0';
     s->left_domain = 0;
     if (p->dim > LSA_MAX_DIM || p->nevents + p->nquantities > MAX_EVENTS ||
-        p->nquantities > MAX_QUANTITIES)
+        p->nquantities > LSA_MAX_QUANTITIES)
         return failure(s, "more states or events than the fixed arrays hold");
     s->p = *p;
     s->rtol = rtol;
@@ -186,11 +172,9 @@ static int dopri5_start(void *state, const lsa_problem *p, double t0, const doub
     s->facold_floor = power4(pow(FACOLD_MIN, PI_ROOT));
     s->facold_beta = s->facold_floor;
     s->rejected = s->have_f = s->have_g = s->pending = s->domain_retries = 0;
-    s->have_prev = s->nsamples = 0;
-    for (int j = 0; j < 3; j++) s->sample[j] = s->sample_m[j];
-    for (size_t q = 0; q < p->nquantities; q++) s->sense[q] = p->senses ? p->senses[q] : 1.0;
+    s->have_prev = 0;
+    lsa_extrema_start(&s->extrema, p->nquantities, p->senses);
     for (size_t k = 0; k < p->nevents; k++) s->direction[k] = p->directions ? p->directions[k] : 0;
-    s->nfound = 0;
     memset(s->fired, 0, sizeof s->fired);
     return 0;
 }
@@ -590,100 +574,22 @@ static void restart_signs(dopri5_state *s, const double *g)
 
 /* ---- extrema of the quantities ---- */
 
-/* Brent's method on the dense output of the last two steps stops when the
- * bracket is this fraction of the samples' span, or twice the method's
- * own resolution in t (GSL's, sqrt(ε) |t|): an extremum's value depends
- * on its time quadratically, so the metric is then exact to ~1e-14 of its
- * curvature term. */
-#define POLISH_TOLERANCE 1e-7
-#define POLISH_ITERATIONS 12
-
-typedef struct polish {
-    dopri5_state *s;
-    size_t q;
-    double sense;
-    double best;                /* -sense M_q at the best point so far */
-    double row[MAX_QUANTITIES]; /* every quantity there                */
-    int failed;
-} polish;
-
-/* -sense M_q(t) on the dense output; remembers the best point's row. */
-static double polish_value(double t, void *ctx)
+/* The quantities at t on the dense output of the last two steps. */
+static int quantities_at(void *ctx, double t, double *m)
 {
-    polish *p = ctx;
-    dopri5_state *s = p->s;
+    dopri5_state *s = ctx;
     double u[LSA_MAX_DIM], g[MAX_EVENTS];
     state_at_two(s, t, u);
-    if (p->failed || s->p.events(t, u, g, s->p.ctx) < 0) {
-        p->failed = 1;
-        return NAN;
-    }
-    const double *m = g + s->p.nevents;
-    double v = -p->sense * m[p->q];
-    if (v < p->best) {
-        p->best = v;
-        memcpy(p->row, m, s->p.nquantities * sizeof *m);
-    }
-    return v;
-}
-
-/* The extremum of M_q between the first and last of the three samples,
- * whose middle one is the best: Brent's minimisation (GSL) of -sense M_q
- * from that bracket; the row found goes to s->found.  -1 if an evaluation
- * failed (the problem's budget, a non-finite value). */
-static int polish_extremum(dopri5_state *s, size_t q, double sense)
-{
-    const size_t nq = s->p.nquantities;
-    const double *const *m = (const double *const *)s->sample;
-    polish p = {s, q, sense, -sense * m[1][q], {0}, 0};
-    memcpy(p.row, m[1], nq * sizeof *p.row);
-    gsl_function F = {polish_value, &p};
-    double lo = s->sample_t[0], hi = s->sample_t[2];
-    double tol =
-        fmax(POLISH_TOLERANCE * (hi - lo), 2 * GSL_SQRT_DBL_EPSILON * fabs(s->sample_t[1]));
-    lsa_gsl_errors_off();
-    /* a tie with the earlier sample is no bracket: that sample is kept */
-    if (gsl_min_fminimizer_set_with_values(s->minimizer, &F, s->sample_t[1], p.best, lo,
-                                           -sense * m[0][q], hi, -sense * m[2][q]) == GSL_SUCCESS)
-        for (int i = 0; i < POLISH_ITERATIONS && !p.failed; i++)
-            if (gsl_min_fminimizer_iterate(s->minimizer) != GSL_SUCCESS ||
-                gsl_min_test_interval(gsl_min_fminimizer_x_lower(s->minimizer),
-                                      gsl_min_fminimizer_x_upper(s->minimizer), tol,
-                                      0.0) == GSL_SUCCESS)
-                break;
-    if (p.failed) return -1;
-    memcpy(s->found + s->nfound * nq, p.row, nq * sizeof *p.row);
-    s->nfound++;
+    if (s->p.events(t, u, g, s->p.ctx) < 0) return -1;
+    memcpy(m, g + s->p.nevents, s->p.nquantities * sizeof *m);
     return 0;
 }
 
-/* The quantities g[nevents...] at t, the end of an accepted step (or the
- * start, or a located event): the middle of the last three samples is a
- * best sample of M_q where sense M_q there is at least the one before and
- * beyond the one after, and the extremum lies between those two: only
- * then is there work (polish_extremum).  -1 if that failed. */
+/* g's quantities at t (a step's end, the start, a located event) as the
+ * next sample of the extrema (extrema.h); -1 if locating one failed. */
 static int take_sample(dopri5_state *s, double t, const double *g)
 {
-    const size_t nq = s->p.nquantities;
-    if (nq == 0) return 0;
-    double *m = s->sample[0]; /* the oldest row takes the new sample */
-    s->sample[0] = s->sample[1];
-    s->sample[1] = s->sample[2];
-    s->sample[2] = m;
-    s->sample_t[0] = s->sample_t[1];
-    s->sample_t[1] = s->sample_t[2];
-    s->sample_t[2] = t;
-    const double *M = g + s->p.nevents;
-    for (size_t q = 0; q < nq; q++) m[q] = M[q];
-    if (s->nsamples < 3 && ++s->nsamples < 3) return 0;
-    const double *a = s->sample[0], *b = s->sample[1];
-    for (size_t q = 0; q < nq; q++) {
-        double sense = s->sense[q];
-        if (sense * b[q] >= sense * a[q] && sense * b[q] > sense * m[q] &&
-            polish_extremum(s, q, sense) != 0)
-            return -1;
-    }
-    return 0;
+    return lsa_extrema_sample(&s->extrema, t, g + s->p.nevents, quantities_at, s);
 }
 
 /* ---- a clean re-step to a located event ---- */
@@ -778,7 +684,7 @@ static lsa_step_result dopri5_step(void *state, double t_stop, double *t, double
 {
     dopri5_state *s = state;
     s->left_domain = 0;
-    s->nfound = 0;
+    lsa_extrema_clear(&s->extrema);
     double now = s->pending ? s->t_report : s->t;
     if (t_stop <= now) { /* already there: no step */
         s->t_piece = now;
@@ -850,8 +756,7 @@ static int dopri5_left_domain(const void *state)
 static size_t dopri5_extrema(const void *state, const double **rows)
 {
     const dopri5_state *s = state;
-    *rows = s->found;
-    return s->nfound;
+    return lsa_extrema_found(&s->extrema, rows);
 }
 
 const lsa_integrator_type lsa_integrator_dopri5_type = {
