@@ -106,15 +106,16 @@ static int observe_shifted(const lsa_phase *ph, double t, const double *u, const
  * difference above round-off in the phase's first tiny steps.  Only its sign changes
  * matter: an extremum's value is evaluated exactly where the root lies, and
  * a time error of O(δ) enters the metric as O(δ²).  Two evaluations of the
- * equations of motion per call, the first of which also gives du/dt at
- * (t, u) into f.  Returns 0, 1 where (t, u) is outside the domain, or -1 when the integration must
- * stop: a non-finite value (a NaN state; a root search on NaN never ends) or the budget spent. */
-static int events_and_rates(driver *d, double t, const double *u, double *g, double *f)
+ * equations of motion per call.  A non-finite value (a NaN state) stops the
+ * integration: a root search on NaN never ends. */
+static int driver_events(double t, const double *u, double *g, void *ctx)
 {
+    driver *d = ctx;
     const lsa_phase *ph = d->ph;
+    double f[LSA_MAX_DIM];
     lsa_observation centre, shifted;
     if (spend(d, 2) != 0) return -1;
-    int inside = ph->observe(ph->ctx, t, u, &centre, f) == 0, outside = !inside;
+    int inside = ph->observe(ph->ctx, t, u, &centre, f) == 0;
     for (size_t k = 0; k < ph->nterminal; k++) g[k] = centre.event[k];
     double *dM = g + ph->nterminal, h = d->delta;
     if (inside && observe_shifted(ph, t, u, f, h, &shifted) != 0) {
@@ -136,26 +137,15 @@ static int events_and_rates(driver *d, double t, const double *u, double *g, dou
             d->stop = LSA_END_NONFINITE;
             return -1;
         }
-    return outside;
-}
-
-static int driver_events(double t, const double *u, double *g, void *ctx)
-{
-    double f[LSA_MAX_DIM];
-    return events_and_rates(ctx, t, u, g, f) < 0 ? -1 : 0;
-}
-
-/* The events and du/dt at a step's end in one go: the rates are those
- * driver_rhs gives (observe() computes them as rhs() does). */
-static int driver_rhs_events(double t, const double *u, double *dudt, double *g, void *ctx)
-{
-    return events_and_rates(ctx, t, u, g, dudt);
+    return 0;
 }
 
 /* For a backend that locates extrema: the terminal events, then the
  * tracked quantities, from one evaluation (and du/dt into f unless it is
  * NULL).  Outside the domain the quantities are the worst values they can
- * have, so that no extremum lies there.  Returns as events_and_rates. */
+ * have, so that no extremum lies there.  Returns 0, 1 where (t, u) is
+ * outside the domain, or -1 when the integration must stop: a non-finite
+ * value (a NaN state) or the budget spent. */
 static int events_and_quantities(driver *d, double t, const double *u, double *g, double *f)
 {
     const lsa_phase *ph = d->ph;
@@ -268,7 +258,7 @@ static int setup(lsa_integrator *it, const lsa_phase *ph, driver *d, double rtol
                      .ctx = d,
                      .time_scale = ph->time_scale,
                      .atol_factor = ph->atol_factor,
-                     .rhs_events = d->backend_extrema ? driver_rhs_quantities : driver_rhs_events,
+                     .rhs_events = d->backend_extrema ? driver_rhs_quantities : NULL,
                      .nquantities = d->backend_extrema ? d->ntracked : 0,
                      .senses = senses};
     return lsa_integrator_start(it, &p, ph->t0, ph->u0, rtol, atol);

@@ -3,10 +3,12 @@
  * metric extrema on the continuous solution, time-series rows.
  *
  * Extrema (model.md §7): a phase's observe() gives the tracked quantities
- * (|v|, |a|, KE, P, F_um at the end mass).  Their time derivatives along
- * the flow are added as extra event functions, so the integrator's root
- * finding locates every interior extremum on its dense output; the
- * quantities are evaluated there, at phase ends and at breakpoints. */
+ * (|v|, |a|, KE, P, F_um at the end mass).  A backend that locates extrema
+ * (dopri5) gets them as its problem's quantities and reports the interior
+ * extrema it finds on its dense output; for another (ARKODE) their time
+ * derivatives along the flow are added as extra event functions, so that
+ * its root finding locates them.  The quantities are evaluated there, at
+ * phase ends and at breakpoints. */
 #ifndef LSA_PHASE_H
 #define LSA_PHASE_H
 
