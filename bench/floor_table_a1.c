@@ -211,6 +211,7 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
 /* One accepted step [t0, t0 + h] and its dense output. */
 typedef struct dense {
     double t0, h, cont[5][NMAX];
+    double f0[NMAX]; /* f(t0): a re-step's first stage */
 } dense;
 
 typedef struct dp5 {
@@ -264,14 +265,79 @@ INLINE double initial_step(phase_kind k, sim *sm, dp5 *s, double T, double room)
     return fmin(fmin(100.0 * h, h1), cap);
 }
 
+/* The stages of a trial step of size h from (s->t, s->u, k1 = s->f): the
+ * new state, k2..k7 (k7 = f there, FSAL) and its evaluation; the error
+ * norm, the RMS of e_i / (atol_i + rtol max(|u_i|, |u_new_i|)).  0, or 1
+ * for a stage outside the domain. */
+typedef struct trial {
+    double k[7][NMAX], y_new[NMAX], err;
+    obs o;
+} trial;
+
+INLINE int dp5_trial(phase_kind k, sim *sm, const dp5 *s, double h, double t_new, trial *tr)
+{
+    double y[NMAX];
+    const double *k1 = s->f, *u = s->u;
+    double *k2 = tr->k[1], *k3 = tr->k[2], *k4 = tr->k[3], *k5 = tr->k[4], *k6 = tr->k[5],
+           *k7 = tr->k[6];
+    const int n = s->n;
+    for (int i = 0; i < n; i++) y[i] = u[i] + h * a21 * k1[i];
+    if (rhs(k, sm, s->t + c2 * h, y, k2, &tr->o) != 0) return 1;
+    for (int i = 0; i < n; i++) y[i] = u[i] + h * (a31 * k1[i] + a32 * k2[i]);
+    if (rhs(k, sm, s->t + c3 * h, y, k3, &tr->o) != 0) return 1;
+    for (int i = 0; i < n; i++) y[i] = u[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+    if (rhs(k, sm, s->t + c4 * h, y, k4, &tr->o) != 0) return 1;
+    for (int i = 0; i < n; i++)
+        y[i] = u[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+    if (rhs(k, sm, s->t + c5 * h, y, k5, &tr->o) != 0) return 1;
+    for (int i = 0; i < n; i++)
+        y[i] = u[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+    if (rhs(k, sm, t_new, y, k6, &tr->o) != 0) return 1;
+    for (int i = 0; i < n; i++)
+        tr->y_new[i] = u[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+    if (rhs(k, sm, t_new, tr->y_new, k7, &tr->o) != 0) return 1;
+    double sum = 0.0;
+    for (int i = 0; i < n; i++) {
+        double e =
+            h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+        double r = e / (s->atol[i] + s->rtol * fmax(fabs(u[i]), fabs(tr->y_new[i])));
+        sum += r * r;
+    }
+    tr->err = sqrt(sum / n);
+    return 0;
+}
+
+/* Accepts trial tr of size h: its dense output, then (t_new, y_new, k7). */
+INLINE void dp5_accept(sim *sm, dp5 *s, double h, double t_new, const trial *tr)
+{
+    const double *k1 = s->f;
+    const double(*kk)[NMAX] = tr->k;
+    s->cur = !s->cur;
+    dense *d = &s->step[s->cur];
+    d->t0 = s->t;
+    d->h = h;
+    for (int i = 0; i < s->n; i++) {
+        double diff = tr->y_new[i] - s->u[i], bspl = h * k1[i] - diff;
+        d->cont[0][i] = s->u[i];
+        d->cont[1][i] = diff;
+        d->cont[2][i] = bspl;
+        d->cont[3][i] = diff - h * kk[6][i] - bspl;
+        d->cont[4][i] = h * (d1 * k1[i] + d3 * kk[2][i] + d4 * kk[3][i] + d5 * kk[4][i] +
+                             d6 * kk[5][i] + d7 * kk[6][i]);
+        d->f0[i] = k1[i];
+    }
+    s->t = t_new;
+    memcpy(s->u, tr->y_new, sizeof tr->y_new);
+    memcpy(s->f, kk[6], sizeof kk[6]);
+    s->o = tr->o;
+    sm->steps++;
+}
+
 /* One accepted step from (s->t, s->u), ending exactly at t_stop if it gets
  * within 1.01 h of it.  0, or -1 (step too small, too many rejections). */
 INLINE int dp5_step(phase_kind k, sim *sm, dp5 *s, double t_stop)
 {
-    double k2[NMAX], k3[NMAX], k4[NMAX], k5[NMAX], k6[NMAX], k7[NMAX], y[NMAX], y_new[NMAX];
-    const double *k1 = s->f;
-    const int n = s->n;
-    obs o;
+    trial tr;
     for (int rejections = 0;;) {
         double h = s->h, t_new = s->t + h;
         int to_stop = s->t + 1.01 * h >= t_stop;
@@ -281,33 +347,13 @@ INLINE int dp5_step(phase_kind k, sim *sm, dp5 *s, double t_stop)
         } else if (0.1 * h <= fabs(s->t) * DBL_EPSILON || !(h > 0)) {
             return -1;
         }
-        /* the stages; one outside the domain: four times smaller */
-        for (int i = 0; i < n; i++) y[i] = s->u[i] + h * a21 * k1[i];
-        if (rhs(k, sm, s->t + c2 * h, y, k2, &o) != 0) goto outside;
-        for (int i = 0; i < n; i++) y[i] = s->u[i] + h * (a31 * k1[i] + a32 * k2[i]);
-        if (rhs(k, sm, s->t + c3 * h, y, k3, &o) != 0) goto outside;
-        for (int i = 0; i < n; i++) y[i] = s->u[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-        if (rhs(k, sm, s->t + c4 * h, y, k4, &o) != 0) goto outside;
-        for (int i = 0; i < n; i++)
-            y[i] = s->u[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-        if (rhs(k, sm, s->t + c5 * h, y, k5, &o) != 0) goto outside;
-        for (int i = 0; i < n; i++)
-            y[i] =
-                s->u[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-        if (rhs(k, sm, t_new, y, k6, &o) != 0) goto outside;
-        for (int i = 0; i < n; i++)
-            y_new[i] =
-                s->u[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-        if (rhs(k, sm, t_new, y_new, k7, &o) != 0) goto outside;
-        /* the RMS norm of e_i / (atol_i + rtol max(|u_i|, |u_new_i|)) */
-        double sum = 0.0;
-        for (int i = 0; i < n; i++) {
-            double e =
-                h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
-            double r = e / (s->atol[i] + s->rtol * fmax(fabs(s->u[i]), fabs(y_new[i])));
-            sum += r * r;
+        if (dp5_trial(k, sm, s, h, t_new, &tr) != 0) { /* outside: four times smaller */
+            s->rejected = 1;
+            s->h = 0.25 * h;
+            if (++s->domain_retries > MAX_DOMAIN_RETRIES) return -1;
+            continue;
         }
-        double err = sqrt(sum / n);
+        double err = tr.err;
         if (!(err <= 1.0)) {
             s->rejected = 1;
             s->h = h / fmin(1.0 / FAC_MIN, pow(err, PI_ALPHA) / SAFETY);
@@ -321,32 +367,31 @@ INLINE int dp5_step(phase_kind k, sim *sm, dp5 *s, double t_stop)
         if (s->rejected) h_next = fmin(h_next, h);
         s->facold = fmax(err, 1e-4);
         s->rejected = 0;
-        s->cur = !s->cur;
-        dense *d = &s->step[s->cur];
-        d->t0 = s->t;
-        d->h = h;
-        for (int i = 0; i < n; i++) {
-            double diff = y_new[i] - s->u[i], bspl = h * k1[i] - diff;
-            d->cont[0][i] = s->u[i];
-            d->cont[1][i] = diff;
-            d->cont[2][i] = bspl;
-            d->cont[3][i] = diff - h * k7[i] - bspl;
-            d->cont[4][i] =
-                h * (d1 * k1[i] + d3 * k3[i] + d4 * k4[i] + d5 * k5[i] + d6 * k6[i] + d7 * k7[i]);
-        }
-        s->t = t_new;
-        memcpy(s->u, y_new, sizeof y_new);
-        memcpy(s->f, k7, sizeof k7);
-        s->o = o;
+        dp5_accept(sm, s, h, t_new, &tr);
         s->h = h_next;
         if (to_stop && h < planned) s->h = fmax(s->h, planned);
-        sm->steps++;
         return 0;
-    outside:
-        s->rejected = 1;
-        s->h = 0.25 * h;
-        if (++s->domain_retries > MAX_DOMAIN_RETRIES) return -1;
     }
+}
+
+/* A clean re-step to the located event t_e, as lamsa's dopri5 does: one
+ * step from the start of the last, of size t_e - t0, so that the end state
+ * is a step's end, not a value of the interpolant.  1 with (u, o) the
+ * state and evaluation there; 0 (nothing changed) where a stage leaves the
+ * domain or the error test fails. */
+INLINE int dp5_restep(phase_kind k, sim *sm, dp5 *s, double t_e, double *u, obs *o)
+{
+    const dense *d = &s->step[s->cur];
+    if (!(t_e > d->t0 && t_e < s->t)) return 0;
+    dp5 back = *s;
+    back.t = d->t0;
+    memcpy(back.u, d->cont[0], sizeof back.u);
+    memcpy(back.f, d->f0, sizeof back.f);
+    trial tr;
+    if (dp5_trial(k, sm, &back, t_e - d->t0, t_e, &tr) != 0 || !(tr.err <= 1.0)) return 0;
+    memcpy(u, tr.y_new, sizeof tr.y_new);
+    *o = tr.o;
+    return 1;
 }
 
 /* ---- extrema and events on the dense output ---- */
@@ -512,6 +557,7 @@ INLINE int run_phase(phase_kind k, sim *sm, int n, const double *atol, double t0
         int ended = s.o.g <= 0;
         if (ended) {
             end->t = locate_event(k, sm, &s, g_lo, end->u, &end->o);
+            dp5_restep(k, sm, &s, end->t, end->u, &end->o);
             tracked(sm, &end->o, next);
         } else {
             tracked(sm, &s.o, next);

@@ -55,10 +55,11 @@ benchmark('contact', bench_contact,
 # The floor (floor_table_a1.c): a hand-written DOPRI5 loop on the Table A1
 # equations, checked against lamsa through the C API at the model's
 # tolerances (rtol 1e-10).  It takes the steps lamsa's dopri5 backend takes,
-# so the two agree to 1e-9 (measured: 2e-11); ARKODE's steps differ, and at
-# rtol 1e-10 lamsa's two backends differ by 6e-9 in direct actuation's
-# KE_max (3e-9 in v_to; the exact value lies between), so against arkode the
-# limit is 1e-8.
+# re-stepping to located ends as it does, so the two agree to 1e-9
+# (measured: 3e-15); ARKODE's steps differ, and at rtol 1e-10 it is 1.2e-9
+# from both in direct actuation's KE_max (its v_to 6e-10 from the value
+# converged at rtol 1e-13, dopri5's 3e-11), so against arkode the limit is
+# 1e-8.
 floor_table_a1 = executable('floor_table_a1', 'floor_table_a1.c',
   dependencies : [liblamsa_model_public_dep, m_dep],
   c_args : ['-DLAMSA_BENCH_MODEL="' + bench_model + '"',
