@@ -36,6 +36,18 @@ typedef struct row_text {
     int truncated;
 } row_text;
 
+/* Appends n bytes of s. */
+static void add(row_text *t, const char *s, size_t n)
+{
+    if ((size_t)(t->end - t->at) <= n) {
+        t->truncated = 1;
+        return;
+    }
+    memcpy(t->at, s, n);
+    t->at += n;
+    *t->at = '\0';
+}
+
 static void addf(row_text *t, const char *format, ...) LAMSA_PRINTF(2, 3);
 static void addf(row_text *t, const char *format, ...)
 {
@@ -56,7 +68,7 @@ static void cell(row_text *t, double v)
     if (isfinite(v))
         addf(t, "%.17g", v);
     else if (isinf(v))
-        addf(t, "%s", v > 0 ? "inf" : "-inf");
+        add(t, v > 0 ? "inf" : "-inf", v > 0 ? 3 : 4);
 }
 
 /* Widest cells: a %.17g number ("-1.2345678901234567e-308", 24 bytes and
@@ -75,13 +87,13 @@ size_t lsa_sweep_format_row(char *buf, size_t capacity, const lsa_model *m,
     for (size_t k = 0; k < lsa_sweep_column_count(m); k++) {
         double v;
         const char *word = lsa_sweep_cell(lsa_sweep_column_at(m, k), r, &v);
-        if (k) addf(&t, ",");
+        if (k) add(&t, ",", 1);
         if (word)
-            addf(&t, "%s", word);
+            add(&t, word, strlen(word));
         else
             cell(&t, v);
     }
-    addf(&t, "\n");
+    add(&t, "\n", 1);
     return t.truncated ? 0 : (size_t)(t.at - buf);
 }
 
