@@ -36,8 +36,9 @@ typedef struct pipeline {
     char *text;
     size_t capacity, row_capacity;
     size_t taken, written; /* points handed out, rows handed on         */
+    size_t finished;       /* points simulated                          */
     size_t next;           /* the next point to hand out                */
-    int stop;
+    int stop, waiting;     /* waiting: the writer sleeps for rows       */
 } pipeline;
 
 typedef struct worker_thread {
@@ -106,7 +107,10 @@ static void *work(void *arg)
         fill(w, s);
         pthread_mutex_lock(&p->lock);
         s->done = 1;
-        pthread_cond_signal(&p->filled);
+        p->finished++;
+        if (p->waiting && (p->finished - p->written >= p->capacity / 2 ||
+                           (p->next >= p->plan->end && p->finished == p->taken)))
+            pthread_cond_signal(&p->filled); /* half the window, or the last: a batch */
     }
     pthread_mutex_unlock(&p->lock);
     return NULL;
@@ -127,7 +131,9 @@ static void wait_a_while(pthread_cond_t *c, pthread_mutex_t *lock)
 }
 
 /* Hands the rows to the sink in order until every planned point is
- * written or the sink refuses one.  The calling thread. */
+ * written or the sink refuses one.  The calling thread; it sleeps until
+ * half the window is done (or the last point), so that it wakes once a
+ * batch, not once a point, and frees the slots it wrote when it sleeps. */
 static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
 {
     int rc = 0;
@@ -135,10 +141,13 @@ static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
     while (rc == 0 && !(p->next >= p->plan->end && p->written == p->taken)) {
         slot *s = &p->slots[p->written % p->capacity];
         if (!s->done) {
+            pthread_cond_broadcast(&p->freed); /* the slots written so far */
             pthread_mutex_unlock(&p->lock);
             rc = sink->idle(sink->ctx);
             pthread_mutex_lock(&p->lock);
+            p->waiting = 1;
             if (!s->done) wait_a_while(&p->filled, &p->lock);
+            p->waiting = 0;
             continue;
         }
         pthread_mutex_unlock(&p->lock);
@@ -146,7 +155,6 @@ static int write_rows(pipeline *p, const lsa_sweep_sink *sink)
         pthread_mutex_lock(&p->lock);
         s->done = 0;
         p->written++;
-        pthread_cond_signal(&p->freed);
     }
     p->stop = 1;
     pthread_cond_broadcast(&p->freed);
