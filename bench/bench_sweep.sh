@@ -9,20 +9,22 @@
 # mpirun is found, with 2 MPI ranks of 1 thread each (CPU time: every
 # rank's and mpirun's), peak RSS
 # for 1e5 points and for the 1000 x 1000 map ("quick" skips the 1e6-point
-# run, about 2 x 4 minutes on 2 cores).  "map NKxNM": the map at NK
-# stiffnesses x NM masses, once on 1 thread and once on 2, each with its
-# wall time, CPU time (user + system), peak RSS, and the 2-thread
-# efficiency, wall(1 thread) / (2 wall(2 threads)), and the ratio of
-# their CPU times (the work the second thread adds); METHOD is the
-# integrator backend, solver.method (arkode, the default, or dopri5).
+# run).  "map NKxNM": the map at NK stiffnesses x NM masses, once on 1
+# thread and once on 2, each with its wall time, CPU time (user +
+# system), peak RSS, and the 2-thread efficiency, wall(1 thread) / (2
+# wall(2 threads)), and the ratio of their CPU times (the work the second
+# thread adds); then on 2 threads with --no-direct-reuse (direct
+# actuation simulated at every point, not once per load mass); METHOD is
+# the integrator backend, solver.method (dopri5, the default, or arkode).
 set -eu
 lamsa="$1"; mode="${2:-}"
 here=$(cd "$(dirname "$0")/.." && pwd)
 zone="$here/models/lamsa-zone-mass-stiffness.yaml"
 [ -x /usr/bin/time ] || { echo "bench_sweep.sh: /usr/bin/time not found (Debian package time)" >&2; exit 2; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-method=arkode
+method=dopri5
 launch="" how=threads # rate's launcher (mpirun -n 2) and its label
+every=""              # --no-direct-reuse: direct actuation simulated at every point
 model() { # model NK NM: the zone map at NK spring stiffnesses x NM load masses
     out="$tmp/m-$1x$2.yaml"
     sed -e "s/^\(  spring\.k0: {logspace: \[[^]]*, \)[0-9]*\]}/\1$1]}/" \
@@ -35,7 +37,7 @@ model() { # model NK NM: the zone map at NK spring stiffnesses x NM load masses
 }
 measure() { # measure MODEL THREADS -> "wall_s user_s sys_s peak_kib"
     /usr/bin/time -f '%e %U %S %M' -o "$tmp/time" $launch "$lamsa" sweep "$1" --threads "$2" --quiet -o "$tmp/out.csv" --force \
-        --set solver.method="$method"
+        --set solver.method="$method" $every
     cat "$tmp/time"
 }
 rate() { # rate MODEL THREADS POINTS -> one line; sets $wall and $cpu
@@ -46,7 +48,7 @@ rate() { # rate MODEL THREADS POINTS -> one line; sets $wall and $cpu
 }
 if [ "$mode" = map ]; then
     grid="${3:?bench_sweep.sh: map needs a grid NKxNM, e.g. 100x100}"
-    nk=${grid%x*}; nm=${grid#*x}; method=${4:-arkode}
+    nk=${grid%x*}; nm=${grid#*x}; method=${4:-dopri5}
     case "$nk$nm" in *[!0-9]*|'') echo "bench_sweep.sh: grid '$grid' is not NKxNM" >&2; exit 2 ;; esac
     m=$(model "$nk" "$nm")
     echo "the LaMSA-zone map at $nk x $nm ($((nk * nm)) points), integrator $method:"
@@ -56,6 +58,10 @@ if [ "$mode" = map ]; then
     # machine shared with other jobs the wall times also measure them
     awk -v a="$wall1" -v b="$wall2" -v c="$cpu1" -v d="$cpu2" \
         'BEGIN { printf "2-thread efficiency: %.1f %% (speed-up %.2f); CPU time 2 threads / 1: %.2f\n", 100 * a / (2 * b), a / b, d / c }'
+    # the same map simulating direct actuation at every point (the spring
+    # axis does not change it: by default one simulation per load mass)
+    every=--no-direct-reuse how="threads, --no-direct-reuse"
+    rate "$m" 2 $((nk * nm))
     exit 0
 fi
 m=$(model 50 40)

@@ -14,7 +14,8 @@
 # 5000).  The reference code runs the Table A1 system through
 # bench/octave_reference_table_a1.m, timed with Octave's cputime around
 # solve_lamsa and solve_direct_actuation.  lamsa runs models/cook2022-table-a1.yaml
-# as a sweep of PAIRS identical points (`lamsa sweep --threads 1`, each
+# as a sweep of PAIRS identical points (`lamsa sweep --threads 1
+# --no-direct-reuse`: every point simulates both systems, each
 # point a LaMSA and a direct-actuation simulation), timed as the process's
 # user + system CPU time (/usr/bin/time, Debian package `time`), so its
 # start-up, model loading and CSV output count against it; for each
@@ -69,7 +70,7 @@ for method in arkode dopri5; do
         set -- --set solver.method=$method
         [ $tol = default ] && set -- "$@" --set solver.rtol=1e-8 --set solver.atol=1e-12
         /usr/bin/time -f '%U %S' -o "$tmp/time" \
-            "$lamsa" sweep "$model" --threads 1 --quiet --force -o "$tmp/out.csv" "$@"
+            "$lamsa" sweep "$model" --threads 1 --quiet --force --no-direct-reuse -o "$tmp/out.csv" "$@"
         cpu=$(awk '{ print $1 + $2 }' "$tmp/time")
         # t_to and v_to of both systems from the first row (columns by name)
         metrics=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i }

@@ -58,6 +58,7 @@ sweep_sources = files(
   'sweep/sweep_mat.c',
   'sweep/sweep_record.c',
   'sweep/sweep_point.c',
+  'sweep/direct_reuse.c',
   'sweep/sweep_loop.c',
   'sweep/isolate.c',
   'sweep/sweep_isolated.c',

@@ -33,7 +33,10 @@ static const char usage[] =
     "  --threads N            threads, or worker processes with --isolate\n"
     "                         (default: all cores; under mpirun, shared by\n"
     "                         the ranks on a machine)\n"
-    "  --quiet                no progress line on a terminal\n" LSA_CLI_ISOLATE_HELP
+    "  --quiet                no progress line on a terminal\n"
+    "  --no-direct-reuse      simulate direct actuation at every point, also\n"
+    "                         where an earlier point had the same loading\n"
+    "                         motor and load (the same numbers, more work)\n" LSA_CLI_ISOLATE_HELP
     "  --set ROLE.PARAM=VALUE override a parameter (repeatable)\n"
     "  --plugin-path DIRS     ':'-separated plugin directories searched "
     "first\n" LSA_CLI_INSECURE_HELP;
@@ -43,7 +46,7 @@ typedef struct sweep_cli {
     const char **sets, **shards;
     size_t nsets, nshards;
     size_t shard, nshard; /* --shard K/N; 0: all points */
-    int resume, force, quiet, threads, allow_insecure, isolate, merge;
+    int resume, force, quiet, threads, allow_insecure, isolate, merge, no_direct_reuse;
     int rank, ranks;      /* under mpirun (sweep_mpi.h); else 0 of 1 */
     int loaded;           /* this rank loaded the model (lsa_mpi_all) */
     double point_timeout; /* 0: not given */
@@ -116,6 +119,7 @@ static int parse(int argc, char **argv, sweep_cli *c)
                                             {"point-timeout", required_argument, 0, 'T'},
                                             {"shard", required_argument, 0, 'S'},
                                             {"merge", no_argument, 0, 'M'},
+                                            {"no-direct-reuse", no_argument, 0, 'D'},
                                             {0, 0, 0, 0}};
     for (int opt; (opt = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
         char *end;
@@ -129,6 +133,7 @@ static int parse(int argc, char **argv, sweep_cli *c)
         case 'I': c->allow_insecure = 1; break;
         case 'i': c->isolate = 1; break;
         case 'M': c->merge = 1; break;
+        case 'D': c->no_direct_reuse = 1; break;
         case 'S':
             if (parse_shard(optarg, c) != 0) return -1;
             break;
@@ -233,9 +238,9 @@ static int threads_per_rank(const sweep_cli *c)
 
 static lsa_sweep_options options_of(const sweep_cli *c, size_t end)
 {
-    return (lsa_sweep_options){threads_per_rank(c), end,
-                               c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
-                               c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT};
+    return (lsa_sweep_options){
+        threads_per_rank(c), end, c->rank == 0 && !c->quiet && isatty(STDERR_FILENO),
+        c->point_timeout ? c->point_timeout : LSA_CLI_POINT_TIMEOUT, c->no_direct_reuse};
 }
 
 /* Points [first, end) (0: every point) into `out` (the CSV's or a .mat's

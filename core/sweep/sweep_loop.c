@@ -199,13 +199,14 @@ static int setup(pipeline *p, const lsa_model *m, const lsa_sweep_plan *plan,
     return 0;
 }
 
-/* A worker: its thread started if `spawn`. */
-static int start_worker(worker_thread *w, pipeline *p, int spawn)
+/* A worker sharing `reuse` (may be NULL): its thread started if `spawn`. */
+static int start_worker(worker_thread *w, pipeline *p, int spawn, lsa_direct_reuse *reuse)
 {
     const lsa_sweep *s = &p->model->sweep;
     w->p = p;
     w->storage = calloc(s->naxes + s->nexpressions + 2, sizeof *w->storage);
     if (!w->storage || lsa_sweep_worker_init(&w->worker, p->model) != 0) return -1;
+    w->worker.direct_reuse = reuse;
     w->result.coord = w->storage;
     w->result.coupled = w->storage + s->naxes + 1;
     if (!spawn) return 0;
@@ -233,15 +234,16 @@ int lsa_sweep_threads(int threads)
     return threads > 0 ? threads : cores > 0 ? (int)cores : 1;
 }
 
-int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threads,
+int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, const lsa_sweep_options *o,
                        const lsa_sweep_sink *sink, lsa_diag *diag)
 {
-    threads = lsa_sweep_threads(threads);
+    int threads = lsa_sweep_threads(o->threads);
     pipeline p;
     worker_thread *w = calloc((size_t)threads, sizeof *w);
     int spawn = threads > 1 || plan->ranks > 1; /* MPI: the writer waits apart */
+    lsa_direct_reuse *reuse = o->no_direct_reuse ? NULL : lsa_direct_reuse_new();
     int rc = w && setup(&p, m, plan, sink, threads) == 0 ? 0 : -1;
-    for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p, spawn);
+    for (int i = 0; rc == 0 && i < threads; i++) rc = start_worker(&w[i], &p, spawn, reuse);
     if (rc != 0)
         lsa_diag_error(diag, (lsa_pos){0}, "cannot start the sweep's threads: %s",
                        strerror(errno ? errno : ENOMEM));
@@ -255,6 +257,7 @@ int lsa_sweep_pipeline(const lsa_model *m, const lsa_sweep_plan *plan, int threa
         free(p.text);
     }
     free(w);
+    lsa_direct_reuse_free(reuse);
     return rc;
 }
 
@@ -309,7 +312,7 @@ int lsa_sweep_run(const lsa_model *m, size_t first, const lsa_sweep_sink *out,
     lsa_progress_start(&c.progress, o->progress, first, plan.end);
     lsa_sweep_sink sink = {count_format, count_row, count_idle, &c};
     size_t errors = diag->errors;
-    int rc = lsa_sweep_pipeline(m, &plan, o->threads, &sink, diag);
+    int rc = lsa_sweep_pipeline(m, &plan, o, &sink, diag);
     if (rc != 0 && diag->errors == errors)
         lsa_diag_error(diag, (lsa_pos){0}, "writing the sweep's rows failed");
     lsa_progress_finish(&c.progress);

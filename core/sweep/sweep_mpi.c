@@ -165,7 +165,7 @@ static int run_root(const lsa_model *m, const lsa_sweep_plan *plan, FILE *out,
     r.buffer = malloc(r.capacity);
     lsa_progress_start(&r.progress, o->progress, plan->first, plan->end);
     lsa_sweep_sink sink = {lsa_sweep_csv_sink(out).format, receive_row, receive_idle, &r};
-    int rc = r.buffer ? lsa_sweep_pipeline(m, plan, o->threads, &sink, d) : -1;
+    int rc = r.buffer ? lsa_sweep_pipeline(m, plan, o, &sink, d) : -1;
     if (rc == 0) rc = receive_until(&r, plan->end);
     if (rc == 0) rc = receive_idle(&r);
     lsa_progress_finish(&r.progress);
@@ -183,7 +183,7 @@ static int run_other(const lsa_model *m, const lsa_sweep_plan *plan, const lsa_s
     s.buffer[0] = malloc(s.capacity);
     s.buffer[1] = malloc(s.capacity);
     lsa_sweep_sink sink = {lsa_sweep_csv_sink(NULL).format, send_row, send_idle, &s};
-    int rc = s.buffer[0] && s.buffer[1] ? lsa_sweep_pipeline(m, plan, o->threads, &sink, d) : -1;
+    int rc = s.buffer[0] && s.buffer[1] ? lsa_sweep_pipeline(m, plan, o, &sink, d) : -1;
     for (int k = 0; k < 2; k++) wait_for(&s.request[k], MPI_STATUS_IGNORE);
     free(s.buffer[0]);
     free(s.buffer[1]);

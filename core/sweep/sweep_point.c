@@ -66,13 +66,25 @@ int lsa_sweep_point_values(lsa_sweep_worker *w, size_t index, lsa_point_result *
     return 0;
 }
 
+/* Direct actuation, or an earlier point's same direct system's result
+ * (direct_reuse.h) when there is no time series to record. */
+static int simulate_direct(lsa_sweep_worker *w, const lsa_system *sys, const lsa_series *s,
+                           lsa_result *r)
+{
+    lsa_direct_reuse *reuse = s ? NULL : w->direct_reuse;
+    if (reuse && lsa_direct_reuse_find(reuse, sys, w->values.values, r)) return 0;
+    int rc = lsa_simulate_direct(sys, &w->model->solver, w->workspace, r, s);
+    if (reuse && rc == 0) lsa_direct_reuse_keep(reuse, sys, w->values.values, r);
+    return rc;
+}
+
 static int simulate(lsa_sweep_worker *w, const lsa_system *sys, int system,
                     const lsa_series *const *series, lsa_point_result *r)
 {
     const lsa_series *s = series ? series[system] : NULL;
-    const lsa_solver_settings *set = &w->model->solver;
-    return system == LSA_SWEEP_LAMSA ? lsa_simulate_lamsa(sys, set, w->workspace, &r->lamsa, s)
-                                     : lsa_simulate_direct(sys, set, w->workspace, &r->direct, s);
+    return system == LSA_SWEEP_LAMSA
+               ? lsa_simulate_lamsa(sys, &w->model->solver, w->workspace, &r->lamsa, s)
+               : simulate_direct(w, sys, s, &r->direct);
 }
 
 void lsa_sweep_point_simulate(lsa_sweep_worker *w, unsigned systems,

@@ -2,14 +2,17 @@
 #ifndef LSA_SWEEP_POINT_H
 #define LSA_SWEEP_POINT_H
 
+#include "sweep/direct_reuse.h"
 #include "sweep/sweep_run.h"
 
-/* A thread's scratch: its integrator memory, parameter buffers, messages. */
+/* A thread's scratch: its integrator memory, parameter buffers, messages;
+ * and the sweep's table of direct-actuation results (NULL: none). */
 typedef struct lsa_sweep_worker {
     const lsa_model *model;
     lsa_workspace *workspace;
     lsa_point_values values;
     lsa_diag diag;
+    lsa_direct_reuse *direct_reuse;
 } lsa_sweep_worker;
 
 int lsa_sweep_worker_init(lsa_sweep_worker *w, const lsa_model *model);

@@ -17,6 +17,8 @@ typedef struct lsa_sweep_options {
     size_t end;           /* the last point + 1 (--shard); 0: all points  */
     int progress;         /* print a progress line on stderr             */
     double point_timeout; /* --isolate: s per simulation (isolate.h)     */
+    int no_direct_reuse;  /* --no-direct-reuse: simulate direct actuation
+                             at every point (direct_reuse.h)             */
 } lsa_sweep_options;
 
 /* One point's outcome. */
@@ -114,8 +116,9 @@ int lsa_sweep_threads(int threads);
  * core), each formatting its own rows, and hands the rows to the sink in
  * the plan's order from the calling thread.  Every wait sleeps; memory
  * is bounded (a window of points per thread).  0, or -1 (diag says why). */
-int lsa_sweep_pipeline(const lsa_model *model, const lsa_sweep_plan *plan, int threads,
-                       const lsa_sweep_sink *sink, lsa_diag *diag);
+int lsa_sweep_pipeline(const lsa_model *model, const lsa_sweep_plan *plan,
+                       const lsa_sweep_options *options, const lsa_sweep_sink *sink,
+                       lsa_diag *diag);
 
 /* Simulates points [first, end) (options->end, or every point) and
  * gives their rows to `out` in order.  Returns 0, or -1 if writing

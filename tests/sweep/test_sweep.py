@@ -442,6 +442,57 @@ class LoadingLimit(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
 
 
+class DirectReuse(unittest.TestCase):
+    """Points that share the loading motor and the load share one direct
+    simulation (core/sweep/direct_reuse.h): the file is the one that
+    simulating every point writes, byte for byte, with the direct system
+    varied by an axis, a free variable through a coupled parameter, and a
+    component state (the muscle's) on its inner axes and the LaMSA-only
+    spring on the outer one."""
+
+    MODEL = """\
+name: direct reuse
+loading_motor: {plugin: hill_muscle, F_max: '= 20 * s', v_max: 5, L_opt: 0.010, L_initial: 0.010, r_act: 200}
+unlatching_motor: {plugin: linear_motor, F_max: 0.25, v_max: 1, range: 0.005}
+spring: {plugin: exponential_spring, k0: 2000, l_c: 0.010, F_max: 20, mass: 2.0e-5}
+latch: {plugin: rounded_latch, radius: 2.0e-4, mass: 0.003}
+load: {plugin: point_mass, mass: 0.01}
+sweep:
+  spring.k0: [1000, 2000, 4000]
+  s: [0.5, 1, -1]
+  loading_motor.r_act: [100, .inf]
+  load.mass: {logspace: [1.0e-4, 1.0e-1, 4]}
+"""
+
+    def test_the_file_of_simulating_every_point(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            model = os.path.join(tmp, "reuse.yaml")
+            with open(model, "w") as f:
+                f.write(self.MODEL)
+            out = {}
+            for name, extra in (("reuse-1", ["--threads", "1"]), ("reuse-2", ["--threads", "2"]),
+                                ("every", ["--threads", "2", "--no-direct-reuse"])):
+                out[name] = os.path.join(tmp, name + ".csv")
+                p = run("sweep", model, "-o", out[name], *extra)
+                self.assertEqual(p.returncode, 0, p.stderr)
+            text = {}
+            for name, path in out.items():
+                with open(path) as f:
+                    text[name] = f.read()
+            every = text["every"]
+            self.assertEqual(text["reuse-1"], every)
+            self.assertEqual(text["reuse-2"], every)
+            data = rows(every)
+            self.assertEqual(len(data), 3 * 3 * 2 * 4)
+            self.assertTrue(any(r["direct.status"] == "ok" for r in data))
+            # s = -1: F_max < 0 is a bad parameter, no simulation
+            self.assertTrue(all(r["lamsa.status"] == "bad_parameter"
+                                for r in data if column(r, "s") == "-1"))
+            # the direct system differs between masses, r_act and s
+            ok = [r for r in data if r["direct.status"] == "ok"]
+            self.assertEqual(len({column(r, "direct.v_to") for r in ok}), 2 * 2 * 4)
+
+
 class Behaviour(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp()
