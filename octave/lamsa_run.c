@@ -3,7 +3,9 @@
  * struct:
  *   r = lamsa_run('model.yaml', 'load.mass', 0.02, ..., struct('series', false))
  *   r.status, r.reason, r.metrics, r.series     the LaMSA system
- *   r.direct.{status, reason, metrics, series}  direct actuation
+ *   r.loading_limit                             what set y0 ('' if unloaded)
+ *   r.direct.{status, reason, metrics, series,  direct actuation
+ *             loading_limit}                    (loading_limit always '')
  *   r.provenance                                lamsa, solver, components
  * Errors: lamsa:model (the model, FILE:LINE:COL), lamsa:run, lamsa:usage. */
 #include "lamsa_mex.h"
@@ -36,6 +38,7 @@ static mxArray *system_result(const lamsa_simulation *sim, lamsa_system_kind whi
     mxArray *r = lamsa_mex_struct();
     lamsa_mex_put(r, "status", mxCreateString(lamsa_status_name(status)));
     lamsa_mex_put(r, "reason", mxCreateString(lamsa_simulation_reason(sim, which)));
+    lamsa_mex_put(r, "loading_limit", mxCreateString(lamsa_simulation_loading_limit(sim, which)));
     lamsa_mex_put(r, "metrics", lamsa_mex_metrics(sim, which));
     if (with_series) lamsa_mex_put(r, "series", series(sim, which));
     return r;

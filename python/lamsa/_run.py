@@ -22,19 +22,23 @@ SOLVER_COUNTS = ("max_steps", "max_evaluations", "samples")  # integers
 @dataclass
 class SystemResult:
     """One system's run: status name ("ok", "latch_stuck", ...), reason
-    ("" when ok), metrics {name: float} (only those its status defines), and
+    ("" when ok), metrics {name: float} (only those its status defines),
     series {column: NumPy array} with "phase" an array of str (None unless
-    recorded)."""
+    recorded), and loading_limit, what set the loaded displacement y0
+    ("motor", "range", "max_latching_dist" or "friction"; "" for direct
+    actuation and where the spring was not loaded)."""
     status: str
     reason: str
     metrics: dict
     series: Optional[dict] = None
+    loading_limit: str = ""
 
 
 @dataclass
 class Result:
-    """lamsa.run's outcome: the LaMSA system's status, reason, metrics and
-    series (also as .lamsa), .direct the same for direct actuation, and
+    """lamsa.run's outcome: the LaMSA system's status, reason, metrics,
+    series and loading_limit (also as .lamsa), .direct the same for direct
+    actuation, and
     .provenance (lamsa version, model, solver settings, components)."""
     lamsa: SystemResult
     direct: SystemResult
@@ -45,6 +49,7 @@ class Result:
     reason = property(lambda self: self.lamsa.reason)
     metrics = property(lambda self: self.lamsa.metrics)
     series = property(lambda self: self.lamsa.series)
+    loading_limit = property(lambda self: self.lamsa.loading_limit)
 
 
 def _get(sim, name):
@@ -93,7 +98,8 @@ def run_system(ctx, sim, which, series):
     return SystemResult(_lib.text(_lib.engine.lamsa_status_name(status.value)),
                         _lib.text(_lib.engine.lamsa_simulation_reason(sim, which)),
                         metrics_of(sim, which),
-                        series_of(sim, which) if series else None)
+                        series_of(sim, which) if series else None,
+                        _lib.text(_lib.engine.lamsa_simulation_loading_limit(sim, which)))
 
 
 def provenance(sim, model):

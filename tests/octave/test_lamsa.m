@@ -285,6 +285,8 @@ mine = {r, r.direct};
 for s = 1:2
   theirs = json_object(text, {'lamsa', 'direct'}{s});
   check(strcmp(mine{s}.status, json_string(theirs, 'status')), 'status %s', mine{s}.status);
+  if s == 1, limit = json_string(theirs, 'loading_limit'); else, limit = ''; end
+  check(strcmp(mine{s}.loading_limit, limit), 'loading_limit %s', mine{s}.loading_limit);
   metrics = json_numbers(json_object(theirs, 'metrics'));
   names = fieldnames(metrics);
   check(isequal(sort(fieldnames(mine{s}.metrics)), sort(names)), 'metric names differ from JSON');

@@ -111,6 +111,8 @@ class RunTest(TestAssertions):
         for system, result in (("lamsa", r.lamsa), ("direct", r.direct)):
             self.assertEqual(result.status, cli[system]["status"])
             self.assertEqual(result.metrics, cli[system]["metrics"])
+            self.assertEqual(result.loading_limit, cli[system].get("loading_limit", ""))
+        self.assertEqual(r.loading_limit, "motor")
         prov, want = r.provenance, cli["provenance"]
         self.assertEqual(prov["lamsa"], want["lamsa"])
         self.assertEqual(prov["model_file"], want["model_file"])
@@ -292,6 +294,23 @@ sweep: {spring.prepare_status: [0, 2, -1, 99]}
             self.assertEqual(err.getvalue(), "")
             lamsa.sweep(SWEEP_TEXT, progress=True)
         self.assertIn("6/6 points", err.getvalue())
+
+
+class LoadingLimitTest(TestAssertions):
+    def test_the_friction_references(self):
+        """Result.loading_limit is tests/reference/friction.json's, case by
+        case (motor or friction: the latch's holding force, docs/model.md
+        section 9.4)."""
+        sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
+        import friction_cases
+        cases = friction_cases.load(ROOT)
+        self.assertEqual({c["lamsa"]["loading_limit"] for c in cases}, {"motor", "friction"})
+        for case in cases:
+            r = lamsa.run(friction_cases.model_text(case), series=False,
+                          plugin_path=os.environ["LAMSA_TEST_PLUGIN_DIR"])
+            self.assertEqual(r.status, case["lamsa"]["status"], case["name"])
+            self.assertEqual(r.loading_limit, case["lamsa"]["loading_limit"], case["name"])
+            self.assertEqual(r.direct.loading_limit, "", case["name"])
 
 
 class UnitsTest(TestAssertions):
