@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <pthread.h>
+#include <stddef.h>
 
 #define MAX_ITERATIONS 200
 
@@ -20,6 +21,28 @@ int lsa_find_root(double (*f)(double, void *), void *ctx, double lo, double hi, 
     return lsa_find_root_within(f, ctx, lo, hi, 4 * GSL_DBL_EPSILON, root);
 }
 
+/* GSL's Brent solver with its state on the stack: gsl_root_fsolver_alloc
+ * would allocate both at every call — once per simulation in loading, at
+ * every evaluation of the equations of motion in a friction law's contact
+ * solve.  gsl_roots.h defines the solver's struct; its state is
+ * type->size bytes, which these hold (or the solver is allocated). */
+#define STATE_BYTES 256
+
+static int iterate(gsl_root_fsolver *s, gsl_function *fn, double lo, double hi, double rel_tol,
+                   double *root)
+{
+    lsa_gsl_errors_off();
+    int status = gsl_root_fsolver_set(s, fn, lo, hi);
+    int converged = 0;
+    for (int i = 0; status == GSL_SUCCESS && i < MAX_ITERATIONS && !converged; i++) {
+        status = gsl_root_fsolver_iterate(s);
+        converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
+                                           0.0, rel_tol) == GSL_SUCCESS;
+    }
+    *root = gsl_root_fsolver_root(s);
+    return converged ? 0 : -1;
+}
+
 int lsa_find_root_within(double (*f)(double, void *), void *ctx, double lo, double hi,
                          double rel_tol, double *root)
 {
@@ -34,17 +57,15 @@ int lsa_find_root_within(double (*f)(double, void *), void *ctx, double lo, doub
         return 0;
     }
     gsl_function fn = {f, ctx};
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!s) return -1;
-    lsa_gsl_errors_off();
-    int status = gsl_root_fsolver_set(s, &fn, lo, hi);
-    int converged = 0;
-    for (int i = 0; status == GSL_SUCCESS && i < MAX_ITERATIONS && !converged; i++) {
-        status = gsl_root_fsolver_iterate(s);
-        converged = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                           0.0, rel_tol) == GSL_SUCCESS;
+    const gsl_root_fsolver_type *brent = gsl_root_fsolver_brent;
+    _Alignas(max_align_t) unsigned char state[STATE_BYTES];
+    if (brent->size <= sizeof state) {
+        gsl_root_fsolver s = {brent, NULL, 0.0, 0.0, 0.0, state};
+        return iterate(&s, &fn, lo, hi, rel_tol, root);
     }
-    *root = gsl_root_fsolver_root(s);
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(brent);
+    if (!s) return -1;
+    int rc = iterate(s, &fn, lo, hi, rel_tol, root);
     gsl_root_fsolver_free(s);
-    return converged ? 0 : -1;
+    return rc;
 }
