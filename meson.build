@@ -31,6 +31,10 @@ endif
 plugin_subdir = 'lamsa-1'
 plugin_install_dir = get_option('prefix') / get_option('libdir') / plugin_subdir
 plugin_build_dir = meson.project_build_root() / 'plugins'
+# lamsa's own modules (core/host/module.h: libmatio and libmpi, loaded
+# when used), apart from the plugins: that directory is scanned for
+# components.  In the build tree they sit beside the lamsa executable.
+module_install_dir = get_option('prefix') / get_option('libdir') / 'lamsa' / 'modules'
 
 inc = include_directories('include')
 core_inc = include_directories('include', 'core')

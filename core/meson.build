@@ -13,6 +13,7 @@ base_sources = files(
 host_sources = files(
   'host/registry.c',
   'host/search_path.c',
+  'host/module.c',
   'host/trust.c',
   'host/dlopen_fd.c',
   'host/choose.c',
@@ -90,20 +91,19 @@ liblamsa_sources = (base_sources + host_sources + system_sources + solver_source
   + model_sources + output_sources + sweep_sources + sensitivity_sources + plot_sources)
 
 # The build's settings, in one generated header (lamsa_config.h in the
-# build tree's core/): version and where plugins live.
+# build tree's core/): version and where plugins and modules live.
 lamsa_config = configuration_data()
 lamsa_config.set_quoted('LAMSA_VERSION', meson.project_version())
 lamsa_config.set_quoted('LAMSA_PLUGIN_INSTALL_DIR', plugin_install_dir)
 lamsa_config.set_quoted('LAMSA_PLUGIN_BUILD_DIR', plugin_build_dir)
 lamsa_config.set_quoted('LAMSA_BUILD_CORE_DIR', meson.current_build_dir())
+lamsa_config.set_quoted('LAMSA_MODULE_INSTALL_DIR', module_install_dir)
+lamsa_config.set_quoted('LAMSA_MODULE_BUILD_DIR', meson.current_build_dir())
 configure_file(output : 'lamsa_config.h', configuration : lamsa_config)
 core_args = []
 threads_dep = dependency('threads') # a context's messages are locked; the sweep's threads
-# .mat files (output/mat_file.c): libmatio (Debian libmatio-dev), an
-# application's dependency, never the engine's (tests/api/check_exports.sh).
-matio_dep = dependency('matio')
 # Everything the layers use together (the fuzzer compiles them in one).
-core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, threads_dep, matio_dep] + model_deps
+core_deps = [m_dep, dl_dep, yaml_dep, gsl_dep, sundials_dep, threads_dep] + model_deps
 
 # One static library per layer, each linked to the layers below it only:
 # the engine (base, host, system, solver, and the C API over them) knows
@@ -131,14 +131,30 @@ lamsa_model = static_library('lamsa_model', model_sources,
 model_dep = declare_dependency(link_with : lamsa_model,
   dependencies : [engine_dep, yaml_dep] + model_deps)
 lamsa_output = static_library('lamsa_output', output_sources,
-  dependencies : [model_dep, matio_dep], kwargs : layer_options)
-output_dep = declare_dependency(link_with : lamsa_output, dependencies : [model_dep, matio_dep])
+  dependencies : [model_dep], kwargs : layer_options)
+output_dep = declare_dependency(link_with : lamsa_output, dependencies : [model_dep])
 # MPI (meson option mpi) for `mpirun lamsa sweep`: the sweep layer alone
 # calls it; a build without it has sweep_mpi_none.c's answers.
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 sweep_sources += files(mpi_dep.found() ? 'sweep/sweep_mpi.c' : 'sweep/sweep_mpi_none.c')
 lamsa_sweep = static_library('lamsa_sweep', sweep_sources,
-  dependencies : [output_dep, threads_dep, mpi_dep], kwargs : layer_options)
+  dependencies : [output_dep, threads_dep], kwargs : layer_options)
+
+# lamsa's own modules (host/module.h): libmatio for .mat files (Debian
+# libmatio-dev) and libmpi, each linked into a module that the output or
+# sweep layer loads when a command needs it, never into lamsa or the
+# shared libraries (tests/api/check_needed.sh).  Each holds its source
+# file alone and exports its table's function alone.
+module_options = {'include_directories' : core_inc, 'gnu_symbol_visibility' : 'hidden',
+  'name_prefix' : '', 'name_suffix' : 'so', 'install' : true, 'install_dir' : module_install_dir}
+matio_dep = dependency('matio')
+mat_module = shared_module('lamsa-mat', 'output/mat_module.c', dependencies : matio_dep,
+  kwargs : module_options)
+lamsa_modules = [mat_module]
+if mpi_dep.found()
+  lamsa_modules += shared_module('lamsa-mpi', 'sweep/mpi_module.c', dependencies : mpi_dep,
+    kwargs : module_options)
+endif
 lamsa_sensitivity = static_library('lamsa_sensitivity', sensitivity_sources,
   dependencies : output_dep, kwargs : layer_options)
 lamsa_plot = static_library('lamsa_plot', plot_sources, dependencies : output_dep,
@@ -175,7 +191,7 @@ liblamsa_model = shared_library('lamsa-model', 'model/model_api.c', 'model/sweep
 
 # The CLI, tests and benchmark use every layer's internal interfaces.
 liblamsa_dep = declare_dependency(link_with : [lamsa_sweep, lamsa_sensitivity, lamsa_plot],
-  dependencies : [output_dep, threads_dep, mpi_dep])
+  dependencies : [output_dep, threads_dep])
 
 # Users of the public API (tests/api) link the shared libraries.
 liblamsa_public_dep = declare_dependency(link_with : liblamsa,

@@ -264,6 +264,7 @@ static int sweep_to_mat(const sweep_cli *c, const lsa_model *m, lsa_diag *d)
                        ".csv file");
         return LSA_EXIT_BAD_INPUT;
     }
+    if (lsa_mat_load(d) != 0) return LSA_EXIT_INTERNAL; /* lamsa's install, not the input */
     if (lsa_sweep_mat_open(&mat, c->output, m, c->force, d) != 0) return LSA_EXIT_BAD_INPUT;
     lsa_sweep_sink sink = lsa_sweep_mat_sink(&mat);
     if (run_sweep(c, m, 0, 0, &sink, d) != 0) {
@@ -321,7 +322,8 @@ static int merge(const sweep_cli *c)
     return rc == 0 ? LSA_EXIT_RESULT : LSA_EXIT_BAD_INPUT;
 }
 
-/* Under mpirun: this rank's part.  0, or -1 with a message (on rank 0). */
+/* Under mpirun: this rank's part.  0, or lsa_mpi_start's -1 or -2 (-1
+ * for --isolate too) with a message (on rank 0). */
 static int start_mpi(sweep_cli *c)
 {
     lsa_diag d;
@@ -348,9 +350,11 @@ int lsa_cmd_sweep(int argc, char **argv)
     if (lsa_mpi_launched() && lsa_mpi_env_rank() > 0 && !freopen("/dev/null", "w", stderr))
         return LSA_EXIT_INTERNAL; /* rank 0 alone speaks */
     int parsed = parse(argc, argv, &c), mpi = parsed == 0 && !c.merge && lsa_mpi_launched();
-    if (mpi && start_mpi(&c) != 0) {
+    int started = mpi ? start_mpi(&c) : 0;
+    if (started != 0) {
         lsa_mpi_stop();
         parsed = -1;
+        if (started == -2) rc = LSA_EXIT_INTERNAL; /* no lamsa-mpi.so, or no MPI */
     }
     if (parsed == 0 && c.merge)
         rc = merge(&c);

@@ -202,8 +202,10 @@ static int open_mat(const char *dir, int samples, run_outputs *o, lsa_diag *d)
 static int open_outputs(const cli *c, int samples, run_outputs *o, lsa_diag *d)
 {
     const char *dir = c->output_dir;
+    int mat = c->format && strcmp(c->format, "mat") == 0;
     memset(o, 0, sizeof *o);
     if (!dir) return 0;
+    if (mat && lsa_mat_load(d) != 0) return -1; /* before DIR is made */
     /* another run may create it at the same time: EEXIST is fine if it is
      * a directory */
     struct stat st;
@@ -212,7 +214,7 @@ static int open_outputs(const cli *c, int samples, run_outputs *o, lsa_diag *d)
                        errno == EEXIST ? "it exists and is not a directory" : strerror(errno));
         return -1;
     }
-    if (c->format && strcmp(c->format, "mat") == 0) return open_mat(dir, samples, o, d);
+    if (mat) return open_mat(dir, samples, o, d);
     if (lsa_csv_open(&o->lamsa_csv, dir, "timeseries-lamsa.csv", d) != 0) return -1;
     if (lsa_csv_open(&o->direct_csv, dir, "timeseries-direct.csv", d) != 0) {
         lsa_atomic_abort(&o->lamsa_csv.file);

@@ -1,5 +1,6 @@
 /* search_path.c — where plugins are looked for: --plugin-path, then
- * $LAMSA_PLUGIN_PATH, then the built-in directory (registry.h). */
+ * $LAMSA_PLUGIN_PATH, then the built-in directory (registry.h); and
+ * where lamsa's own modules are (module.h). */
 #define _DEFAULT_SOURCE
 #include <limits.h>
 #include <stdlib.h>
@@ -7,11 +8,12 @@
 #include <unistd.h>
 
 #include "lamsa_config.h"
+#include "host/module.h"
 #include "host/registry.h"
 
 /* True when the running executable sits in this build's core/ directory:
- * then the build tree's plugins are the built-in ones, so `lamsa` works
- * from the build tree without installing. */
+ * then the build tree's plugins (and modules) are the built-in ones, so
+ * `lamsa` works from the build tree without installing. */
 static int running_from_build_tree(void)
 {
     char exe[PATH_MAX];
@@ -40,4 +42,11 @@ size_t lsa_plugin_search_path(const char *cli_path, const char *dirs[3])
         builtin = running_from_build_tree() ? LAMSA_PLUGIN_BUILD_DIR : LAMSA_PLUGIN_INSTALL_DIR;
     if (*builtin) dirs[n++] = builtin;
     return n;
+}
+
+const char *lsa_module_dir(void)
+{
+    const char *dir = getenv("LAMSA_MODULE_DIR");
+    if (dir) return dir;
+    return running_from_build_tree() ? LAMSA_MODULE_BUILD_DIR : LAMSA_MODULE_INSTALL_DIR;
 }

@@ -1,33 +1,54 @@
-/* mat_file.c — see mat_file.h. */
+/* mat_file.c — see mat_file.h.  libmatio is called through lamsa-mat.so
+ * (mat_module.h), loaded by the first value built. */
 #define _DEFAULT_SOURCE
 #include "output/mat_file.h"
 
 #include <ctype.h>
 #include <errno.h>
-#include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <matio.h>
-
 #include "lamsa_config.h"
 #include "base/json_string.h"
+#include "output/mat_module.h"
 
 /* MATLAB's longest variable and field name (namelengthmax). */
 #define NAME_MAX_MAT 63
 
-lsa_mat *lsa_mat_struct(void)
+/* The module, loaded once: its table, or NULL and why. */
+static pthread_once_t module_once = PTHREAD_ONCE_INIT;
+static const lsa_mat_module *module;
+static lsa_diag module_diag;
+
+static void load_module(void)
 {
-    size_t dims[2] = {1, 1};
-    return Mat_VarCreateStruct(NULL, 2, dims, NULL, 0);
+    lsa_diag_init(&module_diag);
+    module = lsa_module_load(LSA_MAT_MODULE_FILE, LSA_MAT_MODULE_SYMBOL, LSA_MAT_MODULE_VERSION,
+                             sizeof(lsa_mat_module), &module_diag);
 }
+
+/* The module's table, or NULL (its error in module_diag). */
+static const lsa_mat_module *mat(void)
+{
+    pthread_once(&module_once, load_module);
+    return module;
+}
+
+int lsa_mat_load(lsa_diag *d)
+{
+    if (mat()) return 0;
+    lsa_diag_append(d, &module_diag);
+    return -1;
+}
+
+lsa_mat *lsa_mat_struct(void) { return mat() ? mat()->structure(1, 1, NULL) : NULL; }
 
 lsa_mat *lsa_mat_column(const double *v, size_t n)
 {
-    size_t dims[2] = {n, 1};
-    return Mat_VarCreate(NULL, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, (void *)v, 0);
+    return mat() ? mat()->doubles(v, n, 1) : NULL;
 }
 
 lsa_mat *lsa_mat_number(double v) { return lsa_mat_column(&v, 1); }
@@ -63,34 +84,34 @@ lsa_mat *lsa_mat_string(const char *text)
         s += n ? n : 1;
     }
     if (!utf16) return NULL;
-    size_t dims[2] = {units ? 1 : 0, units};
-    lsa_mat *v = Mat_VarCreate(NULL, MAT_C_CHAR, MAT_T_UINT16, 2, dims, utf16, 0);
+    lsa_mat *v = mat() ? mat()->utf16(utf16, units ? 1 : 0, units) : NULL;
     free(utf16);
     return v;
 }
 
 lsa_mat *lsa_mat_strings(const char *const *texts, size_t n)
 {
-    size_t dims[2] = {n, 1};
-    lsa_mat *cell = Mat_VarCreate(NULL, MAT_C_CELL, MAT_T_CELL, 2, dims, NULL, 0);
+    lsa_mat *cell = mat() ? mat()->cell(n, 1) : NULL;
     for (size_t i = 0; cell && i < n; i++) {
         lsa_mat *s = lsa_mat_string(texts[i]);
         if (!s) {
-            Mat_VarFree(cell);
+            mat()->free(cell);
             return NULL;
         }
-        Mat_VarSetCell(cell, (int)i, s);
+        mat()->cell_set(cell, i, s);
     }
     return cell;
 }
 
 lsa_mat *lsa_mat_struct_array(size_t n, const char *const *fields)
 {
-    size_t dims[2] = {1, n};
-    return Mat_VarCreateStruct2(NULL, 2, dims, fields);
+    return mat() ? mat()->structure(1, n, fields) : NULL;
 }
 
-void lsa_mat_free(lsa_mat *v) { Mat_VarFree(v); }
+void lsa_mat_free(lsa_mat *v)
+{
+    if (v) mat()->free(v); /* a value means the module is loaded */
+}
 
 /* name as a field name (mat_file.h's rule), into field. */
 static void field_name(const char *name, char field[NAME_MAX_MAT + 1])
@@ -104,9 +125,8 @@ static void field_name(const char *name, char field[NAME_MAX_MAT + 1])
 
 static int has_field(lsa_mat *s, const char *field)
 {
-    char *const *names = Mat_VarGetStructFieldnames(s);
-    for (unsigned k = 0; k < Mat_VarGetNumberOfFields(s); k++)
-        if (strcmp(names[k], field) == 0) return 1;
+    for (unsigned k = 0; k < mat()->field_count(s); k++)
+        if (strcmp(mat()->field_name(s, k), field) == 0) return 1;
     return 0;
 }
 
@@ -121,26 +141,19 @@ int lsa_mat_put(lsa_mat *s, const char *name, lsa_mat *value)
         int len = snprintf(suffix, sizeof suffix, "_%d", n);
         snprintf(field, sizeof field, "%.*s%s", NAME_MAX_MAT - len, base, suffix);
     }
-    if (Mat_VarAddStructField(s, field) != 0) {
-        Mat_VarFree(value);
+    if (mat()->add_field(s, field) != 0) {
+        mat()->free(value);
         return -1;
     }
-    Mat_VarSetStructFieldByName(s, field, 0, value);
+    mat()->set_field(s, field, 0, value);
     return 0;
 }
 
 int lsa_mat_set(lsa_mat *array, size_t i, const char *field, lsa_mat *value)
 {
     if (!value) return -1;
-    Mat_VarFree(Mat_VarSetStructFieldByName(array, field, i, value));
+    lsa_mat_free(mat()->set_field(array, field, i, value));
     return 0;
-}
-
-/* libmatio's messages (a damaged file read back) are lamsa's to word. */
-static void quiet(int level, char *message)
-{
-    (void)level;
-    (void)message;
 }
 
 static int failed(const lsa_atomic_file *a, lsa_diag *d, const char *why)
@@ -149,44 +162,14 @@ static int failed(const lsa_atomic_file *a, lsa_diag *d, const char *why)
     return -1;
 }
 
-/* Every field of vars as a variable, into the temporary.  0 or -1. */
-static int write_variables(const lsa_atomic_file *a, lsa_mat *vars)
-{
-    mat_t *mat = Mat_CreateVer(a->tmp_path, "MATLAB 5.0 MAT-file, written by lamsa " LAMSA_VERSION,
-                               MAT_FT_MAT5);
-    if (!mat) return -1;
-    int rc = 0;
-    for (unsigned k = 0; rc == 0 && k < Mat_VarGetNumberOfFields(vars); k++) {
-        /* a field's value carries its name (Mat_VarSetStructFieldByName) */
-        lsa_mat *v = Mat_VarGetStructFieldByIndex(vars, k, 0);
-        rc = v->name && Mat_VarWrite(mat, v, MAT_COMPRESSION_ZLIB) == 0 ? 0 : -1;
-    }
-    if (Mat_Close(mat) != 0) rc = -1;
-    return rc;
-}
-
-/* The file read back: each of vars' variables, in order, decompressed. */
-static int read_back(const lsa_atomic_file *a, lsa_mat *vars)
-{
-    mat_t *mat = Mat_Open(a->tmp_path, MAT_ACC_RDONLY);
-    if (!mat) return -1;
-    int rc = 0;
-    char *const *names = Mat_VarGetStructFieldnames(vars);
-    for (unsigned k = 0; rc == 0 && k < Mat_VarGetNumberOfFields(vars); k++) {
-        lsa_mat *v = Mat_VarReadNext(mat);
-        rc = v && v->name && strcmp(v->name, names[k]) == 0 ? 0 : -1;
-        Mat_VarFree(v);
-    }
-    Mat_Close(mat);
-    return rc;
-}
-
 int lsa_mat_write(lsa_atomic_file *a, lsa_mat *vars, lsa_diag *d)
 {
-    Mat_LogInitFunc("lamsa", quiet);
+    if (lsa_mat_load(d) != 0) return -1;
+    const char *header = "MATLAB 5.0 MAT-file, written by lamsa " LAMSA_VERSION;
     errno = 0;
-    if (write_variables(a, vars) != 0) return failed(a, d, strerror(errno ? errno : EIO));
-    if (read_back(a, vars) != 0)
+    if (mat()->write(a->tmp_path, header, vars) != 0)
+        return failed(a, d, strerror(errno ? errno : EIO));
+    if (mat()->read_back(a->tmp_path, vars) != 0)
         return failed(a, d, "the file read back is incomplete (a full disk, a file size limit?)");
     return lsa_atomic_close(a, d);
 }

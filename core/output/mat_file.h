@@ -4,7 +4,8 @@
  * built as a tree — structs, numbers, column vectors, strings, cell arrays
  * of strings — then written whole to a temporary beside the file
  * (atomic_file.h), read back, and given its name by lsa_atomic_publish.
- * ±∞ and NaN are stored as they are; text as UTF-16, as MATLAB keeps it. */
+ * ±∞ and NaN are stored as they are; text as UTF-16, as MATLAB keeps it.
+ * libmatio is lamsa-mat.so's (mat_module.h), loaded by the first call. */
 #ifndef LSA_OUTPUT_MAT_FILE_H
 #define LSA_OUTPUT_MAT_FILE_H
 
@@ -15,6 +16,12 @@
 
 /* A value: libmatio's variable. */
 typedef struct matvar_t lsa_mat;
+
+/* Loads lamsa-mat.so if not yet (once per process): 0, or -1 with a
+ * message naming the module's path and why it did not load.  A command
+ * writing a .mat file calls it before it makes any file; without it the
+ * values below are NULL, as when out of memory. */
+int lsa_mat_load(lsa_diag *d);
 
 /* Values, each malloc'd (free with lsa_mat_free); NULL when out of memory. */
 lsa_mat *lsa_mat_struct(void);                                /* 1x1, no fields yet       */

@@ -6,14 +6,15 @@
  * byte for byte.  Only the calling thread calls MPI (MPI_THREAD_FUNNELED),
  * and every wait for a message sleeps between tests (no CPU spent in a
  * busy MPI wait).  The rows are the CSV's (lsa_sweep_csv_sink's format(),
- * which needs no context). */
+ * which needs no context).  MPI is lamsa-mpi.so's (mpi_module.h), loaded
+ * by lsa_mpi_start. */
 #define _POSIX_C_SOURCE 200809L
-#include <mpi.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "sweep/mpi_module.h"
 #include "sweep/progress.h"
 #include "sweep/sweep_mpi.h"
 #include "sweep/sweep_point.h"
@@ -23,45 +24,46 @@
 #define POLL_NS 500000L /* between tests of a pending message */
 #define COUNT_BYTES sizeof(uint64_t) /* a message: its failures, then rows */
 
+/* The module, once lsa_mpi_start loaded it (only the thread that
+ * initialised MPI calls it). */
+static const lsa_mpi_module *mpi;
+
 int lsa_mpi_start(int *rank, int *ranks, lsa_diag *d)
 {
-    int level;
-    if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &level) != MPI_SUCCESS) {
+    *rank = 0;
+    *ranks = 1;
+    mpi = lsa_module_load(LSA_MPI_MODULE_FILE, LSA_MPI_MODULE_SYMBOL, LSA_MPI_MODULE_VERSION,
+                          sizeof(lsa_mpi_module), d);
+    if (!mpi) return -2;
+    if (mpi->init(rank, ranks) != 0) {
         lsa_diag_error(d, (lsa_pos){0}, "MPI cannot be initialised");
-        return -1;
+        return -2;
     }
-    MPI_Comm_rank(MPI_COMM_WORLD, rank);
-    MPI_Comm_size(MPI_COMM_WORLD, ranks);
     return 0;
 }
 
 void lsa_mpi_stop(void)
 {
-    int started = 0, stopped = 0;
-    MPI_Initialized(&started);
-    MPI_Finalized(&stopped);
-    if (started && !stopped) MPI_Finalize();
+    if (mpi) mpi->finalize();
 }
 
-void lsa_mpi_abort(int code) { MPI_Abort(MPI_COMM_WORLD, code); }
-
-int lsa_mpi_all(int ok)
+void lsa_mpi_abort(int code)
 {
-    int all = 0;
-    ok = ok != 0;
-    MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    return all;
+    if (mpi) mpi->abort(code);
+    exit(code);
 }
 
-void lsa_mpi_share(long long *value) { MPI_Bcast(value, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD); }
+int lsa_mpi_all(int ok) { return mpi->all_min(ok != 0); }
 
-/* MPI_Wait, sleeping between tests. */
-static void wait_for(MPI_Request *request, MPI_Status *status)
+void lsa_mpi_share(long long *value) { mpi->broadcast(value); }
+
+/* Waits for *request (NULL: none), sleeping between tests; *request is
+ * then NULL, and *bytes (if bytes) the length received. */
+static void wait_for(void **request, size_t *bytes)
 {
     const struct timespec pause = {0, POLL_NS};
-    int done = 0;
-    for (MPI_Test(request, &done, status); !done; MPI_Test(request, &done, status))
-        nanosleep(&pause, NULL);
+    while (*request && !mpi->test(*request, bytes)) nanosleep(&pause, NULL);
+    *request = NULL;
 }
 
 /* ---- ranks > 0: each chunk's rows to rank 0 ---- */
@@ -71,7 +73,7 @@ typedef struct sender {
     char *buffer[2]; /* one being filled, one in flight */
     size_t length[2], capacity;
     uint64_t failures;
-    MPI_Request request[2];
+    void *request[2]; /* NULL: none in flight */
     int current;
 } sender;
 
@@ -86,9 +88,10 @@ static int send_row(void *ctx, size_t point, const char *row, size_t len, int fa
     s->failures += failed != 0;
     if ((point + 1) % s->plan->chunk != 0 && point + 1 != s->plan->end) return 0;
     memcpy(b, &s->failures, COUNT_BYTES);
-    MPI_Isend(b, (int)*n, MPI_BYTE, 0, ROWS_TAG, MPI_COMM_WORLD, &s->request[s->current]);
+    s->request[s->current] = mpi->isend(b, *n, 0, ROWS_TAG);
+    if (!s->request[s->current]) return -1;
     s->current ^= 1;
-    wait_for(&s->request[s->current], MPI_STATUS_IGNORE); /* the buffer to fill next */
+    wait_for(&s->request[s->current], NULL); /* the buffer to fill next */
     s->length[s->current] = COUNT_BYTES;
     s->failures = 0;
     return 0;
@@ -98,8 +101,8 @@ static int send_row(void *ctx, size_t point, const char *row, size_t len, int fa
 static int send_idle(void *ctx)
 {
     sender *s = ctx;
-    int done;
-    MPI_Test(&s->request[s->current ^ 1], &done, MPI_STATUS_IGNORE);
+    void **in_flight = &s->request[s->current ^ 1];
+    if (*in_flight && mpi->test(*in_flight, NULL)) *in_flight = NULL;
     return 0;
 }
 
@@ -121,16 +124,15 @@ static int receive_until(receiver *r, size_t until)
     while (r->next < until) {
         size_t end = (r->next / chunk + 1) * chunk;
         if (end > r->plan->end) end = r->plan->end;
-        int owner = (int)(r->next / chunk % (size_t)r->plan->ranks), got = 0;
-        MPI_Request request;
-        MPI_Status status;
-        MPI_Irecv(r->buffer, (int)r->capacity, MPI_BYTE, owner, ROWS_TAG, MPI_COMM_WORLD, &request);
-        wait_for(&request, &status);
-        MPI_Get_count(&status, MPI_BYTE, &got);
+        int owner = (int)(r->next / chunk % (size_t)r->plan->ranks);
+        size_t got = 0;
+        void *request = mpi->irecv(r->buffer, r->capacity, owner, ROWS_TAG);
+        if (!request) return -1;
+        wait_for(&request, &got);
         uint64_t failures;
-        if (got < (int)COUNT_BYTES) return -1;
+        if (got < COUNT_BYTES) return -1;
         memcpy(&failures, r->buffer, COUNT_BYTES);
-        size_t len = (size_t)got - COUNT_BYTES;
+        size_t len = got - COUNT_BYTES;
         if (fwrite(r->buffer + COUNT_BYTES, 1, len, r->out) != len) return -1;
         r->totals->done += end - r->next;
         r->totals->failures += failures;
@@ -176,15 +178,13 @@ static int run_root(const lsa_model *m, const lsa_sweep_plan *plan, FILE *out,
 static int run_other(const lsa_model *m, const lsa_sweep_plan *plan, const lsa_sweep_options *o,
                      lsa_diag *d)
 {
-    sender s = {
-        plan, {NULL, NULL}, {COUNT_BYTES, COUNT_BYTES}, 0, 0, {MPI_REQUEST_NULL, MPI_REQUEST_NULL},
-        0};
+    sender s = {plan, {NULL, NULL}, {COUNT_BYTES, COUNT_BYTES}, 0, 0, {NULL, NULL}, 0};
     s.capacity = COUNT_BYTES + plan->chunk * lsa_sweep_row_capacity(m);
     s.buffer[0] = malloc(s.capacity);
     s.buffer[1] = malloc(s.capacity);
     lsa_sweep_sink sink = {lsa_sweep_csv_sink(NULL).format, send_row, send_idle, &s};
     int rc = s.buffer[0] && s.buffer[1] ? lsa_sweep_pipeline(m, plan, o, &sink, d) : -1;
-    for (int k = 0; k < 2; k++) wait_for(&s.request[k], MPI_STATUS_IGNORE);
+    for (int k = 0; k < 2; k++) wait_for(&s.request[k], NULL);
     free(s.buffer[0]);
     free(s.buffer[1]);
     return rc;
@@ -194,8 +194,7 @@ int lsa_sweep_run_mpi(const lsa_model *m, size_t first, FILE *out, const lsa_swe
                       lsa_sweep_totals *totals, lsa_diag *d)
 {
     lsa_sweep_plan plan = {first, o->end ? o->end : m->sweep.points, CHUNK, 0, 1};
-    MPI_Comm_rank(MPI_COMM_WORLD, &plan.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &plan.ranks);
+    mpi->world(&plan.rank, &plan.ranks);
     size_t errors = d->errors;
     int rc = plan.rank == 0 ? run_root(m, &plan, out, o, totals, d) : run_other(m, &plan, o, d);
     if (rc != 0 && d->errors == errors)

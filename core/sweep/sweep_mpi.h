@@ -18,8 +18,10 @@ int lsa_mpi_env_rank(void);
  * told), to share its cores between them. */
 int lsa_mpi_local_ranks(void);
 
-/* Initialises MPI: this rank and the number of ranks.  0, or -1 with a
- * message (lamsa built without MPI). */
+/* Initialises MPI (loading lamsa-mpi.so, mpi_module.h): this rank and
+ * the number of ranks.  0; -1 with a message when this lamsa was built
+ * without MPI; -2 with one when the module does not load or MPI does not
+ * initialise (lamsa's installation, not the input). */
 int lsa_mpi_start(int *rank, int *ranks, lsa_diag *diag);
 void lsa_mpi_stop(void);
 /* Ends every rank at once with `code` (a rank failed: the others would

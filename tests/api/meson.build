@@ -31,3 +31,9 @@ endif
 test('api_exports', find_program('sh'),
   args : [files('check_exports.sh'), liblamsa, liblamsa_model],
   suite : ['api', 'script'])
+
+# libmatio and libmpi in lamsa's modules only (core/host/module.h): the
+# command and the shared libraries do not need them.
+test('api_needed', find_program('sh'),
+  args : [files('check_needed.sh'), lamsa_exe, liblamsa, liblamsa_model, lamsa_modules],
+  suite : ['api', 'script'])

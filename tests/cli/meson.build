@@ -19,5 +19,5 @@ test('stdout', python,
 
 test('mat', python,
   args : [files('test_mat.py'), lamsa_exe, meson.project_source_root()],
-  env : test_env, depends : plugin_modules,
+  env : test_env, depends : [plugin_modules, lamsa_modules],
   suite : ['cli', 'script'], timeout : 120)

@@ -3,7 +3,10 @@
 FILE.mat`): its error paths leave no file, under its name or a temporary
 one, and the files do not depend on how the points were computed (threads,
 --isolate: byte for byte).  Their content, loaded by Octave, is checked
-against the CSV and JSON by tests/octave/test_lamsa.m.
+against the CSV and JSON by tests/octave/test_lamsa.m.  libmatio is
+lamsa-mat.so's (core/output/mat_module.c): without it (LAMSA_MODULE_DIR
+elsewhere) a .mat file is an error naming the module, exit status 1,
+before any file is made.
 
 Usage: test_mat.py LAMSA_EXE SOURCE_ROOT
 """
@@ -23,9 +26,61 @@ sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
 from fsize_limit import small_files_only  # noqa: E402
 
 
-def run(*args, limit=None):
+def run(*args, limit=None, env=None):
     return subprocess.run([LAMSA, *args], capture_output=True, text=True, timeout=120,
-                          preexec_fn=small_files_only(limit) if limit else None)
+                          preexec_fn=small_files_only(limit) if limit else None,
+                          env=dict(os.environ, **(env or {})))
+
+
+class NoModule(unittest.TestCase):
+    """lamsa-mat.so absent, or a file that is not a module: a message
+    naming it, exit status 1 (docs/cli.md), and no file or directory."""
+
+    def setUp(self):
+        # beside lamsa: a module below /tmp is refused (test_refused_below_tmp)
+        self.tmp = tempfile.mkdtemp(dir=os.path.dirname(LAMSA))
+        self.modules = os.path.join(self.tmp, "modules")
+        os.mkdir(self.modules)
+        self.module = os.path.join(self.modules, "lamsa-mat.so")
+        self.work = os.path.join(self.tmp, "work")
+        os.mkdir(self.work)
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def expect_refused(self, why):
+        env = {"LAMSA_MODULE_DIR": self.modules}
+        for args in (["run", MODEL, "-o", os.path.join(self.work, "out"), "--format", "mat"],
+                     ["sweep", FIG3, "-o", os.path.join(self.work, "fig3.mat")]):
+            r = run(*args, env=env)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn(self.module + ": error: " + why, r.stderr)
+            self.assertEqual(os.listdir(self.work), [], args)
+        # a CSV needs no module
+        r = run("sweep", FIG3, "-o", os.path.join(self.work, "fig3.csv"), "--quiet", env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_absent_module(self):
+        self.expect_refused("lamsa's module cannot be loaded: cannot resolve its path: No such file")
+
+    def test_not_a_module(self):
+        with open(self.module, "w") as f:
+            f.write("not a shared object\n")
+        self.expect_refused("lamsa's module cannot be loaded: ")
+
+    def test_refused_below_tmp(self):
+        # checked as plugins are (docs/plugin-abi.md, section 17)
+        self.modules = tempfile.mkdtemp(dir="/tmp")
+        self.module = os.path.join(self.modules, "lamsa-mat.so")
+        try:
+            shutil.copy(os.path.join(os.path.dirname(LAMSA), "lamsa-mat.so"), self.module)
+            self.expect_refused("lamsa's module refused: directory /tmp is writable by other users")
+        finally:
+            shutil.rmtree(self.modules)
+
+    def test_a_library_without_the_table(self):
+        shutil.copy(os.path.join(os.path.dirname(LAMSA), "liblamsa.so"), self.module)
+        self.expect_refused("not lamsa's module: it has no lsa_mat_module_table")
 
 
 MAT_MAGIC = b"MATLAB 5.0 MAT-file"

@@ -5,7 +5,10 @@ no LAMSA_*, PKG_CONFIG_* or LD_LIBRARY_PATH of the build tree, octave-cli
 adds `pkg-config --variable=octavedir lamsa-model` to its path and runs the
 installed default model with lamsa_run and a sweep with lamsa_sweep: the
 metrics are bit for bit those of the installed `lamsa run --json`, and the
-MEX files load the installed libraries (their rpath), not the build's.
+MEX files load the installed libraries (their rpath), not the build's.  The
+installed `lamsa` finds its modules (core/host/module.h) in
+<libdir>/lamsa/modules: a sweep to a .mat file Octave loads, and (where
+MPI was built in) under mpirun.
 
 Usage: test_installed.py SOURCE_ROOT OCTAVE_CLI
 """
@@ -82,6 +85,28 @@ class Installed(unittest.TestCase):
         text = octave("s = lamsa_sweep('%s'); printf('%%d %%d\\n', numel(s.point), "
                       "sum(strcmp(s.lamsa_status, 'ok')));" % model)
         self.assertEqual(text.split(), ["164", "164"])
+
+    def test_installed_lamsa_writes_a_mat_file(self):
+        self.assertIn("lamsa-mat.so", os.listdir(os.path.join(INST.libdir, "lamsa", "modules")))
+        mat = os.path.join(WORK, "fig3.mat")
+        run([INST.lamsa, "sweep", os.path.join(INST.models_dir, "cook2022-fig3.yaml"),
+             "-o", mat, "--quiet"], INST.env)
+        text = octave("d = load('%s'); printf('%%d\\n', numel(d.sweep.point));" % mat)
+        self.assertEqual(text.split(), ["164"])
+
+    def test_installed_lamsa_runs_under_mpirun(self):
+        mpirun = shutil.which("mpirun")
+        modules = os.path.join(INST.libdir, "lamsa", "modules")
+        if not mpirun or "lamsa-mpi.so" not in os.listdir(modules):
+            self.skipTest("no MPI in this build")
+        model = os.path.join(INST.models_dir, "cook2022-fig3.yaml")
+        one, two = os.path.join(WORK, "one.csv"), os.path.join(WORK, "two.csv")
+        run([INST.lamsa, "sweep", model, "-o", one, "--quiet"], INST.env)
+        env = dict(INST.env, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        run([mpirun, "--oversubscribe", "-n", "2", INST.lamsa, "sweep", model, "-o", two,
+             "--quiet"], env)
+        with open(one, "rb") as a, open(two, "rb") as b:
+            self.assertEqual(a.read(), b.read())
 
 
 if __name__ == "__main__":

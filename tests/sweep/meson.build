@@ -17,6 +17,6 @@ mpirun = find_program('mpirun', required : false)
 if mpi_dep.found() and mpirun.found()
   test('mpi', find_program('python3'),
     args : [files('test_mpi.py'), lamsa_exe, meson.project_source_root(), mpirun.full_path()],
-    env : test_env, depends : plugin_modules,
+    env : test_env, depends : [plugin_modules, lamsa_modules],
     suite : ['sweep', 'script'], timeout : 600, is_parallel : false)
 endif

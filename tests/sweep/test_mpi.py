@@ -132,6 +132,21 @@ class Mpi(unittest.TestCase):
         self.assertIn("error: another MPI rank could not load the model", r.stderr)
         self.assertFalse(os.path.exists(out))
 
+    def test_without_the_mpi_module_every_rank_stops(self):
+        # libmpi is lamsa-mpi.so's (core/sweep/mpi_module.c): not found, an
+        # error naming it, exit status 1 (lamsa's installation), no file
+        m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
+        out = os.path.join(self.tmp, "none.csv")
+        empty = os.path.join(self.tmp, "no-modules")
+        os.mkdir(empty)
+        r = subprocess.run([MPIRUN, "--oversubscribe", "-n", "2", "-x", "LAMSA_MODULE_DIR=" + empty,
+                            LAMSA, "sweep", m, "-o", out], capture_output=True, text=True,
+                           timeout=120, env=ENV)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stderr.count(os.path.join(empty, "lamsa-mpi.so") + ": error: lamsa's "
+                                        "module cannot be loaded"), 1, r.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_isolate_is_refused_under_mpi(self):
         m = model(self.tmp, "  latch.mu: [0, 0.02]\n")
         r = mpirun(2, "sweep", m, "--isolate")
