@@ -8,7 +8,7 @@ the build.
                                                                         plot, scaffold  <  cli
 
 - base: diagnostics, identifiers, message text and name suggestions;
-- host: plugin search path, dlopen, descriptor checks;
+- host: plugin search path, dlopen, descriptor checks, lamsa's own modules;
 - system: instances of one set of components and values (a system spec);
 - solver: the phases, the integrator, results and metrics;
 - api: the C API of <lamsa/lamsa.h> (contexts, simulations of components);
