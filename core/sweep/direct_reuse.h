@@ -1,7 +1,8 @@
 /* direct_reuse.h — direct actuation's results shared between a sweep's
  * points.  Direct actuation is the loading motor driving the load (model.md
  * §5): its result depends on those two components, their values and the
- * solver settings, and on nothing of the spring, the latch or the
+ * solver settings (the model's: the same at every point of its sweep; a
+ * table serves one sweep), and on nothing of the spring, the latch or the
  * unlatching motor (but the number of breakpoints, which sizes every run's
  * work budget).  So points that differ only there — a LaMSA-zone map's
  * spring axis — share one simulation: the result is the same bits either
